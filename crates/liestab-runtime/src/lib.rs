@@ -1,0 +1,24 @@
+//! Runtime of liestab: the trait implemented by `#[liestab::system]`, the oscillating control
+//! law of Grushkovskaya and Zuyev, feedback modes, integrators and trajectories.
+
+mod system;
+
+pub use system::{ControlAffine, FrameColumn};
+
+/// The float types that generated code runs on (`f32`, `f64`, and any other nalgebra
+/// `RealField` that is `Copy`).
+pub trait Real: nalgebra::RealField + Copy {}
+
+impl<T: nalgebra::RealField + Copy> Real for T {}
+
+/// Items the generated code refers to; not part of the public API.
+#[doc(hidden)]
+pub mod __private {
+    pub use nalgebra::{ComplexField, RealField};
+
+    /// Converts an `f64` constant or parameter into the working float type.
+    #[inline(always)]
+    pub fn c<T: crate::Real>(v: f64) -> T {
+        nalgebra::convert(v)
+    }
+}

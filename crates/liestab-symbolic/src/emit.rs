@@ -1,0 +1,340 @@
+//! Emission of the trait implementation as straight-line, allocation-free Rust.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::cse::{schedule, OpCounts, Schedule, Step};
+use crate::expr::{Func, Graph, Id, Node};
+use crate::print::{formula, Names};
+use crate::system::{ColumnKind, System};
+
+/// Operation counts of the three emitted evaluation functions.
+#[derive(Clone, Debug)]
+pub struct EmitStats {
+    /// `fields(x)`.
+    pub fields: OpCounts,
+    /// `frame(x)`.
+    pub frame: OpCounts,
+    /// `fields_and_frame(x)`, one CSE pass over both.
+    pub joint: OpCounts,
+}
+
+/// The `impl ::liestab::ControlAffine<N, M>` block for `item`.
+pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStats) {
+    let n = sys.state.len();
+    let m = sys.fields.len();
+    let name = &item.ident;
+    let (impl_generics, ty_generics, where_clause) = item.generics.split_for_impl();
+    let names = Names {
+        state: &sys.state,
+        params: &sys.params,
+    };
+    let g = &sys.graph;
+
+    let state_names = &sys.state;
+    let param_names = &sys.params;
+    let field_names = &sys.field_names;
+    let column_names: Vec<&String> = sys.columns.iter().map(|c| &c.name).collect();
+    let frame_desc = sys.columns.iter().map(|c| match c.kind {
+        ColumnKind::Field(i) => quote!(::liestab::FrameColumn::Field(#i)),
+        ColumnKind::Bracket(a, b) => quote!(::liestab::FrameColumn::Bracket(#a, #b)),
+        ColumnKind::Bracket2(a, b, c) => quote!(::liestab::FrameColumn::Bracket2(#a, #b, #c)),
+    });
+    let field_formulas = sys.fields.iter().map(|f| {
+        let s = f.iter().map(|&e| formula(g, e, names));
+        quote!([#(#s),*])
+    });
+    let frame_formulas = sys.columns.iter().map(|c| {
+        let s = c.entries.iter().map(|&e| formula(g, e, names));
+        quote!([#(#s),*])
+    });
+
+    let field_out: Vec<(Id, usize, usize)> = sys
+        .fields
+        .iter()
+        .enumerate()
+        .flat_map(|(j, f)| f.iter().enumerate().map(move |(i, &e)| (e, i, j)))
+        .collect();
+    let frame_out: Vec<(Id, usize, usize)> = sys
+        .columns
+        .iter()
+        .enumerate()
+        .flat_map(|(j, c)| c.entries.iter().enumerate().map(move |(i, &e)| (e, i, j)))
+        .collect();
+
+    let fields_sched = schedule(g, &ids(&field_out));
+    let frame_sched = schedule(g, &ids(&frame_out));
+    let joint_ids: Vec<Id> = ids(&field_out).into_iter().chain(ids(&frame_out)).collect();
+    let joint_sched = schedule(g, &joint_ids);
+
+    let ctx = |s| Emitter {
+        g,
+        s,
+        params: &sys.params,
+    };
+    let (fe, fr, jo) = (ctx(&fields_sched), ctx(&frame_sched), ctx(&joint_sched));
+    let fields_body = fe.lets();
+    let fields_fill = fe.fill(&quote!(__fields), &field_out);
+    let frame_body = fr.lets();
+    let frame_fill = fr.fill(&quote!(__frame), &frame_out);
+    let joint_body = jo.lets();
+    let joint_fields = jo.fill(&quote!(__fields), &field_out);
+    let joint_frame = jo.fill(&quote!(__frame), &frame_out);
+
+    let na = quote!(::liestab::nalgebra);
+    let tokens = quote! {
+        #[automatically_derived]
+        impl #impl_generics ::liestab::ControlAffine<#n, #m> for #name #ty_generics #where_clause {
+            const STATE_NAMES: [&'static str; #n] = [#(#state_names),*];
+            const PARAM_NAMES: &'static [&'static str] = &[#(#param_names),*];
+            const FIELD_NAMES: [&'static str; #m] = [#(#field_names),*];
+            const FRAME: [::liestab::FrameColumn; #n] = [#(#frame_desc),*];
+            const COLUMN_NAMES: [&'static str; #n] = [#(#column_names),*];
+            const FIELD_FORMULAS: [[&'static str; #n]; #m] = [#(#field_formulas),*];
+            const FRAME_FORMULAS: [[&'static str; #n]; #n] = [#(#frame_formulas),*];
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn fields<T: ::liestab::Real>(&self, x: &#na::SVector<T, #n>) -> #na::SMatrix<T, #n, #m> {
+                #fields_body
+                let mut __fields = #na::SMatrix::<T, #n, #m>::zeros();
+                #fields_fill
+                __fields
+            }
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn frame<T: ::liestab::Real>(&self, x: &#na::SVector<T, #n>) -> #na::SMatrix<T, #n, #n> {
+                #frame_body
+                let mut __frame = #na::SMatrix::<T, #n, #n>::zeros();
+                #frame_fill
+                __frame
+            }
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn fields_and_frame<T: ::liestab::Real>(
+                &self,
+                x: &#na::SVector<T, #n>,
+            ) -> (#na::SMatrix<T, #n, #m>, #na::SMatrix<T, #n, #n>) {
+                #joint_body
+                let mut __fields = #na::SMatrix::<T, #n, #m>::zeros();
+                #joint_fields
+                let mut __frame = #na::SMatrix::<T, #n, #n>::zeros();
+                #joint_frame
+                (__fields, __frame)
+            }
+        }
+    };
+    let stats = EmitStats {
+        fields: fields_sched.ops,
+        frame: frame_sched.ops,
+        joint: joint_sched.ops,
+    };
+    (tokens, stats)
+}
+
+fn ids(out: &[(Id, usize, usize)]) -> Vec<Id> {
+    out.iter().map(|o| o.0).collect()
+}
+
+struct Emitter<'a> {
+    g: &'a Graph,
+    s: &'a Schedule,
+    params: &'a [String],
+}
+
+const CF: &str = "ComplexField";
+
+impl Emitter<'_> {
+    /// The struct field behind parameter `k`.
+    fn param(&self, k: u32) -> proc_macro2::Ident {
+        format_ident!("{}", self.params[k as usize])
+    }
+
+    fn lets(&self) -> TokenStream {
+        let mut out = TokenStream::new();
+        for step in &self.s.steps {
+            out.extend(match *step {
+                Step::Var(k) => {
+                    let v = format_ident!("__x{}", k);
+                    let k = k as usize;
+                    quote!(let #v: T = x[#k];)
+                }
+                Step::Param(k) => {
+                    let v = format_ident!("__p{}", k);
+                    let field = self.param(k);
+                    quote!(let #v: T = ::liestab::__private::c::<T>(self.#field);)
+                }
+                Step::Let(id) => {
+                    let v = temp(id);
+                    let e = self.node(id);
+                    quote!(let #v: T = #e;)
+                }
+                Step::SinCos(s, c) => {
+                    let (vs, vc) = (temp(s), temp(c));
+                    let Node::Func(_, u) = *self.g.node(s) else { continue };
+                    let u = self.expr(u);
+                    quote!(let (#vs, #vc): (T, T) = <T as ::liestab::__private::ComplexField>::sin_cos(#u);)
+                }
+            });
+        }
+        out
+    }
+
+    fn fill(&self, matrix: &TokenStream, out: &[(Id, usize, usize)]) -> TokenStream {
+        let mut ts = TokenStream::new();
+        for &(id, i, j) in out {
+            if self.g.is_zero(id) {
+                continue;
+            }
+            let e = self.expr(id);
+            ts.extend(quote!(#matrix[(#i, #j)] = #e;));
+        }
+        ts
+    }
+
+    /// The expression for `id`: its temporary if bound, else its node inline.
+    fn expr(&self, id: Id) -> TokenStream {
+        if self.s.bound[id.index()] {
+            match self.g.node(id) {
+                Node::Var(k) => {
+                    let v = format_ident!("__x{}", *k);
+                    quote!(#v)
+                }
+                Node::Param(k) => {
+                    let v = format_ident!("__p{}", *k);
+                    quote!(#v)
+                }
+                _ => {
+                    let v = temp(id);
+                    quote!(#v)
+                }
+            }
+        } else {
+            self.node(id)
+        }
+    }
+
+    fn node(&self, id: Id) -> TokenStream {
+        let cf = format_ident!("{}", CF);
+        match self.g.node(id) {
+            Node::Const(c) => constant(c.get()),
+            Node::Pi => quote!(<T as ::liestab::__private::RealField>::pi()),
+            Node::Var(k) => {
+                let k = *k as usize;
+                quote!(x[#k])
+            }
+            Node::Param(k) => {
+                let field = self.param(*k);
+                quote!(::liestab::__private::c::<T>(self.#field))
+            }
+            Node::Sum(k, ts) => {
+                let mut out = TokenStream::new();
+                let mut first = true;
+                if k.get() != 0.0 {
+                    out.extend(constant(k.get()));
+                    first = false;
+                }
+                for &(t, c) in ts {
+                    let c = c.get();
+                    let e = self.expr(t);
+                    let mag = c.abs();
+                    let term = if mag == 1.0 {
+                        e
+                    } else {
+                        let k = constant(mag);
+                        quote!(#k * #e)
+                    };
+                    out.extend(match (first, c < 0.0) {
+                        (true, false) => term,
+                        (true, true) => quote!(-#term),
+                        (false, false) => quote!(+ #term),
+                        (false, true) => quote!(- #term),
+                    });
+                    first = false;
+                }
+                quote!((#out))
+            }
+            Node::Product(fs) => {
+                let pow = |b: Id, e: i32| {
+                    let be = self.expr(b);
+                    if e == 1 {
+                        be
+                    } else {
+                        quote!(<T as ::liestab::__private::#cf>::powi(#be, #e))
+                    }
+                };
+                let num: Vec<TokenStream> = fs
+                    .iter()
+                    .filter(|f| f.1 > 0)
+                    .map(|&(b, e)| pow(b, e))
+                    .collect();
+                let den: Vec<TokenStream> = fs
+                    .iter()
+                    .filter(|f| f.1 < 0)
+                    .map(|&(b, e)| pow(b, -e))
+                    .collect();
+                let num = if num.is_empty() {
+                    constant(1.0)
+                } else {
+                    join_mul(num)
+                };
+                if den.is_empty() {
+                    quote!((#num))
+                } else {
+                    let den = join_mul(den);
+                    quote!((#num / (#den)))
+                }
+            }
+            Node::Powf(b, e) => {
+                let (b, e) = (self.expr(*b), self.expr(*e));
+                quote!(<T as ::liestab::__private::#cf>::powf(#b, #e))
+            }
+            Node::Func(f, a) => {
+                let a = self.expr(*a);
+                let name = format_ident!("{}", rust_name(*f));
+                quote!(<T as ::liestab::__private::#cf>::#name(#a))
+            }
+            Node::Atan2(y, x) => {
+                let (y, x) = (self.expr(*y), self.expr(*x));
+                quote!(<T as ::liestab::__private::RealField>::atan2(#y, #x))
+            }
+        }
+    }
+}
+
+fn rust_name(f: Func) -> &'static str {
+    // The nalgebra `ComplexField` method for each node function.
+    f.name()
+}
+
+/// `a * b * c`.
+fn join_mul(parts: Vec<TokenStream>) -> TokenStream {
+    let mut out = TokenStream::new();
+    for (i, p) in parts.into_iter().enumerate() {
+        if i > 0 {
+            out.extend(quote!(*));
+        }
+        out.extend(p);
+    }
+    out
+}
+
+fn temp(id: Id) -> proc_macro2::Ident {
+    format_ident!("__t{}", id.index())
+}
+
+/// `c::<T>(v)` with `v` as an `f64` literal; negative values are negated outside.
+fn constant(v: f64) -> TokenStream {
+    let v = if v.is_finite() { v } else { f64::NAN };
+    if v.is_nan() {
+        return quote!(::liestab::__private::c::<T>(::core::f64::NAN));
+    }
+    let lit = Literal::f64_suffixed(v.abs());
+    if v < 0.0 {
+        quote!((-::liestab::__private::c::<T>(#lit)))
+    } else {
+        quote!(::liestab::__private::c::<T>(#lit))
+    }
+}

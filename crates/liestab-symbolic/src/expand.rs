@@ -1,0 +1,57 @@
+//! The macro's whole job as an ordinary function: tokens in, tokens (or errors) out.
+
+use proc_macro2::{Span, TokenStream};
+use quote::quote;
+
+use crate::emit::{emit_impl, EmitStats};
+use crate::parse::parse_attr;
+use crate::system::{struct_info, System};
+
+/// A successful expansion with its measurements.
+pub struct Expansion {
+    /// The struct followed by the generated `impl`.
+    pub tokens: TokenStream,
+    /// The validated system (graph, names, columns).
+    pub system: System,
+    /// Operation counts of the emitted functions.
+    pub stats: EmitStats,
+}
+
+/// Parses, validates and expands `#[liestab::system(attr)] item`.
+pub fn expand_system(attr: TokenStream, item: TokenStream) -> syn::Result<Expansion> {
+    let strukt: syn::ItemStruct = syn::parse2(item.clone()).map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            "`#[liestab::system]` goes on a struct, such as `pub struct Car;`",
+        )
+    })?;
+    let info = struct_info(&strukt);
+    let attr = parse_attr(attr);
+    let (info, attr) = match (info, attr) {
+        (Ok(i), Ok(a)) => (i, a),
+        (Err(mut a), Err(b)) => {
+            a.combine(b);
+            return Err(a);
+        }
+        (Err(e), _) | (_, Err(e)) => return Err(e),
+    };
+    let system = System::build(attr, &info, Span::call_site())?;
+    let (imp, stats) = emit_impl(&system, &strukt);
+    Ok(Expansion {
+        tokens: quote!(#strukt #imp),
+        system,
+        stats,
+    })
+}
+
+/// The macro's output: the expansion, or the item unchanged followed by the compile errors
+/// (so that one mistake does not also make the struct disappear).
+pub fn expand(attr: TokenStream, item: TokenStream) -> TokenStream {
+    match expand_system(attr, item.clone()) {
+        Ok(e) => e.tokens,
+        Err(e) => {
+            let err = e.to_compile_error();
+            quote!(#item #err)
+        }
+    }
+}

@@ -1,0 +1,28 @@
+//! Symbolic core of liestab: the DSL's parser, a hash-consed expression DAG with exact
+//! derivatives, the Lie bracket, common-subexpression elimination and emission of the
+//! straight-line Rust that `#[liestab::system]` expands to.
+//!
+//! The proc-macro crate is a thin wrapper around [`expand`]; everything here is an ordinary
+//! library, so it is unit-tested and benchmarked directly.
+
+pub mod bracket;
+pub mod cse;
+mod diff;
+pub mod emit;
+pub mod errors;
+pub mod eval;
+pub mod expand;
+pub mod expr;
+pub mod lower;
+pub mod parse;
+pub mod print;
+mod simplify;
+pub mod system;
+
+pub use bracket::lie_bracket;
+pub use expand::{expand, expand_system, Expansion};
+pub use expr::{Func, Graph, Id, Node};
+pub use system::{ColumnKind, System};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,159 @@
+//! Parsing the attribute's arguments into a syntax tree that keeps every span.
+
+use proc_macro2::{Span, TokenStream};
+use syn::parse::{ParseStream, Parser};
+use syn::punctuated::Punctuated;
+use syn::{braced, bracketed, Expr, Ident, Token};
+
+use crate::errors::{did_you_mean, Errors};
+
+/// The keys of the attribute, in the order the docs present them.
+pub const KEYS: [&str; 3] = ["state", "fields", "frame"];
+
+/// The parsed `#[liestab::system(...)]` arguments.
+#[derive(Debug)]
+pub struct SystemAttr {
+    /// `state = [...]`: the key and the variable names.
+    pub state: Option<(Ident, Vec<Ident>)>,
+    /// `fields = { ... }`: the key and the fields.
+    pub fields: Option<(Ident, Vec<FieldDef>)>,
+    /// `frame = [...]`: the key, the columns and the span of the list.
+    pub frame: Option<(Ident, Vec<FrameItem>, Span)>,
+}
+
+/// One named vector field: `name: [e1, ..., en]`.
+#[derive(Debug)]
+pub struct FieldDef {
+    /// The field's name.
+    pub name: Ident,
+    /// Its entries, one per state variable.
+    pub entries: Vec<Expr>,
+    /// Span of the bracketed entry list.
+    pub span: Span,
+}
+
+/// One column of the frame: a field name or a bracket of two columns.
+#[derive(Debug, Clone)]
+pub enum FrameItem {
+    /// A field, by name.
+    Field(Ident),
+    /// `[left, right]`, with the span of the brackets.
+    Bracket(Span, Box<FrameItem>, Box<FrameItem>),
+}
+
+impl FrameItem {
+    /// Span covering the whole item.
+    pub fn span(&self) -> Span {
+        match self {
+            FrameItem::Field(id) => id.span(),
+            FrameItem::Bracket(s, _, _) => *s,
+        }
+    }
+}
+
+/// Parses the attribute's arguments, collecting every error found.
+pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
+    let parser = |input: ParseStream| -> syn::Result<SystemAttr> {
+        let mut attr = SystemAttr {
+            state: None,
+            fields: None,
+            frame: None,
+        };
+        let mut errors = Errors::default();
+        while !input.is_empty() {
+            let key: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            let name = key.to_string();
+            let already = match name.as_str() {
+                "state" => attr.state.is_some(),
+                "fields" => attr.fields.is_some(),
+                "frame" => attr.frame.is_some(),
+                _ => false,
+            };
+            if already {
+                errors.push(key.span(), format!("`{name}` is given twice"));
+            }
+            match name.as_str() {
+                "state" => {
+                    let content;
+                    bracketed!(content in input);
+                    let names = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
+                    attr.state = Some((key, names.into_iter().collect()));
+                }
+                "fields" => {
+                    let content;
+                    braced!(content in input);
+                    let defs = Punctuated::<FieldDef, Token![,]>::parse_terminated_with(
+                        &content,
+                        parse_field,
+                    )?;
+                    attr.fields = Some((key, defs.into_iter().collect()));
+                }
+                "frame" => {
+                    let content;
+                    let list = bracketed!(content in input);
+                    let items = Punctuated::<FrameItem, Token![,]>::parse_terminated_with(
+                        &content,
+                        parse_frame_item,
+                    )?;
+                    attr.frame = Some((key, items.into_iter().collect(), list.span.join()));
+                }
+                other => {
+                    errors.push(
+                        key.span(),
+                        format!(
+                            "unknown key `{other}`{}; the keys are `state`, `fields` and `frame`",
+                            did_you_mean(other, KEYS)
+                        ),
+                    );
+                    // Skip the value so that the remaining keys are still checked.
+                    while !input.is_empty() && !input.peek(Token![,]) {
+                        input.parse::<proc_macro2::TokenTree>()?;
+                    }
+                }
+            }
+            if input.is_empty() {
+                break;
+            }
+            input.parse::<Token![,]>()?;
+        }
+        errors.finish()?;
+        Ok(attr)
+    };
+    parser.parse2(tokens)
+}
+
+fn parse_field(input: ParseStream) -> syn::Result<FieldDef> {
+    let name: Ident = input.parse()?;
+    input.parse::<Token![:]>()?;
+    let content;
+    let list = bracketed!(content in input);
+    let entries = Punctuated::<Expr, Token![,]>::parse_terminated(&content)?;
+    Ok(FieldDef {
+        name,
+        entries: entries.into_iter().collect(),
+        span: list.span.join(),
+    })
+}
+
+fn parse_frame_item(input: ParseStream) -> syn::Result<FrameItem> {
+    if input.peek(syn::token::Bracket) {
+        let content;
+        let b = bracketed!(content in input);
+        let span = b.span.join();
+        let items =
+            Punctuated::<FrameItem, Token![,]>::parse_terminated_with(&content, parse_frame_item)?;
+        let mut items = items.into_iter();
+        match (items.next(), items.next(), items.next()) {
+            (Some(l), Some(r), None) => Ok(FrameItem::Bracket(span, Box::new(l), Box::new(r))),
+            _ => Err(syn::Error::new(
+                span,
+                "a Lie bracket takes exactly two operands, as in `[drive, steer]`",
+            )),
+        }
+    } else if input.peek(Ident) {
+        Ok(FrameItem::Field(input.parse()?))
+    } else {
+        Err(input.error("expected a field name or a bracket such as `[drive, steer]`"))
+    }
+}

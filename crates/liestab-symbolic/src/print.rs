@@ -1,0 +1,163 @@
+//! Formulas as text in the DSL's own syntax, so a printed bracket can be pasted back.
+
+use crate::expr::{Graph, Id, Node};
+
+/// Longest formula printed in full; a DAG printed as a tree can grow exponentially.
+pub const MAX_FORMULA_LEN: usize = 4000;
+
+/// Names of the symbols a formula may mention.
+#[derive(Clone, Copy, Debug)]
+pub struct Names<'a> {
+    /// State variable names, by index.
+    pub state: &'a [String],
+    /// Parameter names, by index.
+    pub params: &'a [String],
+}
+
+/// The formula of `id`, truncated with an ellipsis past [`MAX_FORMULA_LEN`] characters.
+pub fn formula(g: &Graph, id: Id, names: Names<'_>) -> String {
+    let mut out = String::new();
+    let complete = write(g, id, names, Prec::Sum, &mut out);
+    if !complete {
+        out.truncate(MAX_FORMULA_LEN);
+        out.push_str(" ...");
+    }
+    out
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum,
+    Product,
+}
+
+/// Formats a coefficient or constant as a DSL literal.
+pub fn number(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v:?}")
+    }
+}
+
+/// Writes `id` into `out`; false once the output has grown past the limit.
+fn write(g: &Graph, id: Id, names: Names<'_>, ctx: Prec, out: &mut String) -> bool {
+    if out.len() > MAX_FORMULA_LEN {
+        return false;
+    }
+    match g.node(id) {
+        Node::Const(c) => {
+            let v = c.get();
+            if v < 0.0 && ctx > Prec::Sum {
+                out.push_str(&format!("({})", number(v)));
+            } else {
+                out.push_str(&number(v));
+            }
+        }
+        Node::Pi => out.push_str("pi"),
+        Node::Var(i) => out.push_str(&names.state[*i as usize]),
+        Node::Param(i) => out.push_str(&names.params[*i as usize]),
+        Node::Sum(k, ts) => {
+            let paren = ctx > Prec::Sum;
+            if paren {
+                out.push('(');
+            }
+            let mut first = true;
+            if k.get() != 0.0 {
+                out.push_str(&number(k.get()));
+                first = false;
+            }
+            for &(t, c) in ts {
+                let c = c.get();
+                if first {
+                    if c == -1.0 {
+                        out.push('-');
+                    } else if c != 1.0 {
+                        out.push_str(&number(c));
+                        out.push('*');
+                    }
+                } else {
+                    out.push_str(if c < 0.0 { " - " } else { " + " });
+                    if c.abs() != 1.0 {
+                        out.push_str(&number(c.abs()));
+                        out.push('*');
+                    }
+                }
+                first = false;
+                if !write(g, t, names, Prec::Product, out) {
+                    return false;
+                }
+            }
+            if paren {
+                out.push(')');
+            }
+        }
+        Node::Product(fs) => {
+            let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
+            let den: Vec<(Id, i32)> = fs
+                .iter()
+                .map(|&(b, e)| (b, -e))
+                .filter(|f| f.1 > 0)
+                .collect();
+            if num.is_empty() {
+                out.push('1');
+            }
+            if !write_factors(g, &num, names, out) {
+                return false;
+            }
+            if !den.is_empty() {
+                out.push('/');
+                let paren =
+                    den.len() > 1 || den[0].1 == 1 && matches!(g.node(den[0].0), Node::Product(_));
+                if paren {
+                    out.push('(');
+                }
+                if !write_factors(g, &den, names, out) {
+                    return false;
+                }
+                if paren {
+                    out.push(')');
+                }
+            }
+        }
+        Node::Powf(b, e) => return call(g, "powf", &[*b, *e], names, out),
+        Node::Func(f, a) => return call(g, f.name(), &[*a], names, out),
+        Node::Atan2(y, x) => return call(g, "atan2", &[*y, *x], names, out),
+    }
+    true
+}
+
+fn write_factors(g: &Graph, fs: &[(Id, i32)], names: Names<'_>, out: &mut String) -> bool {
+    for (i, &(b, e)) in fs.iter().enumerate() {
+        if i > 0 {
+            out.push('*');
+        }
+        let ok = if e == 1 {
+            write(g, b, names, Prec::Product, out)
+        } else {
+            out.push_str("powi(");
+            let ok = write(g, b, names, Prec::Sum, out);
+            out.push_str(&format!(", {e})"));
+            ok
+        };
+        if !ok {
+            return false;
+        }
+    }
+    true
+}
+
+fn call(g: &Graph, name: &str, args: &[Id], names: Names<'_>, out: &mut String) -> bool {
+    out.push_str(name);
+    out.push('(');
+    for (i, &a) in args.iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        if !write(g, a, names, Prec::Sum, out) {
+            return false;
+        }
+    }
+    out.push(')');
+    true
+}

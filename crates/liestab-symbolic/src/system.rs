@@ -1,0 +1,498 @@
+//! A validated system: names, fields and frame columns as graph nodes.
+
+use std::collections::HashMap;
+
+use proc_macro2::Span;
+use syn::spanned::Spanned;
+
+use crate::bracket::lie_bracket;
+use crate::errors::{did_you_mean, Errors};
+use crate::eval::eval;
+use crate::expr::{Graph, Id};
+use crate::lower::{lower, Scope};
+use crate::parse::{FrameItem, SystemAttr};
+
+/// What a column of the frame `F(x)` is, by field index (the paper's S1, S2, S3).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum ColumnKind {
+    /// A field `f_i` (S1).
+    Field(usize),
+    /// A first-order bracket `[f_a, f_b]` (S2).
+    Bracket(usize, usize),
+    /// A second-order bracket `[[f_a, f_b], f_c]` (S3).
+    Bracket2(usize, usize, usize),
+}
+
+/// One column of the frame.
+#[derive(Clone, Debug)]
+pub struct Column {
+    /// Which field or bracket.
+    pub kind: ColumnKind,
+    /// As the user wrote it, e.g. `[drive, steer]`.
+    pub name: String,
+    /// Its `n` entries.
+    pub entries: Vec<Id>,
+}
+
+/// A system ready for emission.
+#[derive(Clone, Debug)]
+pub struct System {
+    /// All expressions, shared.
+    pub graph: Graph,
+    /// State variable names.
+    pub state: Vec<String>,
+    /// Parameter names (the struct's `f64` fields).
+    pub params: Vec<String>,
+    /// Field names, in declared order (one per input).
+    pub field_names: Vec<String>,
+    /// `fields[i][k]`: entry `k` of field `i`.
+    pub fields: Vec<Vec<Id>>,
+    /// The frame's columns in declared order.
+    pub columns: Vec<Column>,
+}
+
+/// The struct-side input: parameters and the other named fields.
+#[derive(Default)]
+pub struct StructInfo {
+    /// Named `f64` fields.
+    pub params: Vec<String>,
+    /// Named fields of other types, with the type as written.
+    pub other_fields: Vec<(String, String)>,
+}
+
+/// States at which the frame is sampled for the rank check.
+const RANK_SAMPLES: usize = 8;
+
+impl System {
+    /// Validates the parsed attribute against the struct and expands every column.
+    pub fn build(attr: SystemAttr, info: &StructInfo, call_site: Span) -> syn::Result<System> {
+        let mut errors = Errors::default();
+        let missing = |key: &str, example: &str| {
+            syn::Error::new(
+                call_site,
+                format!("missing `{key} = {example}` in `#[liestab::system(...)]`"),
+            )
+        };
+        if attr.state.is_none() {
+            errors.push_error(missing("state", "[x, y, ...]"));
+        }
+        if attr.fields.is_none() {
+            errors.push_error(missing("fields", "{ name: [...], ... }"));
+        }
+        if attr.frame.is_none() {
+            errors.push_error(missing("frame", "[field, [field, field], ...]"));
+        }
+        let (Some((state_key, state)), Some((_, field_defs)), Some((_, frame, frame_span))) =
+            (attr.state, attr.fields, attr.frame)
+        else {
+            return Err(errors
+                .finish()
+                .err()
+                .unwrap_or_else(|| missing("state", "[...]")));
+        };
+
+        // Names.
+        let state_names: Vec<String> = state.iter().map(|i| i.to_string()).collect();
+        if state.is_empty() {
+            errors.push(
+                state_key.span(),
+                "the state is empty; name at least one state variable",
+            );
+        }
+        for (i, id) in state.iter().enumerate() {
+            let name = &state_names[i];
+            if state_names[..i].contains(name) {
+                errors.push(
+                    id.span(),
+                    format!("state variable `{name}` is declared twice"),
+                );
+            } else if info.params.contains(name) {
+                errors.push(
+                    id.span(),
+                    format!("state variable `{name}` has the name of a parameter (a field of the struct); rename one of them"),
+                );
+            } else if name == "pi" {
+                errors.push(id.span(), "`pi` is the constant; choose another state name");
+            }
+        }
+        let field_names: Vec<String> = field_defs.iter().map(|f| f.name.to_string()).collect();
+        if field_defs.is_empty() {
+            errors.push(
+                call_site,
+                "`fields` is empty; a system needs at least one input field",
+            );
+        }
+        for (i, f) in field_defs.iter().enumerate() {
+            if field_names[..i].contains(&field_names[i]) {
+                errors.push(
+                    f.name.span(),
+                    format!("field `{}` is declared twice", field_names[i]),
+                );
+            }
+        }
+
+        // Fields.
+        let n = state.len();
+        let mut graph = Graph::new();
+        let scope = Scope {
+            state: &state_names,
+            params: &info.params,
+            other_fields: &info.other_fields,
+        };
+        let mut fields: Vec<Option<Vec<Id>>> = Vec::with_capacity(field_defs.len());
+        for f in &field_defs {
+            if f.entries.len() != n && n > 0 {
+                errors.push(
+                    f.span,
+                    format!(
+                        "field `{}` has {} entr{} but the state has {n} variable{} ({})",
+                        f.name,
+                        f.entries.len(),
+                        if f.entries.len() == 1 { "y" } else { "ies" },
+                        if n == 1 { "" } else { "s" },
+                        state_names.join(", ")
+                    ),
+                );
+            }
+            let entries: Vec<Option<Id>> = f
+                .entries
+                .iter()
+                .map(|e| lower(&mut graph, e, &scope, &mut errors))
+                .collect();
+            let entries: Option<Vec<Id>> = entries.into_iter().collect();
+            match entries {
+                Some(es) if es.len() == n => {
+                    if n > 0 && es.iter().all(|&e| graph.is_zero(e)) {
+                        errors.push(
+                            f.name.span(),
+                            format!(
+                                "field `{}` is identically zero, so its input does nothing",
+                                f.name
+                            ),
+                        );
+                    }
+                    fields.push(Some(es));
+                }
+                _ => fields.push(None),
+            }
+        }
+
+        // Frame structure.
+        if frame.len() != n && n > 0 {
+            errors.push(
+                frame_span,
+                format!(
+                    "the frame has {} column{} but the state has {n} variables; `F(x)` must be square",
+                    frame.len(),
+                    if frame.len() == 1 { "" } else { "s" },
+                ),
+            );
+        }
+        let mut kinds: Vec<Option<(ColumnKind, Span)>> = Vec::new();
+        for item in &frame {
+            kinds.push(column_kind(item, &field_names, &mut errors));
+        }
+        check_duplicates(&kinds, &field_names, &mut errors);
+        errors.finish()?;
+        // Every `None` above recorded an error, so both are complete here.
+        let (Some(fields), Some(kinds)) = (
+            fields.into_iter().collect::<Option<Vec<Vec<Id>>>>(),
+            kinds
+                .into_iter()
+                .collect::<Option<Vec<(ColumnKind, Span)>>>(),
+        ) else {
+            return Err(syn::Error::new(
+                call_site,
+                "liestab could not read this system",
+            ));
+        };
+
+        // Columns.
+        let mut memo: HashMap<(usize, usize), Vec<Id>> = HashMap::new();
+        let mut columns = Vec::with_capacity(n);
+        for &(kind, span) in &kinds {
+            let entries = match kind {
+                ColumnKind::Field(i) => fields[i].clone(),
+                ColumnKind::Bracket(a, b) => first_order(&mut graph, &fields, &mut memo, a, b),
+                ColumnKind::Bracket2(a, b, c) => {
+                    let ab = first_order(&mut graph, &fields, &mut memo, a, b);
+                    lie_bracket(&mut graph, &ab, &fields[c])
+                }
+            };
+            let name = column_name(kind, &field_names);
+            if !matches!(kind, ColumnKind::Field(_)) && entries.iter().all(|&e| graph.is_zero(e)) {
+                errors.push(span, format!("the bracket `{name}` is identically zero, so it cannot be a column of the frame"));
+            }
+            columns.push(Column {
+                kind,
+                name,
+                entries,
+            });
+        }
+        errors.finish()?;
+        let system = System {
+            graph,
+            state: state_names,
+            params: info.params.clone(),
+            field_names,
+            fields,
+            columns,
+        };
+        system.check_rank(frame_span)?;
+        Ok(system)
+    }
+
+    /// All outputs of the frame, column by column.
+    pub fn frame_outputs(&self) -> Vec<Id> {
+        self.columns
+            .iter()
+            .flat_map(|c| c.entries.iter().copied())
+            .collect()
+    }
+
+    /// All outputs of the fields, field by field.
+    pub fn field_outputs(&self) -> Vec<Id> {
+        self.fields.iter().flatten().copied().collect()
+    }
+
+    /// `F(x)` at one state, column-major, evaluated in `f64`.
+    pub fn eval_frame(&self, state: &[f64], params: &[f64]) -> Vec<f64> {
+        eval(&self.graph, &self.frame_outputs(), state, params)
+    }
+
+    /// Rejects a frame that is rank-deficient at every sampled state.
+    fn check_rank(&self, span: Span) -> syn::Result<()> {
+        let n = self.state.len();
+        let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut first_dependent: Option<usize> = None;
+        for _ in 0..RANK_SAMPLES {
+            let x: Vec<f64> = (0..n).map(|_| 2.0 * next() - 1.0).collect();
+            let p: Vec<f64> = self.params.iter().map(|_| 0.5 + 1.5 * next()).collect();
+            let f = self.eval_frame(&x, &p);
+            if f.iter().any(|v| !v.is_finite()) {
+                continue;
+            }
+            match dependent_column(&f, n) {
+                None => return Ok(()),
+                Some(j) => {
+                    first_dependent.get_or_insert(j);
+                }
+            }
+        }
+        let Some(j) = first_dependent else {
+            return Ok(());
+        };
+        let before: Vec<String> = self.columns[..j]
+            .iter()
+            .map(|c| format!("`{}`", c.name))
+            .collect();
+        let msg = if before.is_empty() {
+            format!(
+                "the frame is singular at every sampled state: column `{}` vanishes there",
+                self.columns[j].name
+            )
+        } else {
+            format!(
+                "the frame is singular at every sampled state: column `{}` is a linear combination of {}; choose another column",
+                self.columns[j].name,
+                before.join(", ")
+            )
+        };
+        Err(syn::Error::new(span, msg))
+    }
+}
+
+/// The first column that lies in the span of the columns before it, if any (Gram-Schmidt with
+/// a relative tolerance).
+fn dependent_column(f: &[f64], n: usize) -> Option<usize> {
+    let scale = f
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(f64::MIN_POSITIVE);
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for j in 0..n {
+        let mut v: Vec<f64> = f[j * n..(j + 1) * n].to_vec();
+        for _ in 0..2 {
+            for b in &basis {
+                let d: f64 = v.iter().zip(b).map(|(a, b)| a * b).sum();
+                v.iter_mut().zip(b).for_each(|(a, b)| *a -= d * b);
+            }
+        }
+        let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if norm <= 1e-9 * scale {
+            return Some(j);
+        }
+        basis.push(v.into_iter().map(|a| a / norm).collect());
+    }
+    None
+}
+
+fn first_order(
+    g: &mut Graph,
+    fields: &[Vec<Id>],
+    memo: &mut HashMap<(usize, usize), Vec<Id>>,
+    a: usize,
+    b: usize,
+) -> Vec<Id> {
+    memo.entry((a, b))
+        .or_insert_with(|| lie_bracket(g, &fields[a], &fields[b]))
+        .clone()
+}
+
+/// The display name of a column, e.g. `[[drive, steer], drive]`.
+pub fn column_name(kind: ColumnKind, fields: &[String]) -> String {
+    match kind {
+        ColumnKind::Field(i) => fields[i].clone(),
+        ColumnKind::Bracket(a, b) => format!("[{}, {}]", fields[a], fields[b]),
+        ColumnKind::Bracket2(a, b, c) => format!("[[{}, {}], {}]", fields[a], fields[b], fields[c]),
+    }
+}
+
+fn field_index(id: &syn::Ident, fields: &[String], errors: &mut Errors) -> Option<usize> {
+    let name = id.to_string();
+    let pos = fields.iter().position(|f| *f == name);
+    if pos.is_none() {
+        errors.push(
+            id.span(),
+            format!(
+                "the frame names `{name}`, which is not a field{}; the fields are {}",
+                did_you_mean(&name, fields.iter().map(String::as_str)),
+                fields
+                    .iter()
+                    .map(|f| format!("`{f}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        );
+    }
+    pos
+}
+
+fn column_kind(
+    item: &FrameItem,
+    fields: &[String],
+    errors: &mut Errors,
+) -> Option<(ColumnKind, Span)> {
+    use FrameItem::{Bracket, Field};
+    match item {
+        Field(id) => Some((
+            ColumnKind::Field(field_index(id, fields, errors)?),
+            id.span(),
+        )),
+        Bracket(span, l, r) => match (&**l, &**r) {
+            (Field(a), Field(b)) => {
+                let (a, b) = (
+                    field_index(a, fields, errors),
+                    field_index(b, fields, errors),
+                );
+                Some((ColumnKind::Bracket(a?, b?), *span))
+            }
+            (Bracket(_, a, b), Field(c)) => match (&**a, &**b) {
+                (Field(a), Field(b)) => {
+                    let a = field_index(a, fields, errors);
+                    let b = field_index(b, fields, errors);
+                    let c = field_index(c, fields, errors);
+                    Some((ColumnKind::Bracket2(a?, b?, c?), *span))
+                }
+                _ => {
+                    errors.push(
+                        *span,
+                        "brackets deeper than second order are not supported; a column is a field, `[a, b]` or `[[a, b], c]`",
+                    );
+                    None
+                }
+            },
+            (Field(a), Bracket(..)) => {
+                errors.push(
+                    *span,
+                    format!(
+                        "write second-order brackets as `[[a, b], c]`, with the inner bracket first; `[{a}, [b, c]]` equals `-[[b, c], {a}]`"
+                    ),
+                );
+                None
+            }
+            (Bracket(..), Bracket(..)) => {
+                let deep = [l, r].iter().any(|x| matches!(&***x, Bracket(_, p, q) if matches!(**p, Bracket(..)) || matches!(**q, Bracket(..))));
+                let msg = if deep {
+                    "brackets deeper than second order are not supported; a column is a field, `[a, b]` or `[[a, b], c]`"
+                } else {
+                    "a bracket of two brackets, `[[a, b], [c, d]]`, is of third order; a column is a field, `[a, b]` or `[[a, b], c]`"
+                };
+                errors.push(*span, msg);
+                None
+            }
+        },
+    }
+}
+
+fn check_duplicates(kinds: &[Option<(ColumnKind, Span)>], fields: &[String], errors: &mut Errors) {
+    // Antisymmetry: [a, b] = -[b, a], so both span the same line.
+    let canon = |k: ColumnKind| match k {
+        ColumnKind::Bracket(a, b) => ColumnKind::Bracket(a.min(b), a.max(b)),
+        ColumnKind::Bracket2(a, b, c) => ColumnKind::Bracket2(a.min(b), a.max(b), c),
+        f => f,
+    };
+    for (j, k) in kinds.iter().enumerate() {
+        let Some((k, span)) = *k else { continue };
+        if let ColumnKind::Bracket(a, b) | ColumnKind::Bracket2(a, b, _) = k {
+            if a == b {
+                errors.push(
+                    span,
+                    format!(
+                        "`[{0}, {0}]` is identically zero (a bracket of a field with itself)",
+                        fields[a]
+                    ),
+                );
+                continue;
+            }
+        }
+        let earlier = kinds[..j]
+            .iter()
+            .flatten()
+            .find(|(e, _)| canon(*e) == canon(k));
+        if let Some((e, _)) = earlier {
+            let (this, that) = (column_name(k, fields), column_name(*e, fields));
+            let msg = if *e == k {
+                format!("column `{this}` appears twice in the frame")
+            } else {
+                format!("column `{this}` is minus column `{that}` (brackets are antisymmetric); the frame would be singular")
+            };
+            errors.push(span, msg);
+        }
+    }
+}
+
+/// Reads parameters from the struct: named `f64` fields.
+pub fn struct_info(item: &syn::ItemStruct) -> syn::Result<StructInfo> {
+    let mut info = StructInfo::default();
+    match &item.fields {
+        syn::Fields::Named(named) => {
+            for f in &named.named {
+                let name = f.ident.as_ref().map(|i| i.to_string()).unwrap_or_default();
+                let ty = &f.ty;
+                let is_f64 =
+                    matches!(ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident("f64"));
+                if is_f64 {
+                    info.params.push(name);
+                } else {
+                    info.other_fields
+                        .push((name, quote::quote!(#ty).to_string()));
+                }
+            }
+        }
+        syn::Fields::Unnamed(u) if !u.unnamed.is_empty() => {
+            return Err(syn::Error::new(
+                u.span(),
+                "parameters are named `f64` fields; use `struct Name { pub r: f64 }` instead of a tuple struct",
+            ));
+        }
+        _ => {}
+    }
+    Ok(info)
+}

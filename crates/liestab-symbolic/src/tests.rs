@@ -1,0 +1,205 @@
+//! Unit tests of the core against closed forms and finite differences.
+
+use std::str::FromStr;
+
+use proc_macro2::TokenStream;
+
+use crate::eval::eval;
+use crate::expr::{Func, Graph};
+use crate::print::{formula, Names};
+use crate::{expand_system, Expansion};
+
+fn expand(attr: &str, item: &str) -> syn::Result<Expansion> {
+    let attr = TokenStream::from_str(attr).expect("attr tokens");
+    let item = TokenStream::from_str(item).expect("item tokens");
+    expand_system(attr, item)
+}
+
+const CAR: &str = "state = [x, y, theta, phi],
+    fields = {
+        drive: [cos(theta) * cos(phi), sin(theta) * cos(phi), sin(phi), 0],
+        steer: [0, 0, 0, 1],
+    },
+    frame = [drive, steer, [drive, steer], [[drive, steer], drive]]";
+
+const UNDERWATER: &str = "state = [x1, x2, x3, x4, x5, x6],
+    fields = {
+        f1: [cos(x5) * cos(x6), cos(x5) * sin(x6), -sin(x5), 0, 0, 0],
+        f2: [0, 0, 0, 1, 0, 0],
+        f3: [0, 0, 0, sin(x4) * tan(x5), cos(x4), sin(x4) * sec(x5)],
+        f4: [0, 0, 0, cos(x4) * tan(x5), -sin(x4), cos(x4) * sec(x5)],
+    },
+    frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]]";
+
+#[test]
+fn canonical_form_identities() {
+    let mut g = Graph::new();
+    let x = g.var(0);
+    let y = g.var(1);
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    assert_eq!(g.sub(x, x), zero);
+    let zx = g.mul(zero, x);
+    assert_eq!(zx, zero);
+    assert_eq!(g.mul(one, x), x);
+    assert_eq!(g.div(x, x), one);
+    let nx = g.neg(x);
+    assert_eq!(g.neg(nx), x);
+    assert_eq!(g.add(x, y), g.add(y, x));
+    assert_eq!(g.mul(x, y), g.mul(y, x));
+    let xy = g.mul(x, y);
+    let xy_over_y = g.div(xy, y);
+    assert_eq!(xy_over_y, x);
+    let two = g.constant(2.0);
+    let three = g.constant(3.0);
+    let six = g.mul(two, three);
+    assert_eq!(g.as_const(six), Some(6.0));
+    // sin^2 + cos^2 folds, also under a common factor.
+    let s = g.func(Func::Sin, x);
+    let c = g.func(Func::Cos, x);
+    let s2 = g.powi(s, 2);
+    let c2 = g.powi(c, 2);
+    let s2y = g.mul(s2, y);
+    let c2y = g.mul(c2, y);
+    assert_eq!(g.add(s2y, c2y), y);
+    let one_again = g.add(s2, c2);
+    assert_eq!(one_again, one);
+}
+
+#[test]
+fn derivatives_match_central_differences() {
+    let exprs = [
+        "sin(x) * cos(y)",
+        "tan(x * y)",
+        "sec(x) + csc(y) + cot(x + y)",
+        "asin(x / 3)",
+        "acos(y / 2)",
+        "atan(x * y)",
+        "atan2(y, x + 3)",
+        "sinh(x) * cosh(y) + tanh(x * y)",
+        "exp(x) * ln(y + 3)",
+        "sqrt(x * x + y * y + 1)",
+        "powi(x, 3) / powi(y + 3, 2)",
+        "powf(y + 3, x)",
+        "pow(x + 2, 1.5)",
+        "x.sin().powi(2) + y.cos()",
+        "abs(x - 5) * y",
+    ];
+    for src in exprs {
+        let mut g = Graph::new();
+        let e: syn::Expr = syn::parse_str(src).expect("expression");
+        let names = ["x".to_string(), "y".to_string()];
+        let scope = crate::lower::Scope {
+            state: &names,
+            params: &[],
+            other_fields: &[],
+        };
+        let mut errs = crate::errors::Errors::default();
+        let id = crate::lower::lower(&mut g, &e, &scope, &mut errs).expect(src);
+        let dx = g.diff(id, 0);
+        let dy = g.diff(id, 1);
+        for &(a, b) in &[(0.3, 0.7), (-0.4, 0.2), (0.9, -0.6)] {
+            let h = 1e-6;
+            let f = |p: [f64; 2]| eval(&g, &[id], &p, &[])[0];
+            let fd_x = (f([a + h, b]) - f([a - h, b])) / (2.0 * h);
+            let fd_y = (f([a, b + h]) - f([a, b - h])) / (2.0 * h);
+            let sym = eval(&g, &[dx, dy], &[a, b], &[]);
+            assert!(
+                (sym[0] - fd_x).abs() < 1e-6 * (1.0 + fd_x.abs()),
+                "{src} d/dx at ({a},{b})"
+            );
+            assert!(
+                (sym[1] - fd_y).abs() < 1e-6 * (1.0 + fd_y.abs()),
+                "{src} d/dy at ({a},{b})"
+            );
+        }
+    }
+}
+
+#[test]
+fn car_brackets_print_as_closed_forms() {
+    let e = expand(CAR, "pub struct Car;").expect("car expands");
+    let s = &e.system;
+    let names = Names {
+        state: &s.state,
+        params: &s.params,
+    };
+    let col = |j: usize| -> Vec<String> {
+        s.columns[j]
+            .entries
+            .iter()
+            .map(|&id| formula(&s.graph, id, names))
+            .collect()
+    };
+    assert_eq!(
+        col(2),
+        [
+            "cos(theta)*sin(phi)",
+            "sin(theta)*sin(phi)",
+            "-cos(phi)",
+            "0"
+        ]
+    );
+    assert_eq!(col(3), ["sin(theta)", "-cos(theta)", "0", "0"]);
+}
+
+#[test]
+fn printed_formulas_parse_back_to_the_same_values() {
+    let e = expand(UNDERWATER, "pub struct Auv;").expect("expands");
+    let s = &e.system;
+    let names = Names {
+        state: &s.state,
+        params: &s.params,
+    };
+    let x = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6];
+    for col in &s.columns {
+        for &id in &col.entries {
+            let text = formula(&s.graph, id, names);
+            let parsed: syn::Expr = syn::parse_str(&text).expect("printed formula parses");
+            let mut g = Graph::new();
+            let scope = crate::lower::Scope {
+                state: &s.state,
+                params: &[],
+                other_fields: &[],
+            };
+            let mut errs = crate::errors::Errors::default();
+            let back = crate::lower::lower(&mut g, &parsed, &scope, &mut errs).expect("lowers");
+            let (a, b) = (
+                eval(&s.graph, &[id], &x, &[])[0],
+                eval(&g, &[back], &x, &[])[0],
+            );
+            assert!((a - b).abs() < 1e-14, "{text}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn underwater_frame_needs_three_sin_cos_and_nothing_else() {
+    let e = expand(UNDERWATER, "pub struct Auv;").expect("expands");
+    let calls = &e.stats.frame.calls;
+    assert_eq!(calls.get("sin_cos"), Some(&3), "{}", e.stats.frame);
+    assert_eq!(calls.len(), 1, "only sin_cos: {}", e.stats.frame);
+    assert_eq!(e.stats.joint.calls.get("sin_cos"), Some(&3));
+}
+
+#[test]
+fn emitted_code_is_straight_line_with_absolute_paths() {
+    let e = expand(CAR, "pub struct Car;").expect("expands");
+    let code = e.tokens.to_string();
+    assert_eq!(code.matches(" for ").count(), 1, "only `impl ... for Car`");
+    for forbidden in ["while ", "loop ", "Vec", "Box", "vec !", "String", "iter"] {
+        assert!(
+            !code.contains(forbidden),
+            "emitted code contains `{forbidden}`"
+        );
+    }
+    for (pos, _) in code.match_indices("liestab") {
+        assert_eq!(
+            &code[pos - 3..pos],
+            ":: ",
+            "relative path near `{}`",
+            &code[pos - 10..pos + 10]
+        );
+    }
+    assert!(code.contains(":: liestab :: ControlAffine < 4 , 2 >"));
+}

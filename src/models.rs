@@ -1,0 +1,67 @@
+//! Ready-made systems: the paper's examples and a few classical nonholonomic systems.
+
+use crate as liestab;
+
+/// The paper's autonomous underwater vehicle (section 4.1): position `x1..x3`, Euler angles
+/// `x4..x6`; `u1` is the forward speed and `u2..u4` the angular velocities.
+/// The frame is regular where `|x5| < pi/2` (`det F = 1 / cos x5`).
+#[liestab::system(
+    state = [x1, x2, x3, x4, x5, x6],
+    fields = {
+        f1: [cos(x5) * cos(x6), cos(x5) * sin(x6), -sin(x5), 0, 0, 0],
+        f2: [0, 0, 0, 1, 0, 0],
+        f3: [0, 0, 0, sin(x4) * tan(x5), cos(x4), sin(x4) * sec(x5)],
+        f4: [0, 0, 0, cos(x4) * tan(x5), -sin(x4), cos(x4) * sec(x5)],
+    },
+    frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct UnderwaterVehicle;
+
+/// Kinematic car with front-wheel drive (the paper's section 4.2): rear-axle position
+/// `(x, y)`, heading `theta`, steering angle `phi`; `det F = -1` everywhere.
+#[liestab::system(
+    state = [x, y, theta, phi],
+    fields = {
+        drive: [cos(theta) * cos(phi), sin(theta) * cos(phi), sin(phi), 0],
+        steer: [0, 0, 0, 1],
+    },
+    frame = [drive, steer, [drive, steer], [[drive, steer], drive]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrontWheelCar;
+
+/// A unicycle (differential-drive robot) whose wheel radius `r` is a parameter.
+#[liestab::system(
+    state = [x, y, theta],
+    fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
+    frame = [roll, turn, [roll, turn]],
+)]
+#[derive(Clone, Copy, Debug)]
+pub struct Unicycle {
+    /// Wheel radius.
+    pub r: f64,
+}
+
+/// The two-input chained form of order 4: `f1 = (1, 0, x2, x3)`, `f2 = (0, 1, 0, 0)`.
+#[liestab::system(
+    state = [x1, x2, x3, x4],
+    fields = { f1: [1, 0, x2, x3], f2: [0, 1, 0, 0] },
+    frame = [f1, f2, [f1, f2], [[f1, f2], f1]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ChainedForm;
+
+/// A nilpotent three-input system whose frame needs `[[f1, f2], f3]` of three distinct fields:
+/// `f1 = e1`, `f2 = e2 + x1 e3`, `f3 = e4 + x3 e5`.
+#[liestab::system(
+    state = [x1, x2, x3, x4, x5],
+    fields = {
+        f1: [1, 0, 0, 0, 0],
+        f2: [0, 1, x1, 0, 0],
+        f3: [0, 0, 0, 1, x3],
+    },
+    frame = [f1, f2, f3, [f1, f2], [[f1, f2], f3]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ThreeInputNilpotent;
