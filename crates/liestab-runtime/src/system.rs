@@ -57,10 +57,7 @@ pub trait ControlAffine<const N: usize, const M: usize> {
         for (name, f) in Self::FIELD_NAMES.iter().zip(Self::FIELD_FORMULAS.iter()) {
             let _ = writeln!(s, "field {name} = [{}]", f.join(", "));
         }
-        for (j, (name, f)) in Self::COLUMN_NAMES
-            .iter()
-            .zip(Self::FRAME_FORMULAS.iter())
-            .enumerate()
+        for (j, (name, f)) in Self::COLUMN_NAMES.iter().zip(Self::FRAME_FORMULAS.iter()).enumerate()
         {
             let _ = writeln!(s, "F column {j}: {name} = [{}]", f.join(", "));
         }

@@ -25,8 +25,5 @@ pub fn directional(g: &mut Graph, f: &[Id], v: &[Id]) -> Vec<Id> {
 pub fn lie_bracket(gr: &mut Graph, f: &[Id], g: &[Id]) -> Vec<Id> {
     let dg_f = directional(gr, g, f);
     let df_g = directional(gr, f, g);
-    dg_f.into_iter()
-        .zip(df_g)
-        .map(|(a, b)| gr.sub(a, b))
-        .collect()
+    dg_f.into_iter().zip(df_g).map(|(a, b)| gr.sub(a, b)).collect()
 }

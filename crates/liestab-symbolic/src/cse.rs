@@ -116,9 +116,7 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
             }
             &Node::Func(f @ (Func::Sin | Func::Cos), u) => {
                 let other = if f == Func::Sin { Func::Cos } else { Func::Sin };
-                let partner = g
-                    .lookup(&Node::Func(other, u))
-                    .filter(|p| reachable[p.index()]);
+                let partner = g.lookup(&Node::Func(other, u)).filter(|p| reachable[p.index()]);
                 match partner {
                     Some(p) => {
                         let (s, c) = if f == Func::Sin { (id, p) } else { (p, id) };

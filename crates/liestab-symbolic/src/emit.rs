@@ -25,10 +25,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let m = sys.fields.len();
     let name = &item.ident;
     let (impl_generics, ty_generics, where_clause) = item.generics.split_for_impl();
-    let names = Names {
-        state: &sys.state,
-        params: &sys.params,
-    };
+    let names = Names { state: &sys.state, params: &sys.params };
     let g = &sys.graph;
 
     let state_names = &sys.state;
@@ -67,11 +64,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let joint_ids: Vec<Id> = ids(&field_out).into_iter().chain(ids(&frame_out)).collect();
     let joint_sched = schedule(g, &joint_ids);
 
-    let ctx = |s| Emitter {
-        g,
-        s,
-        params: &sys.params,
-    };
+    let ctx = |s| Emitter { g, s, params: &sys.params };
     let (fe, fr, jo) = (ctx(&fields_sched), ctx(&frame_sched), ctx(&joint_sched));
     let fields_body = fe.lets();
     let fields_fill = fe.fill(&quote!(__fields), &field_out);
@@ -126,11 +119,8 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
             }
         }
     };
-    let stats = EmitStats {
-        fields: fields_sched.ops,
-        frame: frame_sched.ops,
-        joint: joint_sched.ops,
-    };
+    let stats =
+        EmitStats { fields: fields_sched.ops, frame: frame_sched.ops, joint: joint_sched.ops };
     (tokens, stats)
 }
 
@@ -265,21 +255,11 @@ impl Emitter<'_> {
                         quote!(<T as ::liestab::__private::#cf>::powi(#be, #e))
                     }
                 };
-                let num: Vec<TokenStream> = fs
-                    .iter()
-                    .filter(|f| f.1 > 0)
-                    .map(|&(b, e)| pow(b, e))
-                    .collect();
-                let den: Vec<TokenStream> = fs
-                    .iter()
-                    .filter(|f| f.1 < 0)
-                    .map(|&(b, e)| pow(b, -e))
-                    .collect();
-                let num = if num.is_empty() {
-                    constant(1.0)
-                } else {
-                    join_mul(num)
-                };
+                let num: Vec<TokenStream> =
+                    fs.iter().filter(|f| f.1 > 0).map(|&(b, e)| pow(b, e)).collect();
+                let den: Vec<TokenStream> =
+                    fs.iter().filter(|f| f.1 < 0).map(|&(b, e)| pow(b, -e)).collect();
+                let num = if num.is_empty() { constant(1.0) } else { join_mul(num) };
                 if den.is_empty() {
                     quote!((#num))
                 } else {

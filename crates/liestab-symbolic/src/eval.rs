@@ -15,12 +15,10 @@ pub fn eval(g: &Graph, outputs: &[Id], state: &[f64], params: &[f64]) -> Vec<f64
             Node::Pi => std::f64::consts::PI,
             Node::Var(k) => state.get(*k as usize).copied().unwrap_or(f64::NAN),
             Node::Param(k) => params.get(*k as usize).copied().unwrap_or(f64::NAN),
-            Node::Sum(k, ts) => ts
-                .iter()
-                .fold(k.get(), |acc, &(t, c)| acc + c.get() * vals[t.index()]),
-            Node::Product(fs) => fs
-                .iter()
-                .fold(1.0, |acc, &(b, e)| acc * vals[b.index()].powi(e)),
+            Node::Sum(k, ts) => {
+                ts.iter().fold(k.get(), |acc, &(t, c)| acc + c.get() * vals[t.index()])
+            }
+            Node::Product(fs) => fs.iter().fold(1.0, |acc, &(b, e)| acc * vals[b.index()].powi(e)),
             Node::Powf(b, e) => vals[b.index()].powf(vals[e.index()]),
             Node::Func(f, a) => f.eval(vals[a.index()]),
             Node::Atan2(y, x) => vals[y.index()].atan2(vals[x.index()]),

@@ -37,11 +37,7 @@ pub fn expand_system(attr: TokenStream, item: TokenStream) -> syn::Result<Expans
     };
     let system = System::build(attr, &info, Span::call_site())?;
     let (imp, stats) = emit_impl(&system, &strukt);
-    Ok(Expansion {
-        tokens: quote!(#strukt #imp),
-        system,
-        stats,
-    })
+    Ok(Expansion { tokens: quote!(#strukt #imp), system, stats })
 }
 
 /// The macro's output: the expansion, or the item unchanged followed by the compile errors

@@ -32,11 +32,7 @@ pub struct Real(u64);
 impl Real {
     /// Wraps a value; `-0.0` becomes `0.0` so that both hash alike.
     pub fn new(v: f64) -> Self {
-        Real(if v == 0.0 {
-            0.0f64.to_bits()
-        } else {
-            v.to_bits()
-        })
+        Real(if v == 0.0 { 0.0f64.to_bits() } else { v.to_bits() })
     }
     /// The wrapped value.
     pub fn get(self) -> f64 {

@@ -138,15 +138,7 @@ fn lower_inner(g: &mut Graph, e: &Expr, scope: &Scope<'_>, errors: &mut Errors) 
                 return None;
             };
             let args: Vec<&Expr> = c.args.iter().collect();
-            call(
-                g,
-                &name.to_string(),
-                name.span(),
-                c.span(),
-                &args,
-                scope,
-                errors,
-            )
+            call(g, &name.to_string(), name.span(), c.span(), &args, scope, errors)
         }
         Expr::MethodCall(m) => {
             if m.turbofish.is_some() {
@@ -155,15 +147,7 @@ fn lower_inner(g: &mut Graph, e: &Expr, scope: &Scope<'_>, errors: &mut Errors) 
             }
             let mut args: Vec<&Expr> = vec![&m.receiver];
             args.extend(m.args.iter());
-            call(
-                g,
-                &m.method.to_string(),
-                m.method.span(),
-                m.span(),
-                &args,
-                scope,
-                errors,
-            )
+            call(g, &m.method.to_string(), m.method.span(), m.span(), &args, scope, errors)
         }
         other => {
             errors.push(
@@ -184,10 +168,7 @@ fn number(
     errors: &mut Errors,
 ) -> Option<Id> {
     if !matches!(suffix, "" | "f64" | "f32") {
-        errors.push(
-            span,
-            format!("unsupported literal suffix `{suffix}`; write a plain number"),
-        );
+        errors.push(span, format!("unsupported literal suffix `{suffix}`; write a plain number"));
         return None;
     }
     match digits.parse::<f64>() {
@@ -224,18 +205,10 @@ fn resolve(
         );
         return None;
     }
-    let known = scope
-        .state
-        .iter()
-        .chain(scope.params)
-        .map(String::as_str)
-        .chain(["pi"]);
+    let known = scope.state.iter().chain(scope.params).map(String::as_str).chain(["pi"]);
     let hint = did_you_mean(name, known);
-    let hint = if hint.is_empty() && name == "PI" {
-        "; did you mean `pi`?".to_string()
-    } else {
-        hint
-    };
+    let hint =
+        if hint.is_empty() && name == "PI" { "; did you mean `pi`?".to_string() } else { hint };
     errors.push(
         span,
         format!(
@@ -274,10 +247,7 @@ fn call(
         let plural = if arity == 1 { "" } else { "s" };
         errors.push(
             span,
-            format!(
-                "`{name}` takes {arity} argument{plural} but {} were given",
-                args.len()
-            ),
+            format!("`{name}` takes {arity} argument{plural} but {} were given", args.len()),
         );
         return None;
     }
@@ -326,9 +296,11 @@ fn call(
 /// The value of an integer literal, possibly negated and parenthesised.
 fn integer_literal(e: &Expr) -> Option<i32> {
     match e {
-        Expr::Lit(syn::ExprLit {
-            lit: Lit::Int(i), ..
-        }) if i.suffix().is_empty() || i.suffix() == "i32" => i.base10_parse::<i32>().ok(),
+        Expr::Lit(syn::ExprLit { lit: Lit::Int(i), .. })
+            if i.suffix().is_empty() || i.suffix() == "i32" =>
+        {
+            i.base10_parse::<i32>().ok()
+        }
         Expr::Unary(u) if matches!(u.op, UnOp::Neg(_)) => integer_literal(&u.expr)?.checked_neg(),
         Expr::Paren(p) => integer_literal(&p.expr),
         Expr::Group(p) => integer_literal(&p.expr),

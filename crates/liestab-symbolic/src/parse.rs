@@ -54,11 +54,7 @@ impl FrameItem {
 /// Parses the attribute's arguments, collecting every error found.
 pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
     let parser = |input: ParseStream| -> syn::Result<SystemAttr> {
-        let mut attr = SystemAttr {
-            state: None,
-            fields: None,
-            frame: None,
-        };
+        let mut attr = SystemAttr { state: None, fields: None, frame: None };
         let mut errors = Errors::default();
         while !input.is_empty() {
             let key: Ident = input.parse()?;
@@ -129,11 +125,7 @@ fn parse_field(input: ParseStream) -> syn::Result<FieldDef> {
     let content;
     let list = bracketed!(content in input);
     let entries = Punctuated::<Expr, Token![,]>::parse_terminated(&content)?;
-    Ok(FieldDef {
-        name,
-        entries: entries.into_iter().collect(),
-        span: list.span.join(),
-    })
+    Ok(FieldDef { name, entries: entries.into_iter().collect(), span: list.span.join() })
 }
 
 fn parse_frame_item(input: ParseStream) -> syn::Result<FrameItem> {

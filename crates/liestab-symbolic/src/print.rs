@@ -94,11 +94,8 @@ fn write(g: &Graph, id: Id, names: Names<'_>, ctx: Prec, out: &mut String) -> bo
         }
         Node::Product(fs) => {
             let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
-            let den: Vec<(Id, i32)> = fs
-                .iter()
-                .map(|&(b, e)| (b, -e))
-                .filter(|f| f.1 > 0)
-                .collect();
+            let den: Vec<(Id, i32)> =
+                fs.iter().map(|&(b, e)| (b, -e)).filter(|f| f.1 > 0).collect();
             if num.is_empty() {
                 out.push('1');
             }

@@ -85,27 +85,18 @@ impl System {
         let (Some((state_key, state)), Some((_, field_defs)), Some((_, frame, frame_span))) =
             (attr.state, attr.fields, attr.frame)
         else {
-            return Err(errors
-                .finish()
-                .err()
-                .unwrap_or_else(|| missing("state", "[...]")));
+            return Err(errors.finish().err().unwrap_or_else(|| missing("state", "[...]")));
         };
 
         // Names.
         let state_names: Vec<String> = state.iter().map(|i| i.to_string()).collect();
         if state.is_empty() {
-            errors.push(
-                state_key.span(),
-                "the state is empty; name at least one state variable",
-            );
+            errors.push(state_key.span(), "the state is empty; name at least one state variable");
         }
         for (i, id) in state.iter().enumerate() {
             let name = &state_names[i];
             if state_names[..i].contains(name) {
-                errors.push(
-                    id.span(),
-                    format!("state variable `{name}` is declared twice"),
-                );
+                errors.push(id.span(), format!("state variable `{name}` is declared twice"));
             } else if info.params.contains(name) {
                 errors.push(
                     id.span(),
@@ -117,28 +108,19 @@ impl System {
         }
         let field_names: Vec<String> = field_defs.iter().map(|f| f.name.to_string()).collect();
         if field_defs.is_empty() {
-            errors.push(
-                call_site,
-                "`fields` is empty; a system needs at least one input field",
-            );
+            errors.push(call_site, "`fields` is empty; a system needs at least one input field");
         }
         for (i, f) in field_defs.iter().enumerate() {
             if field_names[..i].contains(&field_names[i]) {
-                errors.push(
-                    f.name.span(),
-                    format!("field `{}` is declared twice", field_names[i]),
-                );
+                errors.push(f.name.span(), format!("field `{}` is declared twice", field_names[i]));
             }
         }
 
         // Fields.
         let n = state.len();
         let mut graph = Graph::new();
-        let scope = Scope {
-            state: &state_names,
-            params: &info.params,
-            other_fields: &info.other_fields,
-        };
+        let scope =
+            Scope { state: &state_names, params: &info.params, other_fields: &info.other_fields };
         let mut fields: Vec<Option<Vec<Id>>> = Vec::with_capacity(field_defs.len());
         for f in &field_defs {
             if f.entries.len() != n && n > 0 {
@@ -154,11 +136,8 @@ impl System {
                     ),
                 );
             }
-            let entries: Vec<Option<Id>> = f
-                .entries
-                .iter()
-                .map(|e| lower(&mut graph, e, &scope, &mut errors))
-                .collect();
+            let entries: Vec<Option<Id>> =
+                f.entries.iter().map(|e| lower(&mut graph, e, &scope, &mut errors)).collect();
             let entries: Option<Vec<Id>> = entries.into_iter().collect();
             match entries {
                 Some(es) if es.len() == n => {
@@ -197,14 +176,9 @@ impl System {
         // Every `None` above recorded an error, so both are complete here.
         let (Some(fields), Some(kinds)) = (
             fields.into_iter().collect::<Option<Vec<Vec<Id>>>>(),
-            kinds
-                .into_iter()
-                .collect::<Option<Vec<(ColumnKind, Span)>>>(),
+            kinds.into_iter().collect::<Option<Vec<(ColumnKind, Span)>>>(),
         ) else {
-            return Err(syn::Error::new(
-                call_site,
-                "liestab could not read this system",
-            ));
+            return Err(syn::Error::new(call_site, "liestab could not read this system"));
         };
 
         // Columns.
@@ -223,11 +197,7 @@ impl System {
             if !matches!(kind, ColumnKind::Field(_)) && entries.iter().all(|&e| graph.is_zero(e)) {
                 errors.push(span, format!("the bracket `{name}` is identically zero, so it cannot be a column of the frame"));
             }
-            columns.push(Column {
-                kind,
-                name,
-                entries,
-            });
+            columns.push(Column { kind, name, entries });
         }
         errors.finish()?;
         let system = System {
@@ -244,10 +214,7 @@ impl System {
 
     /// All outputs of the frame, column by column.
     pub fn frame_outputs(&self) -> Vec<Id> {
-        self.columns
-            .iter()
-            .flat_map(|c| c.entries.iter().copied())
-            .collect()
+        self.columns.iter().flat_map(|c| c.entries.iter().copied()).collect()
     }
 
     /// All outputs of the fields, field by field.
@@ -288,10 +255,8 @@ impl System {
         let Some(j) = first_dependent else {
             return Ok(());
         };
-        let before: Vec<String> = self.columns[..j]
-            .iter()
-            .map(|c| format!("`{}`", c.name))
-            .collect();
+        let before: Vec<String> =
+            self.columns[..j].iter().map(|c| format!("`{}`", c.name)).collect();
         let msg = if before.is_empty() {
             format!(
                 "the frame is singular at every sampled state: column `{}` vanishes there",
@@ -311,10 +276,7 @@ impl System {
 /// The first column that lies in the span of the columns before it, if any (Gram-Schmidt with
 /// a relative tolerance).
 fn dependent_column(f: &[f64], n: usize) -> Option<usize> {
-    let scale = f
-        .iter()
-        .fold(0.0f64, |m, v| m.max(v.abs()))
-        .max(f64::MIN_POSITIVE);
+    let scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
     let mut basis: Vec<Vec<f64>> = Vec::new();
     for j in 0..n {
         let mut v: Vec<f64> = f[j * n..(j + 1) * n].to_vec();
@@ -340,9 +302,7 @@ fn first_order(
     a: usize,
     b: usize,
 ) -> Vec<Id> {
-    memo.entry((a, b))
-        .or_insert_with(|| lie_bracket(g, &fields[a], &fields[b]))
-        .clone()
+    memo.entry((a, b)).or_insert_with(|| lie_bracket(g, &fields[a], &fields[b])).clone()
 }
 
 /// The display name of a column, e.g. `[[drive, steer], drive]`.
@@ -363,11 +323,7 @@ fn field_index(id: &syn::Ident, fields: &[String], errors: &mut Errors) -> Optio
             format!(
                 "the frame names `{name}`, which is not a field{}; the fields are {}",
                 did_you_mean(&name, fields.iter().map(String::as_str)),
-                fields
-                    .iter()
-                    .map(|f| format!("`{f}`"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                fields.iter().map(|f| format!("`{f}`")).collect::<Vec<_>>().join(", ")
             ),
         );
     }
@@ -381,16 +337,10 @@ fn column_kind(
 ) -> Option<(ColumnKind, Span)> {
     use FrameItem::{Bracket, Field};
     match item {
-        Field(id) => Some((
-            ColumnKind::Field(field_index(id, fields, errors)?),
-            id.span(),
-        )),
+        Field(id) => Some((ColumnKind::Field(field_index(id, fields, errors)?), id.span())),
         Bracket(span, l, r) => match (&**l, &**r) {
             (Field(a), Field(b)) => {
-                let (a, b) = (
-                    field_index(a, fields, errors),
-                    field_index(b, fields, errors),
-                );
+                let (a, b) = (field_index(a, fields, errors), field_index(b, fields, errors));
                 Some((ColumnKind::Bracket(a?, b?), *span))
             }
             (Bracket(_, a, b), Field(c)) => match (&**a, &**b) {
@@ -452,10 +402,7 @@ fn check_duplicates(kinds: &[Option<(ColumnKind, Span)>], fields: &[String], err
                 continue;
             }
         }
-        let earlier = kinds[..j]
-            .iter()
-            .flatten()
-            .find(|(e, _)| canon(*e) == canon(k));
+        let earlier = kinds[..j].iter().flatten().find(|(e, _)| canon(*e) == canon(k));
         if let Some((e, _)) = earlier {
             let (this, that) = (column_name(k, fields), column_name(*e, fields));
             let msg = if *e == k {
@@ -481,8 +428,7 @@ pub fn struct_info(item: &syn::ItemStruct) -> syn::Result<StructInfo> {
                 if is_f64 {
                     info.params.push(name);
                 } else {
-                    info.other_fields
-                        .push((name, quote::quote!(#ty).to_string()));
+                    info.other_fields.push((name, quote::quote!(#ty).to_string()));
                 }
             }
         }

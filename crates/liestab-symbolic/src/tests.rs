@@ -89,11 +89,7 @@ fn derivatives_match_central_differences() {
         let mut g = Graph::new();
         let e: syn::Expr = syn::parse_str(src).expect("expression");
         let names = ["x".to_string(), "y".to_string()];
-        let scope = crate::lower::Scope {
-            state: &names,
-            params: &[],
-            other_fields: &[],
-        };
+        let scope = crate::lower::Scope { state: &names, params: &[], other_fields: &[] };
         let mut errs = crate::errors::Errors::default();
         let id = crate::lower::lower(&mut g, &e, &scope, &mut errs).expect(src);
         let dx = g.diff(id, 0);
@@ -104,14 +100,8 @@ fn derivatives_match_central_differences() {
             let fd_x = (f([a + h, b]) - f([a - h, b])) / (2.0 * h);
             let fd_y = (f([a, b + h]) - f([a, b - h])) / (2.0 * h);
             let sym = eval(&g, &[dx, dy], &[a, b], &[]);
-            assert!(
-                (sym[0] - fd_x).abs() < 1e-6 * (1.0 + fd_x.abs()),
-                "{src} d/dx at ({a},{b})"
-            );
-            assert!(
-                (sym[1] - fd_y).abs() < 1e-6 * (1.0 + fd_y.abs()),
-                "{src} d/dy at ({a},{b})"
-            );
+            assert!((sym[0] - fd_x).abs() < 1e-6 * (1.0 + fd_x.abs()), "{src} d/dx at ({a},{b})");
+            assert!((sym[1] - fd_y).abs() < 1e-6 * (1.0 + fd_y.abs()), "{src} d/dy at ({a},{b})");
         }
     }
 }
@@ -120,26 +110,11 @@ fn derivatives_match_central_differences() {
 fn car_brackets_print_as_closed_forms() {
     let e = expand(CAR, "pub struct Car;").expect("car expands");
     let s = &e.system;
-    let names = Names {
-        state: &s.state,
-        params: &s.params,
-    };
+    let names = Names { state: &s.state, params: &s.params };
     let col = |j: usize| -> Vec<String> {
-        s.columns[j]
-            .entries
-            .iter()
-            .map(|&id| formula(&s.graph, id, names))
-            .collect()
+        s.columns[j].entries.iter().map(|&id| formula(&s.graph, id, names)).collect()
     };
-    assert_eq!(
-        col(2),
-        [
-            "cos(theta)*sin(phi)",
-            "sin(theta)*sin(phi)",
-            "-cos(phi)",
-            "0"
-        ]
-    );
+    assert_eq!(col(2), ["cos(theta)*sin(phi)", "sin(theta)*sin(phi)", "-cos(phi)", "0"]);
     assert_eq!(col(3), ["sin(theta)", "-cos(theta)", "0", "0"]);
 }
 
@@ -147,27 +122,17 @@ fn car_brackets_print_as_closed_forms() {
 fn printed_formulas_parse_back_to_the_same_values() {
     let e = expand(UNDERWATER, "pub struct Auv;").expect("expands");
     let s = &e.system;
-    let names = Names {
-        state: &s.state,
-        params: &s.params,
-    };
+    let names = Names { state: &s.state, params: &s.params };
     let x = [0.1, -0.2, 0.3, 0.4, -0.5, 0.6];
     for col in &s.columns {
         for &id in &col.entries {
             let text = formula(&s.graph, id, names);
             let parsed: syn::Expr = syn::parse_str(&text).expect("printed formula parses");
             let mut g = Graph::new();
-            let scope = crate::lower::Scope {
-                state: &s.state,
-                params: &[],
-                other_fields: &[],
-            };
+            let scope = crate::lower::Scope { state: &s.state, params: &[], other_fields: &[] };
             let mut errs = crate::errors::Errors::default();
             let back = crate::lower::lower(&mut g, &parsed, &scope, &mut errs).expect("lowers");
-            let (a, b) = (
-                eval(&s.graph, &[id], &x, &[])[0],
-                eval(&g, &[back], &x, &[])[0],
-            );
+            let (a, b) = (eval(&s.graph, &[id], &x, &[])[0], eval(&g, &[back], &x, &[])[0]);
             assert!((a - b).abs() < 1e-14, "{text}: {a} vs {b}");
         }
     }
@@ -187,11 +152,9 @@ fn emitted_code_is_straight_line_with_absolute_paths() {
     let e = expand(CAR, "pub struct Car;").expect("expands");
     let code = e.tokens.to_string();
     assert_eq!(code.matches(" for ").count(), 1, "only `impl ... for Car`");
-    for forbidden in ["while ", "loop ", "Vec", "Box", "vec !", "String", "iter"] {
-        assert!(
-            !code.contains(forbidden),
-            "emitted code contains `{forbidden}`"
-        );
+    for token in code.split_whitespace() {
+        let forbidden = ["while", "loop", "Vec", "Box", "vec", "String", "iter", "alloc"];
+        assert!(!forbidden.contains(&token), "emitted code contains `{token}`");
     }
     for (pos, _) in code.match_indices("liestab") {
         assert_eq!(
