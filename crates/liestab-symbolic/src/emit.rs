@@ -21,8 +21,8 @@ pub struct EmitStats {
 
 /// The `impl ::liestab::ControlAffine<N, M>` block for `item`.
 pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStats) {
-    let n = sys.state.len();
-    let m = sys.fields.len();
+    let n = lit(sys.state.len());
+    let m = lit(sys.fields.len());
     let name = &item.ident;
     let (impl_generics, ty_generics, where_clause) = item.generics.split_for_impl();
     let names = Names { state: &sys.state, params: &sys.params };
@@ -33,9 +33,18 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let field_names = &sys.field_names;
     let column_names: Vec<&String> = sys.columns.iter().map(|c| &c.name).collect();
     let frame_desc = sys.columns.iter().map(|c| match c.kind {
-        ColumnKind::Field(i) => quote!(::liestab::FrameColumn::Field(#i)),
-        ColumnKind::Bracket(a, b) => quote!(::liestab::FrameColumn::Bracket(#a, #b)),
-        ColumnKind::Bracket2(a, b, c) => quote!(::liestab::FrameColumn::Bracket2(#a, #b, #c)),
+        ColumnKind::Field(i) => {
+            let i = lit(i);
+            quote!(::liestab::FrameColumn::Field(#i))
+        }
+        ColumnKind::Bracket(a, b) => {
+            let (a, b) = (lit(a), lit(b));
+            quote!(::liestab::FrameColumn::Bracket(#a, #b))
+        }
+        ColumnKind::Bracket2(a, b, c) => {
+            let (a, b, c) = (lit(a), lit(b), lit(c));
+            quote!(::liestab::FrameColumn::Bracket2(#a, #b, #c))
+        }
     });
     let field_formulas = sys.fields.iter().map(|f| {
         let s = f.iter().map(|&e| formula(g, e, names));
@@ -148,7 +157,7 @@ impl Emitter<'_> {
             out.extend(match *step {
                 Step::Var(k) => {
                     let v = format_ident!("__x{}", k);
-                    let k = k as usize;
+                    let k = lit(k as usize);
                     quote!(let #v: T = x[#k];)
                 }
                 Step::Param(k) => {
@@ -179,6 +188,7 @@ impl Emitter<'_> {
                 continue;
             }
             let e = self.expr(id);
+            let (i, j) = (lit(i), lit(j));
             ts.extend(quote!(#matrix[(#i, #j)] = #e;));
         }
         ts
@@ -212,7 +222,7 @@ impl Emitter<'_> {
             Node::Const(c) => constant(c.get()),
             Node::Pi => quote!(<T as ::liestab::__private::RealField>::pi()),
             Node::Var(k) => {
-                let k = *k as usize;
+                let k = lit(*k as usize);
                 quote!(x[#k])
             }
             Node::Param(k) => {
@@ -252,6 +262,7 @@ impl Emitter<'_> {
                     if e == 1 {
                         be
                     } else {
+                        let e = Literal::i32_unsuffixed(e);
                         quote!(<T as ::liestab::__private::#cf>::powi(#be, #e))
                     }
                 };
@@ -287,6 +298,11 @@ impl Emitter<'_> {
 fn rust_name(f: Func) -> &'static str {
     // The nalgebra `ComplexField` method for each node function.
     f.name()
+}
+
+/// An unsuffixed integer literal.
+fn lit(v: usize) -> Literal {
+    Literal::usize_unsuffixed(v)
 }
 
 /// `a * b * c`.
