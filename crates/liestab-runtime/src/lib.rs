@@ -1,9 +1,23 @@
 //! Runtime of liestab: the trait implemented by `#[liestab::system]`, the oscillating control
 //! law of Grushkovskaya and Zuyev, feedback modes, integrators and trajectories.
 
+mod control;
+mod error;
+pub mod frequency;
+pub mod integrate;
+mod simulate;
 mod system;
+mod trajectory;
 
+pub use control::{Controller, ControllerBuilder, Feedback, SquareDim, DEFAULT_MAX_CONDITION};
+pub use error::{BuildError, ControlError, SimError};
+pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
+pub use simulate::{
+    Domain, Drift, Everywhere, Integrator, Interrupted, NoDrift, Simulation,
+    RK4_STEPS_PER_OSCILLATION,
+};
 pub use system::{ControlAffine, FrameColumn};
+pub use trajectory::{Diagnostic, Trajectory};
 
 /// The float types that generated code runs on (`f32`, `f64`, and any other nalgebra
 /// `RealField` that is `Copy`).

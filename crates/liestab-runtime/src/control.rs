@@ -1,0 +1,368 @@
+//! The control law of Grushkovskaya and Zuyev: `a(x) = -gamma F(x)^{-1} (x - x*)` and the
+//! oscillating inputs of equations (3) to (5), with the corrections listed in the notes.
+
+use std::f64::consts::PI;
+
+use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+use crate::error::{BuildError, ControlError};
+use crate::frequency::{choose, validate, ColumnFrequency, ResonanceRule};
+use crate::system::{ControlAffine, FrameColumn};
+
+/// How the state enters the feedback.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Feedback {
+    /// `u = h(t, x(t))`, what the paper's figures show.
+    #[default]
+    Continuous,
+    /// The theorem's pi_eps-solutions: `x` is sampled at `t_j = j eps` and held over the period.
+    Sampled,
+}
+
+/// Default bound on the condition estimate of `F(x)` beyond which the frame counts as singular.
+pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
+
+/// The controller for one system: gains, target, frequencies and the frame's description.
+#[derive(Clone, Debug)]
+pub struct Controller<S, const N: usize, const M: usize> {
+    system: S,
+    gamma: f64,
+    eps: f64,
+    target: SVector<f64, N>,
+    frequencies: [ColumnFrequency; N],
+    /// Angular frequency `2 pi kappa / eps` per column: `[kappa or kappa1, kappa2]`.
+    omega: [[f64; 2]; N],
+    /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
+    amplitude: [f64; N],
+    max_condition: f64,
+}
+
+/// Builds a [`Controller`], checking every parameter.
+#[derive(Clone, Debug)]
+pub struct ControllerBuilder<S, const N: usize, const M: usize> {
+    system: S,
+    gamma: f64,
+    eps: f64,
+    target: SVector<f64, N>,
+    pairs: Option<Vec<u32>>,
+    triples: Option<Vec<(u32, u32)>>,
+    order: ResonanceRule,
+    unchecked: bool,
+    max_condition: f64,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M>
+where
+    Const<N>: SquareDim,
+{
+    /// The gain `gamma > 0` of `a(x) = -gamma F(x)^{-1} (x - x*)`.
+    pub fn gamma(mut self, gamma: f64) -> Self {
+        self.gamma = gamma;
+        self
+    }
+
+    /// The period `eps > 0` of the oscillations.
+    pub fn eps(mut self, eps: f64) -> Self {
+        self.eps = eps;
+        self
+    }
+
+    /// The target `x*` (the origin by default).
+    pub fn target(mut self, target: SVector<f64, N>) -> Self {
+        self.target = target;
+        self
+    }
+
+    /// `kappa` for each first-order bracket column, in frame order.
+    pub fn pair_frequencies(mut self, kappas: impl IntoIterator<Item = u32>) -> Self {
+        self.pairs = Some(kappas.into_iter().collect());
+        self
+    }
+
+    /// `(kappa1, kappa2)` for each second-order bracket column, in frame order.
+    pub fn triple_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
+        self.triples = Some(kappas.into_iter().collect());
+        self
+    }
+
+    /// Which resonances count as invalid (also for the automatic choice).
+    pub fn resonance_rule(mut self, order: ResonanceRule) -> Self {
+        self.order = order;
+        self
+    }
+
+    /// Skips the frequency rules (positivity is still required), e.g. to reproduce the
+    /// paper's own values, which break them.
+    pub fn unchecked_frequencies(mut self) -> Self {
+        self.unchecked = true;
+        self
+    }
+
+    /// The condition estimate of `F(x)` above which the frame counts as singular.
+    pub fn max_condition(mut self, bound: f64) -> Self {
+        self.max_condition = bound;
+        self
+    }
+
+    /// Validates the parameters and builds the controller.
+    pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
+        if !(self.gamma > 0.0 && self.gamma.is_finite()) {
+            return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
+        }
+        if !(self.eps > 0.0 && self.eps.is_finite()) {
+            return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
+        }
+        if !(self.max_condition > 1.0) {
+            return Err(BuildError::InvalidParameter {
+                name: "max_condition",
+                value: self.max_condition,
+            });
+        }
+        if let Some(k) = self.target.iter().position(|v| !v.is_finite()) {
+            return Err(BuildError::NonFiniteTarget { index: k, value: self.target[k] });
+        }
+        let frame = S::FRAME;
+        for (j, c) in frame.iter().enumerate() {
+            let ok = match *c {
+                FrameColumn::Field(i) => i < M,
+                FrameColumn::Bracket(a, b) => a < M && b < M,
+                FrameColumn::Bracket2(a, b, c) => a < M && b < M && c < M,
+            };
+            if !ok {
+                return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
+            }
+        }
+        let frequencies = self.frequencies(&frame)?;
+        let mut omega = [[0.0; 2]; N];
+        let mut amplitude = [0.0; N];
+        for j in 0..N {
+            match frequencies[j] {
+                ColumnFrequency::None => {}
+                ColumnFrequency::Pair(k) => {
+                    let k = k as f64;
+                    omega[j] = [2.0 * PI * k / self.eps, 0.0];
+                    amplitude[j] = PI * k / self.eps;
+                }
+                ColumnFrequency::Triple(k1, k2) => {
+                    let (k1, k2) = (k1 as f64, k2 as f64);
+                    omega[j] = [2.0 * PI * k1 / self.eps, 2.0 * PI * k2 / self.eps];
+                    amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
+                }
+            }
+        }
+        Ok(Controller {
+            system: self.system,
+            gamma: self.gamma,
+            eps: self.eps,
+            target: self.target,
+            frequencies,
+            omega,
+            amplitude,
+            max_condition: self.max_condition,
+        })
+    }
+
+    fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {
+        let n_pairs = frame.iter().filter(|c| matches!(c, FrameColumn::Bracket(..))).count();
+        let n_triples = frame.iter().filter(|c| matches!(c, FrameColumn::Bracket2(..))).count();
+        let auto = choose(frame, self.order);
+        let pairs: Vec<u32> = match &self.pairs {
+            Some(p) if p.len() != n_pairs => {
+                return Err(crate::frequency::FrequencyError::WrongCount {
+                    what: "first-order brackets",
+                    expected: n_pairs,
+                    given: p.len(),
+                }
+                .into())
+            }
+            Some(p) => p.clone(),
+            None => auto
+                .iter()
+                .filter_map(|f| if let ColumnFrequency::Pair(k) = f { Some(*k) } else { None })
+                .collect(),
+        };
+        let triples: Vec<(u32, u32)> = match &self.triples {
+            Some(t) if t.len() != n_triples => {
+                return Err(crate::frequency::FrequencyError::WrongCount {
+                    what: "second-order brackets",
+                    expected: n_triples,
+                    given: t.len(),
+                }
+                .into())
+            }
+            Some(t) => t.clone(),
+            None => auto
+                .iter()
+                .filter_map(|f| match f {
+                    ColumnFrequency::Triple(a, b) => Some((*a, *b)),
+                    _ => None,
+                })
+                .collect(),
+        };
+        let (mut p, mut t) = (pairs.into_iter(), triples.into_iter());
+        let mut out = [ColumnFrequency::None; N];
+        for (j, c) in frame.iter().enumerate() {
+            out[j] = match c {
+                FrameColumn::Field(_) => ColumnFrequency::None,
+                FrameColumn::Bracket(..) => ColumnFrequency::Pair(p.next().unwrap_or(0)),
+                FrameColumn::Bracket2(..) => {
+                    let (a, b) = t.next().unwrap_or((0, 0));
+                    ColumnFrequency::Triple(a, b)
+                }
+            };
+        }
+        let check = self.order;
+        match validate(&out, &S::COLUMN_NAMES, check) {
+            Ok(()) => Ok(out),
+            // The unchecked path still needs kappa > 0 and kappa2 != kappa1 for the amplitude
+            // to be defined, but accepts kappa4 < 0, coincidences and resonances.
+            Err(_) if self.unchecked => {
+                let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
+                    ColumnFrequency::Pair(k) => *k == 0,
+                    ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
+                    ColumnFrequency::None => false,
+                });
+                match bad {
+                    Some((_, column)) => Err(BuildError::DegenerateFrequency { column }),
+                    None => Ok(out),
+                }
+            }
+            Err(e) => Err(e.into()),
+        }
+    }
+}
+
+/// The bound under which nalgebra's LU factorisation exists for `N x N` matrices; it holds for
+/// every concrete `N` up to 127.
+pub trait SquareDim: DimMin<Self, Output = Self> {}
+impl<T: DimMin<T, Output = T>> SquareDim for T {}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
+where
+    Const<N>: SquareDim,
+{
+    /// Starts a builder with `gamma = 1`, `eps = 0.1`, target 0 and automatic frequencies.
+    pub fn builder(system: S) -> ControllerBuilder<S, N, M> {
+        ControllerBuilder {
+            system,
+            gamma: 1.0,
+            eps: 0.1,
+            target: SVector::zeros(),
+            pairs: None,
+            triples: None,
+            order: ResonanceRule::Expansion,
+            unchecked: false,
+            max_condition: DEFAULT_MAX_CONDITION,
+        }
+    }
+
+    /// The system.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
+    /// The gain `gamma`.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+
+    /// The period `eps`.
+    pub fn eps(&self) -> f64 {
+        self.eps
+    }
+
+    /// The target `x*`.
+    pub fn target(&self) -> &SVector<f64, N> {
+        &self.target
+    }
+
+    /// The frequencies in use, per column.
+    pub fn frequencies(&self) -> &[ColumnFrequency; N] {
+        &self.frequencies
+    }
+
+    /// The largest `kappa` in use (1 when the frame has no brackets).
+    pub fn max_kappa(&self) -> u32 {
+        self.frequencies
+            .iter()
+            .map(|f| match *f {
+                ColumnFrequency::None => 1,
+                ColumnFrequency::Pair(k) => k,
+                ColumnFrequency::Triple(a, b) => a + b,
+            })
+            .max()
+            .unwrap_or(1)
+    }
+
+    /// True when sampled feedback runs outside the theorem's `eps < 1/gamma`.
+    pub fn violates_sampling_condition(&self) -> bool {
+        self.gamma * self.eps >= 1.0
+    }
+
+    /// `a(x) = -gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame.
+    pub fn coefficients_with_frame(
+        &self,
+        t: f64,
+        x: &SVector<f64, N>,
+        frame: &SMatrix<f64, N, N>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        let lu = frame.lu();
+        let diag = lu.u().diagonal();
+        let (lo, hi) = diag
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d.abs()), hi.max(d.abs())));
+        let condition = if lo > 0.0 { hi / lo } else { f64::INFINITY };
+        if !(condition <= self.max_condition) {
+            return Err(ControlError::SingularFrame { t, x: *x, condition });
+        }
+        let rhs = (x - self.target) * (-self.gamma);
+        match lu.solve(&rhs) {
+            Some(a) if a.iter().all(|v| v.is_finite()) => Ok(a),
+            _ => Err(ControlError::SingularFrame { t, x: *x, condition }),
+        }
+    }
+
+    /// `a(x)`, evaluating the frame.
+    pub fn coefficients(
+        &self,
+        t: f64,
+        x: &SVector<f64, N>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t, x: *x });
+        }
+        self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
+    pub fn inputs_from_coefficients(&self, t: f64, a: &SVector<f64, N>) -> SVector<f64, M> {
+        let mut u = SVector::<f64, M>::zeros();
+        for (j, column) in S::FRAME.iter().enumerate() {
+            let aj = a[j];
+            match (*column, self.frequencies[j]) {
+                (FrameColumn::Field(i), _) => u[i] += aj,
+                (FrameColumn::Bracket(j1, j2), _) => {
+                    let c = 2.0 * (self.amplitude[j] * aj.abs()).sqrt();
+                    let (s, co) = (self.omega[j][0] * t).sin_cos();
+                    u[j1] += c * aj.signum() * co;
+                    u[j2] += c * s;
+                }
+                (FrameColumn::Bracket2(l1, l2, l3), _) => {
+                    let c = 2.0 * (self.amplitude[j] * aj).cbrt();
+                    let c1 = (self.omega[j][0] * t).cos();
+                    let s2 = (self.omega[j][1] * t).sin();
+                    u[l1] += c * c1;
+                    u[l2] += c * s2;
+                    u[l3] += c * c1 * s2;
+                }
+            }
+        }
+        u
+    }
+
+    /// `u = h(t, x)`.
+    pub fn inputs(&self, t: f64, x: &SVector<f64, N>) -> Result<SVector<f64, M>, ControlError<N>> {
+        let a = self.coefficients(t, x)?;
+        Ok(self.inputs_from_coefficients(t, &a))
+    }
+}

@@ -1,0 +1,269 @@
+//! Explicit integrators on `SVector`: classical RK4 and Dormand-Prince 5(4) with error control
+//! and dense output.
+//!
+//! Written here rather than taken from a crate: the closed loop needs steps that land exactly on
+//! every sampling time `t_j` (where the control jumps), a right-hand side that can fail with a
+//! typed error (a singular frame), and no allocation per step. The integrator crates on
+//! crates.io that we looked at (`ode_solvers`, `diffsol`, `russell_ode`) either store the whole
+//! solution in growing `Vec`s, take an infallible right-hand side, or work on heap vectors.
+
+use nalgebra::SVector;
+
+/// One classical Runge-Kutta step of size `h`.
+#[inline]
+pub fn rk4_step<const N: usize, E>(
+    f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    t: f64,
+    x: &SVector<f64, N>,
+    h: f64,
+) -> Result<SVector<f64, N>, E> {
+    let k1 = f(t, x)?;
+    let k2 = f(t + 0.5 * h, &(x + k1 * (0.5 * h)))?;
+    let k3 = f(t + 0.5 * h, &(x + k2 * (0.5 * h)))?;
+    let k4 = f(t + h, &(x + k3 * h))?;
+    Ok(x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0))
+}
+
+/// Integrates with `steps` RK4 steps from `t0` to `t1`.
+pub fn rk4<const N: usize, E>(
+    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    t0: f64,
+    t1: f64,
+    x0: SVector<f64, N>,
+    steps: usize,
+) -> Result<SVector<f64, N>, E> {
+    let h = (t1 - t0) / steps as f64;
+    let mut x = x0;
+    for i in 0..steps {
+        x = rk4_step(&mut f, t0 + i as f64 * h, &x, h)?;
+    }
+    Ok(x)
+}
+
+// Dormand-Prince 5(4) coefficients (Hairer, Norsett, Wanner, Solving ODE I, table 5.2).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+// Dense output (Hairer's DOPRI5, `contd5`).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// Settings of the adaptive integrator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// Largest step.
+    pub max_step: f64,
+}
+
+/// An accepted Dormand-Prince step with its dense output.
+#[derive(Clone, Copy, Debug)]
+pub struct DenseStep<const N: usize> {
+    /// Start of the step.
+    pub t0: f64,
+    /// Its length.
+    pub h: f64,
+    r: [SVector<f64, N>; 5],
+}
+
+impl<const N: usize> DenseStep<N> {
+    /// The continuous extension at `t` in `[t0, t0 + h]` (fourth order).
+    pub fn at(&self, t: f64) -> SVector<f64, N> {
+        let s = (t - self.t0) / self.h;
+        let s1 = 1.0 - s;
+        let [r1, r2, r3, r4, r5] = &self.r;
+        r1 + (r2 + (r3 + (r4 + r5 * s1) * s) * s1) * s
+    }
+}
+
+/// The state of an adaptive Dormand-Prince integration: the step size to try next and the
+/// first stage of the next step (first same as last).
+#[derive(Clone, Copy, Debug)]
+pub struct DormandPrince<const N: usize> {
+    tol: Tolerances,
+    h: f64,
+    k1: Option<SVector<f64, N>>,
+    /// Accepted steps so far.
+    pub accepted: usize,
+    /// Rejected steps so far.
+    pub rejected: usize,
+}
+
+/// Outcome of [`DormandPrince::step`].
+pub enum Step<const N: usize, E> {
+    /// An accepted step: new time, new state, dense output.
+    Accepted(f64, SVector<f64, N>, DenseStep<N>),
+    /// The right-hand side failed.
+    Failed(E),
+    /// The step size underflowed.
+    Underflow(f64),
+}
+
+impl<const N: usize> DormandPrince<N> {
+    /// A new integration with an initial step guess.
+    pub fn new(tol: Tolerances, h0: f64) -> Self {
+        DormandPrince { tol, h: h0.min(tol.max_step), k1: None, accepted: 0, rejected: 0 }
+    }
+
+    /// Forgets the stored first stage (after the right-hand side has jumped, as at a sample).
+    pub fn reset_stage(&mut self) {
+        self.k1 = None;
+    }
+
+    /// Takes one accepted step from `(t, x)` that does not pass `t_stop`.
+    pub fn step<E>(
+        &mut self,
+        f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+        t: f64,
+        x: &SVector<f64, N>,
+        t_stop: f64,
+    ) -> Step<N, E> {
+        let k1 = match self.k1 {
+            Some(k) => k,
+            None => match f(t, x) {
+                Ok(k) => k,
+                Err(e) => return Step::Failed(e),
+            },
+        };
+        loop {
+            let mut h = self.h.min(self.tol.max_step);
+            let last = t + h >= t_stop - 1e-12 * t_stop.abs().max(1.0);
+            if last {
+                h = t_stop - t;
+            }
+            if h <= 1e-14 * t.abs().max(1.0) {
+                return Step::Underflow(h);
+            }
+            let stages = (|| -> Result<_, E> {
+                let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
+                let k3 = f(t + C3 * h, &(x + (k1 * A31 + k2 * A32) * h))?;
+                let k4 = f(t + C4 * h, &(x + (k1 * A41 + k2 * A42 + k3 * A43) * h))?;
+                let k5 = f(t + C5 * h, &(x + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h))?;
+                let k6 =
+                    f(t + h, &(x + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h))?;
+                let x1 = x + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+                let k7 = f(t + h, &x1)?;
+                Ok((k2, k3, k4, k5, k6, k7, x1))
+            })();
+            let (_k2, k3, k4, k5, k6, k7, x1) = match stages {
+                Ok(s) => s,
+                Err(e) => return Step::Failed(e),
+            };
+            let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+            let mut sum = 0.0;
+            for i in 0..N {
+                let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x1[i].abs());
+                sum += (err_vec[i] / sc).powi(2);
+            }
+            let err = (sum / N.max(1) as f64).sqrt();
+            if err.is_finite() && err <= 1.0 {
+                let fac = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+                if !last {
+                    self.h = h * fac;
+                } else {
+                    // Keep the proposal that the tolerance allows, not the shortened last step.
+                    self.h = self.h.max(h * fac).min(self.tol.max_step);
+                }
+                self.k1 = Some(k7);
+                self.accepted += 1;
+                let ydiff = x1 - x;
+                let bspl = k1 * h - ydiff;
+                let r = [
+                    *x,
+                    ydiff,
+                    bspl,
+                    ydiff - k7 * h - bspl,
+                    (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+                ];
+                let t1 = if last { t_stop } else { t + h };
+                return Step::Accepted(t1, x1, DenseStep { t0: t, h, r });
+            }
+            self.rejected += 1;
+            let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.2 };
+            self.h = h * fac;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type V2 = SVector<f64, 2>;
+
+    fn oscillator(_t: f64, x: &V2) -> Result<V2, ()> {
+        Ok(V2::new(x[1], -x[0]))
+    }
+
+    #[test]
+    fn rk4_has_order_four() {
+        let exact = V2::new(1.0f64.cos(), -1.0f64.sin());
+        let errs: Vec<f64> = [10, 20, 40, 80]
+            .iter()
+            .map(|&n| (rk4(oscillator, 0.0, 1.0, V2::new(1.0, 0.0), n).unwrap() - exact).norm())
+            .collect();
+        for w in errs.windows(2) {
+            let order = (w[0] / w[1]).log2();
+            assert!((order - 4.0).abs() < 0.15, "observed order {order}, errors {errs:?}");
+        }
+    }
+
+    #[test]
+    fn dormand_prince_meets_tolerance_and_dense_output_is_accurate() {
+        let tol = Tolerances { rtol: 1e-9, atol: 1e-12, max_step: 0.5 };
+        let mut dp = DormandPrince::new(tol, 0.01);
+        let (mut t, mut x) = (0.0, V2::new(1.0, 0.0));
+        let mut worst_dense = 0.0f64;
+        while t < 10.0 {
+            match dp.step(&mut oscillator, t, &x, 10.0) {
+                Step::Accepted(t1, x1, dense) => {
+                    let tm = 0.5 * (t + t1);
+                    let exact = V2::new(tm.cos(), -tm.sin());
+                    worst_dense = worst_dense.max((dense.at(tm) - exact).norm());
+                    t = t1;
+                    x = x1;
+                }
+                _ => panic!("step failed"),
+            }
+        }
+        assert_eq!(t, 10.0);
+        let exact = V2::new(10.0f64.cos(), -10.0f64.sin());
+        assert!((x - exact).norm() < 1e-7, "{}", (x - exact).norm());
+        assert!(worst_dense < 1e-7, "dense output error {worst_dense}");
+        assert!(dp.accepted < 400, "{} steps", dp.accepted);
+    }
+}

@@ -1,0 +1,469 @@
+//! Closed-loop simulation `xdot = g(t, x) + sum_i f_i(x) u_i` under the controller.
+
+use nalgebra::{Const, SVector};
+
+use crate::control::SquareDim;
+
+use crate::control::{Controller, Feedback};
+use crate::error::{BuildError, ControlError, SimError};
+use crate::integrate::{rk4_step, DormandPrince, Step, Tolerances};
+use crate::system::ControlAffine;
+use crate::trajectory::{Diagnostic, Trajectory};
+
+/// A drift term `g(t, x)`; any `Fn(f64, &SVector<f64, N>) -> SVector<f64, N>` is one.
+pub trait Drift<const N: usize> {
+    /// The drift at `(t, x)`.
+    fn drift(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N>;
+}
+
+impl<const N: usize, F: Fn(f64, &SVector<f64, N>) -> SVector<f64, N>> Drift<N> for F {
+    #[inline]
+    fn drift(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self(t, x)
+    }
+}
+
+/// No drift (the default).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoDrift;
+
+impl<const N: usize> Drift<N> for NoDrift {
+    #[inline]
+    fn drift(&self, _t: f64, _x: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::zeros()
+    }
+}
+
+/// A domain `D` of admissible states; any `Fn(&SVector<f64, N>) -> bool` is one.
+pub trait Domain<const N: usize> {
+    /// True if `x` lies in the domain.
+    fn contains(&self, x: &SVector<f64, N>) -> bool;
+}
+
+impl<const N: usize, F: Fn(&SVector<f64, N>) -> bool> Domain<N> for F {
+    #[inline]
+    fn contains(&self, x: &SVector<f64, N>) -> bool {
+        self(x)
+    }
+}
+
+/// The whole space (the default domain).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Everywhere;
+
+impl<const N: usize> Domain<N> for Everywhere {
+    #[inline]
+    fn contains(&self, _x: &SVector<f64, N>) -> bool {
+        true
+    }
+}
+
+/// Which integrator advances the closed loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4 with a fixed number of steps per period `eps`; `None` resolves the
+    /// highest frequency with [`RK4_STEPS_PER_OSCILLATION`] steps per oscillation.
+    Rk4 {
+        /// Steps per period.
+        steps_per_period: Option<usize>,
+    },
+    /// Dormand-Prince 5(4) with error control; `max_step` defaults to a quarter of the
+    /// fastest oscillation's period `eps / (4 kappa_max)`.
+    DormandPrince {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance.
+        atol: f64,
+        /// Largest step.
+        max_step: Option<f64>,
+    },
+}
+
+/// RK4 steps per oscillation of the highest frequency, by default.
+pub const RK4_STEPS_PER_OSCILLATION: usize = 16;
+
+impl Default for Integrator {
+    fn default() -> Self {
+        Integrator::Rk4 { steps_per_period: None }
+    }
+}
+
+impl Integrator {
+    /// Dormand-Prince with tolerances `rtol` and `atol`.
+    pub fn dormand_prince(rtol: f64, atol: f64) -> Self {
+        Integrator::DormandPrince { rtol, atol, max_step: None }
+    }
+}
+
+/// A simulation stopped early: the error and the trajectory up to the last good state.
+#[derive(Clone, Debug, thiserror::Error)]
+#[error("{error}")]
+pub struct Interrupted<const N: usize, const M: usize> {
+    /// Why it stopped.
+    pub error: SimError<N>,
+    /// Everything recorded before.
+    pub trajectory: Trajectory<N, M>,
+}
+
+/// A closed-loop run being configured; start it with [`Controller::simulate`].
+pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
+    controller: &'c Controller<S, N, M>,
+    x0: SVector<f64, N>,
+    t_end: f64,
+    drift: G,
+    domain: D,
+    norm_bound: Option<f64>,
+    feedback: Feedback,
+    integrator: Integrator,
+    record_every: Option<f64>,
+    record_inputs: bool,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
+where
+    Const<N>: SquareDim,
+{
+    /// Configures a run from `x0` over `[0, t_end]`: no drift, continuous feedback, RK4.
+    pub fn simulate(
+        &self,
+        x0: SVector<f64, N>,
+        t_end: f64,
+    ) -> Simulation<'_, S, NoDrift, Everywhere, N, M> {
+        Simulation {
+            controller: self,
+            x0,
+            t_end,
+            drift: NoDrift,
+            domain: Everywhere,
+            norm_bound: None,
+            feedback: Feedback::Continuous,
+            integrator: Integrator::default(),
+            record_every: None,
+            record_inputs: false,
+        }
+    }
+}
+
+impl<'c, S, G, D, const N: usize, const M: usize> Simulation<'c, S, G, D, N, M>
+where
+    S: ControlAffine<N, M>,
+    G: Drift<N>,
+    D: Domain<N>,
+    Const<N>: SquareDim,
+{
+    /// The drift `g(t, x)`.
+    pub fn drift<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
+        Simulation {
+            controller: self.controller,
+            x0: self.x0,
+            t_end: self.t_end,
+            drift,
+            domain: self.domain,
+            norm_bound: self.norm_bound,
+            feedback: self.feedback,
+            integrator: self.integrator,
+            record_every: self.record_every,
+            record_inputs: self.record_inputs,
+        }
+    }
+
+    /// The admissible domain; leaving it ends the run.
+    pub fn domain<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
+        Simulation {
+            controller: self.controller,
+            x0: self.x0,
+            t_end: self.t_end,
+            drift: self.drift,
+            domain,
+            norm_bound: self.norm_bound,
+            feedback: self.feedback,
+            integrator: self.integrator,
+            record_every: self.record_every,
+            record_inputs: self.record_inputs,
+        }
+    }
+
+    /// Ends the run when `|x - x*|` exceeds `bound`.
+    pub fn norm_bound(mut self, bound: f64) -> Self {
+        self.norm_bound = Some(bound);
+        self
+    }
+
+    /// Continuous or sampled feedback.
+    pub fn feedback(mut self, feedback: Feedback) -> Self {
+        self.feedback = feedback;
+        self
+    }
+
+    /// The integrator.
+    pub fn integrator(mut self, integrator: Integrator) -> Self {
+        self.integrator = integrator;
+        self
+    }
+
+    /// Records every `dt` (by default every period `eps` / 10).
+    pub fn record_every(mut self, dt: f64) -> Self {
+        self.record_every = Some(dt);
+        self
+    }
+
+    /// Also records the inputs `u(t)`.
+    pub fn record_inputs(mut self, yes: bool) -> Self {
+        self.record_inputs = yes;
+        self
+    }
+
+    /// Notes that apply to this configuration, e.g. sampling with `gamma * eps >= 1`.
+    pub fn diagnostics(&self) -> Vec<Diagnostic> {
+        let c = self.controller;
+        if self.feedback == Feedback::Sampled && c.violates_sampling_condition() {
+            vec![Diagnostic::SamplingConditionViolated { gamma_eps: c.gamma() * c.eps() }]
+        } else {
+            Vec::new()
+        }
+    }
+
+    fn check_settings(&self) -> Result<(), BuildError> {
+        let bad = |name, value, reason| Err(BuildError::InvalidSetting { name, value, reason });
+        if !(self.t_end > 0.0 && self.t_end.is_finite()) {
+            return bad("t_end", self.t_end, "it must be positive and finite");
+        }
+        if let Some(dt) = self.record_every {
+            if !(dt > 0.0 && dt.is_finite()) {
+                return bad("record_every", dt, "it must be positive and finite");
+            }
+        }
+        if let Some(b) = self.norm_bound {
+            if !(b > 0.0) {
+                return bad("norm_bound", b, "it must be positive");
+            }
+        }
+        match self.integrator {
+            Integrator::Rk4 { steps_per_period: Some(0) } => {
+                bad("steps_per_period", 0.0, "at least one step per period")
+            }
+            Integrator::DormandPrince { rtol, atol, max_step } => {
+                if !(rtol > 0.0 && rtol.is_finite()) {
+                    bad("rtol", rtol, "it must be positive and finite")
+                } else if !(atol > 0.0 && atol.is_finite()) {
+                    bad("atol", atol, "it must be positive and finite")
+                } else if let Some(h) = max_step.filter(|h| !(*h > 0.0)) {
+                    bad("max_step", h, "it must be positive")
+                } else {
+                    Ok(())
+                }
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Runs the simulation.
+    ///
+    /// # Errors
+    /// [`BuildError`] for invalid settings before anything runs; otherwise an [`Interrupted`]
+    /// with the last good state and the trajectory so far, when the state stops being finite,
+    /// leaves the domain or the norm bound, or the frame becomes singular.
+    pub fn run(self) -> Result<Result<Trajectory<N, M>, Interrupted<N, M>>, BuildError> {
+        self.check_settings()?;
+        Ok(Runner::new(self).run())
+    }
+}
+
+/// The state of a run: everything the step loop touches, preallocated.
+struct Runner<'c, S, G, D, const N: usize, const M: usize> {
+    sim: Simulation<'c, S, G, D, N, M>,
+    traj: Trajectory<N, M>,
+    record_dt: f64,
+    next_record: usize,
+    rhs_evals: usize,
+}
+
+impl<'c, S, G, D, const N: usize, const M: usize> Runner<'c, S, G, D, N, M>
+where
+    S: ControlAffine<N, M>,
+    G: Drift<N>,
+    D: Domain<N>,
+    Const<N>: SquareDim,
+{
+    fn new(sim: Simulation<'c, S, G, D, N, M>) -> Self {
+        let c = sim.controller;
+        let record_dt = sim.record_every.unwrap_or(c.eps() / 10.0);
+        let capacity = (sim.t_end / record_dt).ceil() as usize + 2;
+        let traj = Trajectory {
+            times: Vec::with_capacity(capacity),
+            states: Vec::with_capacity(capacity),
+            inputs: Vec::with_capacity(if sim.record_inputs { capacity } else { 0 }),
+            target: *c.target(),
+            state_names: S::STATE_NAMES,
+            input_names: S::FIELD_NAMES,
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evals: 0,
+            diagnostics: sim.diagnostics(),
+        };
+        Runner { sim, traj, record_dt, next_record: 0, rhs_evals: 0 }
+    }
+
+    /// The closed-loop vector field; `held` is the sampled `a(x(t_j))` in sampled mode.
+    #[inline]
+    fn rhs(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: Option<&SVector<f64, N>>,
+    ) -> Result<SVector<f64, N>, SimError<N>> {
+        self.rhs_evals += 1;
+        let c = self.sim.controller;
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t, x: *x }.into());
+        }
+        let (fields, u) = match held {
+            Some(a) => (c.system().fields(x), c.inputs_from_coefficients(t, a)),
+            None => {
+                let (fields, frame) = c.system().fields_and_frame(x);
+                let a = c.coefficients_with_frame(t, x, &frame)?;
+                (fields, c.inputs_from_coefficients(t, &a))
+            }
+        };
+        Ok(self.sim.drift.drift(t, x) + fields * u)
+    }
+
+    fn record(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: Option<&SVector<f64, N>>,
+    ) -> Result<(), SimError<N>> {
+        self.traj.times.push(t);
+        self.traj.states.push(*x);
+        if self.sim.record_inputs {
+            let c = self.sim.controller;
+            let u = match held {
+                Some(a) => c.inputs_from_coefficients(t, a),
+                None => c.inputs(t, x)?,
+            };
+            self.traj.inputs.push(u);
+        }
+        self.next_record += 1;
+        Ok(())
+    }
+
+    fn record_time(&self) -> f64 {
+        self.next_record as f64 * self.record_dt
+    }
+
+    /// Checks a new state; errors carry the previous (last good) one.
+    fn accept(
+        &self,
+        t_prev: f64,
+        x_prev: &SVector<f64, N>,
+        x: &SVector<f64, N>,
+    ) -> Result<(), SimError<N>> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite { t: t_prev, x: *x_prev });
+        }
+        if !self.sim.domain.contains(x) {
+            return Err(SimError::LeftDomain { t: t_prev, x: *x_prev });
+        }
+        if let Some(bound) = self.sim.norm_bound {
+            if (x - self.sim.controller.target()).norm() > bound {
+                return Err(SimError::NormBound { bound, t: t_prev, x: *x_prev });
+            }
+        }
+        Ok(())
+    }
+
+    fn run(mut self) -> Result<Trajectory<N, M>, Interrupted<N, M>> {
+        let result = self.run_loop();
+        self.traj.rhs_evals = self.rhs_evals;
+        match result {
+            Ok(()) => Ok(self.traj),
+            Err(error) => Err(Interrupted { error, trajectory: self.traj }),
+        }
+    }
+
+    fn run_loop(&mut self) -> Result<(), SimError<N>> {
+        let c = self.sim.controller;
+        let eps = c.eps();
+        let x0 = self.sim.x0;
+        if x0.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t: 0.0, x: x0 }.into());
+        }
+        if !self.sim.domain.contains(&x0) {
+            return Err(SimError::LeftDomain { t: 0.0, x: x0 });
+        }
+        let sampled = self.sim.feedback == Feedback::Sampled;
+        let periods = (self.sim.t_end / eps).ceil() as usize;
+        let (mut t, mut x) = (0.0, x0);
+        match self.sim.integrator {
+            Integrator::Rk4 { steps_per_period } => {
+                let per =
+                    steps_per_period.unwrap_or(RK4_STEPS_PER_OSCILLATION * c.max_kappa() as usize);
+                let h = eps / per as f64;
+                let total = (self.sim.t_end / h).round() as usize;
+                let every = ((self.record_dt / h).round() as usize).max(1);
+                self.record_dt = every as f64 * h;
+                let mut held = SVector::<f64, N>::zeros();
+                for k in 0..total {
+                    let tk = k as f64 * h;
+                    if sampled && k % per == 0 {
+                        held = c.coefficients(tk, &x)?;
+                    }
+                    let hold = sampled.then_some(&held);
+                    if k % every == 0 {
+                        self.record(tk, &x, hold)?;
+                    }
+                    let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
+                    let x1 = rk4_step(&mut f, tk, &x, h)?;
+                    self.accept(tk, &x, &x1)?;
+                    x = x1;
+                    t = (k + 1) as f64 * h;
+                    self.traj.steps += 1;
+                }
+                let hold = sampled.then_some(&held);
+                if total % every == 0 {
+                    self.record(t, &x, hold)?;
+                }
+            }
+            Integrator::DormandPrince { rtol, atol, max_step } => {
+                let max_step = max_step.unwrap_or(eps / (4.0 * c.max_kappa() as f64));
+                let mut dp =
+                    DormandPrince::new(Tolerances { rtol, atol, max_step }, max_step / 10.0);
+                for j in 0..periods {
+                    let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
+                    let held = if sampled { Some(c.coefficients(t, &x)?) } else { None };
+                    if sampled {
+                        dp.reset_stage();
+                    }
+                    while t < t_seg {
+                        let step = {
+                            let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, held.as_ref());
+                            dp.step(&mut f, t, &x, t_seg)
+                        };
+                        match step {
+                            Step::Accepted(t1, x1, dense) => {
+                                self.accept(t, &x, &x1)?;
+                                while self.record_time() <= t1 + 1e-12 * t1.abs().max(1.0)
+                                    && self.record_time() <= self.sim.t_end + 1e-12
+                                {
+                                    let tr = self.record_time().min(t1);
+                                    let xr = if tr >= t1 { x1 } else { dense.at(tr) };
+                                    self.record(tr, &xr, held.as_ref())?;
+                                }
+                                t = t1;
+                                x = x1;
+                            }
+                            Step::Failed(e) => return Err(e),
+                            Step::Underflow(h) => {
+                                return Err(SimError::StepSizeUnderflow { h, t, x })
+                            }
+                        }
+                    }
+                }
+                self.traj.steps = dp.accepted;
+                self.traj.rejected_steps = dp.rejected;
+            }
+        }
+        Ok(())
+    }
+}

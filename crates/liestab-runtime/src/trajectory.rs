@@ -1,0 +1,181 @@
+//! Recorded trajectories and their figures of merit.
+
+use std::io::{self, Write};
+
+use nalgebra::SVector;
+
+/// A note about a run that did not stop it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Diagnostic {
+    /// Sampled feedback with `gamma * eps >= 1`: Theorem 1 needs `eps < 1 / gamma`.
+    SamplingConditionViolated {
+        /// The product `gamma * eps`.
+        gamma_eps: f64,
+    },
+}
+
+impl std::fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Diagnostic::SamplingConditionViolated { gamma_eps } => write!(
+                f,
+                "sampled feedback with gamma*eps = {gamma_eps} >= 1: Theorem 1 needs eps < 1/gamma, \
+                 so convergence is not guaranteed"
+            ),
+        }
+    }
+}
+
+/// Times, states and optionally inputs of a closed-loop run.
+#[derive(Clone, Debug)]
+pub struct Trajectory<const N: usize, const M: usize> {
+    /// Recording times.
+    pub times: Vec<f64>,
+    /// States at those times.
+    pub states: Vec<SVector<f64, N>>,
+    /// Inputs `u(t)` at those times, if recorded.
+    pub inputs: Vec<SVector<f64, M>>,
+    /// The controller's target.
+    pub target: SVector<f64, N>,
+    /// State names for CSV headers.
+    pub state_names: [&'static str; N],
+    /// Input names for CSV headers.
+    pub input_names: [&'static str; M],
+    /// Integrator steps taken (accepted).
+    pub steps: usize,
+    /// Rejected steps (adaptive integrator only).
+    pub rejected_steps: usize,
+    /// Right-hand side evaluations.
+    pub rhs_evals: usize,
+    /// Notes about the run.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl<const N: usize, const M: usize> Trajectory<N, M> {
+    /// `|x(t_k) - x*|` for every recorded time.
+    pub fn errors(&self) -> Vec<f64> {
+        self.states.iter().map(|x| (x - self.target).norm()).collect()
+    }
+
+    /// The last recorded time and state.
+    pub fn last(&self) -> Option<(f64, &SVector<f64, N>)> {
+        Some((*self.times.last()?, self.states.last()?))
+    }
+
+    /// `|x - x*|` at the last recorded time.
+    pub fn final_error(&self) -> f64 {
+        self.states.last().map_or(f64::NAN, |x| (x - self.target).norm())
+    }
+
+    /// The largest `|x - x*|` at recorded times `t >= after`.
+    pub fn max_error_after(&self, after: f64) -> f64 {
+        self.times
+            .iter()
+            .zip(&self.states)
+            .filter(|(t, _)| **t >= after)
+            .map(|(_, x)| (x - self.target).norm())
+            .fold(f64::NAN, f64::max)
+    }
+
+    /// The practical radius: the largest `|x - x*|` over the last half of the run.
+    pub fn practical_radius(&self) -> f64 {
+        let t_end = self.times.last().copied().unwrap_or(0.0);
+        self.max_error_after(0.5 * t_end)
+    }
+
+    /// The fitted exponential decay rate `lambda` of `|x - x*| ~ C e^{-lambda t}`.
+    ///
+    /// Fits a line to the logarithm of the upper envelope `max_{s >= t} |x(s) - x*|` (which
+    /// smooths out the oscillations) while the envelope is above twice the practical radius, so
+    /// that the plateau of practical stability does not flatten the fit. `None` when fewer than
+    /// three points qualify.
+    pub fn decay_rate(&self) -> Option<f64> {
+        let errs = self.errors();
+        let mut env = errs.clone();
+        for k in (0..env.len().saturating_sub(1)).rev() {
+            env[k] = env[k].max(env[k + 1]);
+        }
+        let floor = 2.0 * self.practical_radius();
+        let pts: Vec<(f64, f64)> = self
+            .times
+            .iter()
+            .zip(&env)
+            .filter(|(_, e)| **e > floor && **e > 0.0)
+            .map(|(t, e)| (*t, e.ln()))
+            .collect();
+        fit_slope(&pts).map(|s| -s)
+    }
+
+    /// Writes `t`, the state, `|x - x*|` and (if recorded) the inputs as CSV.
+    pub fn write_csv(&self, mut w: impl Write) -> io::Result<()> {
+        write!(w, "t")?;
+        for n in self.state_names {
+            write!(w, ",{n}")?;
+        }
+        write!(w, ",error")?;
+        if !self.inputs.is_empty() {
+            for n in self.input_names {
+                write!(w, ",u_{n}")?;
+            }
+        }
+        writeln!(w)?;
+        for (k, (t, x)) in self.times.iter().zip(&self.states).enumerate() {
+            write!(w, "{t}")?;
+            for v in x.iter() {
+                write!(w, ",{v}")?;
+            }
+            write!(w, ",{}", (x - self.target).norm())?;
+            if let Some(u) = self.inputs.get(k) {
+                for v in u.iter() {
+                    write!(w, ",{v}")?;
+                }
+            }
+            writeln!(w)?;
+        }
+        Ok(())
+    }
+}
+
+/// Least-squares slope of `y` against `t`.
+pub(crate) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
+    if pts.len() < 3 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let (mt, my) = pts.iter().fold((0.0, 0.0), |(a, b), (t, y)| (a + t / n, b + y / n));
+    let (sty, stt) = pts
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (t, y)| (a + (t - mt) * (y - my), b + (t - mt).powi(2)));
+    (stt > 0.0).then(|| sty / stt)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decay_rate_of_a_pure_exponential() {
+        let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
+        let states = times.iter().map(|t| SVector::<f64, 1>::new(3.0 * (-0.7 * t).exp())).collect();
+        let tr = Trajectory::<1, 1> {
+            times,
+            states,
+            inputs: vec![],
+            target: SVector::zeros(),
+            state_names: ["x"],
+            input_names: ["u"],
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evals: 0,
+            diagnostics: vec![],
+        };
+        let rate = tr.decay_rate().unwrap();
+        assert!((rate - 0.7).abs() < 1e-9, "{rate}");
+        assert!((tr.final_error() - 3.0 * (-7.0f64).exp()).abs() < 1e-12);
+        let mut csv = Vec::new();
+        tr.write_csv(&mut csv).unwrap();
+        let text = String::from_utf8(csv).unwrap();
+        assert_eq!(text.lines().next(), Some("t,x,error"));
+        assert_eq!(text.lines().count(), 102);
+    }
+}
