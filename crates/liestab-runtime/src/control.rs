@@ -112,7 +112,7 @@ where
         if !(self.eps > 0.0 && self.eps.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
         }
-        if !(self.max_condition > 1.0) {
+        if self.max_condition.is_nan() || self.max_condition <= 1.0 {
             return Err(BuildError::InvalidParameter {
                 name: "max_condition",
                 value: self.max_condition,
@@ -312,7 +312,7 @@ where
             .iter()
             .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d.abs()), hi.max(d.abs())));
         let condition = if lo > 0.0 { hi / lo } else { f64::INFINITY };
-        if !(condition <= self.max_condition) {
+        if condition.is_nan() || condition > self.max_condition {
             return Err(ControlError::SingularFrame { t, x: *x, condition });
         }
         let rhs = (x - self.target) * (-self.gamma);

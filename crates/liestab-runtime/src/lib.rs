@@ -13,8 +13,7 @@ pub use control::{Controller, ControllerBuilder, Feedback, SquareDim, DEFAULT_MA
 pub use error::{BuildError, ControlError, SimError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
 pub use simulate::{
-    Domain, Drift, Everywhere, Integrator, Interrupted, NoDrift, Simulation,
-    RK4_STEPS_PER_OSCILLATION,
+    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, RK4_STEPS_PER_OSCILLATION,
 };
 pub use system::{ControlAffine, FrameColumn};
 pub use trajectory::{Diagnostic, Trajectory};

@@ -95,14 +95,42 @@ impl Integrator {
     }
 }
 
-/// A simulation stopped early: the error and the trajectory up to the last good state.
+/// Why [`Simulation::run`] returned no complete trajectory.
 #[derive(Clone, Debug, thiserror::Error)]
-#[error("{error}")]
-pub struct Interrupted<const N: usize, const M: usize> {
-    /// Why it stopped.
-    pub error: SimError<N>,
-    /// Everything recorded before.
-    pub trajectory: Trajectory<N, M>,
+pub enum RunError<const N: usize, const M: usize> {
+    /// A setting is invalid; nothing ran.
+    #[error(transparent)]
+    Invalid(#[from] BuildError),
+    /// The run stopped early: the error (with the last good state) and the trajectory so far.
+    #[error("{error}")]
+    Interrupted {
+        /// Why it stopped.
+        error: SimError<N>,
+        /// Everything recorded before.
+        trajectory: Box<Trajectory<N, M>>,
+    },
+}
+
+impl<const N: usize, const M: usize> RunError<N, M> {
+    /// The trajectory recorded before the run stopped, if it ran.
+    pub fn trajectory(&self) -> Option<&Trajectory<N, M>> {
+        match self {
+            RunError::Interrupted { trajectory, .. } => Some(trajectory),
+            RunError::Invalid(_) => None,
+        }
+    }
+
+    /// The error that stopped the run, if it ran.
+    pub fn sim_error(&self) -> Option<&SimError<N>> {
+        match self {
+            RunError::Interrupted { error, .. } => Some(error),
+            RunError::Invalid(_) => None,
+        }
+    }
+}
+
+fn positive(v: f64) -> bool {
+    v > 0.0 && v.is_finite()
 }
 
 /// A closed-loop run being configured; start it with [`Controller::simulate`].
@@ -225,17 +253,17 @@ where
 
     fn check_settings(&self) -> Result<(), BuildError> {
         let bad = |name, value, reason| Err(BuildError::InvalidSetting { name, value, reason });
-        if !(self.t_end > 0.0 && self.t_end.is_finite()) {
+        if !positive(self.t_end) {
             return bad("t_end", self.t_end, "it must be positive and finite");
         }
         if let Some(dt) = self.record_every {
-            if !(dt > 0.0 && dt.is_finite()) {
+            if !positive(dt) {
                 return bad("record_every", dt, "it must be positive and finite");
             }
         }
         if let Some(b) = self.norm_bound {
-            if !(b > 0.0) {
-                return bad("norm_bound", b, "it must be positive");
+            if !positive(b) {
+                return bad("norm_bound", b, "it must be positive and finite");
             }
         }
         match self.integrator {
@@ -243,12 +271,12 @@ where
                 bad("steps_per_period", 0.0, "at least one step per period")
             }
             Integrator::DormandPrince { rtol, atol, max_step } => {
-                if !(rtol > 0.0 && rtol.is_finite()) {
+                if !positive(rtol) {
                     bad("rtol", rtol, "it must be positive and finite")
-                } else if !(atol > 0.0 && atol.is_finite()) {
+                } else if !positive(atol) {
                     bad("atol", atol, "it must be positive and finite")
-                } else if let Some(h) = max_step.filter(|h| !(*h > 0.0)) {
-                    bad("max_step", h, "it must be positive")
+                } else if let Some(h) = max_step.filter(|h| !positive(*h)) {
+                    bad("max_step", h, "it must be positive and finite")
                 } else {
                     Ok(())
                 }
@@ -260,12 +288,13 @@ where
     /// Runs the simulation.
     ///
     /// # Errors
-    /// [`BuildError`] for invalid settings before anything runs; otherwise an [`Interrupted`]
-    /// with the last good state and the trajectory so far, when the state stops being finite,
-    /// leaves the domain or the norm bound, or the frame becomes singular.
-    pub fn run(self) -> Result<Result<Trajectory<N, M>, Interrupted<N, M>>, BuildError> {
+    /// [`RunError::Invalid`] for invalid settings before anything runs;
+    /// [`RunError::Interrupted`], with the last good state and the trajectory so far, when the
+    /// state stops being finite, leaves the domain or the norm bound, or the frame becomes
+    /// singular.
+    pub fn run(self) -> Result<Trajectory<N, M>, RunError<N, M>> {
         self.check_settings()?;
-        Ok(Runner::new(self).run())
+        Runner::new(self).run()
     }
 }
 
@@ -373,12 +402,12 @@ where
         Ok(())
     }
 
-    fn run(mut self) -> Result<Trajectory<N, M>, Interrupted<N, M>> {
+    fn run(mut self) -> Result<Trajectory<N, M>, RunError<N, M>> {
         let result = self.run_loop();
         self.traj.rhs_evals = self.rhs_evals;
         match result {
             Ok(()) => Ok(self.traj),
-            Err(error) => Err(Interrupted { error, trajectory: self.traj }),
+            Err(error) => Err(RunError::Interrupted { error, trajectory: Box::new(self.traj) }),
         }
     }
 
