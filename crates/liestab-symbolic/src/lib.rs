@@ -2,7 +2,7 @@
 //! derivatives, the Lie bracket, common-subexpression elimination and emission of the
 //! straight-line Rust that `#[liestab::system]` expands to.
 //!
-//! The proc-macro crate is a thin wrapper around [`expand`]; everything here is an ordinary
+//! The proc-macro crate is a thin wrapper around [`expand()`]; everything here is an ordinary
 //! library, so it is unit-tested and benchmarked directly.
 
 pub mod bracket;
