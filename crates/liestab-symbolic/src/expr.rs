@@ -67,7 +67,7 @@ pub enum Func {
     Sqrt,
     /// Absolute value (derivative `signum`, undefined at 0).
     Abs,
-    /// Sign (-1, 0 or 1; derivative 0 away from 0).
+    /// Sign as in Rust's `f64::signum` (`signum(0.0) = 1`); derivative 0.
     Signum,
 }
 
@@ -106,13 +106,8 @@ impl Func {
             Func::Ln => v.ln(),
             Func::Sqrt => v.sqrt(),
             Func::Abs => v.abs(),
-            Func::Signum => {
-                if v == 0.0 {
-                    0.0
-                } else {
-                    v.signum()
-                }
-            }
+            // As in Rust (and nalgebra): `signum(0.0) = 1`, `signum(-0.0) = -1`.
+            Func::Signum => v.signum(),
         }
     }
 }

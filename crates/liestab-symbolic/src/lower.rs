@@ -307,3 +307,13 @@ fn integer_literal(e: &Expr) -> Option<i32> {
         _ => None,
     }
 }
+
+/// Parses and lowers one expression written as text (for tests, benches and tools).
+pub fn lower_str(g: &mut Graph, src: &str, scope: &Scope<'_>) -> syn::Result<Id> {
+    let e: Expr = syn::parse_str(src)?;
+    let mut errors = Errors::default();
+    match lower(g, &e, scope, &mut errors) {
+        Some(id) => Ok(id),
+        None => Err(errors.finish().err().unwrap_or_else(|| syn::Error::new(e.span(), "invalid"))),
+    }
+}
