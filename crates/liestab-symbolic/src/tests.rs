@@ -166,3 +166,20 @@ fn emitted_code_is_straight_line_with_absolute_paths() {
     }
     assert!(code.contains(":: liestab :: ControlAffine < 4 , 2 >"));
 }
+
+const STRESS: &str = include_str!("../tests/data/stress.txt");
+
+#[test]
+fn stress_system_expands_and_emits_code_linear_in_the_dag() {
+    let e = expand(STRESS, "pub struct Stress;").expect("stress system expands");
+    assert_eq!(e.system.columns.len(), 8);
+    let nodes = e.system.graph.len();
+    let ops = e.stats.joint.total();
+    // Every emitted operation belongs to one DAG node (sin_cos covers two), so the code is at
+    // most a constant factor larger than the DAG: each node emits a bounded number of ops per
+    // operand, and operands are DAG edges.
+    let edges: usize = (0..nodes).map(|i| e.system.graph.children(crate::Id(i as u32)).len()).sum();
+    assert!(ops <= 2 * edges + nodes, "{ops} ops for {nodes} nodes and {edges} edges");
+    let tokens = e.tokens.to_string().len();
+    assert!(tokens < 200 * (nodes + edges), "{tokens} bytes of code for {nodes} nodes");
+}

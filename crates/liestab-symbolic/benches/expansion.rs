@@ -1,0 +1,53 @@
+//! Expansion time of `#[liestab::system]` (parse, validate, differentiate, CSE, emit), by calling
+//! the symbolic core directly, with the operation counts of the emitted code.
+//!
+//! `cargo bench -p liestab-symbolic --bench expansion`
+
+use std::hint::black_box;
+use std::str::FromStr;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use liestab_symbolic::expand_system;
+use proc_macro2::TokenStream;
+
+const CAR: &str = "state = [x, y, theta, phi],
+    fields = {
+        drive: [cos(theta) * cos(phi), sin(theta) * cos(phi), sin(phi), 0],
+        steer: [0, 0, 0, 1],
+    },
+    frame = [drive, steer, [drive, steer], [[drive, steer], drive]]";
+
+const UNDERWATER: &str = "state = [x1, x2, x3, x4, x5, x6],
+    fields = {
+        f1: [cos(x5) * cos(x6), cos(x5) * sin(x6), -sin(x5), 0, 0, 0],
+        f2: [0, 0, 0, 1, 0, 0],
+        f3: [0, 0, 0, sin(x4) * tan(x5), cos(x4), sin(x4) * sec(x5)],
+        f4: [0, 0, 0, cos(x4) * tan(x5), -sin(x4), cos(x4) * sec(x5)],
+    },
+    frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]]";
+
+const STRESS: &str = include_str!("../tests/data/stress.txt");
+
+fn bench(c: &mut Criterion) {
+    for (name, attr) in [("car", CAR), ("underwater_vehicle", UNDERWATER), ("stress_8x3", STRESS)] {
+        let attr = TokenStream::from_str(attr).expect("tokens");
+        let item = TokenStream::from_str("pub struct S;").expect("tokens");
+        let e = expand_system(attr.clone(), item.clone()).expect("expands");
+        println!(
+            "{name}: {} DAG nodes; fields {}; frame {}; fields+frame {}; {} bytes of code",
+            e.system.graph.len(),
+            e.stats.fields,
+            e.stats.frame,
+            e.stats.joint,
+            e.tokens.to_string().len()
+        );
+        c.bench_function(&format!("expand/{name}"), |b| {
+            b.iter(|| {
+                expand_system(black_box(attr.clone()), black_box(item.clone())).map(|e| e.tokens)
+            })
+        });
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
