@@ -3,10 +3,11 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{Const, DimMin, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 use crate::error::{BuildError, ControlError};
 use crate::frequency::{choose, validate, ColumnFrequency, ResonanceRule};
+use crate::linalg::Lu;
 use crate::system::{ControlAffine, FrameColumn};
 
 /// How the state enters the feedback.
@@ -51,10 +52,7 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     max_condition: f64,
 }
 
-impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M>
-where
-    Const<N>: SquareDim,
-{
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
     /// The gain `gamma > 0` of `a(x) = -gamma F(x)^{-1} (x - x*)`.
     pub fn gamma(mut self, gamma: f64) -> Self {
         self.gamma = gamma;
@@ -232,15 +230,7 @@ where
     }
 }
 
-/// The bound under which nalgebra's LU factorisation exists for `N x N` matrices; it holds for
-/// every concrete `N` up to 127.
-pub trait SquareDim: DimMin<Self, Output = Self> {}
-impl<T: DimMin<T, Output = T>> SquareDim for T {}
-
-impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
-where
-    Const<N>: SquareDim,
-{
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
     /// Starts a builder with `gamma = 1`, `eps = 0.1`, target 0 and automatic frequencies.
     pub fn builder(system: S) -> ControllerBuilder<S, N, M> {
         ControllerBuilder {
@@ -306,19 +296,18 @@ where
         x: &SVector<f64, N>,
         frame: &SMatrix<f64, N, N>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
-        let lu = frame.lu();
-        let diag = lu.u().diagonal();
-        let (lo, hi) = diag
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d.abs()), hi.max(d.abs())));
-        let condition = if lo > 0.0 { hi / lo } else { f64::INFINITY };
+        let Some(lu) = Lu::new(frame) else {
+            return Err(ControlError::SingularFrame { t, x: *x, condition: f64::INFINITY });
+        };
+        let condition = lu.pivot_ratio();
         if condition.is_nan() || condition > self.max_condition {
             return Err(ControlError::SingularFrame { t, x: *x, condition });
         }
-        let rhs = (x - self.target) * (-self.gamma);
-        match lu.solve(&rhs) {
-            Some(a) if a.iter().all(|v| v.is_finite()) => Ok(a),
-            _ => Err(ControlError::SingularFrame { t, x: *x, condition }),
+        let a = lu.solve(&((x - self.target) * (-self.gamma)));
+        if a.iter().all(|v| v.is_finite()) {
+            Ok(a)
+        } else {
+            Err(ControlError::SingularFrame { t, x: *x, condition })
         }
     }
 

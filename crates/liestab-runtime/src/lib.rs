@@ -5,11 +5,12 @@ mod control;
 mod error;
 pub mod frequency;
 pub mod integrate;
+mod linalg;
 mod simulate;
 mod system;
 mod trajectory;
 
-pub use control::{Controller, ControllerBuilder, Feedback, SquareDim, DEFAULT_MAX_CONDITION};
+pub use control::{Controller, ControllerBuilder, Feedback, DEFAULT_MAX_CONDITION};
 pub use error::{BuildError, ControlError, SimError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
 pub use simulate::{

@@ -1,8 +1,6 @@
 //! Closed-loop simulation `xdot = g(t, x) + sum_i f_i(x) u_i` under the controller.
 
-use nalgebra::{Const, SVector};
-
-use crate::control::SquareDim;
+use nalgebra::SVector;
 
 use crate::control::{Controller, Feedback};
 use crate::error::{BuildError, ControlError, SimError};
@@ -147,10 +145,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     record_inputs: bool,
 }
 
-impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
-where
-    Const<N>: SquareDim,
-{
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
     /// Configures a run from `x0` over `[0, t_end]`: no drift, continuous feedback, RK4.
     pub fn simulate(
         &self,
@@ -177,7 +172,6 @@ where
     S: ControlAffine<N, M>,
     G: Drift<N>,
     D: Domain<N>,
-    Const<N>: SquareDim,
 {
     /// The drift `g(t, x)`.
     pub fn drift<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
@@ -298,6 +292,11 @@ where
     }
 }
 
+/// RK4 steps per period: as given, or enough to resolve the highest frequency.
+fn rk4_steps(given: Option<usize>, max_kappa: u32) -> usize {
+    given.unwrap_or(RK4_STEPS_PER_OSCILLATION * max_kappa as usize)
+}
+
 /// The state of a run: everything the step loop touches, preallocated.
 struct Runner<'c, S, G, D, const N: usize, const M: usize> {
     sim: Simulation<'c, S, G, D, N, M>,
@@ -312,11 +311,15 @@ where
     S: ControlAffine<N, M>,
     G: Drift<N>,
     D: Domain<N>,
-    Const<N>: SquareDim,
 {
     fn new(sim: Simulation<'c, S, G, D, N, M>) -> Self {
         let c = sim.controller;
-        let record_dt = sim.record_every.unwrap_or(c.eps() / 10.0);
+        let mut record_dt = sim.record_every.unwrap_or(c.eps() / 10.0);
+        if let Integrator::Rk4 { steps_per_period } = sim.integrator {
+            // Fixed steps record at whole multiples of the step.
+            let h = c.eps() / rk4_steps(steps_per_period, c.max_kappa()) as f64;
+            record_dt = ((record_dt / h).round()).max(1.0) * h;
+        }
         let capacity = (sim.t_end / record_dt).ceil() as usize + 2;
         let traj = Trajectory {
             times: Vec::with_capacity(capacity),
@@ -431,7 +434,6 @@ where
                 let h = eps / per as f64;
                 let total = (self.sim.t_end / h).round() as usize;
                 let every = ((self.record_dt / h).round() as usize).max(1);
-                self.record_dt = every as f64 * h;
                 let mut held = SVector::<f64, N>::zeros();
                 for k in 0..total {
                     let tk = k as f64 * h;

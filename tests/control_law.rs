@@ -1,0 +1,330 @@
+//! The controller against the theory: one-period averaging, Theorem 1, Corollary 1, the
+//! frequency rules, the integrators, and the typed errors.
+
+use std::f64::consts::PI;
+
+use liestab::integrate::rk4;
+use liestab::models::{
+    ChainedForm, FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle,
+};
+use liestab::nalgebra::SVector;
+use liestab::{
+    BuildError, ColumnFrequency, ControlAffine, ControlError, Controller, Diagnostic, Feedback,
+    FrequencyError, Integrator, RunError, SimError,
+};
+
+/// `|x(eps) - x0 - eps F(x0) a| / eps` for one period with `a` frozen, no drift.
+fn averaging_error<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
+    c: &Controller<S, N, M>,
+    x0: SVector<f64, N>,
+    a: SVector<f64, N>,
+    steps: usize,
+) -> f64 {
+    let s = c.system().clone();
+    let eps = c.eps();
+    let f = |t: f64, x: &SVector<f64, N>| -> Result<SVector<f64, N>, ()> {
+        Ok(s.fields(x) * c.inputs_from_coefficients(t, &a))
+    };
+    let x1 = rk4(f, 0.0, eps, x0, steps).expect("no error");
+    (x1 - x0 - s.frame(&x0) * a * eps).norm() / eps
+}
+
+#[test]
+fn car_one_period_displacement_converges_at_the_third_order_rate() {
+    let x0 = SVector::from([0.3, -0.2, 0.4, 0.2]);
+    let a = SVector::from([0.0, 0.0, 0.0, 1.0]);
+    let errs: Vec<f64> = [1e-2, 1e-3, 1e-4]
+        .iter()
+        .map(|&eps| {
+            let c = Controller::builder(FrontWheelCar)
+                .eps(eps)
+                .pair_frequencies([7])
+                .triple_frequencies([(1, 4)])
+                .build()
+                .unwrap();
+            averaging_error(&c, x0, a, 4000)
+        })
+        .collect();
+    // About (eps |a|)^(1/3): a factor 10^(-1/3) = 0.46 per decade.
+    for w in errs.windows(2) {
+        let ratio = w[1] / w[0];
+        assert!(ratio > 0.3 && ratio < 0.6, "errors {errs:?}");
+    }
+    assert!(errs[2] < 0.05, "errors {errs:?}");
+}
+
+#[test]
+fn underwater_one_period_displacement_converges_at_the_second_order_rate() {
+    let x0 = SVector::from([0.1, 0.2, -0.1, 0.4, 0.3, -0.5]);
+    let a = SVector::from([0.3, -0.2, 0.1, 0.4, 1.0, -0.5]);
+    let errs: Vec<f64> = [1e-2, 1e-3, 1e-4]
+        .iter()
+        .map(|&eps| {
+            let c = Controller::builder(UnderwaterVehicle).eps(eps).build().unwrap();
+            averaging_error(&c, x0, a, 2000)
+        })
+        .collect();
+    // About eps^(1/2): a factor 0.32 per decade.
+    for w in errs.windows(2) {
+        let ratio = w[1] / w[0];
+        assert!(ratio > 0.2 && ratio < 0.45, "errors {errs:?}");
+    }
+}
+
+#[test]
+fn nilpotent_system_one_period_displacement_is_exact() {
+    let x0 = SVector::from([0.2, -0.1, 0.3, 0.5, -0.4]);
+    // One bracket at a time: with both, the linear growth of x3 under the first-order bracket
+    // meets the oscillation of u3 and leaves an o(eps) term.
+    for a in [SVector::from([0.0, 0.0, 0.0, 0.7, 0.0]), SVector::from([0.0, 0.0, 0.0, 0.0, -1.3])] {
+        for eps in [0.5, 0.1] {
+            let c = Controller::builder(ThreeInputNilpotent).eps(eps).build().unwrap();
+            let err = averaging_error(&c, x0, a, 20000);
+            assert!(err < 1e-9, "eps = {eps}, a = {a}: error / eps = {err:e}");
+        }
+    }
+}
+
+fn car_drift(d: f64) -> impl Fn(f64, &SVector<f64, 4>) -> SVector<f64, 4> {
+    move |t: f64, _x: &SVector<f64, 4>| SVector::from([d * (3.0 * t).sin(), d, 0.0, 0.0])
+}
+
+#[test]
+fn theorem_1_sampled_feedback_is_practically_exponentially_stable() {
+    let c = Controller::builder(FrontWheelCar).gamma(1.0).eps(0.05).build().unwrap();
+    assert!(!c.violates_sampling_condition());
+    let x0 = SVector::from([1.0, -0.8, 0.5, 0.3]);
+    let mut radii = Vec::new();
+    for d in [0.2, 0.05, 0.0125] {
+        let tr =
+            c.simulate(x0, 12.0).drift(car_drift(d)).feedback(Feedback::Sampled).run().unwrap();
+        assert!(tr.diagnostics.is_empty());
+        let lambda = tr.decay_rate().expect("enough points to fit");
+        let rho = tr.practical_radius();
+        // |x(t)| <= |x0| e^{-lambda t} + rho at every recorded time.
+        let e0 = x0.norm();
+        for (t, e) in tr.times.iter().zip(tr.errors()) {
+            assert!(e <= e0 * (-0.5 * lambda * t).exp() + rho + 1e-9, "t = {t}: {e}");
+        }
+        assert!(lambda > 0.3, "lambda = {lambda}");
+        assert!(tr.max_error_after(8.0) <= rho);
+        radii.push(rho);
+    }
+    // The radius shrinks with the drift bound, about as its cube root (the third-order
+    // bracket's oscillations scale as (eps |a|)^(1/3)).
+    for w in radii.windows(2) {
+        assert!(w[1] < 0.8 * w[0], "radius shrinks with the drift bound: {radii:?}");
+    }
+}
+
+#[test]
+fn corollary_1_cubic_drift_goes_to_zero() {
+    let c = Controller::builder(FrontWheelCar).gamma(1.0).eps(0.05).build().unwrap();
+    let x0 = SVector::from([0.5, -0.4, 0.3, 0.2]);
+    let cubic = |t: f64, x: &SVector<f64, 4>| {
+        SVector::from([0.0, x[0].powi(3), x[1].powi(3) * t.sin(), 0.0])
+    };
+    let tr = c.simulate(x0, 15.0).drift(cubic).feedback(Feedback::Sampled).run().unwrap();
+    let lambda = tr.decay_rate().expect("fit");
+    assert!(lambda > 0.2, "lambda = {lambda}");
+    // No plateau: the envelope keeps falling by a factor exp(-lambda dt).
+    let (early, late) = (tr.max_error_after(5.0), tr.max_error_after(10.0));
+    assert!(late < 0.3 * early, "max after 5 s {early}, after 10 s {late}");
+    assert!(tr.final_error() < 1e-2 * x0.norm(), "final error {}", tr.final_error());
+}
+
+#[test]
+fn paper_and_corrected_car_frequencies() {
+    let build = |k, k1, k2| {
+        Controller::builder(FrontWheelCar)
+            .pair_frequencies([k])
+            .triple_frequencies([(k1, k2)])
+            .build()
+    };
+    let e = build(7, 3, 1).unwrap_err();
+    assert!(
+        matches!(
+            &e,
+            BuildError::Frequency(FrequencyError::NotPositive { name: "kappa4", value: -2, .. })
+        ),
+        "{e}"
+    );
+    assert!(e
+        .to_string()
+        .contains("kappa4 = -2 is not positive for column [[drive, steer], drive]"));
+    let e = build(7, 1, 3).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)"
+    );
+    let c = build(7, 1, 4).unwrap();
+    assert_eq!(c.frequencies()[3], ColumnFrequency::Triple(1, 4));
+    // The unchecked path reproduces the paper's values.
+    let paper = Controller::builder(FrontWheelCar)
+        .pair_frequencies([7])
+        .triple_frequencies([(3, 1)])
+        .unchecked_frequencies()
+        .build()
+        .unwrap();
+    assert_eq!(paper.frequencies()[3], ColumnFrequency::Triple(3, 1));
+}
+
+#[test]
+fn automatic_frequencies_are_valid_for_every_model() {
+    fn check<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(s: S) {
+        let c = Controller::builder(s.clone()).build().expect("automatic choice is valid");
+        let f = *c.frequencies();
+        let f: Vec<ColumnFrequency> = f.to_vec();
+        let pairs: Vec<u32> = f
+            .iter()
+            .filter_map(|f| match *f {
+                ColumnFrequency::Pair(k) => Some(k),
+                _ => None,
+            })
+            .collect();
+        let triples: Vec<(u32, u32)> = f
+            .iter()
+            .filter_map(|f| match *f {
+                ColumnFrequency::Triple(a, b) => Some((a, b)),
+                _ => None,
+            })
+            .collect();
+        // Giving the same values explicitly passes the checked path.
+        Controller::builder(s).pair_frequencies(pairs).triple_frequencies(triples).build().unwrap();
+    }
+    check(FrontWheelCar);
+    check(UnderwaterVehicle);
+    check(Unicycle { r: 1.0 });
+    check(ChainedForm);
+    check(ThreeInputNilpotent);
+}
+
+#[test]
+fn invalid_parameters_are_build_errors() {
+    let e = Controller::builder(FrontWheelCar).eps(0.0).build().unwrap_err();
+    assert_eq!(e.to_string(), "invalid parameter eps = 0: it must be positive and finite");
+    let e = Controller::builder(FrontWheelCar).gamma(-1.0).build().unwrap_err();
+    assert_eq!(e, BuildError::InvalidParameter { name: "gamma", value: -1.0 });
+    let e = Controller::builder(FrontWheelCar)
+        .target(SVector::from([0.0, f64::NAN, 0.0, 0.0]))
+        .build()
+        .unwrap_err();
+    assert!(matches!(e, BuildError::NonFiniteTarget { index: 1, .. }));
+    let e = Controller::builder(FrontWheelCar).pair_frequencies([1, 2]).build().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "first-order brackets: the frame has 1 such column(s) but 2 value(s) were given"
+    );
+    let c = Controller::builder(FrontWheelCar).build().unwrap();
+    let e = c.simulate(SVector::zeros(), -1.0).run().unwrap_err();
+    assert!(
+        matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "t_end", .. })),
+        "{e}"
+    );
+}
+
+#[test]
+fn singular_frame_is_a_typed_error_with_time_state_and_condition() {
+    let c = Controller::builder(UnderwaterVehicle).max_condition(1e6).build().unwrap();
+    let x = SVector::from([0.0, 0.0, 0.0, 0.1, PI / 2.0 - 1e-9, 0.0]);
+    match c.coefficients(1.5, &x) {
+        Err(ControlError::SingularFrame { t, x: at, condition }) => {
+            assert_eq!(t, 1.5);
+            assert_eq!(at, x);
+            assert!(condition > 1e6, "{condition}");
+        }
+        other => panic!("expected a singular frame, got {other:?}"),
+    }
+    let e = c.coefficients(0.0, &SVector::from([f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0])).unwrap_err();
+    assert!(matches!(e, ControlError::NonFiniteState { .. }));
+}
+
+#[test]
+fn leaving_the_domain_keeps_the_trajectory_and_the_last_good_state() {
+    // Sampled feedback with the paper's gamma * eps = 1 diverges (see the notes).
+    let c = Controller::builder(UnderwaterVehicle)
+        .gamma(10.0)
+        .eps(0.1)
+        .pair_frequencies([1, 2])
+        .build()
+        .unwrap();
+    let x0 = SVector::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI]);
+    let sim = c
+        .simulate(x0, 10.0)
+        .feedback(Feedback::Sampled)
+        .domain(|x: &SVector<f64, 6>| x[4].abs() < PI / 2.0);
+    assert_eq!(sim.diagnostics(), [Diagnostic::SamplingConditionViolated { gamma_eps: 1.0 }]);
+    let e = sim.run().unwrap_err();
+    let (t, x) = e.sim_error().expect("ran").last_good();
+    assert!(matches!(e.sim_error(), Some(SimError::LeftDomain { .. })), "{e}");
+    assert!(x[4].abs() < PI / 2.0 && t > 0.0 && t < 10.0);
+    let tr = e.trajectory().expect("trajectory so far");
+    assert!(!tr.times.is_empty() && *tr.times.last().unwrap() <= t);
+    assert_eq!(tr.diagnostics.len(), 1);
+}
+
+#[test]
+fn rk4_and_dormand_prince_agree_on_a_closed_loop() {
+    let c = Controller::builder(Unicycle { r: 0.5 }).gamma(1.0).eps(0.1).build().unwrap();
+    let x0 = SVector::from([1.0, -1.0, 0.5]);
+    let drift = |t: f64, _x: &SVector<f64, 3>| SVector::from([0.1 * t.sin(), 0.05, 0.0]);
+    for feedback in [Feedback::Sampled, Feedback::Continuous] {
+        let rk = c
+            .simulate(x0, 3.0)
+            .drift(drift)
+            .feedback(feedback)
+            .integrator(Integrator::Rk4 { steps_per_period: Some(400) })
+            .run()
+            .unwrap();
+        let dp = c
+            .simulate(x0, 3.0)
+            .drift(drift)
+            .feedback(feedback)
+            .integrator(Integrator::dormand_prince(1e-10, 1e-12))
+            .run()
+            .unwrap();
+        assert_eq!(rk.times.len(), dp.times.len());
+        for ((t1, a), (t2, b)) in
+            rk.times.iter().zip(&rk.states).zip(dp.times.iter().zip(&dp.states))
+        {
+            assert!((t1 - t2).abs() < 1e-9);
+            assert!((a - b).norm() < 1e-5, "{feedback:?} at t = {t1}: {}", (a - b).norm());
+        }
+    }
+}
+
+#[test]
+fn rk4_shows_order_four_on_the_sampled_closed_loop() {
+    let c = Controller::builder(Unicycle { r: 0.5 }).gamma(1.0).eps(0.1).build().unwrap();
+    let x0 = SVector::from([1.0, -1.0, 0.5]);
+    let run = |steps| {
+        let tr = c
+            .simulate(x0, 1.0)
+            .feedback(Feedback::Sampled)
+            .integrator(Integrator::Rk4 { steps_per_period: Some(steps) })
+            .run()
+            .unwrap();
+        *tr.states.last().unwrap()
+    };
+    let reference = run(3200);
+    let errs: Vec<f64> = [20, 40, 80].iter().map(|&s| (run(s) - reference).norm()).collect();
+    for w in errs.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((order - 4.0).abs() < 0.3, "observed order {order}: {errs:?}");
+    }
+}
+
+#[test]
+fn recorded_inputs_follow_the_control_law() {
+    let c = Controller::builder(ChainedForm).gamma(2.0).eps(0.2).build().unwrap();
+    let x0 = SVector::from([0.5, 0.1, -0.2, 0.3]);
+    let tr = c.simulate(x0, 1.0).record_inputs(true).record_every(0.05).run().unwrap();
+    assert_eq!(tr.inputs.len(), tr.times.len());
+    for ((t, x), u) in tr.times.iter().zip(&tr.states).zip(&tr.inputs) {
+        assert_eq!(*u, c.inputs(*t, x).unwrap());
+    }
+    let mut csv = Vec::new();
+    tr.write_csv(&mut csv).unwrap();
+    let header = String::from_utf8(csv).unwrap().lines().next().unwrap().to_string();
+    assert_eq!(header, "t,x1,x2,x3,x4,error,u_f1,u_f2");
+}

@@ -1,0 +1,59 @@
+//! The step loop allocates nothing: a counting global allocator sees the same number of
+//! allocations for a run of 10 periods and of 1000 periods (only the preallocated recording
+//! buffers), for both integrators and both feedback modes.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use liestab::models::FrontWheelCar;
+use liestab::nalgebra::SVector;
+use liestab::{Controller, Feedback, Integrator};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn the_step_loop_does_not_allocate() {
+    let c = Controller::builder(FrontWheelCar).gamma(1.0).eps(0.05).build().unwrap();
+    let x0 = SVector::from([1.0, -0.8, 0.5, 0.3]);
+    let drift = |t: f64, _x: &SVector<f64, 4>| SVector::from([0.1 * t.sin(), 0.1, 0.0, 0.0]);
+    for feedback in [Feedback::Continuous, Feedback::Sampled] {
+        for integrator in [Integrator::default(), Integrator::dormand_prince(1e-6, 1e-9)] {
+            let count = |t_end: f64| {
+                let sim = c
+                    .simulate(x0, t_end)
+                    .drift(drift)
+                    .feedback(feedback)
+                    .integrator(integrator)
+                    .record_inputs(true)
+                    .record_every(0.01);
+                let before = ALLOCATIONS.load(Ordering::Relaxed);
+                let tr = sim.run().expect("runs");
+                let after = ALLOCATIONS.load(Ordering::Relaxed);
+                assert!(tr.steps > (t_end / 0.05) as usize, "{} steps", tr.steps);
+                after - before
+            };
+            let (short, long) = (count(0.5), count(50.0));
+            assert_eq!(short, long, "{feedback:?} {integrator:?}: {short} vs {long} allocations");
+            assert!(long <= 4, "{long} allocations");
+        }
+    }
+}
