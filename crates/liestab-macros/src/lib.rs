@@ -1,9 +1,54 @@
-//! The `#[liestab::system]` attribute. Depend on `liestab`, which re-exports it with its
-//! documentation; this crate only hands the tokens to `liestab-symbolic`.
+//! The `#[liestab::system]` attribute. Depend on `liestab`, which re-exports it; this crate
+//! only hands the tokens to `liestab-symbolic`.
 
 use proc_macro::TokenStream;
 
-/// Turns a struct into a control-affine system; see `liestab::system` for the DSL.
+/// Declares a control-affine system `xdot = sum_i f_i(x) u_i` and its frame `F(x)`.
+///
+/// ```text
+/// #[liestab::system(
+///     state = [x, y, theta, phi],
+///     fields = {
+///         drive: [cos(theta) * cos(phi), sin(theta) * cos(phi), sin(phi), 0],
+///         steer: [0, 0, 0, 1],
+///     },
+///     frame = [drive, steer, [drive, steer], [[drive, steer], drive]],
+/// )]
+/// pub struct FrontWheelCar;
+/// ```
+///
+/// # Keys
+/// - `state = [x1, ..., xn]`: the state variables, in order (`x[k]` is the `k`-th).
+/// - `fields = { name: [e1, ..., en], ... }`: the input fields, one per input, in order; each
+///   has exactly `n` entries.
+/// - `frame = [...]`: the `n` columns of `F(x)` in order, each a field name (the paper's S1), a
+///   first-order bracket `[a, b]` (S2) or a second-order bracket `[[a, b], c]` (S3), with
+///   `[f, g] = Dg f - Df g`.
+///
+/// Named `f64` fields of the struct are parameters and may be used by name in expressions.
+///
+/// # Expressions
+/// Rust syntax over: numeric literals; the state variables; parameters; `pi`; binary
+/// `+ - * /`; unary `-`; parentheses; and the functions
+///
+/// | function | meaning |
+/// |---|---|
+/// | `sin cos tan sec csc cot` | trigonometric (`tan`, `sec`, `csc`, `cot` become `sin`/`cos`) |
+/// | `asin acos atan`, `atan2(y, x)` | inverse trigonometric |
+/// | `sinh cosh tanh` | hyperbolic |
+/// | `exp ln sqrt` | exponential, natural logarithm, square root |
+/// | `abs signum` | absolute value (derivative `signum`), sign (`signum(0) = 1` as in Rust) |
+/// | `powi(x, n)` | integer power; `n` an integer literal |
+/// | `powf(x, e)`, `pow(x, e)` | real power (an integer constant `e` becomes `powi`) |
+///
+/// Method syntax is accepted too: `x.sin()`, `x.powi(2)`. `^` is Rust's xor and is rejected.
+///
+/// # What it generates
+/// An implementation of `liestab::ControlAffine<N, M>`: `fields`, `frame` and
+/// `fields_and_frame`, generic over the float type, straight-line and allocation-free, with
+/// every common subexpression computed once; and constants naming the state, the fields and the
+/// columns, describing the frame (`FRAME`) and giving every entry as a formula
+/// (`FRAME_FORMULAS`). Malformed systems are compile errors at the offending tokens.
 #[proc_macro_attribute]
 pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
     liestab_symbolic::expand(attr.into(), item.into()).into()

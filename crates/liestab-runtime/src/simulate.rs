@@ -77,6 +77,9 @@ pub enum Integrator {
     },
 }
 
+/// Recordings per oscillation of the highest frequency, by default.
+pub const RECORDS_PER_OSCILLATION: f64 = 8.0;
+
 /// RK4 steps per oscillation of the highest frequency, by default.
 pub const RK4_STEPS_PER_OSCILLATION: usize = 16;
 
@@ -143,6 +146,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     integrator: Integrator,
     record_every: Option<f64>,
     record_inputs: bool,
+    progress: Option<&'c dyn Fn(f64)>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -163,6 +167,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             integrator: Integrator::default(),
             record_every: None,
             record_inputs: false,
+            progress: None,
         }
     }
 }
@@ -186,6 +191,7 @@ where
             integrator: self.integrator,
             record_every: self.record_every,
             record_inputs: self.record_inputs,
+            progress: self.progress,
         }
     }
 
@@ -202,6 +208,7 @@ where
             integrator: self.integrator,
             record_every: self.record_every,
             record_inputs: self.record_inputs,
+            progress: self.progress,
         }
     }
 
@@ -223,7 +230,8 @@ where
         self
     }
 
-    /// Records every `dt` (by default every period `eps` / 10).
+    /// Records every `dt` (by default [`RECORDS_PER_OSCILLATION`] times per oscillation of the
+    /// highest frequency).
     pub fn record_every(mut self, dt: f64) -> Self {
         self.record_every = Some(dt);
         self
@@ -232,6 +240,12 @@ where
     /// Also records the inputs `u(t)`.
     pub fn record_inputs(mut self, yes: bool) -> Self {
         self.record_inputs = yes;
+        self
+    }
+
+    /// Calls `report(t)` at the start of every period (for a progress indicator).
+    pub fn progress(mut self, report: &'c dyn Fn(f64)) -> Self {
+        self.progress = Some(report);
         self
     }
 
@@ -314,7 +328,8 @@ where
 {
     fn new(sim: Simulation<'c, S, G, D, N, M>) -> Self {
         let c = sim.controller;
-        let mut record_dt = sim.record_every.unwrap_or(c.eps() / 10.0);
+        let mut record_dt =
+            sim.record_every.unwrap_or(c.eps() / (RECORDS_PER_OSCILLATION * c.max_kappa() as f64));
         if let Integrator::Rk4 { steps_per_period } = sim.integrator {
             // Fixed steps record at whole multiples of the step.
             let h = c.eps() / rk4_steps(steps_per_period, c.max_kappa()) as f64;
@@ -437,8 +452,13 @@ where
                 let mut held = SVector::<f64, N>::zeros();
                 for k in 0..total {
                     let tk = k as f64 * h;
-                    if sampled && k % per == 0 {
-                        held = c.coefficients(tk, &x)?;
+                    if k % per == 0 {
+                        if let Some(report) = self.sim.progress {
+                            report(tk);
+                        }
+                        if sampled {
+                            held = c.coefficients(tk, &x)?;
+                        }
                     }
                     let hold = sampled.then_some(&held);
                     if k % every == 0 {
@@ -462,6 +482,9 @@ where
                     DormandPrince::new(Tolerances { rtol, atol, max_step }, max_step / 10.0);
                 for j in 0..periods {
                     let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
+                    if let Some(report) = self.sim.progress {
+                        report(t);
+                    }
                     let held = if sampled { Some(c.coefficients(t, &x)?) } else { None };
                     if sampled {
                         dp.reset_stage();

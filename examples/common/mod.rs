@@ -1,0 +1,275 @@
+//! What the examples share: the command line, the summary table, CSV files and plots.
+
+#![allow(dead_code)]
+
+pub mod scenarios;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use clap::{Parser, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use liestab::{Feedback, Integrator, RunError, Trajectory};
+use plotters::prelude::*;
+use plotters::style::{register_font, FontStyle};
+
+/// Command-line options common to every example.
+#[derive(Parser, Debug, Clone)]
+pub struct Cli {
+    /// Period of the oscillations (default: the paper's value for this example).
+    #[arg(long)]
+    pub eps: Option<f64>,
+    /// Gain gamma (default: the paper's value for this example).
+    #[arg(long)]
+    pub gamma: Option<f64>,
+    /// Simulated time in seconds.
+    #[arg(long)]
+    pub t_end: Option<f64>,
+    /// Feedback mode.
+    #[arg(long, value_enum, default_value_t = Mode::Continuous)]
+    pub feedback: Mode,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = Solver::Rk4)]
+    pub integrator: Solver,
+    /// Output folder for PNG and CSV files (default: target/liestab-examples/NAME).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `--feedback`.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// u = h(t, x(t)), as in the paper's figures.
+    Continuous,
+    /// The theorem's pi_eps-solutions: x sampled at t_j = j eps.
+    Sampled,
+}
+
+impl From<Mode> for Feedback {
+    fn from(m: Mode) -> Feedback {
+        match m {
+            Mode::Continuous => Feedback::Continuous,
+            Mode::Sampled => Feedback::Sampled,
+        }
+    }
+}
+
+/// `--integrator`.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Solver {
+    /// Fixed-step RK4 resolving the highest frequency.
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4), rtol 1e-8.
+    Dp,
+}
+
+impl From<Solver> for Integrator {
+    fn from(s: Solver) -> Integrator {
+        match s {
+            Solver::Rk4 => Integrator::default(),
+            Solver::Dp => Integrator::dormand_prince(1e-8, 1e-10),
+        }
+    }
+}
+
+impl Cli {
+    /// The output folder, created.
+    pub fn out_dir(&self, example: &str) -> PathBuf {
+        let dir = self.out.clone().unwrap_or_else(|| {
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("liestab-examples").join(example)
+        });
+        if let Err(e) = fs::create_dir_all(&dir) {
+            eprintln!("cannot create {}: {e}", dir.display());
+            std::process::exit(1);
+        }
+        dir
+    }
+}
+
+/// One line of the summary table.
+pub struct Row {
+    pub name: String,
+    pub outcome: String,
+    pub final_norm: f64,
+    pub max_last_half: f64,
+    pub rate: Option<f64>,
+    pub steps: usize,
+    pub wall: Duration,
+}
+
+impl Row {
+    /// Summarises a run; an interrupted run reports its error and the part it recorded.
+    pub fn new<const N: usize, const M: usize>(
+        name: &str,
+        run: &Result<Trajectory<N, M>, RunError<N, M>>,
+        wall: Duration,
+    ) -> Row {
+        let (tr, outcome) = match run {
+            Ok(tr) => (Some(tr), "ok".to_string()),
+            Err(e) => (e.trajectory(), format!("stopped: {e}")),
+        };
+        Row {
+            name: name.to_string(),
+            outcome,
+            final_norm: tr.map_or(f64::NAN, |t| t.final_error()),
+            max_last_half: tr.map_or(f64::NAN, |t| t.practical_radius()),
+            rate: tr.and_then(|t| t.decay_rate()),
+            steps: tr.map_or(0, |t| t.steps),
+            wall,
+        }
+    }
+}
+
+/// Prints the rows as a table.
+pub fn print_table(rows: &[Row]) {
+    println!(
+        "{:<38} {:>11} {:>14} {:>11} {:>8} {:>10}",
+        "run", "final |x|", "max |x| t>T/2", "decay rate", "steps", "wall time"
+    );
+    for r in rows {
+        let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.3}"));
+        println!(
+            "{:<38} {:>11.4} {:>14.4} {:>11} {:>8} {:>8.1}ms",
+            r.name,
+            r.final_norm,
+            r.max_last_half,
+            rate,
+            r.steps,
+            r.wall.as_secs_f64() * 1e3
+        );
+        if r.outcome != "ok" {
+            println!("    {}", r.outcome);
+        }
+    }
+}
+
+/// Runs `run` with a progress bar that appears only if it takes longer than a second.
+pub fn with_progress<R>(label: &str, t_end: f64, run: impl FnOnce(&dyn Fn(f64)) -> R) -> (R, Duration) {
+    let bar = ProgressBar::with_draw_target(Some((t_end * 1000.0) as u64), ProgressDrawTarget::hidden());
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>28} [{bar:40}] t = {pos}/{len} ms simulated")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_message(label.to_string());
+    let start = Instant::now();
+    let shown = std::cell::Cell::new(false);
+    let report = |t: f64| {
+        if !shown.get() && start.elapsed() > Duration::from_secs(1) {
+            bar.set_draw_target(ProgressDrawTarget::stderr());
+            shown.set(true);
+        }
+        bar.set_position((t * 1000.0) as u64);
+    };
+    let r = run(&report);
+    let wall = start.elapsed();
+    bar.finish_and_clear();
+    (r, wall)
+}
+
+/// Writes a trajectory as CSV.
+pub fn write_csv<const N: usize, const M: usize>(dir: &Path, file: &str, tr: &Trajectory<N, M>) {
+    let path = dir.join(file);
+    match fs::File::create(&path).map(std::io::BufWriter::new) {
+        Ok(w) => {
+            if let Err(e) = tr.write_csv(w) {
+                eprintln!("cannot write {}: {e}", path.display());
+            }
+        }
+        Err(e) => eprintln!("cannot create {}: {e}", path.display()),
+    }
+}
+
+const COLORS: [RGBColor; 4] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
+
+fn register() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        // An embedded font: no system font library is needed.
+        let _ = register_font("sans-serif", FontStyle::Normal, include_bytes!("../assets/DejaVuSans.ttf"));
+    });
+}
+
+/// Plots every state component and `|x - x*|` against time, one panel each, overlaying the
+/// given runs, like the paper's figures.
+pub fn plot<const N: usize, const M: usize>(
+    path: &Path,
+    title: &str,
+    runs: &[(&str, &Trajectory<N, M>)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    register();
+    let panels = N + 1;
+    let height = 170 * panels as u32 + 60;
+    let root = BitMapBackend::new(path, (900, height)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(50);
+    top.titled(title, ("sans-serif", 22))?;
+    let areas = body.split_evenly((panels, 1));
+    let names: Vec<String> = runs
+        .first()
+        .map(|(_, t)| t.state_names.iter().map(|s| s.to_string()).chain(["|x - x*|".to_string()]).collect())
+        .unwrap_or_default();
+    for (p, area) in areas.iter().enumerate() {
+        let series: Vec<Vec<(f64, f64)>> = runs
+            .iter()
+            .map(|(_, tr)| {
+                tr.times
+                    .iter()
+                    .zip(&tr.states)
+                    .map(|(t, x)| (*t, if p < N { x[p] } else { (x - tr.target).norm() }))
+                    .filter(|(_, v)| v.is_finite())
+                    .collect()
+            })
+            .collect();
+        let t_max = series.iter().flatten().map(|(t, _)| *t).fold(0.0, f64::max).max(1e-9);
+        let (mut lo, mut hi) = series
+            .iter()
+            .flatten()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, v)| (lo.min(*v), hi.max(*v)));
+        if !lo.is_finite() {
+            (lo, hi) = (-1.0, 1.0);
+        }
+        let pad = ((hi - lo) * 0.08).max(1e-6);
+        let mut chart = ChartBuilder::on(area)
+            .margin(6)
+            .margin_right(24)
+            .x_label_area_size(28)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_max, (lo - pad)..(hi + pad))?;
+        chart
+            .configure_mesh()
+            .x_desc(if p + 1 == panels { "t" } else { "" })
+            .y_desc(names.get(p).map(String::as_str).unwrap_or(""))
+            .label_style(("sans-serif", 13))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
+        for (k, s) in series.into_iter().enumerate() {
+            let color = COLORS[k % COLORS.len()];
+            let line = chart.draw_series(LineSeries::new(s, color.stroke_width(2)))?;
+            if runs.len() > 1 {
+                line.label(runs[k].0).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                });
+            }
+        }
+        if runs.len() > 1 && p == 0 {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK.mix(0.3))
+                .label_font(("sans-serif", 13))
+                .draw()?;
+        }
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// Plots and reports where the picture went.
+pub fn save_plot<const N: usize, const M: usize>(dir: &Path, file: &str, title: &str, runs: &[(&str, &Trajectory<N, M>)]) {
+    let path = dir.join(file);
+    match plot(&path, title, runs) {
+        Ok(()) => println!("wrote {}", path.display()),
+        Err(e) => eprintln!("cannot plot {}: {e}", path.display()),
+    }
+}

@@ -1,0 +1,96 @@
+//! The paper's scenarios, shared by the examples and by `tests/examples.rs` (which runs each on
+//! a short horizon and checks what the example claims).
+
+#![allow(dead_code)]
+
+use std::f64::consts::PI;
+
+use liestab::models::{FrontWheelCar, ThreeInputNilpotent, Unicycle, UnderwaterVehicle};
+use liestab::nalgebra::SVector;
+use liestab::{BuildError, ControlAffine, Controller};
+
+/// Initial state of Fig. 1: `(5, 10, 10, 3 pi / 2, pi / 4, -pi)`.
+pub fn underwater_x0() -> SVector<f64, 6> {
+    SVector::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI])
+}
+
+/// The vehicle's domain `|x5| < pi / 2`, where `F(x)` is regular.
+pub fn underwater_domain(x: &SVector<f64, 6>) -> bool {
+    x[4].abs() < PI / 2.0
+}
+
+/// Fig. 1a: bounded drift `g = (0, 2, 5 sin t, 0, 0, 0)`.
+pub fn underwater_drift_1a(t: f64, _x: &SVector<f64, 6>) -> SVector<f64, 6> {
+    SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0])
+}
+
+/// Fig. 1b: drift `g = (0, x1^3, x2^3 sin t, 0, 0, 0)`, vanishing at the origin (Corollary 1).
+pub fn underwater_drift_1b(t: f64, x: &SVector<f64, 6>) -> SVector<f64, 6> {
+    SVector::from([0.0, x[0].powi(3), x[1].powi(3) * t.sin(), 0.0, 0.0, 0.0])
+}
+
+/// The vehicle's controller with the paper's `kappa13 = 1`, `kappa14 = 2`.
+pub fn underwater_controller(gamma: f64, eps: f64) -> Result<Controller<UnderwaterVehicle, 6, 4>, BuildError> {
+    Controller::builder(UnderwaterVehicle).gamma(gamma).eps(eps).pair_frequencies([1, 2]).build()
+}
+
+/// Initial state of Fig. 2: `(5, 3, -pi / 2, pi / 4)`.
+pub fn car_x0() -> SVector<f64, 4> {
+    SVector::from([5.0, 3.0, -PI / 2.0, PI / 4.0])
+}
+
+/// Fig. 2's control errors `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)` as the drift
+/// `g = f1 n1 + f2 n2`.
+pub fn car_drift(t: f64, x: &SVector<f64, 4>) -> SVector<f64, 4> {
+    FrontWheelCar.fields(x) * SVector::<f64, 2>::new(2.0 * (10.0 * PI * t).cos(), (20.0 * PI * t).sin())
+}
+
+/// The paper's car frequencies `k12 = 7`, `k1121 = 3`, `k2121 = 1`, through the unchecked path:
+/// `kappa4 = 1 - 3 < 0` breaks Assumption 3.
+pub fn car_controller_paper(gamma: f64, eps: f64) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+    Controller::builder(FrontWheelCar)
+        .gamma(gamma)
+        .eps(eps)
+        .pair_frequencies([7])
+        .triple_frequencies([(3, 1)])
+        .unchecked_frequencies()
+        .build()
+}
+
+/// Valid car frequencies: `kappa = 7`, `(kappa1, kappa2) = (1, 4)`.
+pub fn car_controller_valid(gamma: f64, eps: f64) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+    Controller::builder(FrontWheelCar)
+        .gamma(gamma)
+        .eps(eps)
+        .pair_frequencies([7])
+        .triple_frequencies([(1, 4)])
+        .build()
+}
+
+/// Why the paper's car frequencies are rejected by the checked path.
+pub fn car_paper_rejection() -> String {
+    match Controller::builder(FrontWheelCar).pair_frequencies([7]).triple_frequencies([(3, 1)]).build() {
+        Err(e) => e.to_string(),
+        Ok(_) => "accepted".into(),
+    }
+}
+
+/// The unicycle of the README.
+pub fn unicycle() -> Unicycle {
+    Unicycle { r: 0.5 }
+}
+
+/// A start for the unicycle: 1 m to the side, heading away.
+pub fn unicycle_x0() -> SVector<f64, 3> {
+    SVector::from([1.0, -1.0, 2.0])
+}
+
+/// Start of the three-input system.
+pub fn three_input_x0() -> SVector<f64, 5> {
+    SVector::from([1.0, -0.5, 0.8, 0.6, -1.0])
+}
+
+/// The three-input system's controller (automatic frequencies).
+pub fn three_input_controller(gamma: f64, eps: f64) -> Result<Controller<ThreeInputNilpotent, 5, 3>, BuildError> {
+    Controller::builder(ThreeInputNilpotent).gamma(gamma).eps(eps).build()
+}

@@ -1,0 +1,72 @@
+//! The paper's Fig. 2: the front-wheel drive car with control errors `n1 = 2 cos(10 pi t)`,
+//! `n2 = sin(20 pi t)`, once with the paper's frequencies (through the unchecked path, since
+//! they break Assumption 3) and once with valid ones, side by side.
+//!
+//! `cargo run --release --example front_wheel_car -- --help`
+
+mod common;
+
+use clap::Parser;
+use common::scenarios::*;
+use common::*;
+use liestab::models::FrontWheelCar;
+use liestab::{ControlAffine, Feedback};
+
+fn main() {
+    let cli = Cli::parse();
+    let out = cli.out_dir("front_wheel_car");
+    let gamma = cli.gamma.unwrap_or(15.0);
+    let eps = cli.eps.unwrap_or(0.5);
+    let t_end = cli.t_end.unwrap_or(10.0);
+    let feedback: Feedback = cli.feedback.into();
+
+    println!("Front-wheel drive car (Grushkovskaya & Zuyev, section 4.2)");
+    println!("{}", FrontWheelCar.describe());
+    println!("The paper's k12 = 7, k1121 = 3, k2121 = 1 are invalid:\n    {}", car_paper_rejection());
+    println!("(kappa4 = kappa2 - kappa1 < 0 leaves a spurious drift in the heading; (1, 3) instead");
+    println!(" would give 2*kappa1 = kappa4, an order-3 resonance; (1, 4) is the smallest clean pair.)");
+    println!(
+        "gamma = {gamma}, eps = {eps} (gamma*eps = {}), {:?} feedback{}\n",
+        gamma * eps,
+        feedback,
+        if feedback == Feedback::Continuous { " (u = h(t, x(t)), as in the paper's figure)" } else { "" }
+    );
+
+    let controllers = [
+        ("paper: kappa = 7; (3, 1), unchecked", car_controller_paper(gamma, eps)),
+        ("valid: kappa = 7; (1, 4)", car_controller_valid(gamma, eps)),
+    ];
+    let mut rows = Vec::new();
+    let mut runs = Vec::new();
+    for (label, controller) in controllers {
+        let controller = match controller {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("{label}: invalid controller: {e}");
+                continue;
+            }
+        };
+        let (run, wall) = with_progress(label, t_end, |p| {
+            controller
+                .simulate(car_x0(), t_end)
+                .drift(car_drift)
+                .feedback(feedback)
+                .integrator(cli.integrator.into())
+                .progress(p)
+                .run()
+        });
+        rows.push(Row::new(label, &run, wall));
+        runs.push((label, run));
+    }
+    print_table(&rows);
+    println!();
+    let trajectories: Vec<(&str, &liestab::Trajectory<4, 2>)> = runs
+        .iter()
+        .filter_map(|(l, r)| r.as_ref().ok().or_else(|| r.as_ref().err().and_then(|e| e.trajectory())).map(|t| (*l, t)))
+        .collect();
+    for ((_, tr), file) in trajectories.iter().zip(["fig2_paper.csv", "fig2_valid.csv"]) {
+        write_csv(&out, file, tr);
+    }
+    save_plot(&out, "fig2.png", "Fig. 2: front-wheel drive car, paper's vs valid frequencies", &trajectories);
+    println!("CSV and PNG files are in {}", out.display());
+}

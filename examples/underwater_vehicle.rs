@@ -1,0 +1,100 @@
+//! The paper's Fig. 1: the underwater vehicle under a bounded drift (1a) and a drift that
+//! vanishes at the origin (1b), with continuous feedback as in the figures, and a sampled run
+//! whose `eps` satisfies the theorem's `eps < 1 / gamma`.
+//!
+//! `cargo run --release --example underwater_vehicle -- --help`
+
+mod common;
+
+use clap::Parser;
+use common::scenarios::*;
+use common::*;
+use liestab::{ControlAffine, Feedback};
+use liestab::models::UnderwaterVehicle;
+
+fn main() {
+    let cli = Cli::parse();
+    let out = cli.out_dir("underwater_vehicle");
+    let gamma = cli.gamma.unwrap_or(10.0);
+    let eps = cli.eps.unwrap_or(0.1);
+    let t_end = cli.t_end.unwrap_or(10.0);
+    let feedback: Feedback = cli.feedback.into();
+
+    println!("Underwater vehicle (Grushkovskaya & Zuyev, section 4.1)");
+    println!("{}", UnderwaterVehicle.describe());
+    let controller = match underwater_controller(gamma, eps) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("invalid controller: {e}");
+            std::process::exit(2);
+        }
+    };
+    println!(
+        "gamma = {gamma}, eps = {eps} (gamma*eps = {}), kappa13 = 1, kappa14 = 2, {:?} feedback{}",
+        gamma * eps,
+        feedback,
+        if feedback == Feedback::Continuous { " (u = h(t, x(t)), as in the paper's figures)" } else { "" }
+    );
+
+    let mut rows = Vec::new();
+    let (fig_a, wall) = with_progress("Fig. 1a", t_end, |p| {
+        controller
+            .simulate(underwater_x0(), t_end)
+            .drift(underwater_drift_1a)
+            .domain(underwater_domain)
+            .feedback(feedback)
+            .integrator(cli.integrator.into())
+            .progress(p)
+            .run()
+    });
+    rows.push(Row::new("Fig. 1a: g = (0, 2, 5 sin t, 0, 0, 0)", &fig_a, wall));
+    let (fig_b, wall) = with_progress("Fig. 1b", t_end, |p| {
+        controller
+            .simulate(underwater_x0(), t_end)
+            .drift(underwater_drift_1b)
+            .domain(underwater_domain)
+            .feedback(feedback)
+            .integrator(cli.integrator.into())
+            .progress(p)
+            .run()
+    });
+    rows.push(Row::new("Fig. 1b: g = (0, x1^3, x2^3 sin t, ...)", &fig_b, wall));
+
+    // The theorem's setting: sampled feedback with eps < 1/gamma (here gamma*eps = 0.2).
+    let eps_sampled = 0.2 / gamma;
+    let sampled = underwater_controller(gamma, eps_sampled).map(|c| {
+        with_progress("sampled 1a", t_end, |p| {
+            c.simulate(underwater_x0(), t_end)
+                .drift(underwater_drift_1a)
+                .domain(underwater_domain)
+                .feedback(Feedback::Sampled)
+                .integrator(cli.integrator.into())
+                .progress(p)
+                .run()
+        })
+    });
+    if let Ok((run, wall)) = &sampled {
+        rows.push(Row::new(&format!("1a sampled, eps = {eps_sampled}"), run, *wall));
+    }
+    println!();
+    print_table(&rows);
+    println!();
+
+    for (run, name, title) in [
+        (&fig_a, "fig1a", "Fig. 1a: underwater vehicle, drift g = (0, 2, 5 sin t, 0, 0, 0)"),
+        (&fig_b, "fig1b", "Fig. 1b: underwater vehicle, drift g = (0, x1^3, x2^3 sin t, 0, 0, 0)"),
+    ] {
+        if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory())) {
+            write_csv(&out, &format!("{name}.csv"), tr);
+            save_plot(&out, &format!("{name}.png"), title, &[("", tr)]);
+        }
+    }
+    if let Ok((run, _)) = &sampled {
+        if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory())) {
+            write_csv(&out, "fig1a_sampled.csv", tr);
+            let title = format!("Fig. 1a with sampled feedback, eps = {eps_sampled} < 1/gamma");
+            save_plot(&out, "fig1a_sampled.png", &title, &[("", tr)]);
+        }
+    }
+    println!("CSV and PNG files are in {}", out.display());
+}
