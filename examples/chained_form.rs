@@ -55,10 +55,11 @@ fn main() {
         Row::new("drift (0, 0, 0.2 cos t, 0, 0.1)", &drifting, wall_drift),
     ]);
     println!();
-    let runs: Vec<(&str, &liestab::Trajectory<5, 3>)> = [("no drift", &free), ("with drift", &drifting)]
-        .into_iter()
-        .filter_map(|(l, r)| r.as_ref().ok().map(|t| (l, t)))
-        .collect();
+    let runs: Vec<(&str, &liestab::Trajectory<5, 3>)> =
+        [("no drift", &free), ("with drift", &drifting)]
+            .into_iter()
+            .filter_map(|(l, r)| r.as_ref().ok().map(|t| (l, t)))
+            .collect();
     for ((_, tr), file) in runs.iter().zip(["no_drift.csv", "drift.csv"]) {
         write_csv(&out, file, tr);
     }

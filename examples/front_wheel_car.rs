@@ -22,14 +22,25 @@ fn main() {
 
     println!("Front-wheel drive car (Grushkovskaya & Zuyev, section 4.2)");
     println!("{}", FrontWheelCar.describe());
-    println!("The paper's k12 = 7, k1121 = 3, k2121 = 1 are invalid:\n    {}", car_paper_rejection());
-    println!("(kappa4 = kappa2 - kappa1 < 0 leaves a spurious drift in the heading; (1, 3) instead");
-    println!(" would give 2*kappa1 = kappa4, an order-3 resonance; (1, 4) is the smallest clean pair.)");
+    println!(
+        "The paper's k12 = 7, k1121 = 3, k2121 = 1 are invalid:\n    {}",
+        car_paper_rejection()
+    );
+    println!(
+        "(kappa4 = kappa2 - kappa1 < 0 leaves a spurious drift in the heading; (1, 3) instead"
+    );
+    println!(
+        " would give 2*kappa1 = kappa4, an order-3 resonance; (1, 4) is the smallest clean pair.)"
+    );
     println!(
         "gamma = {gamma}, eps = {eps} (gamma*eps = {}), {:?} feedback{}\n",
         gamma * eps,
         feedback,
-        if feedback == Feedback::Continuous { " (u = h(t, x(t)), as in the paper's figure)" } else { "" }
+        if feedback == Feedback::Continuous {
+            " (u = h(t, x(t)), as in the paper's figure)"
+        } else {
+            ""
+        }
     );
 
     let controllers = [
@@ -62,11 +73,21 @@ fn main() {
     println!();
     let trajectories: Vec<(&str, &liestab::Trajectory<4, 2>)> = runs
         .iter()
-        .filter_map(|(l, r)| r.as_ref().ok().or_else(|| r.as_ref().err().and_then(|e| e.trajectory())).map(|t| (*l, t)))
+        .filter_map(|(l, r)| {
+            r.as_ref()
+                .ok()
+                .or_else(|| r.as_ref().err().and_then(|e| e.trajectory()))
+                .map(|t| (*l, t))
+        })
         .collect();
     for ((_, tr), file) in trajectories.iter().zip(["fig2_paper.csv", "fig2_valid.csv"]) {
         write_csv(&out, file, tr);
     }
-    save_plot(&out, "fig2.png", "Fig. 2: front-wheel drive car, paper's vs valid frequencies", &trajectories);
+    save_plot(
+        &out,
+        "fig2.png",
+        "Fig. 2: front-wheel drive car, paper's vs valid frequencies",
+        &trajectories,
+    );
     println!("CSV and PNG files are in {}", out.display());
 }

@@ -9,8 +9,8 @@ mod common;
 use clap::Parser;
 use common::scenarios::*;
 use common::*;
-use liestab::{ControlAffine, Feedback};
 use liestab::models::UnderwaterVehicle;
+use liestab::{ControlAffine, Feedback};
 
 fn main() {
     let cli = Cli::parse();
@@ -33,7 +33,11 @@ fn main() {
         "gamma = {gamma}, eps = {eps} (gamma*eps = {}), kappa13 = 1, kappa14 = 2, {:?} feedback{}",
         gamma * eps,
         feedback,
-        if feedback == Feedback::Continuous { " (u = h(t, x(t)), as in the paper's figures)" } else { "" }
+        if feedback == Feedback::Continuous {
+            " (u = h(t, x(t)), as in the paper's figures)"
+        } else {
+            ""
+        }
     );
 
     let mut rows = Vec::new();
@@ -84,13 +88,17 @@ fn main() {
         (&fig_a, "fig1a", "Fig. 1a: underwater vehicle, drift g = (0, 2, 5 sin t, 0, 0, 0)"),
         (&fig_b, "fig1b", "Fig. 1b: underwater vehicle, drift g = (0, x1^3, x2^3 sin t, 0, 0, 0)"),
     ] {
-        if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory())) {
+        if let Some(tr) =
+            run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
+        {
             write_csv(&out, &format!("{name}.csv"), tr);
             save_plot(&out, &format!("{name}.png"), title, &[("", tr)]);
         }
     }
     if let Ok((run, _)) = &sampled {
-        if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory())) {
+        if let Some(tr) =
+            run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
+        {
             write_csv(&out, "fig1a_sampled.csv", tr);
             let title = format!("Fig. 1a with sampled feedback, eps = {eps_sampled} < 1/gamma");
             save_plot(&out, "fig1a_sampled.png", &title, &[("", tr)]);

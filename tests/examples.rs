@@ -70,7 +70,13 @@ fn car_paper_frequencies_are_rejected_and_both_runs_stay_bounded() {
 #[test]
 fn car_sampling_at_the_papers_gamma_eps_diverges() {
     let c = car_controller_valid(15.0, 0.5).unwrap();
-    match c.simulate(car_x0(), 5.0).drift(car_drift).feedback(Feedback::Sampled).norm_bound(1e3).run() {
+    match c
+        .simulate(car_x0(), 5.0)
+        .drift(car_drift)
+        .feedback(Feedback::Sampled)
+        .norm_bound(1e3)
+        .run()
+    {
         Ok(tr) => panic!("expected divergence, final |x| = {}", tr.final_error()),
         Err(e) => assert!(matches!(e.sim_error(), Some(SimError::NormBound { .. })), "{e}"),
     }

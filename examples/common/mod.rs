@@ -77,7 +77,10 @@ impl Cli {
     /// The output folder, created.
     pub fn out_dir(&self, example: &str) -> PathBuf {
         let dir = self.out.clone().unwrap_or_else(|| {
-            Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("liestab-examples").join(example)
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("target")
+                .join("liestab-examples")
+                .join(example)
         });
         if let Err(e) = fs::create_dir_all(&dir) {
             eprintln!("cannot create {}: {e}", dir.display());
@@ -145,8 +148,13 @@ pub fn print_table(rows: &[Row]) {
 }
 
 /// Runs `run` with a progress bar that appears only if it takes longer than a second.
-pub fn with_progress<R>(label: &str, t_end: f64, run: impl FnOnce(&dyn Fn(f64)) -> R) -> (R, Duration) {
-    let bar = ProgressBar::with_draw_target(Some((t_end * 1000.0) as u64), ProgressDrawTarget::hidden());
+pub fn with_progress<R>(
+    label: &str,
+    t_end: f64,
+    run: impl FnOnce(&dyn Fn(f64)) -> R,
+) -> (R, Duration) {
+    let bar =
+        ProgressBar::with_draw_target(Some((t_end * 1000.0) as u64), ProgressDrawTarget::hidden());
     bar.set_style(
         ProgressStyle::with_template("{msg:>28} [{bar:40}] t = {pos}/{len} ms simulated")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -180,13 +188,18 @@ pub fn write_csv<const N: usize, const M: usize>(dir: &Path, file: &str, tr: &Tr
     }
 }
 
-const COLORS: [RGBColor; 4] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
+const COLORS: [RGBColor; 4] =
+    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
 
 fn register() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // An embedded font: no system font library is needed.
-        let _ = register_font("sans-serif", FontStyle::Normal, include_bytes!("../assets/DejaVuSans.ttf"));
+        let _ = register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../assets/DejaVuSans.ttf"),
+        );
     });
 }
 
@@ -207,7 +220,9 @@ pub fn plot<const N: usize, const M: usize>(
     let areas = body.split_evenly((panels, 1));
     let names: Vec<String> = runs
         .first()
-        .map(|(_, t)| t.state_names.iter().map(|s| s.to_string()).chain(["|x - x*|".to_string()]).collect())
+        .map(|(_, t)| {
+            t.state_names.iter().map(|s| s.to_string()).chain(["|x - x*|".to_string()]).collect()
+        })
         .unwrap_or_default();
     for (p, area) in areas.iter().enumerate() {
         let series: Vec<Vec<(f64, f64)>> = runs
@@ -266,7 +281,12 @@ pub fn plot<const N: usize, const M: usize>(
 }
 
 /// Plots and reports where the picture went.
-pub fn save_plot<const N: usize, const M: usize>(dir: &Path, file: &str, title: &str, runs: &[(&str, &Trajectory<N, M>)]) {
+pub fn save_plot<const N: usize, const M: usize>(
+    dir: &Path,
+    file: &str,
+    title: &str,
+    runs: &[(&str, &Trajectory<N, M>)],
+) {
     let path = dir.join(file);
     match plot(&path, title, runs) {
         Ok(()) => println!("wrote {}", path.display()),

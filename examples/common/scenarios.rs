@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use liestab::models::{FrontWheelCar, ThreeInputNilpotent, Unicycle, UnderwaterVehicle};
+use liestab::models::{FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle};
 use liestab::nalgebra::SVector;
 use liestab::{BuildError, ControlAffine, Controller};
 
@@ -30,7 +30,10 @@ pub fn underwater_drift_1b(t: f64, x: &SVector<f64, 6>) -> SVector<f64, 6> {
 }
 
 /// The vehicle's controller with the paper's `kappa13 = 1`, `kappa14 = 2`.
-pub fn underwater_controller(gamma: f64, eps: f64) -> Result<Controller<UnderwaterVehicle, 6, 4>, BuildError> {
+pub fn underwater_controller(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<UnderwaterVehicle, 6, 4>, BuildError> {
     Controller::builder(UnderwaterVehicle).gamma(gamma).eps(eps).pair_frequencies([1, 2]).build()
 }
 
@@ -42,12 +45,16 @@ pub fn car_x0() -> SVector<f64, 4> {
 /// Fig. 2's control errors `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)` as the drift
 /// `g = f1 n1 + f2 n2`.
 pub fn car_drift(t: f64, x: &SVector<f64, 4>) -> SVector<f64, 4> {
-    FrontWheelCar.fields(x) * SVector::<f64, 2>::new(2.0 * (10.0 * PI * t).cos(), (20.0 * PI * t).sin())
+    FrontWheelCar.fields(x)
+        * SVector::<f64, 2>::new(2.0 * (10.0 * PI * t).cos(), (20.0 * PI * t).sin())
 }
 
 /// The paper's car frequencies `k12 = 7`, `k1121 = 3`, `k2121 = 1`, through the unchecked path:
 /// `kappa4 = 1 - 3 < 0` breaks Assumption 3.
-pub fn car_controller_paper(gamma: f64, eps: f64) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+pub fn car_controller_paper(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
     Controller::builder(FrontWheelCar)
         .gamma(gamma)
         .eps(eps)
@@ -58,7 +65,10 @@ pub fn car_controller_paper(gamma: f64, eps: f64) -> Result<Controller<FrontWhee
 }
 
 /// Valid car frequencies: `kappa = 7`, `(kappa1, kappa2) = (1, 4)`.
-pub fn car_controller_valid(gamma: f64, eps: f64) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+pub fn car_controller_valid(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
     Controller::builder(FrontWheelCar)
         .gamma(gamma)
         .eps(eps)
@@ -69,7 +79,11 @@ pub fn car_controller_valid(gamma: f64, eps: f64) -> Result<Controller<FrontWhee
 
 /// Why the paper's car frequencies are rejected by the checked path.
 pub fn car_paper_rejection() -> String {
-    match Controller::builder(FrontWheelCar).pair_frequencies([7]).triple_frequencies([(3, 1)]).build() {
+    match Controller::builder(FrontWheelCar)
+        .pair_frequencies([7])
+        .triple_frequencies([(3, 1)])
+        .build()
+    {
         Err(e) => e.to_string(),
         Ok(_) => "accepted".into(),
     }
@@ -91,6 +105,9 @@ pub fn three_input_x0() -> SVector<f64, 5> {
 }
 
 /// The three-input system's controller (automatic frequencies).
-pub fn three_input_controller(gamma: f64, eps: f64) -> Result<Controller<ThreeInputNilpotent, 5, 3>, BuildError> {
+pub fn three_input_controller(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<ThreeInputNilpotent, 5, 3>, BuildError> {
     Controller::builder(ThreeInputNilpotent).gamma(gamma).eps(eps).build()
 }

@@ -51,7 +51,7 @@ fn distance(a: &str, b: &str) -> usize {
 
 /// The candidate closest to `name`, if it is close enough to be a plausible typo.
 pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    let limit = (name.chars().count() / 3).max(1);
+    let limit = ((name.chars().count() + 2) / 3).max(1);
     candidates
         .into_iter()
         .map(|c| (distance(&name.to_lowercase(), &c.to_lowercase()), c))
@@ -60,10 +60,10 @@ pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .map(|(_, c)| c)
 }
 
-/// `"; did you mean `x`?"` or nothing.
+/// `" (did you mean `x`?)"` or nothing.
 pub fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
     match suggest(name, candidates) {
-        Some(s) => format!("; did you mean `{s}`?"),
+        Some(s) => format!(" (did you mean `{s}`?)"),
         None => String::new(),
     }
 }

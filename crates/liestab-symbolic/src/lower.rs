@@ -33,6 +33,20 @@ pub const FUNCTIONS: &[(&str, usize)] = &[
     ("pow", 2),
 ];
 
+/// Names from other languages and their DSL spelling, for hints.
+const ALIASES: &[(&str, &str)] = &[
+    ("log", "ln"),
+    ("arcsin", "asin"),
+    ("arccos", "acos"),
+    ("arctan", "atan"),
+    ("tg", "tan"),
+    ("ctg", "cot"),
+    ("sign", "signum"),
+    ("sgn", "signum"),
+    ("fabs", "abs"),
+    ("power", "powf"),
+];
+
 /// Names that expressions may refer to.
 pub struct Scope<'a> {
     /// State variables, by index.
@@ -49,8 +63,8 @@ pub fn lower(g: &mut Graph, e: &Expr, scope: &Scope<'_>, errors: &mut Errors) ->
     if has_nonfinite(g, id) {
         errors.push(
             e.span(),
-            "this constant expression is not a finite number (a division by zero, or a \
-             function outside its domain such as `ln(0)` or `sqrt(-1)`)",
+            "this evaluates to a non-finite constant: a division by zero, or a function outside \
+             its domain such as `ln(0)` or `sqrt(-1)`",
         );
         return None;
     }
@@ -212,8 +226,8 @@ fn resolve(
     errors.push(
         span,
         format!(
-            "unknown name `{name}`{hint} (names are the state variables, the struct's `f64` \
-             fields and `pi`)"
+            "unknown name `{name}`{hint}; names are the state variables, the struct's `f64` \
+             fields and `pi`"
         ),
     );
     None
@@ -230,11 +244,15 @@ fn call(
 ) -> Option<Id> {
     let Some(&(_, arity)) = FUNCTIONS.iter().find(|(f, _)| *f == name) else {
         let list: Vec<&str> = FUNCTIONS.iter().map(|(f, _)| *f).collect();
+        let alias = ALIASES
+            .iter()
+            .find(|(a, _)| *a == name)
+            .map(|(_, f)| format!(" (did you mean `{f}`?)"));
         errors.push(
             name_span,
             format!(
                 "unknown function `{name}`{}; the supported functions are {}",
-                did_you_mean(name, list.iter().copied()),
+                alias.unwrap_or_else(|| did_you_mean(name, list.iter().copied())),
                 list.join(", ")
             ),
         );
@@ -247,7 +265,11 @@ fn call(
         let plural = if arity == 1 { "" } else { "s" };
         errors.push(
             span,
-            format!("`{name}` takes {arity} argument{plural} but {} were given", args.len()),
+            format!(
+                "`{name}` takes {arity} argument{plural} but {} {} given",
+                args.len(),
+                if args.len() == 1 { "was" } else { "were" }
+            ),
         );
         return None;
     }

@@ -73,26 +73,27 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
                 "state" => {
                     let content;
                     bracketed!(content in input);
-                    let names = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
-                    attr.state = Some((key, names.into_iter().collect()));
+                    let names = separated(&content, "state variables", |c| {
+                        c.parse::<Ident>().map_err(|e| {
+                            syn::Error::new(
+                                e.span(),
+                                "a state variable is a plain name such as `theta`",
+                            )
+                        })
+                    })?;
+                    attr.state = Some((key, names));
                 }
                 "fields" => {
                     let content;
                     braced!(content in input);
-                    let defs = Punctuated::<FieldDef, Token![,]>::parse_terminated_with(
-                        &content,
-                        parse_field,
-                    )?;
-                    attr.fields = Some((key, defs.into_iter().collect()));
+                    let defs = separated(&content, "fields", parse_field)?;
+                    attr.fields = Some((key, defs));
                 }
                 "frame" => {
                     let content;
                     let list = bracketed!(content in input);
-                    let items = Punctuated::<FrameItem, Token![,]>::parse_terminated_with(
-                        &content,
-                        parse_frame_item,
-                    )?;
-                    attr.frame = Some((key, items.into_iter().collect(), list.span.join()));
+                    let items = separated(&content, "columns", parse_frame_item)?;
+                    attr.frame = Some((key, items, list.span.join()));
                 }
                 other => {
                     errors.push(
@@ -119,8 +120,30 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
     parser.parse2(tokens)
 }
 
+/// Items separated by commas (a trailing comma allowed), with a message naming what is listed.
+fn separated<T>(
+    input: ParseStream,
+    what: &str,
+    mut item: impl FnMut(ParseStream) -> syn::Result<T>,
+) -> syn::Result<Vec<T>> {
+    let mut out = Vec::new();
+    while !input.is_empty() {
+        out.push(item(input)?);
+        if input.is_empty() {
+            break;
+        }
+        if !input.peek(Token![,]) {
+            return Err(input.error(format!("expected `,` between {what}")));
+        }
+        input.parse::<Token![,]>()?;
+    }
+    Ok(out)
+}
+
 fn parse_field(input: ParseStream) -> syn::Result<FieldDef> {
-    let name: Ident = input.parse()?;
+    let name: Ident = input.parse().map_err(|e| {
+        syn::Error::new(e.span(), "expected a field such as `drive: [cos(theta), sin(theta), 0]`")
+    })?;
     input.parse::<Token![:]>()?;
     let content;
     let list = bracketed!(content in input);

@@ -172,34 +172,44 @@ impl System {
             kinds.push(column_kind(item, &field_names, &mut errors));
         }
         check_duplicates(&kinds, &field_names, &mut errors);
-        errors.finish()?;
-        // Every `None` above recorded an error, so both are complete here.
-        let (Some(fields), Some(kinds)) = (
-            fields.into_iter().collect::<Option<Vec<Vec<Id>>>>(),
-            kinds.into_iter().collect::<Option<Vec<(ColumnKind, Span)>>>(),
-        ) else {
-            return Err(syn::Error::new(call_site, "liestab could not read this system"));
-        };
 
-        // Columns.
+        // Columns, for every column that parsed, so that a vanishing bracket is reported
+        // together with unrelated mistakes.
+        let fields: Option<Vec<Vec<Id>>> = fields.into_iter().collect();
         let mut memo: HashMap<(usize, usize), Vec<Id>> = HashMap::new();
-        let mut columns = Vec::with_capacity(n);
-        for &(kind, span) in &kinds {
+        let mut columns: Vec<Option<Column>> = Vec::with_capacity(kinds.len());
+        for kind in &kinds {
+            let (Some(fields), Some((kind, span))) = (&fields, *kind) else {
+                columns.push(None);
+                continue;
+            };
             let entries = match kind {
                 ColumnKind::Field(i) => fields[i].clone(),
-                ColumnKind::Bracket(a, b) => first_order(&mut graph, &fields, &mut memo, a, b),
+                ColumnKind::Bracket(a, b) => first_order(&mut graph, fields, &mut memo, a, b),
                 ColumnKind::Bracket2(a, b, c) => {
-                    let ab = first_order(&mut graph, &fields, &mut memo, a, b);
+                    let ab = first_order(&mut graph, fields, &mut memo, a, b);
                     lie_bracket(&mut graph, &ab, &fields[c])
                 }
             };
             let name = column_name(kind, &field_names);
-            if !matches!(kind, ColumnKind::Field(_)) && entries.iter().all(|&e| graph.is_zero(e)) {
-                errors.push(span, format!("the bracket `{name}` is identically zero, so it cannot be a column of the frame"));
+            let self_bracket =
+                matches!(kind, ColumnKind::Bracket(a, b) | ColumnKind::Bracket2(a, b, _) if a == b);
+            let is_bracket = !matches!(kind, ColumnKind::Field(_));
+            if is_bracket && !self_bracket && entries.iter().all(|&e| graph.is_zero(e)) {
+                errors.push(
+                    span,
+                    format!("the bracket `{name}` is identically zero, so it cannot be a column of the frame"),
+                );
             }
-            columns.push(Column { kind, name, entries });
+            columns.push(Some(Column { kind, name, entries }));
         }
         errors.finish()?;
+        // Every `None` above recorded an error, so the lists are complete here.
+        let (Some(fields), Some(columns)) =
+            (fields, columns.into_iter().collect::<Option<Vec<Column>>>())
+        else {
+            return Err(syn::Error::new(call_site, "liestab could not read this system"));
+        };
         let system = System {
             graph,
             state: state_names,
@@ -358,11 +368,15 @@ fn column_kind(
                     None
                 }
             },
-            (Field(a), Bracket(..)) => {
+            (Field(a), Bracket(_, b, c)) => {
+                let inner = match (&**b, &**c) {
+                    (Field(b), Field(c)) => format!("[{b}, {c}]"),
+                    _ => "[b, c]".to_string(),
+                };
                 errors.push(
                     *span,
                     format!(
-                        "write second-order brackets as `[[a, b], c]`, with the inner bracket first; `[{a}, [b, c]]` equals `-[[b, c], {a}]`"
+                        "write second-order brackets with the inner bracket first, as `[[a, b], c]`: `[{a}, {inner}]` equals `-[{inner}, {a}]`"
                     ),
                 );
                 None

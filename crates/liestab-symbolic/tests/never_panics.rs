@@ -1,0 +1,111 @@
+//! The core's parse, validate and expand steps return a `Result` for every input: random token
+//! streams and random mutations of valid systems give `Ok` or an `Err` with a span, never a
+//! panic.
+
+use std::str::FromStr;
+
+use liestab_symbolic::expand_system;
+use proc_macro2::TokenStream;
+use proptest::prelude::*;
+
+const CAR: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta) * cos(phi), \
+    sin(theta) * cos(phi), sin(phi), 0], steer: [0, 0, 0, 1] }, frame = [drive, steer, \
+    [drive, steer], [[drive, steer], drive]]";
+
+const UNICYCLE_ITEM: &str = "pub struct Unicycle { pub r: f64, k: u8 }";
+
+/// Tokens that the DSL uses, and some that it does not.
+const ALPHABET: &[&str] = &[
+    "state", "fields", "frame", "=", ",", ":", "[", "]", "{", "}", "(", ")", "x", "y", "theta",
+    "phi", "r", "k", "pi", "drive", "steer", "sin", "cos", "tan", "sec", "powi", "powf", "pow",
+    "atan2", "sqrt", "ln", "exp", "abs", "+", "-", "*", "/", "^", "%", "0", "1", "2", "-1", "1.5",
+    "1e400", "0.0", "\"s\"", "'c'", ".", ";", "::", "r#type", "if", "fn", "#", "!", "&", "1_000",
+    "2f64", "3u8", "x.sin()", "1/0", "ln(0)",
+];
+
+fn check(attr: &str, item: &str) -> Result<(), TestCaseError> {
+    let (Ok(attr), Ok(item)) = (TokenStream::from_str(attr), TokenStream::from_str(item)) else {
+        return Ok(()); // not even tokens: the compiler would reject it before the macro runs
+    };
+    match expand_system(attr, item) {
+        Ok(e) => {
+            prop_assert!(!e.tokens.is_empty());
+        }
+        Err(e) => {
+            let _ = e.span();
+            prop_assert!(!e.to_compile_error().is_empty());
+            prop_assert!(!e.to_string().is_empty());
+        }
+    }
+    Ok(())
+}
+
+/// Balances brackets so that most random sequences lex.
+fn balance(tokens: &[&str]) -> String {
+    let mut out = String::new();
+    let mut open = Vec::new();
+    for t in tokens {
+        match *t {
+            "[" | "{" | "(" => open.push(match *t {
+                "[" => "]",
+                "{" => "}",
+                _ => ")",
+            }),
+            "]" | "}" | ")" => {
+                if open.last() == Some(t) {
+                    open.pop();
+                } else {
+                    continue;
+                }
+            }
+            _ => {}
+        }
+        out.push_str(t);
+        out.push(' ');
+    }
+    while let Some(c) = open.pop() {
+        out.push_str(c);
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn random_token_streams_never_panic(ids in prop::collection::vec(0..ALPHABET.len(), 0..60)) {
+        let tokens: Vec<&str> = ids.iter().map(|&i| ALPHABET[i]).collect();
+        check(&balance(&tokens), UNICYCLE_ITEM)?;
+    }
+
+    #[test]
+    fn mutated_systems_never_panic(
+        edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6)
+    ) {
+        let mut tokens: Vec<String> = TokenStream::from_str(CAR)
+            .unwrap()
+            .to_string()
+            .split_whitespace()
+            .map(String::from)
+            .collect();
+        for (pos, sym, op) in edits {
+            let pos = pos % (tokens.len() + 1);
+            match op {
+                0 if pos < tokens.len() => { tokens.remove(pos); }
+                1 => tokens.insert(pos, ALPHABET[sym].to_string()),
+                _ if pos < tokens.len() => tokens[pos] = ALPHABET[sym].to_string(),
+                _ => {}
+            }
+        }
+        let refs: Vec<&str> = tokens.iter().map(String::as_str).collect();
+        check(&balance(&refs), UNICYCLE_ITEM)?;
+        check(&refs.join(" "), "struct S;")?;
+    }
+
+    #[test]
+    fn random_items_never_panic(ids in prop::collection::vec(0..ALPHABET.len(), 0..20)) {
+        let tokens: Vec<&str> = ids.iter().map(|&i| ALPHABET[i]).collect();
+        check(CAR, &balance(&tokens))?;
+        check(CAR, &format!("struct S {{ {} }}", balance(&tokens)))?;
+    }
+}

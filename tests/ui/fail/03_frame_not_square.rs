@@ -1,0 +1,8 @@
+#[liestab::system(
+    state = [x, y, theta],
+    fields = { roll: [cos(theta), sin(theta), 0], turn: [0, 0, 1] },
+    frame = [roll, turn],
+)]
+struct Unicycle;
+
+fn main() {}
