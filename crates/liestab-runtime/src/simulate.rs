@@ -60,7 +60,7 @@ impl<const N: usize> Domain<N> for Everywhere {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 with a fixed number of steps per period `eps`; `None` resolves the
-    /// highest frequency with [`RK4_STEPS_PER_OSCILLATION`] steps per oscillation.
+    /// highest frequency with [`crate::RK4_STEPS_PER_OSCILLATION`] steps per oscillation.
     Rk4 {
         /// Steps per period.
         steps_per_period: Option<usize>,
@@ -230,7 +230,7 @@ where
         self
     }
 
-    /// Records every `dt` (by default [`RECORDS_PER_OSCILLATION`] times per oscillation of the
+    /// Records every `dt` (by default [`crate::RECORDS_PER_OSCILLATION`] times per oscillation of the
     /// highest frequency).
     pub fn record_every(mut self, dt: f64) -> Self {
         self.record_every = Some(dt);
