@@ -14,7 +14,8 @@ pub use control::{Controller, ControllerBuilder, Feedback, DEFAULT_MAX_CONDITION
 pub use error::{BuildError, ControlError, SimError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
 pub use simulate::{
-    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, RK4_STEPS_PER_OSCILLATION,
+    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, RECORDS_PER_OSCILLATION,
+    RK4_STEPS_PER_OSCILLATION,
 };
 pub use system::{ControlAffine, FrameColumn};
 pub use trajectory::{Diagnostic, Trajectory};

@@ -444,8 +444,7 @@ where
         let (mut t, mut x) = (0.0, x0);
         match self.sim.integrator {
             Integrator::Rk4 { steps_per_period } => {
-                let per =
-                    steps_per_period.unwrap_or(RK4_STEPS_PER_OSCILLATION * c.max_kappa() as usize);
+                let per = rk4_steps(steps_per_period, c.max_kappa());
                 let h = eps / per as f64;
                 let total = (self.sim.t_end / h).round() as usize;
                 let every = ((self.record_dt / h).round() as usize).max(1);
