@@ -328,3 +328,23 @@ fn recorded_inputs_follow_the_control_law() {
     let header = String::from_utf8(csv).unwrap().lines().next().unwrap().to_string();
     assert_eq!(header, "t,x1,x2,x3,x4,error,u_f1,u_f2");
 }
+
+#[test]
+fn the_final_state_is_recorded_at_t_end() {
+    let c = Controller::builder(ChainedForm).gamma(1.0).eps(0.1).build().unwrap();
+    let x0 = SVector::from([0.5, 0.1, -0.2, 0.3]);
+    for integrator in [Integrator::default(), Integrator::dormand_prince(1e-8, 1e-10)] {
+        for feedback in [Feedback::Continuous, Feedback::Sampled] {
+            let tr = c
+                .simulate(x0, 1.03)
+                .record_every(0.07)
+                .integrator(integrator)
+                .feedback(feedback)
+                .run()
+                .unwrap();
+            let t_last = *tr.times.last().unwrap();
+            assert!((t_last - 1.03).abs() < 1e-9, "{integrator:?}: last record at {t_last}");
+            assert!(tr.times.windows(2).all(|w| w[1] > w[0]), "times increase");
+        }
+    }
+}

@@ -446,7 +446,9 @@ where
             Integrator::Rk4 { steps_per_period } => {
                 let per = rk4_steps(steps_per_period, c.max_kappa());
                 let h = eps / per as f64;
-                let total = (self.sim.t_end / h).round() as usize;
+                // Whole steps, the last one shortened so that the run ends exactly at t_end.
+                let t_end = self.sim.t_end;
+                let total = ((t_end / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
                 let every = ((self.record_dt / h).round() as usize).max(1);
                 let mut held = SVector::<f64, N>::zeros();
                 for k in 0..total {
@@ -463,17 +465,17 @@ where
                     if k % every == 0 {
                         self.record(tk, &x, hold)?;
                     }
+                    let hk = if k + 1 == total { t_end - tk } else { h };
                     let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
-                    let x1 = rk4_step(&mut f, tk, &x, h)?;
+                    let x1 = rk4_step(&mut f, tk, &x, hk)?;
                     self.accept(tk, &x, &x1)?;
                     x = x1;
-                    t = (k + 1) as f64 * h;
+                    t = tk + hk;
                     self.traj.steps += 1;
                 }
+                // The final state is always recorded, on the grid or not.
                 let hold = sampled.then_some(&held);
-                if total % every == 0 {
-                    self.record(t, &x, hold)?;
-                }
+                self.record(t, &x, hold)?;
             }
             Integrator::DormandPrince { rtol, atol, max_step } => {
                 let max_step = max_step.unwrap_or(eps / (4.0 * c.max_kappa() as f64));
@@ -512,6 +514,11 @@ where
                             }
                         }
                     }
+                }
+                if self.traj.times.last().is_none_or(|&tl| tl < t) {
+                    // The final state, when t_end is not on the recording grid.
+                    let held = if sampled { Some(c.coefficients(t, &x)?) } else { None };
+                    self.record(t, &x, held.as_ref())?;
                 }
                 self.traj.steps = dp.accepted;
                 self.traj.rejected_steps = dp.rejected;

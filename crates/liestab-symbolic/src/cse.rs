@@ -5,7 +5,7 @@
 //! the emitted code computes each node once. `sin` and `cos` of one argument become one
 //! `sin_cos` step.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use crate::expr::{Func, Graph, Id, Node};
 
@@ -20,6 +20,8 @@ pub enum Step {
     Let(Id),
     /// Bind `sin(u)` and `cos(u)` with one `sin_cos(u)`: (sin node, cos node).
     SinCos(Id, Id),
+    /// Bind `1 / base^e`, a denominator that several products share: (base, e > 0).
+    Recip(Id, i32),
 }
 
 /// Operation counts of the emitted straight-line code.
@@ -69,6 +71,8 @@ pub struct Schedule {
     pub steps: Vec<Step>,
     /// For every node id: true if the emitted code refers to it by a temporary's name.
     pub bound: Vec<bool>,
+    /// Denominators `(base, e)` computed once as a reciprocal and multiplied by.
+    pub recips: HashSet<(Id, i32)>,
     /// Cost of the code.
     pub ops: OpCounts,
 }
@@ -96,6 +100,19 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
         uses[o.index()] += 1;
     }
 
+    // Denominators shared by several products: one division, then multiplications.
+    let mut den_uses: HashMap<(Id, i32), u32> = HashMap::new();
+    for (i, r) in reachable.iter().enumerate() {
+        if let (true, Node::Product(fs)) = (*r, g.node(Id(i as u32))) {
+            for &(b, e) in fs.iter().filter(|f| f.1 < 0) {
+                *den_uses.entry((b, -e)).or_default() += 1;
+            }
+        }
+    }
+    let recips: HashSet<(Id, i32)> =
+        den_uses.into_iter().filter(|&(_, k)| k >= 2).map(|(d, _)| d).collect();
+    let mut recip_done: HashSet<(Id, i32)> = HashSet::new();
+
     let mut steps = Vec::new();
     let mut bound = vec![false; len];
     let mut ops = OpCounts::default();
@@ -104,6 +121,15 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
             continue;
         }
         let id = Id(i as u32);
+        if let Node::Product(fs) = g.node(id) {
+            for &(b, e) in fs.iter().filter(|f| f.1 < 0) {
+                if recips.contains(&(b, -e)) && recip_done.insert((b, -e)) {
+                    steps.push(Step::Recip(b, -e));
+                    ops.div += 1;
+                    ops.powi += usize::from(-e >= 2);
+                }
+            }
+        }
         match g.node(id) {
             Node::Const(_) | Node::Pi => {}
             Node::Var(k) => {
@@ -133,7 +159,7 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
                 }
             }
             node => {
-                count(g, node, &mut ops);
+                count(node, &recips, &mut ops);
                 let transcendental =
                     matches!(node, Node::Func(..) | Node::Powf(..) | Node::Atan2(..));
                 if transcendental || uses[i] >= 2 {
@@ -143,19 +169,23 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
             }
         }
     }
-    Schedule { steps, bound, ops }
+    Schedule { steps, bound, recips, ops }
 }
 
-fn count(g: &Graph, node: &Node, ops: &mut OpCounts) {
+fn count(node: &Node, recips: &HashSet<(Id, i32)>, ops: &mut OpCounts) {
     match node {
         Node::Sum(k, ts) => {
             ops.add += ts.len() + usize::from(k.get() != 0.0) - 1;
             ops.mul += ts.iter().filter(|(_, c)| c.get().abs() != 1.0).count();
         }
         Node::Product(fs) => {
-            let num = fs.iter().filter(|f| f.1 > 0).count();
+            let shared = fs.iter().filter(|&&(b, e)| e < 0 && recips.contains(&(b, -e))).count();
+            let num = fs.iter().filter(|f| f.1 > 0).count() + shared;
             let den = fs.len() - num;
-            ops.powi += fs.iter().filter(|f| f.1.abs() >= 2).count();
+            ops.powi += fs
+                .iter()
+                .filter(|&&(b, e)| e >= 2 || (e <= -2 && !recips.contains(&(b, -e))))
+                .count();
             ops.mul += num.saturating_sub(1) + den.saturating_sub(1);
             ops.div += usize::from(den > 0);
         }
@@ -164,5 +194,4 @@ fn count(g: &Graph, node: &Node, ops: &mut OpCounts) {
         Node::Atan2(..) => *ops.calls.entry("atan2".into()).or_default() += 1,
         Node::Const(_) | Node::Pi | Node::Var(_) | Node::Param(_) => {}
     }
-    let _ = g;
 }

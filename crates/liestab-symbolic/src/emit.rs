@@ -170,6 +170,18 @@ impl Emitter<'_> {
                     let e = self.node(id);
                     quote!(let #v: T = #e;)
                 }
+                Step::Recip(b, e) => {
+                    let v = recip(b, e);
+                    let be = self.expr(b);
+                    let one = constant(1.0);
+                    let den = if e == 1 {
+                        be
+                    } else {
+                        let e = Literal::i32_unsuffixed(e);
+                        quote!(<T as ::liestab::__private::ComplexField>::powi(#be, #e))
+                    };
+                    quote!(let #v: T = #one / #den;)
+                }
                 Step::SinCos(s, c) => {
                     let (vs, vc) = (temp(s), temp(c));
                     let Node::Func(_, u) = *self.g.node(s) else { continue };
@@ -266,10 +278,18 @@ impl Emitter<'_> {
                         quote!(<T as ::liestab::__private::#cf>::powi(#be, #e))
                     }
                 };
-                let num: Vec<TokenStream> =
+                let shared = |b: Id, e: i32| e < 0 && self.s.recips.contains(&(b, -e));
+                let mut num: Vec<TokenStream> =
                     fs.iter().filter(|f| f.1 > 0).map(|&(b, e)| pow(b, e)).collect();
-                let den: Vec<TokenStream> =
-                    fs.iter().filter(|f| f.1 < 0).map(|&(b, e)| pow(b, -e)).collect();
+                for &(b, e) in fs.iter().filter(|f| shared(f.0, f.1)) {
+                    let v = recip(b, -e);
+                    num.push(quote!(#v));
+                }
+                let den: Vec<TokenStream> = fs
+                    .iter()
+                    .filter(|f| f.1 < 0 && !shared(f.0, f.1))
+                    .map(|&(b, e)| pow(b, -e))
+                    .collect();
                 let num = if num.is_empty() { constant(1.0) } else { join_mul(num) };
                 if den.is_empty() {
                     quote!((#num))
@@ -315,6 +335,11 @@ fn join_mul(parts: Vec<TokenStream>) -> TokenStream {
         out.extend(p);
     }
     out
+}
+
+/// The temporary holding `1 / base^e`.
+fn recip(base: Id, e: i32) -> proc_macro2::Ident {
+    format_ident!("__r{}_{}", base.index(), e.unsigned_abs() as usize)
 }
 
 fn temp(id: Id) -> proc_macro2::Ident {

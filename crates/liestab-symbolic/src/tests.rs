@@ -145,6 +145,8 @@ fn underwater_frame_needs_three_sin_cos_and_nothing_else() {
     assert_eq!(calls.get("sin_cos"), Some(&3), "{}", e.stats.frame);
     assert_eq!(calls.len(), 1, "only sin_cos: {}", e.stats.frame);
     assert_eq!(e.stats.joint.calls.get("sin_cos"), Some(&3));
+    // `1 / cos(x5)` is shared by four entries: one division.
+    assert_eq!(e.stats.frame.div, 1, "{}", e.stats.frame);
 }
 
 #[test]

@@ -1,0 +1,181 @@
+//! Evaluation and simulation benchmarks:
+//! 1. `F(x)` for the underwater vehicle and the car: generated code, the hand-written closed
+//!    forms of the notes, runtime AD (num-dual, nested duals for the second-order bracket) and
+//!    central finite differences, all over varying states;
+//! 2. one evaluation of the control law `u(t, x)`;
+//! 3. the closed loop of Fig. 1a over 10 s: RK4 and Dormand-Prince, continuous and sampled.
+//!
+//! `cargo bench --bench runtime`
+
+#[path = "../tests/common/ad.rs"]
+mod ad;
+#[path = "../examples/common/scenarios.rs"]
+mod scenarios;
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use liestab::models::{FrontWheelCar, UnderwaterVehicle};
+use liestab::nalgebra::{SMatrix, SVector};
+use liestab::{ControlAffine, Feedback, FrameColumn, Integrator};
+
+/// States spread over the domain, so that no branch predictor or cache sees one point.
+fn states<const N: usize>(count: usize, scale: f64) -> Vec<SVector<f64, N>> {
+    let mut s = 0x2545_F491_4F6C_DD1Du64;
+    (0..count)
+        .map(|_| {
+            SVector::from_fn(|_, _| {
+                s ^= s << 13;
+                s ^= s >> 7;
+                s ^= s << 17;
+                scale * (2.0 * ((s >> 11) as f64 / (1u64 << 53) as f64) - 1.0)
+            })
+        })
+        .collect()
+}
+
+/// The closed forms of the notes, written by hand.
+#[rustfmt::skip]
+fn auv_closed_form(x: &SVector<f64, 6>) -> SMatrix<f64, 6, 6> {
+    let (s4, c4) = x[3].sin_cos();
+    let (s5, c5) = x[4].sin_cos();
+    let (s6, c6) = x[5].sin_cos();
+    let (t5, sec5) = (s5 / c5, 1.0 / c5);
+    SMatrix::<f64, 6, 6>::from_column_slice(&[
+        c5 * c6, c5 * s6, -s5, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, s4 * t5, c4, s4 * sec5,
+        0.0, 0.0, 0.0, c4 * t5, -s4, c4 * sec5,
+        s4 * s6 + s5 * c4 * c6, -s4 * c6 + s5 * s6 * c4, c4 * c5, 0.0, 0.0, 0.0,
+        c4 * s6 - s4 * s5 * c6, -s4 * s5 * s6 - c4 * c6, -s4 * c5, 0.0, 0.0, 0.0,
+    ])
+}
+
+#[rustfmt::skip]
+fn car_closed_form(x: &SVector<f64, 4>) -> SMatrix<f64, 4, 4> {
+    let (s3, c3) = x[2].sin_cos();
+    let (s4, c4) = x[3].sin_cos();
+    SMatrix::<f64, 4, 4>::from_column_slice(&[
+        c3 * c4, s3 * c4, s4, 0.0,
+        0.0, 0.0, 0.0, 1.0,
+        s4 * c3, s3 * s4, -c4, 0.0,
+        s3, -c3, 0.0, 0.0,
+    ])
+}
+
+/// `F(x)` by central differences of the generated fields (nested for second-order brackets).
+fn finite_difference_frame<S: ControlAffine<N, M>, const N: usize, const M: usize>(
+    s: &S,
+    x: &SVector<f64, N>,
+) -> SMatrix<f64, N, N> {
+    const H: f64 = 1e-5;
+    let field = |i: usize, y: &SVector<f64, N>| s.fields(y).column(i).into_owned();
+    let along =
+        |v: &dyn Fn(&SVector<f64, N>) -> SVector<f64, N>,
+         y: &SVector<f64, N>,
+         w: &SVector<f64, N>| { (v(&(y + w * H)) - v(&(y - w * H))) / (2.0 * H) };
+    let bracket = |a: usize, b: usize, y: &SVector<f64, N>| {
+        along(&|z| field(b, z), y, &field(a, y)) - along(&|z| field(a, z), y, &field(b, y))
+    };
+    let mut f = SMatrix::<f64, N, N>::zeros();
+    for (j, c) in S::FRAME.iter().enumerate() {
+        let col = match *c {
+            FrameColumn::Field(i) => field(i, x),
+            FrameColumn::Bracket(a, b) => bracket(a, b, x),
+            FrameColumn::Bracket2(a, b, c) => {
+                let g = bracket(a, b, x);
+                along(&|z| field(c, z), x, &g) - along(&|z| bracket(a, b, z), x, &field(c, x))
+            }
+        };
+        f.set_column(j, &col);
+    }
+    f
+}
+
+fn frame_benches(c: &mut Criterion) {
+    let auv_x = states::<6>(1024, 1.2);
+    let car_x = states::<4>(1024, 3.0);
+    let mut g = c.benchmark_group("frame");
+    macro_rules! bench {
+        ($name:expr, $xs:expr, $f:expr) => {
+            g.bench_function($name, |b| {
+                let mut k = 0usize;
+                b.iter(|| {
+                    k = (k + 1) & 1023;
+                    black_box($f(&$xs[k]))
+                })
+            });
+        };
+    }
+    bench!("underwater/generated", auv_x, |x| UnderwaterVehicle.frame(x));
+    bench!("underwater/closed_form", auv_x, auv_closed_form);
+    bench!("underwater/num_dual", auv_x, |x: &SVector<f64, 6>| {
+        ad::oracle_frame(&UnderwaterVehicle, &UnderwaterVehicle::FRAME, &(*x).into())
+    });
+    bench!("underwater/finite_differences", auv_x, |x| finite_difference_frame(
+        &UnderwaterVehicle,
+        x
+    ));
+    bench!("car/generated", car_x, |x| FrontWheelCar.frame(x));
+    bench!("car/closed_form", car_x, car_closed_form);
+    bench!("car/num_dual", car_x, |x: &SVector<f64, 4>| {
+        ad::oracle_frame(&FrontWheelCar, &FrontWheelCar::FRAME, &(*x).into())
+    });
+    bench!("car/finite_differences", car_x, |x| finite_difference_frame(&FrontWheelCar, x));
+    g.finish();
+}
+
+fn control_benches(c: &mut Criterion) {
+    let auv = scenarios::underwater_controller(10.0, 0.1).expect("valid");
+    let car = scenarios::car_controller_valid(15.0, 0.5).expect("valid");
+    let auv_x = states::<6>(1024, 1.2);
+    let car_x = states::<4>(1024, 3.0);
+    let mut g = c.benchmark_group("control_law");
+    g.bench_function("underwater/u(t,x)", |b| {
+        let mut k = 0usize;
+        b.iter(|| {
+            k = (k + 1) & 1023;
+            black_box(auv.inputs(k as f64 * 1e-3, &auv_x[k]))
+        })
+    });
+    g.bench_function("car/u(t,x)", |b| {
+        let mut k = 0usize;
+        b.iter(|| {
+            k = (k + 1) & 1023;
+            black_box(car.inputs(k as f64 * 1e-3, &car_x[k]))
+        })
+    });
+    g.finish();
+}
+
+fn closed_loop_benches(c: &mut Criterion) {
+    let mut g = c.benchmark_group("closed_loop_fig1a_10s");
+    g.sample_size(20);
+    let continuous = scenarios::underwater_controller(10.0, 0.1).expect("valid");
+    let sampled = scenarios::underwater_controller(10.0, 0.02).expect("valid");
+    for (name, ctrl, feedback) in [
+        ("continuous_eps0.1", &continuous, Feedback::Continuous),
+        ("sampled_eps0.02", &sampled, Feedback::Sampled),
+    ] {
+        for (iname, integrator) in [
+            ("rk4", Integrator::default()),
+            ("dopri5_rtol1e-8", Integrator::dormand_prince(1e-8, 1e-10)),
+        ] {
+            g.bench_function(format!("{name}/{iname}"), |b| {
+                b.iter(|| {
+                    ctrl.simulate(scenarios::underwater_x0(), 10.0)
+                        .drift(scenarios::underwater_drift_1a)
+                        .domain(scenarios::underwater_domain)
+                        .feedback(feedback)
+                        .integrator(integrator)
+                        .run()
+                        .map(|t| t.final_error())
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, frame_benches, control_benches, closed_loop_benches);
+criterion_main!(benches);

@@ -1,0 +1,132 @@
+//! Hand-written fields of the models and their Lie brackets by runtime automatic
+//! differentiation (num-dual, nested duals for second-order brackets): an oracle independent of
+//! the symbolic code, shared by `tests/oracle.rs` and the benchmarks.
+
+#![allow(dead_code)]
+
+use liestab::models::{
+    ChainedForm, FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle,
+};
+use liestab::nalgebra::SMatrix;
+use liestab::FrameColumn;
+use num_dual::{Dual, DualNum};
+
+/// Hand-written fields, generic over dual numbers.
+pub trait Fields<const N: usize> {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; N]) -> [D; N];
+}
+
+fn k<D: DualNum<Primitive = f64>>(v: f64) -> D {
+    D::from(v)
+}
+
+/// `Dv(x) w`: derivative of `v` at `x` along `w`, by one nested dual evaluation.
+fn along<D, const N: usize>(
+    v: impl Fn(&[Dual<D>; N]) -> [Dual<D>; N],
+    x: &[D; N],
+    w: &[D; N],
+) -> [D; N]
+where
+    D: DualNum<Primitive = f64> + Copy,
+{
+    let lifted: [Dual<D>; N] = std::array::from_fn(|i| Dual::new(x[i], w[i]));
+    v(&lifted).map(|y| y.eps)
+}
+
+/// `[f_a, f_b](x) = Df_b f_a - Df_a f_b`.
+pub fn bracket1<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize>(
+    s: &S,
+    a: usize,
+    b: usize,
+    x: &[D; N],
+) -> [D; N] {
+    let (fa, fb) = (s.field(a, x), s.field(b, x));
+    let dfb_fa = along(|y| s.field(b, y), x, &fa);
+    let dfa_fb = along(|y| s.field(a, y), x, &fb);
+    std::array::from_fn(|i| dfb_fa[i] - dfa_fb[i])
+}
+
+/// `[[f_a, f_b], f_c](x) = Df_c g - Dg f_c` with `g = [f_a, f_b]`, differentiating `g` with
+/// nested duals.
+pub fn bracket2<S: Fields<N>, const N: usize>(
+    s: &S,
+    a: usize,
+    b: usize,
+    c: usize,
+    x: &[f64; N],
+) -> [f64; N] {
+    let g = bracket1(s, a, b, x);
+    let fc = s.field(c, x);
+    let dg_fc = along(|y| bracket1(s, a, b, y), x, &fc);
+    let dfc_g = along(|y| s.field(c, y), x, &g);
+    std::array::from_fn(|i| dfc_g[i] - dg_fc[i])
+}
+
+pub fn oracle_frame<S: Fields<N>, const N: usize>(
+    s: &S,
+    frame: &[FrameColumn; N],
+    x: &[f64; N],
+) -> SMatrix<f64, N, N> {
+    let cols: Vec<[f64; N]> = frame
+        .iter()
+        .map(|c| match *c {
+            FrameColumn::Field(i) => s.field(i, x),
+            FrameColumn::Bracket(a, b) => bracket1(s, a, b, x),
+            FrameColumn::Bracket2(a, b, c) => bracket2(s, a, b, c, x),
+        })
+        .collect();
+    SMatrix::from_fn(|i, j| cols[j][i])
+}
+
+impl Fields<4> for FrontWheelCar {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 4]) -> [D; 4] {
+        let z = k(0.0);
+        match i {
+            0 => [x[2].cos() * x[3].cos(), x[2].sin() * x[3].cos(), x[3].sin(), z],
+            _ => [z, z, z, k(1.0)],
+        }
+    }
+}
+
+impl Fields<6> for UnderwaterVehicle {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 6]) -> [D; 6] {
+        let z = k(0.0);
+        match i {
+            0 => [x[4].cos() * x[5].cos(), x[4].cos() * x[5].sin(), -x[4].sin(), z, z, z],
+            1 => [z, z, z, k(1.0), z, z],
+            2 => [z, z, z, x[3].sin() * x[4].tan(), x[3].cos(), x[3].sin() / x[4].cos()],
+            _ => [z, z, z, x[3].cos() * x[4].tan(), -x[3].sin(), x[3].cos() / x[4].cos()],
+        }
+    }
+}
+
+impl Fields<3> for Unicycle {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 3]) -> [D; 3] {
+        let z = k(0.0);
+        match i {
+            0 => [x[2].cos() * self.r, x[2].sin() * self.r, z],
+            _ => [z, z, k(1.0)],
+        }
+    }
+}
+
+impl Fields<4> for ChainedForm {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 4]) -> [D; 4] {
+        let z = k(0.0);
+        match i {
+            0 => [k(1.0), z, x[1], x[2]],
+            _ => [z, k(1.0), z, z],
+        }
+    }
+}
+
+impl Fields<5> for ThreeInputNilpotent {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 5]) -> [D; 5] {
+        let z = k(0.0);
+        match i {
+            0 => [k(1.0), z, z, z, z],
+            1 => [z, k(1.0), x[0], z, z],
+            _ => [z, z, z, k(1.0), x[2]],
+        }
+    }
+}
