@@ -28,6 +28,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).
 extern crate self as liestab;
 

@@ -91,7 +91,9 @@ impl E {
 fn expr() -> impl Strategy<Value = E> {
     let leaf = prop_oneof![
         (0usize..2).prop_map(E::Var),
-        (-3.0f64..3.0).prop_map(|v| E::Num((v * 4.0).round() / 4.0)),
+        // `+ 0.0` turns -0.0 into 0.0: signed zeros pick sides of branch cuts (atan2), which a
+        // canonical form does not keep.
+        (-3.0f64..3.0).prop_map(|v| E::Num((v * 4.0).round() / 4.0 + 0.0)),
     ];
     leaf.prop_recursive(5, 40, 2, |inner| {
         prop_oneof![
@@ -117,7 +119,11 @@ fn the_generator_covers_every_supported_function() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(512))]
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5eed_1e57),
+        ..ProptestConfig::default()
+    })]
     #[test]
     fn symbolic_derivative_matches_dual_numbers(e in expr(), x in -2.0f64..2.0, y in -2.0f64..2.0) {
         let src = e.dsl();

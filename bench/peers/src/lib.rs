@@ -1,6 +1,8 @@
 //! C entry points to liestab's generated frames, so that a C harness times them exactly as it
 //! times CasADi's generated code.
 
+#![warn(missing_docs)]
+
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::ControlAffine;

@@ -1,6 +1,8 @@
 //! The `#[liestab::system]` attribute. Depend on `liestab`, which re-exports it; this crate
 //! only hands the tokens to `liestab-symbolic`.
 
+#![warn(missing_docs)]
+
 use proc_macro::TokenStream;
 
 /// Declares a control-affine system `xdot = sum_i f_i(x) u_i` and its frame `F(x)`.

@@ -1,6 +1,8 @@
 //! Runtime of liestab: the trait implemented by `#[liestab::system]`, the oscillating control
 //! law of Grushkovskaya and Zuyev, feedback modes, integrators and trajectories.
 
+#![warn(missing_docs)]
+
 mod control;
 mod error;
 pub mod frequency;

@@ -5,6 +5,8 @@
 //! The proc-macro crate is a thin wrapper around [`expand()`]; everything here is an ordinary
 //! library, so it is unit-tested and benchmarked directly.
 
+#![warn(missing_docs)]
+
 pub mod bracket;
 pub mod cse;
 mod diff;

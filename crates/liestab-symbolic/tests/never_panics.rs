@@ -70,7 +70,11 @@ fn balance(tokens: &[&str]) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    #![proptest_config(ProptestConfig {
+        cases: 3000,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x1e57_ab1e),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_token_streams_never_panic(ids in prop::collection::vec(0..ALPHABET.len(), 0..60)) {
