@@ -20,13 +20,7 @@ fn main() {
     let eps = cli.eps.unwrap_or(0.1);
     let t_end = cli.t_end.unwrap_or(12.0);
     println!("{}", ThreeInputNilpotent.describe());
-    let controller = match three_input_controller(gamma, eps) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("invalid controller: {e}");
-            std::process::exit(2);
-        }
-    };
+    let controller = or_exit("invalid controller", three_input_controller(gamma, eps));
     println!(
         "gamma = {gamma}, eps = {eps}, frequencies {:?} (chosen automatically), {:?} feedback\n",
         controller.frequencies(),

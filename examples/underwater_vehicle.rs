@@ -10,6 +10,10 @@ use clap::Parser;
 use common::scenarios::*;
 use common::*;
 use liestab::models::UnderwaterVehicle;
+use liestab::nalgebra::SVector;
+
+/// A drift of the vehicle.
+type Drift6 = fn(f64, &SVector<f64, 6>) -> SVector<f64, 6>;
 use liestab::{ControlAffine, Feedback};
 
 fn main() {
@@ -22,13 +26,7 @@ fn main() {
 
     println!("Underwater vehicle (Grushkovskaya & Zuyev, section 4.1)");
     println!("{}", UnderwaterVehicle.describe());
-    let controller = match underwater_controller(gamma, eps) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("invalid controller: {e}");
-            std::process::exit(2);
-        }
-    };
+    let controller = or_exit("invalid controller", underwater_controller(gamma, eps));
     println!(
         "gamma = {gamma}, eps = {eps} (gamma*eps = {}), kappa13 = 1, kappa14 = 2, {:?} feedback{}",
         gamma * eps,
@@ -41,28 +39,25 @@ fn main() {
     );
 
     let mut rows = Vec::new();
-    let (fig_a, wall) = with_progress("Fig. 1a", t_end, |p| {
-        controller
-            .simulate(underwater_x0(), t_end)
-            .drift(underwater_drift_1a)
-            .domain(underwater_domain)
-            .feedback(feedback)
-            .integrator(cli.integrator.into())
-            .progress(p)
-            .run()
-    });
-    rows.push(Row::new("Fig. 1a: g = (0, 2, 5 sin t, 0, 0, 0)", &fig_a, wall));
-    let (fig_b, wall) = with_progress("Fig. 1b", t_end, |p| {
-        controller
-            .simulate(underwater_x0(), t_end)
-            .drift(underwater_drift_1b)
-            .domain(underwater_domain)
-            .feedback(feedback)
-            .integrator(cli.integrator.into())
-            .progress(p)
-            .run()
-    });
-    rows.push(Row::new("Fig. 1b: g = (0, x1^3, x2^3 sin t, ...)", &fig_b, wall));
+    let figures: [(&str, Drift6); 2] = [
+        ("Fig. 1a: g = (0, 2, 5 sin t, 0, 0, 0)", underwater_drift_1a),
+        ("Fig. 1b: g = (0, x1^3, x2^3 sin t, ...)", underwater_drift_1b),
+    ];
+    let mut runs = Vec::new();
+    for (label, drift) in figures {
+        let (run, wall) = with_progress(label, t_end, |p| {
+            controller
+                .simulate(underwater_x0(), t_end)
+                .drift(drift)
+                .domain(underwater_domain)
+                .feedback(feedback)
+                .integrator(cli.integrator.into())
+                .progress(p)
+                .run()
+        });
+        rows.push(Row::new(label, &run, wall));
+        runs.push(run);
+    }
 
     // The theorem's setting: sampled feedback with eps < 1/gamma (here gamma*eps = 0.2).
     let eps_sampled = 0.2 / gamma;
@@ -84,10 +79,11 @@ fn main() {
     print_table(&rows);
     println!();
 
-    for (run, name, title) in [
-        (&fig_a, "fig1a", "Fig. 1a: underwater vehicle, drift g = (0, 2, 5 sin t, 0, 0, 0)"),
-        (&fig_b, "fig1b", "Fig. 1b: underwater vehicle, drift g = (0, x1^3, x2^3 sin t, 0, 0, 0)"),
-    ] {
+    let files = [
+        ("fig1a", "Fig. 1a: underwater vehicle, drift g = (0, 2, 5 sin t, 0, 0, 0)"),
+        ("fig1b", "Fig. 1b: underwater vehicle, drift g = (0, x1^3, x2^3 sin t, 0, 0, 0)"),
+    ];
+    for (run, (name, title)) in runs.iter().zip(files) {
         if let Some(tr) =
             run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
         {

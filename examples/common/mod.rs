@@ -90,6 +90,14 @@ impl Cli {
     }
 }
 
+/// The value, or a message and exit code 2 (for invalid options).
+pub fn or_exit<T, E: std::fmt::Display>(what: &str, r: Result<T, E>) -> T {
+    r.unwrap_or_else(|e| {
+        eprintln!("{what}: {e}");
+        std::process::exit(2)
+    })
+}
+
 /// One line of the summary table.
 pub struct Row {
     pub name: String,

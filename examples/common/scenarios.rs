@@ -55,13 +55,7 @@ pub fn car_controller_paper(
     gamma: f64,
     eps: f64,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
-    Controller::builder(FrontWheelCar)
-        .gamma(gamma)
-        .eps(eps)
-        .pair_frequencies([7])
-        .triple_frequencies([(3, 1)])
-        .unchecked_frequencies()
-        .build()
+    car_controller(gamma, eps, (3, 1), true)
 }
 
 /// Valid car frequencies: `kappa = 7`, `(kappa1, kappa2) = (1, 4)`.
@@ -69,12 +63,21 @@ pub fn car_controller_valid(
     gamma: f64,
     eps: f64,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
-    Controller::builder(FrontWheelCar)
+    car_controller(gamma, eps, (1, 4), false)
+}
+
+fn car_controller(
+    gamma: f64,
+    eps: f64,
+    triple: (u32, u32),
+    unchecked: bool,
+) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+    let b = Controller::builder(FrontWheelCar)
         .gamma(gamma)
         .eps(eps)
         .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
-        .build()
+        .triple_frequencies([triple]);
+    if unchecked { b.unchecked_frequencies() } else { b }.build()
 }
 
 /// Why the paper's car frequencies are rejected by the checked path.

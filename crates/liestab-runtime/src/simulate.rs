@@ -180,35 +180,42 @@ where
 {
     /// The drift `g(t, x)`.
     pub fn drift<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
-        Simulation {
-            controller: self.controller,
-            x0: self.x0,
-            t_end: self.t_end,
-            drift,
-            domain: self.domain,
-            norm_bound: self.norm_bound,
-            feedback: self.feedback,
-            integrator: self.integrator,
-            record_every: self.record_every,
-            record_inputs: self.record_inputs,
-            progress: self.progress,
-        }
+        self.map(|_, domain| (drift, domain))
     }
 
     /// The admissible domain; leaving it ends the run.
     pub fn domain<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
-        Simulation {
-            controller: self.controller,
-            x0: self.x0,
-            t_end: self.t_end,
-            drift: self.drift,
+        self.map(|drift, _| (drift, domain))
+    }
+
+    /// The same settings with the drift and domain replaced.
+    fn map<G2, D2>(self, f: impl FnOnce(G, D) -> (G2, D2)) -> Simulation<'c, S, G2, D2, N, M> {
+        let Simulation {
+            controller,
+            x0,
+            t_end,
+            drift,
             domain,
-            norm_bound: self.norm_bound,
-            feedback: self.feedback,
-            integrator: self.integrator,
-            record_every: self.record_every,
-            record_inputs: self.record_inputs,
-            progress: self.progress,
+            norm_bound,
+            feedback,
+            integrator,
+            record_every,
+            record_inputs,
+            progress,
+        } = self;
+        let (drift, domain) = f(drift, domain);
+        Simulation {
+            controller,
+            x0,
+            t_end,
+            drift,
+            domain,
+            norm_bound,
+            feedback,
+            integrator,
+            record_every,
+            record_inputs,
+            progress,
         }
     }
 

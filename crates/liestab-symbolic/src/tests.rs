@@ -15,21 +15,9 @@ fn expand(attr: &str, item: &str) -> syn::Result<Expansion> {
     expand_system(attr, item)
 }
 
-const CAR: &str = "state = [x, y, theta, phi],
-    fields = {
-        drive: [cos(theta) * cos(phi), sin(theta) * cos(phi), sin(phi), 0],
-        steer: [0, 0, 0, 1],
-    },
-    frame = [drive, steer, [drive, steer], [[drive, steer], drive]]";
+const CAR: &str = include_str!("../tests/data/car.txt");
 
-const UNDERWATER: &str = "state = [x1, x2, x3, x4, x5, x6],
-    fields = {
-        f1: [cos(x5) * cos(x6), cos(x5) * sin(x6), -sin(x5), 0, 0, 0],
-        f2: [0, 0, 0, 1, 0, 0],
-        f3: [0, 0, 0, sin(x4) * tan(x5), cos(x4), sin(x4) * sec(x5)],
-        f4: [0, 0, 0, cos(x4) * tan(x5), -sin(x4), cos(x4) * sec(x5)],
-    },
-    frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]]";
+const UNDERWATER: &str = include_str!("../tests/data/underwater.txt");
 
 #[test]
 fn canonical_form_identities() {
