@@ -1,9 +1,10 @@
 //! The step loop allocates nothing: a counting global allocator sees the same number of
 //! allocations for a run of 10 periods and of 1000 periods (only the preallocated recording
-//! buffers), for both integrators and both feedback modes.
+//! buffers), for both integrators and both feedback modes. Allocations are counted on the
+//! test's own thread.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use liestab::models::FrontWheelCar;
 use liestab::nalgebra::SVector;
@@ -11,18 +12,29 @@ use liestab::{Controller, Feedback, Integrator};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Per thread, so that the test harness's own threads do not count.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count_one() {
+    let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count_one();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count_one();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -45,9 +57,9 @@ fn the_step_loop_does_not_allocate() {
                     .integrator(integrator)
                     .record_inputs(true)
                     .record_every(0.01);
-                let before = ALLOCATIONS.load(Ordering::Relaxed);
+                let before = allocations();
                 let tr = sim.run().expect("runs");
-                let after = ALLOCATIONS.load(Ordering::Relaxed);
+                let after = allocations();
                 assert!(tr.steps > (t_end / 0.05) as usize, "{} steps", tr.steps);
                 after - before
             };

@@ -5,9 +5,9 @@ use std::f64::consts::PI;
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::blocks::BlockPlan;
 use crate::error::{BuildError, ControlError};
 use crate::frequency::{choose, validate, ColumnFrequency, ResonanceRule};
-use crate::linalg::Lu;
 use crate::system::{ControlAffine, FrameColumn};
 
 /// How the state enters the feedback.
@@ -36,6 +36,8 @@ pub struct Controller<S, const N: usize, const M: usize> {
     /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
     amplitude: [f64; N],
     max_condition: f64,
+    /// How `F(x) a = b` splits into blocks.
+    plan: BlockPlan<N>,
 }
 
 /// Builds a [`Controller`], checking every parameter.
@@ -157,6 +159,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             omega,
             amplitude,
             max_condition: self.max_condition,
+            plan: BlockPlan::new(&S::FRAME_PATTERN),
         })
     }
 
@@ -289,26 +292,23 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         self.gamma * self.eps >= 1.0
     }
 
-    /// `a(x) = -gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame.
+    /// `a(x) = -gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
+    /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
         &self,
         t: f64,
         x: &SVector<f64, N>,
         frame: &SMatrix<f64, N, N>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
-        let Some(lu) = Lu::new(frame) else {
+        let rhs = (x - self.target) * (-self.gamma);
+        let Some((a, condition)) = self.plan.solve(frame, &rhs) else {
             return Err(ControlError::SingularFrame { t, x: *x, condition: f64::INFINITY });
         };
-        let condition = lu.pivot_ratio();
-        if condition.is_nan() || condition > self.max_condition {
+        if condition.is_nan() || condition > self.max_condition || a.iter().any(|v| !v.is_finite())
+        {
             return Err(ControlError::SingularFrame { t, x: *x, condition });
         }
-        let a = lu.solve(&((x - self.target) * (-self.gamma)));
-        if a.iter().all(|v| v.is_finite()) {
-            Ok(a)
-        } else {
-            Err(ControlError::SingularFrame { t, x: *x, condition })
-        }
+        Ok(a)
     }
 
     /// `a(x)`, evaluating the frame.

@@ -3,11 +3,11 @@
 
 #![warn(missing_docs)]
 
+mod blocks;
 mod control;
 mod error;
 pub mod frequency;
 pub mod integrate;
-mod linalg;
 mod simulate;
 mod system;
 mod trajectory;

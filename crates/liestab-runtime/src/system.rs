@@ -34,6 +34,9 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     const FIELD_FORMULAS: [[&'static str; N]; M];
     /// `FRAME_FORMULAS[j][k]`: entry `k` of column `j` of `F(x)` as a formula.
     const FRAME_FORMULAS: [[&'static str; N]; N];
+    /// `FRAME_PATTERN[i][j]`: false where entry `(i, j)` of `F(x)` is identically zero. The
+    /// controller solves with `F(x)` block by block along this structure.
+    const FRAME_PATTERN: [[bool; N]; N] = [[true; N]; N];
 
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;

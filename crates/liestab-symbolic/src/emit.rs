@@ -50,6 +50,10 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
         let s = f.iter().map(|&e| formula(g, e, names));
         quote!([#(#s),*])
     });
+    let pattern = (0..sys.state.len()).map(|i| {
+        let row = sys.columns.iter().map(|c| !g.is_zero(c.entries[i]));
+        quote!([#(#row),*])
+    });
     let frame_formulas = sys.columns.iter().map(|c| {
         let s = c.entries.iter().map(|&e| formula(g, e, names));
         quote!([#(#s),*])
@@ -94,6 +98,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
             const COLUMN_NAMES: [&'static str; #n] = [#(#column_names),*];
             const FIELD_FORMULAS: [[&'static str; #n]; #m] = [#(#field_formulas),*];
             const FRAME_FORMULAS: [[&'static str; #n]; #n] = [#(#frame_formulas),*];
+            const FRAME_PATTERN: [[bool; #n]; #n] = [#(#pattern),*];
 
             #[inline]
             #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]

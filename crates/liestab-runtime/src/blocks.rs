@@ -1,0 +1,315 @@
+//! Solving `F a = b` block by block, using the frame's structural zeros.
+//!
+//! Frames of nonholonomic systems are sparse (the underwater vehicle's splits into a 3 x 3, a
+//! 2 x 2 and a 1 x 1 block). Permuting `F` to block triangular form (a perfect matching of rows
+//! to columns, then the strongly connected components of the dependency graph) is exact: it uses
+//! only entries that are identically zero, which the macro knows. Each diagonal block is then
+//! factorised with partial pivoting. A 6 x 6 pivoted LU is bound by its chain of dependent
+//! divisions; independent small blocks are several times faster.
+
+use nalgebra::{SMatrix, SVector};
+
+/// The block structure of a frame, computed once when the controller is built.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BlockPlan<const N: usize> {
+    /// Rows and columns in solving order; block `k` is positions `ends[k-1]..ends[k]`.
+    rows: [usize; N],
+    cols: [usize; N],
+    ends: [usize; N],
+    blocks: usize,
+}
+
+impl<const N: usize> BlockPlan<N> {
+    /// The plan for a structure (`pattern[i][j]`: entry `(i, j)` may be non-zero). A
+    /// structurally singular pattern gets one dense block, which the solve then reports.
+    pub(crate) fn new(pattern: &[[bool; N]; N]) -> Self {
+        let dense = BlockPlan {
+            rows: std::array::from_fn(|i| i),
+            cols: std::array::from_fn(|i| i),
+            ends: std::array::from_fn(|_| N),
+            blocks: usize::from(N > 0),
+        };
+        let Some(row_of_col) = perfect_matching(pattern) else { return dense };
+        // Unknown `c` depends on unknown `d` if the row matched to `c` involves `d`.
+        let deps: [[bool; N]; N] =
+            std::array::from_fn(|c| std::array::from_fn(|d| d != c && pattern[row_of_col[c]][d]));
+        let sccs = tarjan(&deps);
+        let mut plan = BlockPlan { rows: [0; N], cols: [0; N], ends: [0; N], blocks: 0 };
+        let mut pos = 0;
+        for scc in &sccs {
+            for &c in scc {
+                plan.cols[pos] = c;
+                plan.rows[pos] = row_of_col[c];
+                pos += 1;
+            }
+            plan.ends[plan.blocks] = pos;
+            plan.blocks += 1;
+        }
+        plan
+    }
+
+    /// Solves `F a = b`; `None` if a block is singular. Also returns the ratio of the largest
+    /// to the smallest pivot over all blocks, the condition estimate.
+    #[inline]
+    pub(crate) fn solve(
+        &self,
+        f: &SMatrix<f64, N, N>,
+        b: &SVector<f64, N>,
+    ) -> Option<(SVector<f64, N>, f64)> {
+        let mut a = SVector::<f64, N>::zeros();
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        let mut start = 0;
+        // Reused by every block: only the top-left `s x s` is read, after it is written.
+        let mut m = [[0.0f64; N]; N];
+        let mut y = [0.0f64; N];
+        for &end in &self.ends[..self.blocks] {
+            let s = end - start;
+            for i in 0..s {
+                let r = self.rows[start + i];
+                for j in 0..s {
+                    m[i][j] = f[(r, self.cols[start + j])];
+                }
+                let mut acc = b[r];
+                for q in 0..start {
+                    let c = self.cols[q];
+                    acc -= f[(r, c)] * a[c];
+                }
+                y[i] = acc;
+            }
+            let (lo_b, hi_b) = lu_solve(&mut m, &mut y, s)?;
+            lo = lo.min(lo_b);
+            hi = hi.max(hi_b);
+            for j in 0..s {
+                a[self.cols[start + j]] = y[j];
+            }
+            start = end;
+        }
+        let condition = if N == 0 { 1.0 } else { hi / lo };
+        Some((a, condition))
+    }
+
+    /// Sizes of the diagonal blocks, in solving order.
+    #[cfg(test)]
+    pub(crate) fn block_sizes(&self) -> Vec<usize> {
+        let mut start = 0;
+        self.ends[..self.blocks]
+            .iter()
+            .map(|&e| {
+                let s = e - start;
+                start = e;
+                s
+            })
+            .collect()
+    }
+}
+
+/// In-place LU with partial pivoting of the top-left `s x s` of `m`, solving `m y = rhs`;
+/// returns the smallest and largest pivot magnitude.
+#[inline]
+fn lu_solve<const N: usize>(
+    m: &mut [[f64; N]; N],
+    y: &mut [f64; N],
+    s: usize,
+) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for k in 0..s {
+        let mut p = k;
+        for i in k + 1..s {
+            if m[i][k].abs() > m[p][k].abs() {
+                p = i;
+            }
+        }
+        let pivot = m[p][k];
+        if !(pivot != 0.0 && pivot.is_finite()) {
+            return None;
+        }
+        m.swap(p, k);
+        y.swap(p, k);
+        lo = lo.min(pivot.abs());
+        hi = hi.max(pivot.abs());
+        let inv = 1.0 / pivot;
+        let (top, bottom) = m.split_at_mut(k + 1);
+        let row_k = &top[k];
+        for (off, row) in bottom[..s - k - 1].iter_mut().enumerate() {
+            let l = row[k] * inv;
+            for j in k + 1..s {
+                row[j] -= l * row_k[j];
+            }
+            y[k + 1 + off] -= l * y[k];
+        }
+        m[k][k] = inv;
+    }
+    for i in (0..s).rev() {
+        let mut acc = y[i];
+        for j in i + 1..s {
+            acc -= m[i][j] * y[j];
+        }
+        y[i] = acc * m[i][i];
+    }
+    Some((lo, hi))
+}
+
+/// `row_of_col[c]`: a row matched to each column with a structural non-zero (Kuhn's augmenting
+/// paths), if a perfect matching exists.
+fn perfect_matching<const N: usize>(pattern: &[[bool; N]; N]) -> Option<[usize; N]> {
+    fn augment<const N: usize>(
+        c: usize,
+        pattern: &[[bool; N]; N],
+        seen: &mut [bool; N],
+        col_of_row: &mut [Option<usize>; N],
+    ) -> bool {
+        for r in 0..N {
+            if pattern[r][c] && !seen[r] {
+                seen[r] = true;
+                if col_of_row[r].is_none_or(|c2| augment(c2, pattern, seen, col_of_row)) {
+                    col_of_row[r] = Some(c);
+                    return true;
+                }
+            }
+        }
+        false
+    }
+    let mut col_of_row: [Option<usize>; N] = [None; N];
+    for c in 0..N {
+        if !augment(c, pattern, &mut [false; N], &mut col_of_row) {
+            return None;
+        }
+    }
+    let mut row_of_col = [0; N];
+    for (r, c) in col_of_row.iter().enumerate() {
+        row_of_col[(*c)?] = r;
+    }
+    Some(row_of_col)
+}
+
+/// Strongly connected components of `deps` (`deps[c][d]`: `c` needs `d`), each component after
+/// every component it needs (Tarjan's algorithm emits them in that order).
+fn tarjan<const N: usize>(deps: &[[bool; N]; N]) -> Vec<Vec<usize>> {
+    struct State<const N: usize> {
+        index: [Option<usize>; N],
+        low: [usize; N],
+        on_stack: [bool; N],
+        stack: Vec<usize>,
+        next: usize,
+        out: Vec<Vec<usize>>,
+    }
+    fn visit<const N: usize>(v: usize, deps: &[[bool; N]; N], st: &mut State<N>) {
+        st.index[v] = Some(st.next);
+        st.low[v] = st.next;
+        st.next += 1;
+        st.stack.push(v);
+        st.on_stack[v] = true;
+        for w in 0..N {
+            if !deps[v][w] {
+                continue;
+            }
+            match st.index[w] {
+                None => {
+                    visit(w, deps, st);
+                    st.low[v] = st.low[v].min(st.low[w]);
+                }
+                Some(iw) if st.on_stack[w] => st.low[v] = st.low[v].min(iw),
+                Some(_) => {}
+            }
+        }
+        if Some(st.low[v]) == st.index[v] {
+            let mut scc = Vec::new();
+            while let Some(w) = st.stack.pop() {
+                st.on_stack[w] = false;
+                scc.push(w);
+                if w == v {
+                    break;
+                }
+            }
+            st.out.push(scc);
+        }
+    }
+    let mut st = State {
+        index: [None; N],
+        low: [0; N],
+        on_stack: [false; N],
+        stack: Vec::new(),
+        next: 0,
+        out: Vec::new(),
+    };
+    for v in 0..N {
+        if st.index[v].is_none() {
+            visit(v, deps, &mut st);
+        }
+    }
+    st.out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn xorshift(s: &mut u64) -> f64 {
+        *s ^= *s << 13;
+        *s ^= *s >> 7;
+        *s ^= *s << 17;
+        (*s >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn block_solve_matches_nalgebra_on_random_sparse_matrices() {
+        let mut s = 0x1234_5678_9abc_def1u64;
+        let mut blocky = 0;
+        for _ in 0..2000 {
+            let density = 0.15 + 0.6 * xorshift(&mut s);
+            let pattern: [[bool; 6]; 6] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| i == j || xorshift(&mut s) < density)
+            });
+            // Scramble rows and columns so that the structure is not already triangular.
+            let f = SMatrix::<f64, 6, 6>::from_fn(|i, j| {
+                let (r, c) = ((i * 5 + 1) % 6, (j * 5 + 3) % 6);
+                if pattern[r][c] {
+                    4.0 * xorshift(&mut s) - 2.0
+                } else {
+                    0.0
+                }
+            });
+            let pat: [[bool; 6]; 6] =
+                std::array::from_fn(|i| std::array::from_fn(|j| f[(i, j)] != 0.0));
+            let plan = BlockPlan::new(&pat);
+            blocky += usize::from(plan.blocks > 1);
+            let b = SVector::<f64, 6>::from_fn(|_, _| xorshift(&mut s) - 0.5);
+            match (plan.solve(&f, &b), f.lu().solve(&b)) {
+                (Some((a, _)), Some(reference)) => {
+                    let scale = 1.0 + reference.norm();
+                    assert!(
+                        (a - reference).norm() < 1e-8 * scale * (1.0 + f.norm() * reference.norm()),
+                        "{f} {a} {reference}"
+                    );
+                }
+                (None, Some(reference)) => {
+                    // Only an (almost) singular matrix may be refused.
+                    assert!(
+                        f.determinant().abs() < 1e-12 || reference.iter().any(|v| !v.is_finite()),
+                        "{f}"
+                    );
+                }
+                _ => {}
+            }
+        }
+        assert!(blocky > 200, "only {blocky} matrices had several blocks");
+    }
+
+    #[test]
+    fn underwater_frame_splits_into_three_blocks() {
+        // Columns f1, f2, f3, f4, [f1, f3], [f1, f4]; rows x1..x6.
+        let t = true;
+        let f = false;
+        let pattern = [
+            [t, f, f, f, t, t],
+            [t, f, f, f, t, t],
+            [t, f, f, f, t, t],
+            [f, t, t, t, f, f],
+            [f, f, t, t, f, f],
+            [f, f, t, t, f, f],
+        ];
+        let mut sizes = BlockPlan::new(&pattern).block_sizes();
+        sizes.sort();
+        assert_eq!(sizes, [1, 2, 3]);
+    }
+}
