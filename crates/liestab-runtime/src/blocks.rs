@@ -48,7 +48,8 @@ impl<const N: usize> BlockPlan<N> {
         plan
     }
 
-    /// Solves `F a = b`; `None` if a block is singular. Also returns the ratio of the largest
+    /// Solves `F a = b`; `None` if a block is singular or the solution is not finite. Also
+    /// returns the ratio of the largest
     /// to the smallest pivot over all blocks, the condition estimate.
     #[inline]
     pub(crate) fn solve(
@@ -77,9 +78,16 @@ impl<const N: usize> BlockPlan<N> {
                 y[i] = acc;
             }
             let (lo_b, hi_b) = lu_solve(&mut m, &mut y, s)?;
-            lo = lo.min(lo_b);
-            hi = hi.max(hi_b);
+            if lo_b < lo {
+                lo = lo_b;
+            }
+            if hi_b > hi {
+                hi = hi_b;
+            }
             for j in 0..s {
+                if !y[j].is_finite() {
+                    return None;
+                }
                 a[self.cols[start + j]] = y[j];
             }
             start = end;
@@ -104,7 +112,9 @@ impl<const N: usize> BlockPlan<N> {
 }
 
 /// In-place LU with partial pivoting of the top-left `s x s` of `m`, solving `m y = rhs`;
-/// returns the smallest and largest pivot magnitude.
+/// returns the smallest and largest pivot magnitude. Rows are exchanged through an index
+/// rather than moved: moving rows that were just written element by element stalls on store
+/// forwarding and cost more than the arithmetic.
 #[inline]
 fn lu_solve<const N: usize>(
     m: &mut [[f64; N]; N],
@@ -112,40 +122,50 @@ fn lu_solve<const N: usize>(
     s: usize,
 ) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    let mut order: [usize; N] = std::array::from_fn(|i| i);
     for k in 0..s {
         let mut p = k;
         for i in k + 1..s {
-            if m[i][k].abs() > m[p][k].abs() {
+            if m[order[i]][k].abs() > m[order[p]][k].abs() {
                 p = i;
             }
         }
-        let pivot = m[p][k];
+        order.swap(p, k);
+        let pk = order[k];
+        let pivot = m[pk][k];
         if !(pivot != 0.0 && pivot.is_finite()) {
             return None;
         }
-        m.swap(p, k);
-        y.swap(p, k);
-        lo = lo.min(pivot.abs());
-        hi = hi.max(pivot.abs());
+        // The pivot is finite and non-zero here, so plain comparisons suffice.
+        let magnitude = pivot.abs();
+        if magnitude < lo {
+            lo = magnitude;
+        }
+        if magnitude > hi {
+            hi = magnitude;
+        }
         let inv = 1.0 / pivot;
-        let (top, bottom) = m.split_at_mut(k + 1);
-        let row_k = &top[k];
-        for (off, row) in bottom[..s - k - 1].iter_mut().enumerate() {
-            let l = row[k] * inv;
+        let yk = y[pk];
+        for &r in &order[k + 1..s] {
+            let l = m[r][k] * inv;
             for j in k + 1..s {
-                row[j] -= l * row_k[j];
+                let v = m[pk][j];
+                m[r][j] -= l * v;
             }
-            y[k + 1 + off] -= l * y[k];
+            y[r] -= l * yk;
         }
-        m[k][k] = inv;
+        m[pk][k] = inv;
     }
+    let mut out = [0.0f64; N];
     for i in (0..s).rev() {
-        let mut acc = y[i];
+        let r = order[i];
+        let mut acc = y[r];
         for j in i + 1..s {
-            acc -= m[i][j] * y[j];
+            acc -= m[r][j] * out[j];
         }
-        y[i] = acc * m[i][i];
+        out[i] = acc * m[r][i];
     }
+    y[..s].copy_from_slice(&out[..s]);
     Some((lo, hi))
 }
 

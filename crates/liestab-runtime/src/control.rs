@@ -31,8 +31,9 @@ pub struct Controller<S, const N: usize, const M: usize> {
     eps: f64,
     target: SVector<f64, N>,
     frequencies: [ColumnFrequency; N],
-    /// Angular frequency `2 pi kappa / eps` per column: `[kappa or kappa1, kappa2]`.
-    omega: [[f64; 2]; N],
+    /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
+    /// `2 pi kappa / eps`).
+    kappa: [[u32; 2]; N],
     /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
     amplitude: [f64; N],
     max_condition: f64,
@@ -133,19 +134,18 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             }
         }
         let frequencies = self.frequencies(&frame)?;
-        let mut omega = [[0.0; 2]; N];
+        let mut kappa = [[0u32; 2]; N];
         let mut amplitude = [0.0; N];
         for j in 0..N {
             match frequencies[j] {
                 ColumnFrequency::None => {}
                 ColumnFrequency::Pair(k) => {
-                    let k = k as f64;
-                    omega[j] = [2.0 * PI * k / self.eps, 0.0];
-                    amplitude[j] = PI * k / self.eps;
+                    kappa[j] = [k, 0];
+                    amplitude[j] = PI * k as f64 / self.eps;
                 }
                 ColumnFrequency::Triple(k1, k2) => {
+                    kappa[j] = [k1, k2];
                     let (k1, k2) = (k1 as f64, k2 as f64);
-                    omega[j] = [2.0 * PI * k1 / self.eps, 2.0 * PI * k2 / self.eps];
                     amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
                 }
             }
@@ -156,7 +156,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             eps: self.eps,
             target: self.target,
             frequencies,
-            omega,
+            kappa,
             amplitude,
             max_condition: self.max_condition,
             plan: BlockPlan::new(&S::FRAME_PATTERN),
@@ -231,6 +231,22 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             Err(e) => Err(e.into()),
         }
     }
+}
+
+/// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
+#[inline]
+fn harmonic((s, c): (f64, f64), k: u32) -> (f64, f64) {
+    let (mut rs, mut rc) = (0.0, 1.0);
+    let (mut bs, mut bc) = (s, c);
+    let mut k = k;
+    while k > 0 {
+        if k & 1 == 1 {
+            (rs, rc) = (rs * bc + rc * bs, rc * bc - rs * bs);
+        }
+        (bs, bc) = (2.0 * bs * bc, bc * bc - bs * bs);
+        k >>= 1;
+    }
+    (rs, rc)
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -326,20 +342,24 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: f64, a: &SVector<f64, N>) -> SVector<f64, M> {
         let mut u = SVector::<f64, M>::zeros();
+        // Every oscillation is a harmonic of the base angle 2 pi t / eps: one sin_cos, reduced
+        // modulo the period first (exact for large t), then powers of e^{i theta}.
+        let periods = t / self.eps;
+        let base = (2.0 * PI * (periods - periods.floor())).sin_cos();
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
             match (*column, self.frequencies[j]) {
                 (FrameColumn::Field(i), _) => u[i] += aj,
                 (FrameColumn::Bracket(j1, j2), _) => {
                     let c = 2.0 * (self.amplitude[j] * aj.abs()).sqrt();
-                    let (s, co) = (self.omega[j][0] * t).sin_cos();
+                    let (s, co) = harmonic(base, self.kappa[j][0]);
                     u[j1] += c * aj.signum() * co;
                     u[j2] += c * s;
                 }
                 (FrameColumn::Bracket2(l1, l2, l3), _) => {
                     let c = 2.0 * (self.amplitude[j] * aj).cbrt();
-                    let c1 = (self.omega[j][0] * t).cos();
-                    let s2 = (self.omega[j][1] * t).sin();
+                    let c1 = harmonic(base, self.kappa[j][0]).1;
+                    let s2 = harmonic(base, self.kappa[j][1]).0;
                     u[l1] += c * c1;
                     u[l2] += c * s2;
                     u[l3] += c * c1 * s2;
@@ -353,5 +373,25 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     pub fn inputs(&self, t: f64, x: &SVector<f64, N>) -> Result<SVector<f64, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
         Ok(self.inputs_from_coefficients(t, &a))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::harmonic;
+
+    #[test]
+    fn harmonics_match_direct_evaluation() {
+        for k in 0..40u32 {
+            for i in 0..100 {
+                let theta = i as f64 * 0.0731 - 3.0;
+                let (s, c) = harmonic(theta.sin_cos(), k);
+                let (es, ec) = (k as f64 * theta).sin_cos();
+                assert!(
+                    (s - es).abs() < 1e-13 && (c - ec).abs() < 1e-13,
+                    "k = {k}, theta = {theta}"
+                );
+            }
+        }
     }
 }
