@@ -148,6 +148,8 @@ fn lu_solve<const N: usize>(
         let yk = y[pk];
         for &r in &order[k + 1..s] {
             let l = m[r][k] * inv;
+            // Indexes two rows of `m` at once, which an iterator cannot borrow.
+            #[allow(clippy::needless_range_loop)]
             for j in k + 1..s {
                 let v = m[pk][j];
                 m[r][j] -= l * v;
