@@ -4,7 +4,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::cse::{schedule, OpCounts, Schedule, Step};
-use crate::expr::{Func, Graph, Id, Node};
+use crate::expr::{Graph, Id, Node};
 use crate::print::{formula, Names};
 use crate::system::{ColumnKind, System};
 
@@ -309,7 +309,8 @@ impl Emitter<'_> {
             }
             Node::Func(f, a) => {
                 let a = self.expr(*a);
-                let name = format_ident!("{}", rust_name(*f));
+                // The DSL names are those of nalgebra's `ComplexField` methods.
+                let name = format_ident!("{}", f.name());
                 quote!(<T as ::liestab::__private::#cf>::#name(#a))
             }
             Node::Atan2(y, x) => {
@@ -318,11 +319,6 @@ impl Emitter<'_> {
             }
         }
     }
-}
-
-fn rust_name(f: Func) -> &'static str {
-    // The nalgebra `ComplexField` method for each node function.
-    f.name()
 }
 
 /// An unsuffixed integer literal.

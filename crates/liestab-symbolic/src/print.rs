@@ -104,8 +104,9 @@ fn write(g: &Graph, id: Id, names: Names<'_>, ctx: Prec, out: &mut String) -> bo
             }
             if !den.is_empty() {
                 out.push('/');
-                let paren =
-                    den.len() > 1 || den[0].1 == 1 && matches!(g.node(den[0].0), Node::Product(_));
+                // Products are flat and sums parenthesise themselves: only several factors need
+                // parentheses here.
+                let paren = den.len() > 1;
                 if paren {
                     out.push('(');
                 }
