@@ -439,7 +439,12 @@ pub fn struct_info(item: &syn::ItemStruct) -> syn::Result<StructInfo> {
                 let ty = &f.ty;
                 let is_f64 =
                     matches!(ty, syn::Type::Path(p) if p.qself.is_none() && p.path.is_ident("f64"));
-                if is_f64 {
+                if is_f64 && name == "pi" {
+                    return Err(syn::Error::new(
+                        f.ident.as_ref().map_or_else(|| f.span(), |i| i.span()),
+                        "a parameter named `pi` would hide the constant `pi` in expressions; rename the field",
+                    ));
+                } else if is_f64 {
                     info.params.push(name);
                 } else {
                     info.other_fields.push((name, quote::quote!(#ty).to_string()));
