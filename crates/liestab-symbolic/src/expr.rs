@@ -282,11 +282,8 @@ impl Graph {
         if acc.is_empty() {
             return self.constant(constant);
         }
-        if constant == 0.0 && acc.len() == 1 {
-            let (&t, &c) = acc.iter().next().expect("one term");
-            if c == 1.0 {
-                return t;
-            }
+        if let (0.0, 1, Some((&t, &1.0))) = (constant, acc.len(), acc.iter().next()) {
+            return t;
         }
         let terms = acc.into_iter().map(|(t, c)| (t, Real::new(c))).collect();
         self.intern(Node::Sum(Real::new(constant), terms))
@@ -314,8 +311,9 @@ impl Graph {
         if coef == 0.0 || acc.is_empty() {
             return self.constant(coef);
         }
-        let base = if acc.len() == 1 && *acc.values().next().expect("one factor") == 1 {
-            *acc.keys().next().expect("one factor")
+        let single = acc.iter().next().filter(|&(_, &e)| acc.len() == 1 && e == 1).map(|(&b, _)| b);
+        let base = if let Some(b) = single {
+            b
         } else {
             let fs = acc
                 .into_iter()
