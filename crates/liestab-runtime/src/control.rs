@@ -7,7 +7,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::blocks::BlockPlan;
 use crate::error::{BuildError, ControlError};
-use crate::frequency::{choose, validate, ColumnFrequency, ResonanceRule};
+use crate::frequency::{choose, validate, ColumnFrequency, FrequencyError, ResonanceRule};
 use crate::system::{ControlAffine, FrameColumn};
 
 /// How the state enters the feedback.
@@ -164,53 +164,41 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {
-        let n_pairs = frame.iter().filter(|c| matches!(c, FrameColumn::Bracket(..))).count();
-        let n_triples = frame.iter().filter(|c| matches!(c, FrameColumn::Bracket2(..))).count();
+        let count = |pred: fn(&FrameColumn) -> bool| frame.iter().filter(|c| pred(c)).count();
+        let wrong = |what, expected, given: Option<usize>| match given {
+            Some(given) if given != expected => {
+                Err(FrequencyError::WrongCount { what, expected, given })
+            }
+            _ => Ok(()),
+        };
+        wrong(
+            "first-order brackets",
+            count(|c| matches!(c, FrameColumn::Bracket(..))),
+            self.pairs.as_ref().map(Vec::len),
+        )?;
+        wrong(
+            "second-order brackets",
+            count(|c| matches!(c, FrameColumn::Bracket2(..))),
+            self.triples.as_ref().map(Vec::len),
+        )?;
+        // Start from the automatic choice and put in what the user gave.
         let auto = choose(frame, self.order);
-        let pairs: Vec<u32> = match &self.pairs {
-            Some(p) if p.len() != n_pairs => {
-                return Err(crate::frequency::FrequencyError::WrongCount {
-                    what: "first-order brackets",
-                    expected: n_pairs,
-                    given: p.len(),
+        let mut out: [ColumnFrequency; N] = std::array::from_fn(|j| auto[j]);
+        let (mut pairs, mut triples) = (self.pairs.iter().flatten(), self.triples.iter().flatten());
+        for (j, column) in frame.iter().enumerate() {
+            match column {
+                FrameColumn::Bracket(..) => {
+                    if let Some(&k) = pairs.next() {
+                        out[j] = ColumnFrequency::Pair(k);
+                    }
                 }
-                .into())
-            }
-            Some(p) => p.clone(),
-            None => auto
-                .iter()
-                .filter_map(|f| if let ColumnFrequency::Pair(k) = f { Some(*k) } else { None })
-                .collect(),
-        };
-        let triples: Vec<(u32, u32)> = match &self.triples {
-            Some(t) if t.len() != n_triples => {
-                return Err(crate::frequency::FrequencyError::WrongCount {
-                    what: "second-order brackets",
-                    expected: n_triples,
-                    given: t.len(),
-                }
-                .into())
-            }
-            Some(t) => t.clone(),
-            None => auto
-                .iter()
-                .filter_map(|f| match f {
-                    ColumnFrequency::Triple(a, b) => Some((*a, *b)),
-                    _ => None,
-                })
-                .collect(),
-        };
-        let (mut p, mut t) = (pairs.into_iter(), triples.into_iter());
-        let mut out = [ColumnFrequency::None; N];
-        for (j, c) in frame.iter().enumerate() {
-            out[j] = match c {
-                FrameColumn::Field(_) => ColumnFrequency::None,
-                FrameColumn::Bracket(..) => ColumnFrequency::Pair(p.next().unwrap_or(0)),
                 FrameColumn::Bracket2(..) => {
-                    let (a, b) = t.next().unwrap_or((0, 0));
-                    ColumnFrequency::Triple(a, b)
+                    if let Some(&(a, b)) = triples.next() {
+                        out[j] = ColumnFrequency::Triple(a, b);
+                    }
                 }
-            };
+                FrameColumn::Field(_) => {}
+            }
         }
         let check = self.order;
         match validate(&out, &S::COLUMN_NAMES, check) {
