@@ -181,9 +181,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             count(|c| matches!(c, FrameColumn::Bracket2(..))),
             self.triples.as_ref().map(Vec::len),
         )?;
-        // Start from the automatic choice and put in what the user gave.
-        let auto = choose(frame, self.order);
-        let mut out: [ColumnFrequency; N] = std::array::from_fn(|j| auto[j]);
+        // Start from the automatic choice (searched only if something is missing) and put in
+        // what the user gave.
+        let mut out = [ColumnFrequency::None; N];
+        if self.pairs.is_none() || self.triples.is_none() {
+            out.copy_from_slice(&choose(frame, self.order));
+        }
         let (mut pairs, mut triples) = (self.pairs.iter().flatten(), self.triples.iter().flatten());
         for (j, column) in frame.iter().enumerate() {
             match column {
