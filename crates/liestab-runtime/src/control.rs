@@ -7,20 +7,29 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::blocks::BlockPlan;
 use crate::error::{BuildError, ControlError};
-use crate::frequency::{choose, validate, ColumnFrequency, FrequencyError, ResonanceRule};
+use crate::frequency::{check_ranges, complete, ColumnFrequency, FrequencyError, ResonanceRule};
 use crate::system::{ControlAffine, FrameColumn};
 
 /// How the state enters the feedback.
+///
+/// [`Feedback::Sampled`] is the default: it is the mode Theorem 1 covers (for
+/// `eps < 1 / gamma` and `eps` small enough). [`Feedback::Continuous`] is what the paper's
+/// figures show, but it has no guarantee: the rolling penny `roll = (r cos phi, r sin phi, 1,
+/// 0)`, `steer = (0, 0, 0, 1)` with `r = 0.5`, frame `[roll, steer, [roll, steer], [[roll,
+/// steer], steer]]`, `gamma = 1`, `eps = 0.1` and automatic frequencies, started at
+/// `(0.5, -0.5, 0.5, 0.5)`, grows to `|x| = 43` by `t = 5` under continuous feedback and
+/// reaches `1e-9` under sampled feedback (the test `continuous_feedback_has_no_guarantee`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Feedback {
-    /// `u = h(t, x(t))`, what the paper's figures show.
-    #[default]
+    /// `u = h(t, x(t))`, what the paper's figures show; no convergence guarantee.
     Continuous,
     /// The theorem's pi_eps-solutions: `x` is sampled at `t_j = j eps` and held over the period.
+    #[default]
     Sampled,
 }
 
-/// Default bound on the condition estimate of `F(x)` beyond which the frame counts as singular.
+/// Default bound on the condition estimate of `F(x)` (the ratio of the largest to the smallest
+/// LU pivot) beyond which the frame counts as singular: `1e10`.
 pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
 
 /// The controller for one system: gains, target, frequencies and the frame's description.
@@ -99,13 +108,20 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         self
     }
 
-    /// The condition estimate of `F(x)` above which the frame counts as singular.
+    /// The condition estimate of `F(x)` above which the frame counts as singular (by default
+    /// [`DEFAULT_MAX_CONDITION`] = `1e10`); checked at the target by `build()` and at every
+    /// evaluation of the control law.
     pub fn max_condition(mut self, bound: f64) -> Self {
         self.max_condition = bound;
         self
     }
 
     /// Validates the parameters and builds the controller.
+    ///
+    /// # Errors
+    /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
+    /// frequencies that break the rules (the message names the nearest valid choice), and for
+    /// a frame that is singular at the target (condition estimate above `max_condition`).
     pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
         if !(self.gamma > 0.0 && self.gamma.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
@@ -150,6 +166,19 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 }
             }
         }
+        let plan = BlockPlan::new(&S::FRAME_PATTERN);
+        // a(x) must be defined where it acts: at the target itself.
+        let at_target = self.system.frame(&self.target);
+        let condition = plan
+            .solve(&at_target, &SVector::repeat(1.0))
+            .map_or(f64::INFINITY, |(_, condition)| condition);
+        if condition.is_nan() || condition > self.max_condition {
+            return Err(BuildError::SingularAtTarget {
+                target: self.target.iter().copied().collect(),
+                condition: if condition.is_nan() { f64::INFINITY } else { condition },
+                max_condition: self.max_condition,
+            });
+        }
         Ok(Controller {
             system: self.system,
             gamma: self.gamma,
@@ -159,7 +188,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             kappa,
             amplitude,
             max_condition: self.max_condition,
-            plan: BlockPlan::new(&S::FRAME_PATTERN),
+            plan,
         })
     }
 
@@ -181,46 +210,45 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             count(|c| matches!(c, FrameColumn::Bracket2(..))),
             self.triples.as_ref().map(Vec::len),
         )?;
-        // Start from the automatic choice (searched only if something is missing) and put in
-        // what the user gave.
-        let mut out = [ColumnFrequency::None; N];
-        if self.pairs.is_none() || self.triples.is_none() {
-            out.copy_from_slice(&choose(frame, self.order));
-        }
+        let mut given = [None; N];
         let (mut pairs, mut triples) = (self.pairs.iter().flatten(), self.triples.iter().flatten());
         for (j, column) in frame.iter().enumerate() {
-            match column {
-                FrameColumn::Bracket(..) => {
-                    if let Some(&k) = pairs.next() {
-                        out[j] = ColumnFrequency::Pair(k);
-                    }
-                }
+            given[j] = match column {
+                FrameColumn::Bracket(..) => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
                 FrameColumn::Bracket2(..) => {
-                    if let Some(&(a, b)) = triples.next() {
-                        out[j] = ColumnFrequency::Triple(a, b);
-                    }
+                    triples.next().map(|&(a, b)| ColumnFrequency::Triple(a, b))
                 }
-                FrameColumn::Field(_) => {}
+                FrameColumn::Field(_) => None,
+            };
+        }
+        let names = &S::COLUMN_NAMES;
+        let mut out = [ColumnFrequency::None; N];
+        if !self.unchecked {
+            out.copy_from_slice(&complete(frame, &given, names, self.order)?);
+            return Ok(out);
+        }
+        // Unchecked: the given values as they are (the paper's own break the rules), the rest
+        // chosen automatically among themselves. The amplitude still needs kappa > 0 and
+        // kappa1 != kappa2, and the integrator a bounded kappa.
+        let missing = given.iter().any(Option::is_none);
+        if missing {
+            out.copy_from_slice(&complete(frame, &[None; N], names, self.order)?);
+        }
+        for (o, g) in out.iter_mut().zip(given) {
+            if let Some(g) = g {
+                *o = g;
             }
         }
-        let check = self.order;
-        match validate(&out, &S::COLUMN_NAMES, check) {
-            Ok(()) => Ok(out),
-            // The unchecked path still needs kappa > 0 and kappa2 != kappa1 for the amplitude
-            // to be defined, but accepts kappa4 < 0, coincidences and resonances.
-            Err(_) if self.unchecked => {
-                let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
-                    ColumnFrequency::Pair(k) => *k == 0,
-                    ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
-                    ColumnFrequency::None => false,
-                });
-                match bad {
-                    Some((_, column)) => Err(BuildError::DegenerateFrequency { column }),
-                    None => Ok(out),
-                }
-            }
-            Err(e) => Err(e.into()),
+        let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
+            ColumnFrequency::Pair(k) => *k == 0,
+            ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
+            ColumnFrequency::None => false,
+        });
+        if let Some((_, column)) = bad {
+            return Err(BuildError::DegenerateFrequency { column });
         }
+        check_ranges(&out, names)?;
+        Ok(out)
     }
 }
 
@@ -307,6 +335,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         x: &SVector<f64, N>,
         frame: &SMatrix<f64, N, N>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t, x: *x });
+        }
         let rhs = (x - self.target) * (-self.gamma);
         let Some((a, condition)) = self.plan.solve(frame, &rhs) else {
             return Err(ControlError::SingularFrame { t, x: *x, condition: f64::INFINITY });

@@ -1,8 +1,31 @@
 //! Typed errors of the runtime.
 
+use std::fmt;
+
 use nalgebra::SVector;
 
 use crate::frequency::FrequencyError;
+
+/// Shows a state as `(0, 1, 0.5)` in messages.
+pub(crate) struct StateFmt<'a>(pub(crate) &'a [f64]);
+
+impl fmt::Display for StateFmt<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "(")?;
+        for (k, v) in self.0.iter().enumerate() {
+            if k > 0 {
+                write!(f, ", ")?;
+            }
+            write!(f, "{v}")?;
+        }
+        write!(f, ")")
+    }
+}
+
+/// A state written as `(0, 1, 0.5)`, as in the runtime's messages.
+pub fn format_state<const N: usize>(x: &SVector<f64, N>) -> String {
+    StateFmt(x.as_slice()).to_string()
+}
 
 /// An invalid controller parameter, found when the controller is built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -42,6 +65,22 @@ pub enum BuildError {
         /// The column.
         column: &'static str,
     },
+    /// `F(x)` is singular, or its condition estimate exceeds `max_condition`, at the target
+    /// itself, so `a(x) = -gamma F(x)^{-1} (x - x*)` is undefined where it must act.
+    #[error(
+        "the frame F(x) is singular at the target x* = {} (condition estimate {condition:.3e} \
+         exceeds max_condition = {max_condition:.1e}); choose other frame columns or another \
+         target",
+        StateFmt(.target)
+    )]
+    SingularAtTarget {
+        /// The target, one entry per state.
+        target: Vec<f64>,
+        /// The condition estimate of `F(x*)` (infinite when a pivot is zero).
+        condition: f64,
+        /// The bound it was checked against.
+        max_condition: f64,
+    },
     /// A frame description names a field that does not exist (hand-written systems only).
     #[error("column {column} of the frame names a field index out of range")]
     InvalidFrame {
@@ -53,8 +92,13 @@ pub enum BuildError {
 /// The control law cannot be evaluated at a state.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ControlError<const N: usize> {
-    /// `F(x)` is singular or its condition estimate exceeds the bound.
-    #[error("the frame F(x) is singular or badly conditioned at t = {t} (condition estimate {condition:.3e}), x = {x:?}")]
+    /// `F(x)` is singular or its condition estimate exceeds the bound
+    /// ([`crate::DEFAULT_MAX_CONDITION`] = 1e10 unless set with `max_condition`).
+    #[error(
+        "the frame F(x) is singular or badly conditioned at t = {t} (condition estimate \
+         {condition:.3e}), x = {}",
+        StateFmt(.x.as_slice())
+    )]
     SingularFrame {
         /// Time.
         t: f64,
@@ -64,7 +108,7 @@ pub enum ControlError<const N: usize> {
         condition: f64,
     },
     /// The state has a non-finite entry.
-    #[error("the state is not finite at t = {t}: x = {x:?}")]
+    #[error("the state is not finite at t = {t}: x = {}", StateFmt(.x.as_slice()))]
     NonFiniteState {
         /// Time.
         t: f64,
@@ -73,60 +117,82 @@ pub enum ControlError<const N: usize> {
     },
 }
 
-/// Why a simulation stopped early; carries the last good time and state.
+/// Why a simulation stopped early. Every variant carries the last accepted time and state
+/// (`t`, `x`): the state the run had reached when it stopped.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimError<const N: usize> {
-    /// The control law failed (singular frame).
-    #[error(transparent)]
-    Control(#[from] ControlError<N>),
-    /// The next state would not be finite.
-    #[error("the state became non-finite after t = {t}; last good state x = {x:?}")]
-    NonFinite {
-        /// Last good time.
+    /// The control law failed, at the last accepted state or inside an integrator stage;
+    /// `error` holds the time and state where it was evaluated.
+    #[error("{error}; last accepted state at t = {t}: x = {}", StateFmt(.x.as_slice()))]
+    Control {
+        /// Why the control law failed, with the time and (stage) state where it was evaluated.
+        error: ControlError<N>,
+        /// Last accepted time.
         t: f64,
-        /// Last good state.
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The next state would not be finite.
+    #[error(
+        "the state became non-finite after t = {t}; last accepted state x = {}",
+        StateFmt(.x.as_slice())
+    )]
+    NonFinite {
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
         x: SVector<f64, N>,
     },
     /// The next state leaves the domain.
-    #[error("the state left the domain after t = {t}; last state inside x = {x:?}")]
+    #[error(
+        "the state left the domain after t = {t}; last state inside x = {}",
+        StateFmt(.x.as_slice())
+    )]
     LeftDomain {
-        /// Last good time.
+        /// Last accepted time.
         t: f64,
-        /// Last good state.
+        /// Last accepted state.
         x: SVector<f64, N>,
     },
     /// The next state exceeds the norm bound.
-    #[error("|x - x*| exceeded the bound {bound} after t = {t}; last good state x = {x:?}")]
+    #[error(
+        "|x - x*| exceeded the bound {bound} after t = {t}; last accepted state x = {}",
+        StateFmt(.x.as_slice())
+    )]
     NormBound {
         /// The bound.
         bound: f64,
-        /// Last good time.
+        /// Last accepted time.
         t: f64,
-        /// Last good state.
+        /// Last accepted state.
         x: SVector<f64, N>,
     },
     /// The adaptive integrator could not meet its tolerance.
-    #[error("the step size fell below {h:.3e} at t = {t}; x = {x:?}")]
+    #[error("the step size fell below {h:.3e} at t = {t}; x = {}", StateFmt(.x.as_slice()))]
     StepSizeUnderflow {
         /// The step size.
         h: f64,
-        /// Last good time.
+        /// Last accepted time.
         t: f64,
-        /// Last good state.
+        /// Last accepted state.
         x: SVector<f64, N>,
     },
 }
 
 impl<const N: usize> SimError<N> {
-    /// The last good time and state.
+    /// The last accepted time and state.
     pub fn last_good(&self) -> (f64, &SVector<f64, N>) {
         match self {
-            SimError::Control(ControlError::SingularFrame { t, x, .. })
-            | SimError::Control(ControlError::NonFiniteState { t, x })
+            SimError::Control { t, x, .. }
             | SimError::NonFinite { t, x }
             | SimError::LeftDomain { t, x }
             | SimError::NormBound { t, x, .. }
             | SimError::StepSizeUnderflow { t, x, .. } => (*t, x),
         }
+    }
+
+    /// The control law's failure with the last accepted time and state.
+    pub(crate) fn control(error: ControlError<N>, t: f64, x: &SVector<f64, N>) -> Self {
+        SimError::Control { error, t, x: *x }
     }
 }

@@ -63,7 +63,16 @@ impl ResonanceRule {
     }
 }
 
+/// The largest `kappa` accepted (for triples: `kappa1 + kappa2`). The inputs oscillate at up
+/// to `2 pi kappa / eps`, so larger values need more than `10^4` integrator steps per period.
+pub const MAX_KAPPA: u32 = 10_000;
+
 /// Why a choice of frequencies is invalid.
+///
+/// The frequencies of a second-order bracket column `(kappa1, kappa2)` are
+/// `kappa1, kappa2, kappa3 = kappa1 + kappa2, kappa4 = kappa2 - kappa1` (times `2 pi / eps`);
+/// a first-order bracket column has one, `kappa`. Messages end with a hint: the nearest valid
+/// choice, and which values were not given (and are chosen automatically).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FrequencyError {
     /// The number of given frequencies does not match the bracket columns of the frame.
@@ -86,22 +95,54 @@ pub enum FrequencyError {
         /// The offending value.
         value: i64,
         /// How to fix it.
-        hint: &'static str,
+        hint: String,
+    },
+    /// A frequency is larger than [`MAX_KAPPA`].
+    #[error("{name} = {value} of column {column} exceeds the largest accepted value {max}{hint}")]
+    TooLarge {
+        /// The column.
+        column: String,
+        /// `kappa`, `kappa2` or `kappa3`.
+        name: &'static str,
+        /// The offending value.
+        value: i64,
+        /// [`MAX_KAPPA`].
+        max: u32,
+        /// How to fix it.
+        hint: String,
     },
     /// Two frequencies coincide.
-    #[error("frequencies must be pairwise distinct: {relation}")]
+    #[error("frequencies must be pairwise distinct: {relation}{hint}")]
     NotDistinct {
         /// E.g. `kappa of [f1, f3] = kappa1 of [[f1, f3], f2] (= 2)`.
         relation: String,
+        /// How to fix it.
+        hint: String,
     },
     /// A resonance of low order that the definitions do not impose.
-    #[error("resonance of order {order}: {relation}")]
+    #[error("resonance of order {order}: {relation}{hint}")]
     Resonance {
         /// Its order `|c_1| + ... + |c_k|`.
         order: i64,
         /// E.g. `2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)`.
         relation: String,
+        /// How to fix it.
+        hint: String,
     },
+}
+
+impl FrequencyError {
+    /// The same error with `extra` appended to its hint.
+    fn with_hint(mut self, extra: &str) -> Self {
+        match &mut self {
+            FrequencyError::NotPositive { hint, .. }
+            | FrequencyError::TooLarge { hint, .. }
+            | FrequencyError::NotDistinct { hint, .. }
+            | FrequencyError::Resonance { hint, .. } => hint.push_str(extra),
+            FrequencyError::WrongCount { .. } => {}
+        }
+        self
+    }
 }
 
 /// One frequency of the controller as a linear form in the free integers of its column.
@@ -140,35 +181,51 @@ pub fn validate(
     columns: &[&str],
     order: ResonanceRule,
 ) -> Result<(), FrequencyError> {
+    check_ranges(freqs, columns)?;
     let all = expand(freqs);
     for f in &all {
         if f.value <= 0 {
             let hint = match f.name {
-                "kappa4" => {
-                    "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1"
-                }
+                "kappa4" => "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1",
                 _ => "",
             };
             return Err(FrequencyError::NotPositive {
                 column: columns[f.column].to_string(),
                 name: f.name,
                 value: f.value,
-                hint,
+                hint: hint.to_string(),
             });
         }
     }
     for (i, a) in all.iter().enumerate() {
         if let Some(b) = all[..i].iter().find(|b| b.value == a.value) {
             let relation = describe(&[(1, b), (-1, a)], columns);
-            return Err(FrequencyError::NotDistinct { relation });
+            return Err(FrequencyError::NotDistinct { relation, hint: String::new() });
         }
     }
     for k in 3..=order.max_order() {
         if let Some(relation) = find_resonance(&all, k, columns, order) {
-            return Err(FrequencyError::Resonance { order: k, relation });
+            return Err(FrequencyError::Resonance { order: k, relation, hint: String::new() });
         }
     }
     Ok(())
+}
+
+/// Every frequency at most [`MAX_KAPPA`] (checked even for unchecked frequencies).
+pub(crate) fn check_ranges(
+    freqs: &[ColumnFrequency],
+    columns: &[&str],
+) -> Result<(), FrequencyError> {
+    match expand(freqs).into_iter().find(|f| f.value > MAX_KAPPA as i64) {
+        Some(f) => Err(FrequencyError::TooLarge {
+            column: columns[f.column].to_string(),
+            name: f.name,
+            value: f.value,
+            max: MAX_KAPPA,
+            hint: String::new(),
+        }),
+        None => Ok(()),
+    }
 }
 
 /// The first relation `sum c_i kappa_i = 0` with `sum |c_i| = order`, relatively prime
@@ -292,32 +349,116 @@ fn describe(terms: &[(i64, &Freq)], columns: &[&str]) -> String {
 pub fn choose(frame: &[FrameColumn], order: ResonanceRule) -> Vec<ColumnFrequency> {
     let names: Vec<String> = (0..frame.len()).map(|j| format!("column {j}")).collect();
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    let mut freqs: Vec<ColumnFrequency> = vec![ColumnFrequency::None; frame.len()];
-    for (j, col) in frame.iter().enumerate() {
-        match col {
-            FrameColumn::Field(_) => {}
-            FrameColumn::Bracket(..) => {
-                freqs[j] = (1..)
-                    .map(ColumnFrequency::Pair)
-                    .find(|&f| {
-                        freqs[j] = f;
-                        validate(&freqs[..=j], &names[..=j], order).is_ok()
-                    })
-                    .unwrap_or(ColumnFrequency::None);
-            }
-            FrameColumn::Bracket2(..) => {
-                freqs[j] = (3..)
-                    .flat_map(|sum: u32| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
-                    .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2))
-                    .find(|&f| {
-                        freqs[j] = f;
-                        validate(&freqs[..=j], &names[..=j], order).is_ok()
-                    })
-                    .unwrap_or(ColumnFrequency::None);
-            }
+    let none = vec![None; frame.len()];
+    complete(frame, &none, &names, order).unwrap_or_else(|_| vec![ColumnFrequency::None; frame.len()])
+}
+
+/// Candidate values for a bracket column, smallest first (see [`choose`]).
+fn candidates(column: &FrameColumn) -> Box<dyn Iterator<Item = ColumnFrequency>> {
+    match column {
+        FrameColumn::Field(_) => Box::new(std::iter::empty()),
+        FrameColumn::Bracket(..) => Box::new((1..=MAX_KAPPA).map(ColumnFrequency::Pair)),
+        FrameColumn::Bracket2(..) => Box::new(
+            (3..=MAX_KAPPA)
+                .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
+                .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2)),
+        ),
+    }
+}
+
+/// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
+/// them: each missing column, in frame order, gets the smallest candidate that is valid with
+/// everything given and chosen so far. Errors for invalid given values end with the nearest
+/// valid choice and the names of the columns that were to be chosen automatically.
+pub fn complete(
+    frame: &[FrameColumn],
+    given: &[Option<ColumnFrequency>],
+    columns: &[&str],
+    order: ResonanceRule,
+) -> Result<Vec<ColumnFrequency>, FrequencyError> {
+    let mut freqs: Vec<ColumnFrequency> =
+        given.iter().map(|g| g.unwrap_or(ColumnFrequency::None)).collect();
+    let automatic: Vec<usize> = (0..frame.len())
+        .filter(|&j| given[j].is_none() && !matches!(frame[j], FrameColumn::Field(_)))
+        .collect();
+    if let Err(e) = validate(&freqs, columns, order) {
+        let mut hint = nearest_valid(&freqs, given, columns, order)
+            .map(|(j, f)| format!("; nearest valid choice: {f} for column {}", columns[j]))
+            .unwrap_or_default();
+        if !automatic.is_empty() {
+            let names: Vec<&str> = automatic.iter().map(|&j| columns[j]).collect();
+            hint.push_str(&format!(
+                " (all other values were given; {} not given, chosen automatically around them)",
+                names.join(", ")
+            ));
+        }
+        return Err(e.with_hint(&hint));
+    }
+    for &j in &automatic {
+        let found = candidates(&frame[j]).find(|&f| {
+            freqs[j] = f;
+            validate(&freqs, columns, order).is_ok()
+        });
+        if found.is_none() {
+            freqs[j] = ColumnFrequency::None;
         }
     }
-    freqs
+    Ok(freqs)
+}
+
+/// The smallest change of one given column that makes the given values valid: the column and
+/// its new value, searching values within distance 30 (sum of absolute changes).
+fn nearest_valid(
+    freqs: &[ColumnFrequency],
+    given: &[Option<ColumnFrequency>],
+    columns: &[&str],
+    order: ResonanceRule,
+) -> Option<(usize, ColumnFrequency)> {
+    let mut trial = freqs.to_vec();
+    for d in 1..=30i64 {
+        // Later columns first: the clash is reported at its later member.
+        for j in (0..freqs.len()).rev() {
+            let Some(g) = given[j] else { continue };
+            for f in neighbours(g, d) {
+                trial[j] = f;
+                if validate(&trial, columns, order).is_ok() {
+                    return Some((j, f));
+                }
+            }
+            trial[j] = freqs[j];
+        }
+    }
+    None
+}
+
+/// The values at distance `d` (sum of absolute changes of the free integers) from `f`, with
+/// positive entries, smallest first.
+fn neighbours(f: ColumnFrequency, d: i64) -> Vec<ColumnFrequency> {
+    let pos = |v: i64| (1..=MAX_KAPPA as i64).contains(&v).then_some(v as u32);
+    let mut out = Vec::new();
+    match f {
+        ColumnFrequency::None => {}
+        ColumnFrequency::Pair(k) => {
+            for v in [k as i64 - d, k as i64 + d] {
+                out.extend(pos(v).map(ColumnFrequency::Pair));
+            }
+        }
+        ColumnFrequency::Triple(a, b) => {
+            for d1 in -d..=d {
+                let r = d - d1.abs();
+                for d2 in if r == 0 { vec![0] } else { vec![-r, r] } {
+                    if let (Some(x), Some(y)) = (pos(a as i64 + d1), pos(b as i64 + d2)) {
+                        out.push(ColumnFrequency::Triple(x, y));
+                    }
+                }
+            }
+            out.sort_by_key(|f| match f {
+                ColumnFrequency::Triple(x, y) => (x + y, *x),
+                _ => (0, 0),
+            });
+        }
+    }
+    out
 }
 
 impl fmt::Display for ColumnFrequency {

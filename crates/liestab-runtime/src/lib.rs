@@ -13,14 +13,14 @@ mod system;
 mod trajectory;
 
 pub use control::{Controller, ControllerBuilder, Feedback, DEFAULT_MAX_CONDITION};
-pub use error::{BuildError, ControlError, SimError};
-pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
+pub use error::{format_state, BuildError, ControlError, SimError};
+pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 pub use simulate::{
-    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, RECORDS_PER_OSCILLATION,
-    RK4_STEPS_PER_OSCILLATION,
+    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, DEFAULT_ATOL,
+    DEFAULT_RTOL, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
 };
 pub use system::{ControlAffine, FrameColumn};
-pub use trajectory::{Diagnostic, Trajectory};
+pub use trajectory::{Diagnostic, ErrorEstimate, Trajectory, Verdict};
 
 /// The float types that generated code runs on (`f32`, `f64`, and any other nalgebra
 /// `RealField` that is `Copy`).

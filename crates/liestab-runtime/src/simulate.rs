@@ -6,7 +6,7 @@ use crate::control::{Controller, Feedback};
 use crate::error::{BuildError, ControlError, SimError};
 use crate::integrate::{rk4_step, DormandPrince, Step, Tolerances};
 use crate::system::ControlAffine;
-use crate::trajectory::{Diagnostic, Trajectory};
+use crate::trajectory::{Diagnostic, ErrorEstimate, Trajectory};
 
 /// A drift term `g(t, x)`; any `Fn(f64, &SVector<f64, N>) -> SVector<f64, N>` is one.
 pub trait Drift<const N: usize> {
@@ -57,6 +57,15 @@ impl<const N: usize> Domain<N> for Everywhere {
 }
 
 /// Which integrator advances the closed loop.
+///
+/// The default is adaptive Dormand-Prince with `rtol = 1e-10`, `atol = 1e-12`
+/// ([`DEFAULT_RTOL`], [`DEFAULT_ATOL`]): accurate enough that a run's conclusions hold (the
+/// paper's Fig. 1a and 1b agree with an independent DOP853 solution at rtol 1e-10, and with
+/// this integrator at rtol 1e-12). The paper's continuous loops are sensitive: Fig. 1b ends
+/// at `|x(10)| = 3e-5` with rtol 1e-8, `9e-7` with 1e-10 and `5.6e-7` with 1e-12. Fixed-step
+/// RK4 is faster and matches what a sampled controller on hardware does, but a coarse step can
+/// change the answer qualitatively; [`Simulation::estimate_error`] compares any run with a finer
+/// one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 with a fixed number of steps per period `eps`; `None` resolves the
@@ -83,9 +92,21 @@ pub const RECORDS_PER_OSCILLATION: f64 = 8.0;
 /// RK4 steps per oscillation of the highest frequency, by default.
 pub const RK4_STEPS_PER_OSCILLATION: usize = 16;
 
+/// Relative tolerance of the default integrator.
+pub const DEFAULT_RTOL: f64 = 1e-10;
+
+/// Absolute tolerance of the default integrator.
+pub const DEFAULT_ATOL: f64 = 1e-12;
+
+/// The most states a run records (`t_end / record_every`); more is refused as a setting error.
+pub const MAX_RECORDS: f64 = 1e8;
+
+/// The most fixed steps a run may take; more is refused as a setting error.
+pub const MAX_STEPS: f64 = 1e11;
+
 impl Default for Integrator {
     fn default() -> Self {
-        Integrator::Rk4 { steps_per_period: None }
+        Integrator::dormand_prince(DEFAULT_RTOL, DEFAULT_ATOL)
     }
 }
 
@@ -93,6 +114,42 @@ impl Integrator {
     /// Dormand-Prince with tolerances `rtol` and `atol`.
     pub fn dormand_prince(rtol: f64, atol: f64) -> Self {
         Integrator::DormandPrince { rtol, atol, max_step: None }
+    }
+
+    /// RK4 with the default step ([`crate::RK4_STEPS_PER_OSCILLATION`] steps per oscillation of
+    /// the highest frequency).
+    pub fn rk4() -> Self {
+        Integrator::Rk4 { steps_per_period: None }
+    }
+
+    /// The finer run that [`Simulation::estimate_error`] compares with: RK4 with half the step,
+    /// or Dormand-Prince with tolerances 100 times tighter (at least `1e-13`).
+    pub fn finer(self, max_kappa: u32) -> Self {
+        match self {
+            Integrator::Rk4 { steps_per_period } => Integrator::Rk4 {
+                steps_per_period: Some(2 * rk4_steps(steps_per_period, max_kappa)),
+            },
+            Integrator::DormandPrince { rtol, atol, max_step } => Integrator::DormandPrince {
+                rtol: (rtol / 100.0).max(1e-13),
+                atol: (atol / 100.0).max(1e-16),
+                max_step,
+            },
+        }
+    }
+}
+
+impl std::fmt::Display for Integrator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Integrator::Rk4 { steps_per_period: Some(n) } => write!(f, "RK4, {n} steps per period"),
+            Integrator::Rk4 { steps_per_period: None } => write!(
+                f,
+                "RK4, {RK4_STEPS_PER_OSCILLATION} steps per fastest oscillation"
+            ),
+            Integrator::DormandPrince { rtol, atol, .. } => {
+                write!(f, "Dormand-Prince, rtol {rtol:e}, atol {atol:e}")
+            }
+        }
     }
 }
 
@@ -146,11 +203,13 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     integrator: Integrator,
     record_every: Option<f64>,
     record_inputs: bool,
+    estimate: bool,
     progress: Option<&'c dyn Fn(f64)>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
-    /// Configures a run from `x0` over `[0, t_end]`: no drift, continuous feedback, RK4.
+    /// Configures a run from `x0` over `[0, t_end]`: no drift, sampled feedback (the mode
+    /// Theorem 1 covers), adaptive Dormand-Prince at `rtol = 1e-10`.
     pub fn simulate(
         &self,
         x0: SVector<f64, N>,
@@ -163,10 +222,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             drift: NoDrift,
             domain: Everywhere,
             norm_bound: None,
-            feedback: Feedback::Continuous,
+            feedback: Feedback::default(),
             integrator: Integrator::default(),
             record_every: None,
             record_inputs: false,
+            estimate: false,
             progress: None,
         }
     }
@@ -178,13 +238,31 @@ where
     G: Drift<N>,
     D: Domain<N>,
 {
-    /// The drift `g(t, x)`.
-    pub fn drift<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
+    /// The drift `g(t, x)` as a closure or function; its argument types are inferred:
+    /// `.drift(|t, x| SVector::from([0.1 * t.sin(), x[0], 0.0]))`.
+    pub fn drift<G2>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M>
+    where
+        G2: Fn(f64, &SVector<f64, N>) -> SVector<f64, N>,
+    {
+        self.drift_term(drift)
+    }
+
+    /// The drift as any [`Drift`] implementation (a type with parameters, say).
+    pub fn drift_term<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
         self.map(|_, domain| (drift, domain))
     }
 
-    /// The admissible domain; leaving it ends the run.
-    pub fn domain<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
+    /// The admissible domain as a closure, `.domain(|x| x[4].abs() < 1.5)`; leaving it ends
+    /// the run.
+    pub fn domain<D2>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M>
+    where
+        D2: Fn(&SVector<f64, N>) -> bool,
+    {
+        self.domain_set(domain)
+    }
+
+    /// The admissible domain as any [`Domain`] implementation.
+    pub fn domain_set<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
         self.map(|drift, _| (drift, domain))
     }
 
@@ -201,6 +279,7 @@ where
             integrator,
             record_every,
             record_inputs,
+            estimate,
             progress,
         } = self;
         let (drift, domain) = f(drift, domain);
@@ -215,6 +294,7 @@ where
             integrator,
             record_every,
             record_inputs,
+            estimate,
             progress,
         }
     }
@@ -250,6 +330,15 @@ where
         self
     }
 
+    /// Also runs the closed loop with a finer integrator ([`Integrator::finer`]: half the RK4
+    /// step, or tolerances 100 times tighter) and stores the difference in
+    /// [`Trajectory::error_estimate`]; adds [`Diagnostic::InaccurateIntegration`] when it is
+    /// large. Costs about two to three times the run.
+    pub fn estimate_error(mut self, yes: bool) -> Self {
+        self.estimate = yes;
+        self
+    }
+
     /// Calls `report(t)` at the start of every period (for a progress indicator).
     pub fn progress(mut self, report: &'c dyn Fn(f64)) -> Self {
         self.progress = Some(report);
@@ -276,14 +365,28 @@ where
                 return bad("record_every", dt, "it must be positive and finite");
             }
         }
+        if self.t_end / self.record_dt(self.integrator) > MAX_RECORDS {
+            let dt = self.record_dt(self.integrator);
+            return bad("record_every", dt, "the run would record more than 1e8 states");
+        }
         if let Some(b) = self.norm_bound {
             if !positive(b) {
                 return bad("norm_bound", b, "it must be positive and finite");
             }
         }
+        let c = self.controller;
         match self.integrator {
             Integrator::Rk4 { steps_per_period: Some(0) } => {
                 bad("steps_per_period", 0.0, "at least one step per period")
+            }
+            Integrator::Rk4 { steps_per_period } => {
+                let per = rk4_steps(steps_per_period, c.max_kappa()) as f64;
+                let factor = if self.estimate { 3.0 } else { 1.0 };
+                if factor * self.t_end / c.eps() * per > MAX_STEPS {
+                    bad("t_end", self.t_end, "the run would take more than 1e11 RK4 steps")
+                } else {
+                    Ok(())
+                }
             }
             Integrator::DormandPrince { rtol, atol, max_step } => {
                 if !positive(rtol) {
@@ -296,20 +399,49 @@ where
                     Ok(())
                 }
             }
-            _ => Ok(()),
+        }
+    }
+
+    /// The recording interval: as given, or a fraction of the fastest oscillation; for RK4 a
+    /// whole multiple of its step (so a finer run records at the same times).
+    fn record_dt(&self, integrator: Integrator) -> f64 {
+        let c = self.controller;
+        let dt =
+            self.record_every.unwrap_or(c.eps() / (RECORDS_PER_OSCILLATION * c.max_kappa() as f64));
+        match integrator {
+            Integrator::Rk4 { steps_per_period } => {
+                let h = c.eps() / rk4_steps(steps_per_period, c.max_kappa()) as f64;
+                (dt / h).round().max(1.0) * h
+            }
+            Integrator::DormandPrince { .. } => dt,
         }
     }
 
     /// Runs the simulation.
     ///
+    /// The trajectory's diagnostics always end with a [`Diagnostic::Verdict`]: converged,
+    /// settled in a neighbourhood, or diverged.
+    ///
     /// # Errors
     /// [`RunError::Invalid`] for invalid settings before anything runs;
-    /// [`RunError::Interrupted`], with the last good state and the trajectory so far, when the
-    /// state stops being finite, leaves the domain or the norm bound, or the frame becomes
+    /// [`RunError::Interrupted`], with the last accepted state and the trajectory so far, when
+    /// the state stops being finite, leaves the domain or the norm bound, or the frame becomes
     /// singular.
     pub fn run(self) -> Result<Trajectory<N, M>, RunError<N, M>> {
         self.check_settings()?;
-        Runner::new(self).run()
+        let record_dt = self.record_dt(self.integrator);
+        let mut traj = Runner::new(&self, self.integrator, record_dt, true).run()?;
+        if self.estimate {
+            let finer = self.integrator.finer(self.controller.max_kappa());
+            let reference = Runner::new(&self, finer, record_dt, false).run();
+            let estimate = ErrorEstimate::compare(&traj, reference.as_ref().ok(), finer);
+            if let Some(d) = estimate.diagnostic(&traj) {
+                traj.diagnostics.push(d);
+            }
+            traj.error_estimate = Some(estimate);
+        }
+        traj.diagnostics.push(Diagnostic::Verdict(traj.verdict()));
+        Ok(traj)
     }
 }
 
@@ -318,31 +450,38 @@ fn rk4_steps(given: Option<usize>, max_kappa: u32) -> usize {
     given.unwrap_or(RK4_STEPS_PER_OSCILLATION * max_kappa as usize)
 }
 
+/// The largest preallocation of the recording buffers; longer runs grow them.
+const MAX_PREALLOCATED_RECORDS: usize = 1 << 20;
+
 /// The state of a run: everything the step loop touches, preallocated.
-struct Runner<'c, S, G, D, const N: usize, const M: usize> {
-    sim: Simulation<'c, S, G, D, N, M>,
+struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
+    sim: &'s Simulation<'c, S, G, D, N, M>,
+    integrator: Integrator,
+    /// Reports progress (the main run, not the finer reference).
+    report: bool,
     traj: Trajectory<N, M>,
     record_dt: f64,
     next_record: usize,
     rhs_evals: usize,
 }
 
-impl<'c, S, G, D, const N: usize, const M: usize> Runner<'c, S, G, D, N, M>
+impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
 where
     S: ControlAffine<N, M>,
     G: Drift<N>,
     D: Domain<N>,
 {
-    fn new(sim: Simulation<'c, S, G, D, N, M>) -> Self {
+    fn new(
+        sim: &'s Simulation<'c, S, G, D, N, M>,
+        integrator: Integrator,
+        record_dt: f64,
+        report: bool,
+    ) -> Self {
         let c = sim.controller;
-        let mut record_dt =
-            sim.record_every.unwrap_or(c.eps() / (RECORDS_PER_OSCILLATION * c.max_kappa() as f64));
-        if let Integrator::Rk4 { steps_per_period } = sim.integrator {
-            // Fixed steps record at whole multiples of the step.
-            let h = c.eps() / rk4_steps(steps_per_period, c.max_kappa()) as f64;
-            record_dt = ((record_dt / h).round()).max(1.0) * h;
-        }
-        let capacity = (sim.t_end / record_dt).ceil() as usize + 2;
+        // Bounded by MAX_RECORDS (checked with the settings).
+        let capacity = ((sim.t_end / record_dt).ceil() as usize)
+            .saturating_add(2)
+            .min(MAX_PREALLOCATED_RECORDS);
         let traj = Trajectory {
             times: Vec::with_capacity(capacity),
             states: Vec::with_capacity(capacity),
@@ -353,9 +492,17 @@ where
             steps: 0,
             rejected_steps: 0,
             rhs_evals: 0,
+            integrator,
+            error_estimate: None,
             diagnostics: sim.diagnostics(),
         };
-        Runner { sim, traj, record_dt, next_record: 0, rhs_evals: 0 }
+        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0 }
+    }
+
+    fn progress(&self, t: f64) {
+        if let (true, Some(report)) = (self.report, self.sim.progress) {
+            report(t);
+        }
     }
 
     /// The closed-loop vector field; `held` is the sampled `a(x(t_j))` in sampled mode.
@@ -365,11 +512,11 @@ where
         t: f64,
         x: &SVector<f64, N>,
         held: Option<&SVector<f64, N>>,
-    ) -> Result<SVector<f64, N>, SimError<N>> {
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
         self.rhs_evals += 1;
         let c = self.sim.controller;
         if x.iter().any(|v| !v.is_finite()) {
-            return Err(ControlError::NonFiniteState { t, x: *x }.into());
+            return Err(ControlError::NonFiniteState { t, x: *x });
         }
         let (fields, u) = match held {
             Some(a) => (c.system().fields(x), c.inputs_from_coefficients(t, a)),
@@ -387,7 +534,7 @@ where
         t: f64,
         x: &SVector<f64, N>,
         held: Option<&SVector<f64, N>>,
-    ) -> Result<(), SimError<N>> {
+    ) -> Result<(), ControlError<N>> {
         self.traj.times.push(t);
         self.traj.states.push(*x);
         if self.sim.record_inputs {
@@ -406,7 +553,7 @@ where
         self.next_record as f64 * self.record_dt
     }
 
-    /// Checks a new state; errors carry the previous (last good) one.
+    /// Checks a new state; errors carry the previous (last accepted) one.
     fn accept(
         &self,
         t_prev: f64,
@@ -441,7 +588,7 @@ where
         let eps = c.eps();
         let x0 = self.sim.x0;
         if x0.iter().any(|v| !v.is_finite()) {
-            return Err(ControlError::NonFiniteState { t: 0.0, x: x0 }.into());
+            return Err(SimError::control(ControlError::NonFiniteState { t: 0.0, x: x0 }, 0.0, &x0));
         }
         if !self.sim.domain.contains(&x0) {
             return Err(SimError::LeftDomain { t: 0.0, x: x0 });
@@ -449,7 +596,10 @@ where
         let sampled = self.sim.feedback == Feedback::Sampled;
         let periods = (self.sim.t_end / eps).ceil() as usize;
         let (mut t, mut x) = (0.0, x0);
-        match self.sim.integrator {
+        // A failure of the control law, at (t, x) or inside a stage, with the last accepted
+        // time and state.
+        let at = |t: f64, x: SVector<f64, N>| move |e| SimError::Control { error: e, t, x };
+        match self.integrator {
             Integrator::Rk4 { steps_per_period } => {
                 let per = rk4_steps(steps_per_period, c.max_kappa());
                 let h = eps / per as f64;
@@ -461,20 +611,18 @@ where
                 for k in 0..total {
                     let tk = k as f64 * h;
                     if k % per == 0 {
-                        if let Some(report) = self.sim.progress {
-                            report(tk);
-                        }
+                        self.progress(tk);
                         if sampled {
-                            held = c.coefficients(tk, &x)?;
+                            held = c.coefficients(tk, &x).map_err(at(tk, x))?;
                         }
                     }
                     let hold = sampled.then_some(&held);
                     if k % every == 0 {
-                        self.record(tk, &x, hold)?;
+                        self.record(tk, &x, hold).map_err(at(tk, x))?;
                     }
                     let hk = if k + 1 == total { t_end - tk } else { h };
                     let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
-                    let x1 = rk4_step(&mut f, tk, &x, hk)?;
+                    let x1 = rk4_step(&mut f, tk, &x, hk).map_err(at(tk, x))?;
                     self.accept(tk, &x, &x1)?;
                     x = x1;
                     t = tk + hk;
@@ -482,7 +630,7 @@ where
                 }
                 // The final state is always recorded, on the grid or not.
                 let hold = sampled.then_some(&held);
-                self.record(t, &x, hold)?;
+                self.record(t, &x, hold).map_err(at(t, x))?;
             }
             Integrator::DormandPrince { rtol, atol, max_step } => {
                 let max_step = max_step.unwrap_or(eps / (4.0 * c.max_kappa() as f64));
@@ -490,10 +638,9 @@ where
                     DormandPrince::new(Tolerances { rtol, atol, max_step }, max_step / 10.0);
                 for j in 0..periods {
                     let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
-                    if let Some(report) = self.sim.progress {
-                        report(t);
-                    }
-                    let held = if sampled { Some(c.coefficients(t, &x)?) } else { None };
+                    self.progress(t);
+                    let held =
+                        if sampled { Some(c.coefficients(t, &x).map_err(at(t, x))?) } else { None };
                     if sampled {
                         dp.reset_stage();
                     }
@@ -510,12 +657,12 @@ where
                                 {
                                     let tr = self.record_time().min(t1);
                                     let xr = if tr >= t1 { x1 } else { dense.at(tr) };
-                                    self.record(tr, &xr, held.as_ref())?;
+                                    self.record(tr, &xr, held.as_ref()).map_err(at(t, x))?;
                                 }
                                 t = t1;
                                 x = x1;
                             }
-                            Step::Failed(e) => return Err(e),
+                            Step::Failed(e) => return Err(SimError::control(e, t, &x)),
                             Step::Underflow(h) => {
                                 return Err(SimError::StepSizeUnderflow { h, t, x })
                             }
@@ -524,8 +671,9 @@ where
                 }
                 if self.traj.times.last().is_none_or(|&tl| tl < t) {
                     // The final state, when t_end is not on the recording grid.
-                    let held = if sampled { Some(c.coefficients(t, &x)?) } else { None };
-                    self.record(t, &x, held.as_ref())?;
+                    let held =
+                        if sampled { Some(c.coefficients(t, &x).map_err(at(t, x))?) } else { None };
+                    self.record(t, &x, held.as_ref()).map_err(at(t, x))?;
                 }
                 self.traj.steps = dp.accepted;
                 self.traj.rejected_steps = dp.rejected;

@@ -4,6 +4,8 @@ use std::io::{self, Write};
 
 use nalgebra::SVector;
 
+use crate::simulate::Integrator;
+
 /// A note about a run that did not stop it.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Diagnostic {
@@ -12,6 +14,18 @@ pub enum Diagnostic {
         /// The product `gamma * eps`.
         gamma_eps: f64,
     },
+    /// A finer integration ([`crate::Simulation::estimate_error`]) ends elsewhere: the
+    /// trajectory is not accurate enough to draw conclusions from.
+    InaccurateIntegration {
+        /// The integrator that was compared with.
+        reference: Integrator,
+        /// `|x(t_end) - x_ref(t_end)|` (infinite if the finer run stopped early).
+        final_deviation: f64,
+        /// The final error `|x_ref(t_end) - x*|` of the finer run.
+        reference_final_error: f64,
+    },
+    /// What the run did: converged, settled in a neighbourhood, or diverged (see [`Verdict`]).
+    Verdict(Verdict),
 }
 
 impl std::fmt::Display for Diagnostic {
@@ -22,7 +36,158 @@ impl std::fmt::Display for Diagnostic {
                 "sampled feedback with gamma*eps = {gamma_eps} >= 1: Theorem 1 needs eps < 1/gamma, \
                  so convergence is not guaranteed"
             ),
+            Diagnostic::InaccurateIntegration {
+                reference,
+                final_deviation,
+                reference_final_error,
+            } => write!(
+                f,
+                "inaccurate integration: a finer run ({reference}) ends {final_deviation:.2e} \
+                 away (its final |x - x*| is {reference_final_error:.3e}); refine the step or \
+                 the tolerance before drawing conclusions"
+            ),
+            Diagnostic::Verdict(v) => write!(f, "{v}"),
         }
+    }
+}
+
+/// What a run did, judged from its recorded errors `e(t) = |x(t) - x*|`.
+///
+/// With `e0` the first and `e_end` the last error, `m3` and `m4` the largest errors over the
+/// third and the last quarter of the run:
+/// - diverged if `e_end > e0 > 0`, or if `m4 > 2 m3` (growing over the last half);
+/// - converged if `e_end <= 1e-9 e0`, or if `m4 < m3 / 2` (still falling) and
+///   `e_end < 1e-2 e0`;
+/// - settled in the practical neighbourhood of radius `max(m3, m4)` otherwise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Verdict {
+    /// The error fell by orders of magnitude and is still falling.
+    Converged {
+        /// `|x(0) - x*|`.
+        initial_error: f64,
+        /// `|x(t_end) - x*|`.
+        final_error: f64,
+    },
+    /// The error stays in a neighbourhood of the target over the last half.
+    Settled {
+        /// `|x(0) - x*|`.
+        initial_error: f64,
+        /// The largest `|x - x*|` over the last half of the run.
+        radius: f64,
+    },
+    /// The error ends above its start, or grows over the last half.
+    Diverged {
+        /// `|x(0) - x*|`.
+        initial_error: f64,
+        /// `|x(t_end) - x*|`.
+        final_error: f64,
+    },
+}
+
+impl Verdict {
+    /// True for [`Verdict::Converged`].
+    pub fn converged(&self) -> bool {
+        matches!(self, Verdict::Converged { .. })
+    }
+
+    /// True for [`Verdict::Diverged`].
+    pub fn diverged(&self) -> bool {
+        matches!(self, Verdict::Diverged { .. })
+    }
+
+    /// A few words for a table: `converged`, `settled, r = 1.18`, `diverged`.
+    pub fn short(&self) -> String {
+        match self {
+            Verdict::Converged { .. } => "converged".to_string(),
+            Verdict::Settled { radius, .. } => format!("settled, r = {radius:.3}"),
+            Verdict::Diverged { .. } => "diverged".to_string(),
+        }
+    }
+}
+
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Verdict::Converged { initial_error, final_error } => write!(
+                f,
+                "converged: |x - x*| fell from {initial_error:.3e} to {final_error:.3e} and is \
+                 still falling"
+            ),
+            Verdict::Settled { initial_error, radius } => write!(
+                f,
+                "settled: |x - x*| fell from {initial_error:.3e} into a neighbourhood of radius \
+                 {radius:.3e} (its largest value over the last half)"
+            ),
+            Verdict::Diverged { initial_error, final_error } => write!(
+                f,
+                "diverged: |x - x*| went from {initial_error:.3e} to {final_error:.3e} and ends \
+                 above its start or grows over the last half"
+            ),
+        }
+    }
+}
+
+/// How far a run may be off: the difference to a finer run of the same closed loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorEstimate {
+    /// The finer integrator.
+    pub reference: Integrator,
+    /// The largest `|x(t) - x_ref(t)|` over the recorded times (infinite if the finer run
+    /// stopped early).
+    pub max_deviation: f64,
+    /// `|x(t_end) - x_ref(t_end)|` (infinite if the finer run stopped early).
+    pub final_deviation: f64,
+    /// `|x_ref(t_end) - x*|` (NaN if the finer run stopped early).
+    pub reference_final_error: f64,
+}
+
+impl ErrorEstimate {
+    /// Compares a run with its finer reference at the common recording times.
+    pub(crate) fn compare<const N: usize, const M: usize>(
+        run: &Trajectory<N, M>,
+        reference: Option<&Trajectory<N, M>>,
+        integrator: Integrator,
+    ) -> Self {
+        let mut est = ErrorEstimate {
+            reference: integrator,
+            max_deviation: f64::INFINITY,
+            final_deviation: f64::INFINITY,
+            reference_final_error: f64::NAN,
+        };
+        let Some(r) = reference else { return est };
+        let mut max: f64 = 0.0;
+        for ((t, x), (tr, xr)) in run.times.iter().zip(&run.states).zip(r.times.iter().zip(&r.states))
+        {
+            if (t - tr).abs() <= 1e-9 * t.abs().max(1.0) {
+                max = max.max((x - xr).norm());
+            }
+        }
+        if let (Some(x), Some(xr)) = (run.states.last(), r.states.last()) {
+            est.final_deviation = (x - xr).norm();
+            est.max_deviation = max.max(est.final_deviation);
+            est.reference_final_error = r.final_error();
+        }
+        est
+    }
+
+    /// True when the deviation could change a conclusion: the final states differ by more
+    /// than a tenth of the reference's final error (plus `1e-6 |x0 - x*|`), or the paths by
+    /// more than 1% of the initial error.
+    pub fn is_large(&self, initial_error: f64) -> bool {
+        !(self.final_deviation <= 0.1 * self.reference_final_error + 1e-6 * initial_error
+            && self.max_deviation <= 1e-2 * initial_error)
+    }
+
+    pub(crate) fn diagnostic<const N: usize, const M: usize>(
+        &self,
+        run: &Trajectory<N, M>,
+    ) -> Option<Diagnostic> {
+        let e0 = run.errors().first().copied().unwrap_or(0.0);
+        self.is_large(e0).then_some(Diagnostic::InaccurateIntegration {
+            reference: self.reference,
+            final_deviation: self.final_deviation,
+            reference_final_error: self.reference_final_error,
+        })
     }
 }
 
@@ -47,7 +212,12 @@ pub struct Trajectory<const N: usize, const M: usize> {
     pub rejected_steps: usize,
     /// Right-hand side evaluations.
     pub rhs_evals: usize,
-    /// Notes about the run.
+    /// The integrator that produced it.
+    pub integrator: Integrator,
+    /// The difference to a finer run, when requested with
+    /// [`crate::Simulation::estimate_error`].
+    pub error_estimate: Option<ErrorEstimate>,
+    /// Notes about the run; a complete run's last note is its [`Diagnostic::Verdict`].
     pub diagnostics: Vec<Diagnostic>,
 }
 
@@ -104,6 +274,33 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
             .map(|(t, e)| (*t, e.ln()))
             .collect();
         fit_slope(&pts).map(|s| -s)
+    }
+
+    /// What the run did: converged, settled in a neighbourhood, or diverged (see [`Verdict`]).
+    pub fn verdict(&self) -> Verdict {
+        let errs = self.errors();
+        let e0 = errs.first().copied().unwrap_or(f64::NAN);
+        let e_end = errs.last().copied().unwrap_or(f64::NAN);
+        let t_end = self.times.last().copied().unwrap_or(0.0);
+        let max_over = |lo: f64, hi: f64| {
+            self.times
+                .iter()
+                .zip(&errs)
+                .filter(|(t, _)| **t >= lo && **t <= hi)
+                .map(|(_, e)| *e)
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let (m3, m4) = (max_over(0.5 * t_end, 0.75 * t_end), max_over(0.75 * t_end, t_end));
+        let quarters = m3.is_finite() && m4.is_finite();
+        let growing = quarters && m4 > 2.0 * m3 && m4 > 1e-9 * e0;
+        if !e_end.is_finite() || (e0 > 0.0 && e_end > e0) || growing {
+            return Verdict::Diverged { initial_error: e0, final_error: e_end };
+        }
+        let falling = quarters && m4 < 0.5 * m3;
+        if e_end <= 1e-9 * e0 || (falling && e_end < 1e-2 * e0) {
+            return Verdict::Converged { initial_error: e0, final_error: e_end };
+        }
+        Verdict::Settled { initial_error: e0, radius: self.practical_radius() }
     }
 
     /// Writes `t`, the state, `|x - x*|` and (if recorded) the inputs as CSV.
@@ -167,6 +364,8 @@ mod tests {
             steps: 0,
             rejected_steps: 0,
             rhs_evals: 0,
+            integrator: Integrator::default(),
+            error_estimate: None,
             diagnostics: vec![],
         };
         let rate = tr.decay_rate().unwrap();

@@ -1,0 +1,91 @@
+//! What a user gets without choosing an integrator or a feedback mode: accurate runs (the
+//! paper's Fig. 1a and 1b against an independent SciPy DOP853 solution at rtol 1e-10), error
+//! estimates for fixed steps, and a verdict on every run.
+
+#[path = "../examples/common/scenarios.rs"]
+mod scenarios;
+
+use liestab::{Diagnostic, Feedback, Integrator, Verdict};
+use scenarios::*;
+
+/// `|x(t)|` of Fig. 1b at `t = 1, 2, 4, 8, 10` from SciPy's DOP853 at rtol 1e-10, atol 1e-12
+/// (continuous feedback, gamma 10, eps 0.1, kappa (1, 2)); see ../shared/paper/NOTES.md.
+const FIG_1B_SCIPY: [(f64, f64); 5] =
+    [(1.0, 0.19), (2.0, 0.022), (4.0, 1.6e-3), (8.0, 8.5e-6), (10.0, 8.7e-7)];
+
+/// `|x(10)|` of Fig. 1a from the same SciPy run.
+const FIG_1A_SCIPY_FINAL: f64 = 0.512892;
+
+fn error_at<const N: usize, const M: usize>(tr: &liestab::Trajectory<N, M>, t: f64) -> f64 {
+    let k = tr.times.iter().position(|s| (s - t).abs() < 1e-9).expect("a record at t");
+    tr.errors()[k]
+}
+
+#[test]
+fn default_integrator_reproduces_fig_1b() {
+    let c = underwater_controller(10.0, 0.1).unwrap();
+    let tr = c
+        .simulate(underwater_x0(), 10.0)
+        .drift(underwater_drift_1b)
+        .domain(underwater_domain)
+        .feedback(Feedback::Continuous)
+        .record_every(0.05)
+        .run()
+        .unwrap();
+    assert_eq!(tr.integrator, Integrator::default());
+    assert!(tr.final_error() < 1e-4, "final |x| = {}", tr.final_error());
+    for (t, expected) in FIG_1B_SCIPY {
+        let e = error_at(&tr, t);
+        // Up to t = 4 the quoted digits hold to 5%. Later the loop amplifies every rounding:
+        // at t = 8 and 10 this integrator gives 9.0e-6 and 9.4e-7 at rtol 1e-10 and 7.9e-6
+        // and 5.6e-7 at rtol 1e-12 (SciPy at 1e-10: 8.5e-6, 8.7e-7), so only a factor 2 holds.
+        let tol = if t <= 4.0 { 0.05 } else { 1.0 };
+        assert!((e / expected - 1.0).abs() < tol, "t = {t}: {e} vs SciPy {expected}");
+    }
+    assert!(tr.verdict().converged(), "{}", tr.verdict());
+}
+
+#[test]
+fn default_integrator_reproduces_fig_1a() {
+    let c = underwater_controller(10.0, 0.1).unwrap();
+    let tr = c
+        .simulate(underwater_x0(), 10.0)
+        .drift(underwater_drift_1a)
+        .domain(underwater_domain)
+        .feedback(Feedback::Continuous)
+        .run()
+        .unwrap();
+    let e = tr.final_error();
+    assert!((e - FIG_1A_SCIPY_FINAL).abs() < 1e-4, "final |x| = {e}, SciPy {FIG_1A_SCIPY_FINAL}");
+    assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
+}
+
+#[test]
+fn a_coarse_fixed_step_is_flagged_and_a_fine_one_is_not() {
+    let c = underwater_controller(10.0, 0.1).unwrap();
+    let run = |integrator| {
+        c.simulate(underwater_x0(), 10.0)
+            .drift(underwater_drift_1b)
+            .domain(underwater_domain)
+            .feedback(Feedback::Continuous)
+            .integrator(integrator)
+            .estimate_error(true)
+            .run()
+            .unwrap()
+    };
+    // The old default (16 RK4 steps per fastest oscillation) ends near 0.74 instead of 1e-6.
+    let coarse = run(Integrator::rk4());
+    let est = coarse.error_estimate.expect("estimate requested");
+    assert_eq!(est.reference, Integrator::Rk4 { steps_per_period: Some(64) });
+    assert!(est.final_deviation > 0.1, "{est:?}");
+    assert!(
+        coarse.diagnostics.iter().any(|d| matches!(d, Diagnostic::InaccurateIntegration { .. })),
+        "{:?}",
+        coarse.diagnostics
+    );
+    let fine = run(Integrator::default());
+    let est = fine.error_estimate.expect("estimate requested");
+    assert!(est.final_deviation < 1e-6 && est.max_deviation < 1e-3, "{est:?}");
+    assert!(!fine.diagnostics.iter().any(|d| matches!(d, Diagnostic::InaccurateIntegration { .. })));
+}
+
