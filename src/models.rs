@@ -65,3 +65,27 @@ pub struct ChainedForm;
 )]
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ThreeInputNilpotent;
+
+/// A rolling penny (a disc rolling upright on the plane): contact point `(x, y)`, rolling
+/// angle `theta`, heading `phi`, radius `r`. Its frame needs the second-order bracket
+/// `[[roll, steer], steer] = (-r cos phi, -r sin phi, 0, 0)`.
+#[liestab::system(
+    state = [x, y, theta, phi],
+    fields = { roll: [r * cos(phi), r * sin(phi), 1, 0], steer: [0, 0, 0, 1] },
+    frame = [roll, steer, [roll, steer], [[roll, steer], steer]],
+)]
+#[derive(Clone, Copy, Debug)]
+pub struct RollingPenny {
+    /// Radius of the disc.
+    pub r: f64,
+}
+
+/// A hovercraft that drives along its heading and turns on the spot: position `(x, y)`,
+/// heading `theta`.
+#[liestab::system(
+    state = [x, y, theta],
+    fields = { thrust: [cos(theta), sin(theta), 0], turn: [0, 0, 1] },
+    frame = [thrust, turn, [thrust, turn]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Hovercraft;
