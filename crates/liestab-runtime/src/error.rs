@@ -16,7 +16,13 @@ impl fmt::Display for StateFmt<'_> {
             if k > 0 {
                 write!(f, ", ")?;
             }
-            write!(f, "{v}")?;
+            // Shortest round-trip digits; scientific notation where they would be long.
+            let a = v.abs();
+            if a != 0.0 && a.is_finite() && !(1e-4..1e6).contains(&a) {
+                write!(f, "{v:e}")?;
+            } else {
+                write!(f, "{v}")?;
+            }
         }
         write!(f, ")")
     }

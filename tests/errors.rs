@@ -1,0 +1,196 @@
+//! Every error variant's payload: runs stop with the last accepted time and state, the control
+//! law's failure keeps the (stage) state where it was evaluated, and extreme settings are typed
+//! errors instead of panics.
+
+use liestab::models::{Hovercraft, UnderwaterVehicle};
+use liestab::nalgebra::SVector;
+use liestab::{
+    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SimError, MAX_KAPPA,
+};
+
+type V3 = SVector<f64, 3>;
+
+/// Checks that the interrupted trajectory ends at or before the last accepted state.
+fn last_record_before<const N: usize, const M: usize>(e: &RunError<N, M>, t: f64) {
+    let tr = e.trajectory().expect("it ran");
+    assert!(tr.times.last().is_some_and(|&tl| tl <= t), "{:?} > {t}", tr.times.last());
+}
+
+#[test]
+fn a_non_finite_stage_reports_its_state_and_the_last_accepted_one() {
+    let c = Controller::builder(Hovercraft).build().unwrap();
+    // The drift is finite up to t = 0.5 and NaN after: the first stage beyond sees a NaN state.
+    let drift = |t: f64, _x: &V3| if t > 0.5 { V3::repeat(f64::NAN) } else { V3::zeros() };
+    for feedback in [Feedback::Sampled, Feedback::Continuous] {
+        let e = c
+            .simulate(V3::new(0.3, 0.2, 0.1), 2.0)
+            .drift(drift)
+            .feedback(feedback)
+            .integrator(Integrator::Rk4 { steps_per_period: Some(10) })
+            .run()
+            .unwrap_err();
+        match e.sim_error() {
+            Some(SimError::Control { error: ControlError::NonFiniteState { t: ts, x: xs }, t, x }) => {
+                assert!(x.iter().all(|v| v.is_finite()), "last accepted state {x}");
+                assert!(xs.iter().any(|v| v.is_nan()), "stage state {xs}");
+                assert!(*t <= 0.5 + 1e-12 && *t > 0.5 - 0.01 - 1e-12, "last accepted t = {t}");
+                assert!(*ts > *t && *ts <= *t + 0.01 + 1e-12, "stage t = {ts}");
+                last_record_before(&e, *t);
+            }
+            other => panic!("{feedback:?}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn a_frame_singular_inside_a_stage_reports_the_last_accepted_state() {
+    // A drift turns the vehicle's pitch x5 towards pi/2, where det F = 1 / cos x5 blows up.
+    let c = Controller::builder(UnderwaterVehicle).gamma(0.1).max_condition(1e3).build().unwrap();
+    let drift = |_t: f64, _x: &SVector<f64, 6>| SVector::from([0.0, 0.0, 0.0, 0.0, 2.0, 0.0]);
+    let e = c
+        .simulate(SVector::zeros(), 5.0)
+        .drift(drift)
+        .feedback(Feedback::Continuous)
+        .integrator(Integrator::rk4())
+        .run()
+        .unwrap_err();
+    match e.sim_error() {
+        Some(SimError::Control {
+            error: ControlError::SingularFrame { t: ts, x: xs, condition },
+            t,
+            x,
+        }) => {
+            assert!(*condition > 1e3, "{condition}");
+            assert!(*ts >= *t && *ts - *t <= 0.1 / 32.0 + 1e-12, "stage t = {ts}, accepted {t}");
+            assert!(xs[4] > x[4], "the stage went further: {} vs {}", xs[4], x[4]);
+            // The last accepted state is still acceptable to the control law.
+            assert!(c.coefficients(*t, x).is_ok());
+            last_record_before(&e, *t);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().contains("; last accepted state at t = "), "{e}");
+}
+
+#[test]
+fn leaving_bounds_and_blowing_up_keep_the_last_accepted_state() {
+    let c = Controller::builder(Hovercraft).build().unwrap();
+    let x0 = V3::new(0.3, 0.2, 0.1);
+    let push = |_t: f64, _x: &V3| V3::new(5.0, 0.0, 0.0);
+    let e = c.simulate(x0, 5.0).drift(push).norm_bound(2.0).run().unwrap_err();
+    match e.sim_error() {
+        Some(SimError::NormBound { bound, t, x }) => {
+            assert_eq!(*bound, 2.0);
+            assert!(x.norm() <= 2.0 && x.norm() > 1.5, "{x}");
+            assert!(*t > 0.0 && *t < 1.0);
+            last_record_before(&e, *t);
+        }
+        other => panic!("{other:?}"),
+    }
+    let e = c.simulate(x0, 5.0).drift(push).domain(|x| x[0] < 1.0).run().unwrap_err();
+    match e.sim_error() {
+        Some(SimError::LeftDomain { t, x }) => {
+            assert!(x[0] < 1.0 && x[0] > 0.5, "{x}");
+            last_record_before(&e, *t);
+        }
+        other => panic!("{other:?}"),
+    }
+    // xdot = x1^2 in the first entry blows up at t = 1 / x1(0).
+    let blow = |_t: f64, x: &V3| V3::new(1e3 * x[0] * x[0], 0.0, 0.0);
+    let e = c
+        .simulate(V3::new(1.0, 0.0, 0.0), 1.0)
+        .drift(blow)
+        .integrator(Integrator::Rk4 { steps_per_period: Some(4) })
+        .run()
+        .unwrap_err();
+    let (t, x) = e.sim_error().expect("ran").last_good();
+    // RK4 steps over the pole with huge but finite values until one overflows.
+    assert!(
+        matches!(
+            e.sim_error(),
+            Some(SimError::Control { error: ControlError::NonFiniteState { .. }, .. })
+        ),
+        "{e}"
+    );
+    assert!(x.iter().all(|v| v.is_finite()) && t > 0.0, "t = {t}, x = {x}");
+    assert!(e.to_string().contains("last accepted state at t = 0.05: x = (1.188"), "{e}");
+    let e = c.simulate(V3::new(1.0, 0.0, 0.0), 1.0).drift(blow).run().unwrap_err();
+    match e.sim_error() {
+        Some(SimError::StepSizeUnderflow { h, t, x }) => {
+            assert!(*h < 1e-13 && *t > 9e-4 && *t < 1.1e-3, "h = {h}, t = {t}");
+            assert!(x[0] > 1e3, "{x}");
+        }
+        Some(SimError::NonFinite { t, x }) => {
+            assert!(*t > 9e-4 && *t < 1.1e-3 && x[0].is_finite(), "t = {t}, {x}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn extreme_settings_are_typed_errors() {
+    let e = Controller::builder(Hovercraft).pair_frequencies([u32::MAX]).build().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "kappa = {} of column [thrust, turn] exceeds the largest accepted value {MAX_KAPPA}",
+            u32::MAX
+        )
+    );
+    let e = Controller::builder(Hovercraft)
+        .pair_frequencies([u32::MAX])
+        .unchecked_frequencies()
+        .build()
+        .unwrap_err();
+    assert!(e.to_string().contains("exceeds the largest accepted value"), "{e}");
+    let c = Controller::builder(Hovercraft).build().unwrap();
+    let x0 = V3::new(0.3, 0.2, 0.1);
+    let e = c.simulate(x0, 1e300).record_every(1e-10).run().unwrap_err();
+    assert!(
+        matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "record_every", .. })),
+        "{e}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "invalid setting record_every = 0.0000000001: the run would record more than 1e8 states"
+    );
+    let e = c.simulate(x0, 1e300).run().unwrap_err();
+    assert!(matches!(e, RunError::Invalid(BuildError::InvalidSetting { .. })), "{e}");
+    let e = c
+        .simulate(x0, 1e9)
+        .record_every(100.0)
+        .integrator(Integrator::rk4())
+        .run()
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid setting t_end = 1000000000: the run would take more than 1e11 RK4 steps"
+    );
+    for bad in [f64::NAN, -1.0, f64::INFINITY] {
+        let e = c.simulate(x0, 1.0).record_every(bad).run().unwrap_err();
+        assert!(matches!(e, RunError::Invalid(BuildError::InvalidSetting { .. })), "{e}");
+    }
+}
+
+#[test]
+fn a_nan_state_is_not_a_singular_frame() {
+    let c = Controller::builder(Hovercraft).build().unwrap();
+    let x = V3::new(f64::NAN, 0.0, 0.0);
+    let frame = c.system().frame(&V3::zeros());
+    match c.coefficients_with_frame(0.25, &x, &frame) {
+        Err(ControlError::NonFiniteState { t, x: at }) => {
+            assert_eq!(t, 0.25);
+            assert!(at[0].is_nan() && at[1] == 0.0);
+        }
+        other => panic!("{other:?}"),
+    }
+    let e = c.simulate(x, 1.0).run().unwrap_err();
+    assert!(
+        matches!(
+            e.sim_error(),
+            Some(SimError::Control { error: ControlError::NonFiniteState { .. }, t, .. })
+                if *t == 0.0
+        ),
+        "{e}"
+    );
+}
