@@ -11,7 +11,7 @@ use common::scenarios::*;
 use common::*;
 use liestab::models::ThreeInputNilpotent;
 use liestab::nalgebra::SVector;
-use liestab::ControlAffine;
+use liestab::{ControlAffine, Feedback};
 
 fn main() {
     let cli = Cli::parse();
@@ -21,17 +21,21 @@ fn main() {
     let t_end = cli.t_end.unwrap_or(12.0);
     println!("{}", ThreeInputNilpotent.describe());
     let controller = or_exit("invalid controller", three_input_controller(gamma, eps));
+    let feedback = cli.feedback_or(Feedback::Sampled);
     println!(
-        "gamma = {gamma}, eps = {eps}, frequencies {:?} (chosen automatically), {:?} feedback\n",
+        "gamma = {gamma}, eps = {eps}, frequencies {:?} (chosen automatically), {feedback:?} \
+         feedback",
         controller.frequencies(),
-        cli.feedback
     );
+    cli.print_integrator();
+    println!();
     let drift = |t: f64, _x: &SVector<f64, 5>| SVector::from([0.0, 0.0, 0.2 * t.cos(), 0.0, 0.1]);
     let (free, wall_free) = with_progress("no drift", t_end, |p| {
         controller
             .simulate(three_input_x0(), t_end)
-            .feedback(cli.feedback.into())
-            .integrator(cli.integrator.into())
+            .feedback(feedback)
+            .integrator(cli.integrator())
+                .estimate_error(true)
             .progress(p)
             .run()
     });
@@ -39,8 +43,9 @@ fn main() {
         controller
             .simulate(three_input_x0(), t_end)
             .drift(drift)
-            .feedback(cli.feedback.into())
-            .integrator(cli.integrator.into())
+            .feedback(feedback)
+            .integrator(cli.integrator())
+                .estimate_error(true)
             .progress(p)
             .run()
     });

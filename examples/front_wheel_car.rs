@@ -18,7 +18,7 @@ fn main() {
     let gamma = cli.gamma.unwrap_or(15.0);
     let eps = cli.eps.unwrap_or(0.5);
     let t_end = cli.t_end.unwrap_or(10.0);
-    let feedback: Feedback = cli.feedback.into();
+    let feedback = cli.feedback_or(Feedback::Continuous);
 
     println!("Front-wheel drive car (Grushkovskaya & Zuyev, section 4.2)");
     println!("{}", FrontWheelCar.describe());
@@ -33,7 +33,7 @@ fn main() {
         " would give 2*kappa1 = kappa4, an order-3 resonance; (1, 4) is the smallest clean pair.)"
     );
     println!(
-        "gamma = {gamma}, eps = {eps} (gamma*eps = {}), {:?} feedback{}\n",
+        "gamma = {gamma}, eps = {eps} (gamma*eps = {}), {:?} feedback{}",
         gamma * eps,
         feedback,
         if feedback == Feedback::Continuous {
@@ -42,6 +42,8 @@ fn main() {
             ""
         }
     );
+    cli.print_integrator();
+    println!();
 
     let controllers = [
         ("paper: kappa = 7; (3, 1), unchecked", car_controller_paper(gamma, eps)),
@@ -62,7 +64,8 @@ fn main() {
                 .simulate(car_x0(), t_end)
                 .drift(car_drift)
                 .feedback(feedback)
-                .integrator(cli.integrator.into())
+                .integrator(cli.integrator())
+                .estimate_error(true)
                 .progress(p)
                 .run()
         });

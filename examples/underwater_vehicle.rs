@@ -22,7 +22,7 @@ fn main() {
     let gamma = cli.gamma.unwrap_or(10.0);
     let eps = cli.eps.unwrap_or(0.1);
     let t_end = cli.t_end.unwrap_or(10.0);
-    let feedback: Feedback = cli.feedback.into();
+    let feedback = cli.feedback_or(Feedback::Continuous);
 
     println!("Underwater vehicle (Grushkovskaya & Zuyev, section 4.1)");
     println!("{}", UnderwaterVehicle.describe());
@@ -37,6 +37,7 @@ fn main() {
             ""
         }
     );
+    cli.print_integrator();
 
     let mut rows = Vec::new();
     let figures: [(&str, Drift6); 2] = [
@@ -51,7 +52,8 @@ fn main() {
                 .drift(drift)
                 .domain(underwater_domain)
                 .feedback(feedback)
-                .integrator(cli.integrator.into())
+                .integrator(cli.integrator())
+                .estimate_error(true)
                 .progress(p)
                 .run()
         });
@@ -67,7 +69,8 @@ fn main() {
                 .drift(underwater_drift_1a)
                 .domain(underwater_domain)
                 .feedback(Feedback::Sampled)
-                .integrator(cli.integrator.into())
+                .integrator(cli.integrator())
+                .estimate_error(true)
                 .progress(p)
                 .run()
         })

@@ -1,9 +1,14 @@
-//! The shortest complete use of liestab: declare a system, build a controller, simulate.
+//! The shortest complete use of liestab: declare a system, build a controller, simulate, and
+//! read the verdict.
 //!
-//! `cargo run --release --example unicycle`
+//! `cargo run --release --example unicycle -- --help`
 
+mod common;
+
+use clap::Parser;
+use common::*;
 use liestab::nalgebra::SVector;
-use liestab::{ControlAffine, Controller};
+use liestab::{ControlAffine, Controller, Feedback};
 
 /// A unicycle with wheel radius `r`: it rolls along its heading and turns on the spot.
 #[liestab::system(
@@ -15,24 +20,44 @@ struct Unicycle {
     r: f64,
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() {
+    let cli = Cli::parse();
+    let out = cli.out_dir("unicycle");
     let robot = Unicycle { r: 0.5 };
     println!("{}", robot.describe());
 
     // Sideways parking: the sideways direction is the bracket [roll, turn].
-    let controller = Controller::builder(robot).gamma(1.0).eps(0.1).build()?;
-    let x0 = SVector::from([1.0, -1.0, 2.0]);
-    let trajectory = controller.simulate(x0, 10.0).run()?;
-
-    println!("frequencies: {:?}", controller.frequencies());
-    for (t, x) in trajectory.times.iter().zip(&trajectory.states).step_by(200) {
-        println!("t = {t:5.2}  x = {:8.4} {:8.4} {:8.4}  |x| = {:.2e}", x[0], x[1], x[2], x.norm());
-    }
-    println!(
-        "final |x| = {:.2e}, fitted decay rate {:.3} (gamma = 1), {} RK4 steps",
-        trajectory.final_error(),
-        trajectory.decay_rate().unwrap_or(f64::NAN),
-        trajectory.steps
+    let controller = or_exit(
+        "invalid controller",
+        Controller::builder(robot).gamma(cli.gamma.unwrap_or(1.0)).eps(cli.eps.unwrap_or(0.1)).build(),
     );
-    Ok(())
+    let feedback = cli.feedback_or(Feedback::Sampled);
+    let t_end = cli.t_end.unwrap_or(10.0);
+    println!(
+        "gamma = {}, eps = {}, frequencies {:?}, {feedback:?} feedback",
+        controller.gamma(),
+        controller.eps(),
+        controller.frequencies()
+    );
+    cli.print_integrator();
+    println!();
+
+    let x0 = SVector::from([1.0, -1.0, 2.0]);
+    let (run, wall) = with_progress("parking", t_end, |p| {
+        controller
+            .simulate(x0, t_end)
+            .feedback(feedback)
+            .integrator(cli.integrator())
+            .estimate_error(true)
+            .progress(p)
+            .run()
+    });
+    print_table(&[Row::new("parking from (1, -1, 2)", &run, wall)]);
+    println!();
+    if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
+    {
+        write_csv(&out, "parking.csv", tr);
+        save_plot(&out, "parking.png", "Unicycle parking sideways", &[("", tr)]);
+    }
+    println!("CSV and PNG files are in {}", out.display());
 }

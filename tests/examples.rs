@@ -1,69 +1,94 @@
-//! Each example's scenario on a short horizon, asserting what the example claims, so the
-//! examples cannot break silently.
+//! Each example's scenario with the example's settings, asserting the figures that README.md
+//! and the example's output state (measured with the default integrator, Dormand-Prince at
+//! rtol 1e-10, and confirmed by a run with tolerances 100x tighter).
 
 #[path = "../examples/common/scenarios.rs"]
 mod scenarios;
 
-use liestab::{Feedback, SimError};
+use liestab::models::RollingPenny;
+use liestab::nalgebra::SVector;
+use liestab::{Controller, Feedback, Integrator, SimError, Verdict};
 use scenarios::*;
 
-#[test]
-fn underwater_fig_1a_stays_in_a_small_neighbourhood() {
-    let c = underwater_controller(10.0, 0.1).unwrap();
-    let tr = c
-        .simulate(underwater_x0(), 4.0)
-        .drift(underwater_drift_1a)
-        .domain(underwater_domain)
-        .run()
-        .unwrap();
-    let e0 = underwater_x0().norm();
-    assert!(tr.max_error_after(1.0) < 0.15 * e0, "{}", tr.max_error_after(1.0));
-    assert!(tr.decay_rate().unwrap() > 3.0);
+/// Asserts `value` within `rel` (relative) of `expected`.
+fn near(what: &str, value: f64, expected: f64, rel: f64) {
+    assert!((value / expected - 1.0).abs() < rel, "{what}: {value}, README says {expected}");
 }
 
 #[test]
-fn underwater_fig_1b_converges_towards_the_origin() {
+fn underwater_fig_1a_settles_near_the_origin() {
     let c = underwater_controller(10.0, 0.1).unwrap();
     let tr = c
-        .simulate(underwater_x0(), 4.0)
-        .drift(underwater_drift_1b)
+        .simulate(underwater_x0(), 10.0)
+        .drift(underwater_drift_1a)
         .domain(underwater_domain)
+        .feedback(Feedback::Continuous)
         .run()
         .unwrap();
-    assert!(tr.max_error_after(2.0) < 0.1 * underwater_x0().norm(), "{}", tr.max_error_after(2.0));
+    near("final |x|", tr.final_error(), 0.5129, 1e-3);
+    near("max |x| over the last half", tr.practical_radius(), 1.177, 1e-2);
+    assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
+}
+
+#[test]
+fn underwater_fig_1b_converges_to_the_origin() {
+    let c = underwater_controller(10.0, 0.1).unwrap();
+    let tr = c
+        .simulate(underwater_x0(), 10.0)
+        .drift(underwater_drift_1b)
+        .domain(underwater_domain)
+        .feedback(Feedback::Continuous)
+        .run()
+        .unwrap();
+    // README: below 1e-6 at t = 10 (9.4e-7 here, 5.6e-7 at rtol 1e-12).
+    assert!(tr.final_error() < 1e-6, "{}", tr.final_error());
+    assert!(tr.verdict().converged(), "{}", tr.verdict());
 }
 
 #[test]
 fn underwater_sampling_needs_small_eps() {
-    // The paper's gamma * eps = 1 with sampling leaves the domain (see the notes) ...
+    // The paper's gamma * eps = 1 with sampling diverges (to |x| = 63 by t = 4; the same at
+    // rtol 1e-12) ...
     let c = underwater_controller(10.0, 0.1).unwrap();
-    let e = c
-        .simulate(underwater_x0(), 4.0)
-        .drift(underwater_drift_1a)
-        .domain(underwater_domain)
-        .feedback(Feedback::Sampled)
-        .run()
-        .unwrap_err();
-    assert!(matches!(e.sim_error(), Some(SimError::LeftDomain { .. })), "{e}");
-    // ... while eps = 0.02 < 1/gamma, as the example runs it, stays close.
+    for integrator in [Integrator::default(), Integrator::dormand_prince(1e-12, 1e-14)] {
+        let tr = c
+            .simulate(underwater_x0(), 4.0)
+            .drift(underwater_drift_1a)
+            .domain(underwater_domain)
+            .feedback(Feedback::Sampled)
+            .integrator(integrator)
+            .run()
+            .unwrap();
+        assert!(tr.verdict().diverged() && tr.final_error() > 30.0, "{}", tr.verdict());
+    }
+    // ... while eps = 0.02 < 1/gamma, as the example runs it, settles.
     let c = underwater_controller(10.0, 0.02).unwrap();
     let tr = c
-        .simulate(underwater_x0(), 4.0)
+        .simulate(underwater_x0(), 10.0)
         .drift(underwater_drift_1a)
         .domain(underwater_domain)
         .feedback(Feedback::Sampled)
         .run()
         .unwrap();
-    assert!(tr.max_error_after(2.0) < 2.0, "{}", tr.max_error_after(2.0));
+    near("final |x|", tr.final_error(), 0.3067, 1e-2);
+    near("max |x| over the last half", tr.practical_radius(), 0.724, 1e-2);
 }
 
 #[test]
-fn car_paper_frequencies_are_rejected_and_both_runs_stay_bounded() {
+fn car_paper_and_valid_frequencies_both_settle_at_radius_about_3() {
     assert!(car_paper_rejection().starts_with("kappa4 = -2 is not positive"));
-    for c in [car_controller_paper(15.0, 0.5).unwrap(), car_controller_valid(15.0, 0.5).unwrap()] {
-        let tr = c.simulate(car_x0(), 5.0).drift(car_drift).run().unwrap();
-        assert!(tr.max_error_after(1.0) < 6.0, "{}", tr.max_error_after(1.0));
-        assert!(tr.max_error_after(2.5) < car_x0().norm());
+    let radii = [2.823, 2.789];
+    let controllers = [car_controller_paper(15.0, 0.5), car_controller_valid(15.0, 0.5)];
+    for (c, radius) in controllers.into_iter().zip(radii) {
+        let tr = c
+            .unwrap()
+            .simulate(car_x0(), 10.0)
+            .drift(car_drift)
+            .feedback(Feedback::Continuous)
+            .run()
+            .unwrap();
+        near("max |x| over the last half", tr.practical_radius(), radius, 2e-2);
+        assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
     }
 }
 
@@ -84,15 +109,34 @@ fn car_sampling_at_the_papers_gamma_eps_diverges() {
 
 #[test]
 fn unicycle_parks() {
-    let c = liestab::Controller::builder(unicycle()).gamma(1.0).eps(0.1).build().unwrap();
+    let c = Controller::builder(unicycle()).gamma(1.0).eps(0.1).build().unwrap();
     let tr = c.simulate(unicycle_x0(), 10.0).run().unwrap();
-    assert!(tr.final_error() < 0.01 * unicycle_x0().norm(), "{}", tr.final_error());
+    // README: from |x0| = 2.45 to 6.6e-5 in 10 s.
+    near("final |x|", tr.final_error(), 6.59e-5, 2e-2);
+    assert!(tr.verdict().converged(), "{}", tr.verdict());
 }
 
 #[test]
-fn three_input_system_converges_without_drift() {
+fn three_input_system_converges_without_drift_and_settles_with() {
     let c = three_input_controller(1.0, 0.1).unwrap();
     let tr = c.simulate(three_input_x0(), 12.0).run().unwrap();
-    assert!(tr.final_error() < 0.05 * three_input_x0().norm(), "{}", tr.final_error());
-    assert!(tr.decay_rate().unwrap() > 0.3);
+    near("final |x| without drift", tr.final_error(), 1.28e-5, 2e-2);
+    assert!(tr.verdict().converged(), "{}", tr.verdict());
+    let drift = |t: f64, _x: &SVector<f64, 5>| SVector::from([0.0, 0.0, 0.2 * t.cos(), 0.0, 0.1]);
+    let tr = c.simulate(three_input_x0(), 12.0).drift(drift).run().unwrap();
+    near("radius with drift", tr.practical_radius(), 0.415, 2e-2);
+    assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
+}
+
+#[test]
+fn the_penny_parks_at_the_origin_and_at_a_target_and_continuous_feedback_runs_away() {
+    let x0 = SVector::from([0.5, -0.5, 0.5, 0.5]);
+    let target = SVector::from([1.0, 0.5, 0.0, 1.0]);
+    let c = Controller::builder(RollingPenny { r: 0.5 }).build().unwrap();
+    let tr = c.simulate(x0, 20.0).run().unwrap();
+    assert!(tr.final_error() < 1e-9, "{}", tr.final_error());
+    let c = Controller::builder(RollingPenny { r: 0.5 }).target(target).build().unwrap();
+    let tr = c.simulate(x0, 20.0).run().unwrap();
+    assert!(tr.final_error() < 1e-8, "{}", tr.final_error());
+    assert!(tr.verdict().converged());
 }

@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use liestab::{Feedback, Integrator, RunError, Trajectory};
+use liestab::{Diagnostic, Feedback, Integrator, RunError, Trajectory};
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
@@ -26,12 +26,17 @@ pub struct Cli {
     /// Simulated time in seconds.
     #[arg(long)]
     pub t_end: Option<f64>,
-    /// Feedback mode.
-    #[arg(long, value_enum, default_value_t = Mode::Continuous)]
-    pub feedback: Mode,
-    /// Integrator.
-    #[arg(long, value_enum, default_value_t = Solver::Rk4)]
+    /// Feedback mode (default: sampled, the mode Theorem 1 covers, except where an example
+    /// reproduces a figure of the paper, which uses continuous feedback).
+    #[arg(long, value_enum)]
+    pub feedback: Option<Mode>,
+    /// Integrator: adaptive Dormand-Prince (rtol 1e-10, the library's default) or fixed-step
+    /// RK4. Every run is compared with a finer one (tolerances 100x tighter, or half the step).
+    #[arg(long, value_enum, default_value_t = Solver::Dp)]
     pub integrator: Solver,
+    /// RK4 steps per period eps (default: 16 per oscillation of the highest frequency).
+    #[arg(long)]
+    pub steps_per_period: Option<usize>,
     /// Output folder for PNG and CSV files (default: target/liestab-examples/NAME).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -58,22 +63,39 @@ impl From<Mode> for Feedback {
 /// `--integrator`.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Solver {
-    /// Fixed-step RK4 resolving the highest frequency.
-    Rk4,
-    /// Adaptive Dormand-Prince 5(4), rtol 1e-8.
+    /// Adaptive Dormand-Prince 5(4), rtol 1e-10, atol 1e-12 (the library's default).
     Dp,
-}
-
-impl From<Solver> for Integrator {
-    fn from(s: Solver) -> Integrator {
-        match s {
-            Solver::Rk4 => Integrator::default(),
-            Solver::Dp => Integrator::dormand_prince(1e-8, 1e-10),
-        }
-    }
+    /// Fixed-step RK4.
+    Rk4,
 }
 
 impl Cli {
+    /// The integrator chosen on the command line.
+    pub fn integrator(&self) -> Integrator {
+        match self.integrator {
+            Solver::Dp => Integrator::default(),
+            Solver::Rk4 => Integrator::Rk4 { steps_per_period: self.steps_per_period },
+        }
+    }
+
+    /// The feedback mode chosen on the command line, or the example's own.
+    pub fn feedback_or(&self, example_default: Feedback) -> Feedback {
+        self.feedback.map_or(example_default, Feedback::from)
+    }
+
+    /// Prints which integrator runs and what the accuracy column means.
+    pub fn print_integrator(&self) {
+        println!(
+            "integrator: {}; every run is repeated with {} and the table's last column is the \
+             distance |x(t_end) - x_ref(t_end)| of the two final states",
+            self.integrator(),
+            match self.integrator {
+                Solver::Dp => "tolerances 100x tighter",
+                Solver::Rk4 => "half the step",
+            }
+        );
+    }
+
     /// The output folder, created.
     pub fn out_dir(&self, example: &str) -> PathBuf {
         let dir = self.out.clone().unwrap_or_else(|| {
@@ -105,6 +127,11 @@ pub struct Row {
     pub final_norm: f64,
     pub max_last_half: f64,
     pub rate: Option<f64>,
+    pub verdict: String,
+    /// `|x(t_end) - x_ref(t_end)|` against the finer run, if it was made.
+    pub deviation: Option<f64>,
+    /// Warnings from the run's diagnostics (sampling condition, inaccurate integration).
+    pub warnings: Vec<String>,
     pub steps: usize,
     pub wall: Duration,
 }
@@ -120,37 +147,58 @@ impl Row {
             Ok(tr) => (Some(tr), "ok".to_string()),
             Err(e) => (e.trajectory(), format!("stopped: {e}")),
         };
+        let warnings = tr
+            .map(|t| {
+                t.diagnostics
+                    .iter()
+                    .filter(|d| !matches!(d, Diagnostic::Verdict(_)))
+                    .map(|d| d.to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
         Row {
             name: name.to_string(),
             outcome,
             final_norm: tr.map_or(f64::NAN, |t| t.final_error()),
             max_last_half: tr.map_or(f64::NAN, |t| t.practical_radius()),
             rate: tr.and_then(|t| t.decay_rate()),
+            verdict: match run {
+                Ok(t) => t.verdict().short(),
+                Err(_) => "stopped".to_string(),
+            },
+            deviation: tr.and_then(|t| t.error_estimate).map(|e| e.final_deviation),
+            warnings,
             steps: tr.map_or(0, |t| t.steps),
             wall,
         }
     }
 }
 
-/// Prints the rows as a table.
+/// Prints the rows as a table; warnings follow the row they belong to.
 pub fn print_table(rows: &[Row]) {
     println!(
-        "{:<38} {:>11} {:>14} {:>11} {:>8} {:>10}",
-        "run", "final |x|", "max |x| t>T/2", "decay rate", "steps", "wall time"
+        "{:<38} {:>10} {:>13} {:>7} {:<18} {:>7} {:>9} {:>10}",
+        "run", "final |x|", "max |x| t>T/2", "rate", "verdict", "steps", "wall", "finer Δ"
     );
     for r in rows {
-        let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.3}"));
+        let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.2}"));
+        let dev = r.deviation.map_or("-".to_string(), |d| format!("{d:.1e}"));
         println!(
-            "{:<38} {:>11.4} {:>14.4} {:>11} {:>8} {:>8.1}ms",
+            "{:<38} {:>10.3e} {:>13.3e} {:>7} {:<18} {:>7} {:>7.1}ms {:>10}",
             r.name,
             r.final_norm,
             r.max_last_half,
             rate,
+            r.verdict,
             r.steps,
-            r.wall.as_secs_f64() * 1e3
+            r.wall.as_secs_f64() * 1e3,
+            dev
         );
         if r.outcome != "ok" {
             println!("    {}", r.outcome);
+        }
+        for w in &r.warnings {
+            println!("    warning: {w}");
         }
     }
 }
