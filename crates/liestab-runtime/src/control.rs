@@ -162,7 +162,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 ColumnFrequency::Triple(k1, k2) => {
                     kappa[j] = [k1, k2];
                     let (k1, k2) = (k1 as f64, k2 as f64);
-                    amplitude[j] = 2.0 * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
+                    amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
                 }
             }
         }

@@ -49,15 +49,25 @@ fn distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-/// The candidate closest to `name`, if it is close enough to be a plausible typo.
+/// The candidate closest to `name`, if it is close enough to be a plausible typo, or else the
+/// longest candidate (of three or more letters) that `name` starts with (`cosine` -> `cos`).
 pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     let limit = name.chars().count().div_ceil(3).max(1);
+    let lower = name.to_lowercase();
+    let candidates: Vec<&str> = candidates.into_iter().collect();
     candidates
-        .into_iter()
-        .map(|c| (distance(&name.to_lowercase(), &c.to_lowercase()), c))
+        .iter()
+        .map(|c| (distance(&lower, &c.to_lowercase()), *c))
         .filter(|&(d, _)| d <= limit)
         .min_by_key(|&(d, _)| d)
         .map(|(_, c)| c)
+        .or_else(|| {
+            candidates
+                .iter()
+                .filter(|c| c.chars().count() >= 3 && lower.starts_with(&c.to_lowercase()))
+                .max_by_key(|c| c.len())
+                .copied()
+        })
 }
 
 /// `" (did you mean `x`?)"` or nothing.
@@ -65,5 +75,24 @@ pub fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str
     match suggest(name, candidates) {
         Some(s) => format!(" (did you mean `{s}`?)"),
         None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::suggest;
+
+    #[test]
+    fn suggestions_for_typos_and_long_names() {
+        let functions = ["sin", "cos", "tan", "exp", "ln", "sinh"];
+        assert_eq!(suggest("sinus", functions), Some("sin"));
+        assert_eq!(suggest("cosine", functions), Some("cos"));
+        assert_eq!(suggest("sine", functions), Some("sin"));
+        assert_eq!(suggest("tangent", functions), Some("tan"));
+        assert_eq!(suggest("exponential", functions), Some("exp"));
+        assert_eq!(suggest("sinhx", functions), Some("sinh"));
+        // Two-letter names are not offered as prefixes.
+        assert_eq!(suggest("lnnnnnn", functions), None);
+        assert_eq!(suggest("velocity", functions), None);
     }
 }
