@@ -171,3 +171,25 @@ fn states_in_messages_are_written_as_tuples() {
     let e = c.coefficients(0.5, &SVector::from([0.0, 1.0, f64::NAN])).unwrap_err();
     assert_eq!(e.to_string(), "the state is not finite at t = 0.5: x = (0, 1, NaN)");
 }
+
+#[test]
+fn the_readme_example_runs_in_the_safe_mode() {
+    use liestab::models::FrontWheelCar;
+    let controller = Controller::builder(FrontWheelCar)
+        .gamma(1.0)
+        .eps(0.05)
+        .pair_frequencies([7])
+        .triple_frequencies([(1, 4)])
+        .build()
+        .unwrap();
+    let trajectory = controller
+        .simulate(SVector::from([1.0, -0.8, 0.5, 0.3]), 12.0)
+        .drift(|t, _x| SVector::from([0.05 * t.sin(), 0.0, 0.0, 0.0]))
+        .run()
+        .unwrap();
+    assert_eq!(trajectory.diagnostics.len(), 1, "only the verdict: {:?}", trajectory.diagnostics);
+    match trajectory.verdict() {
+        Verdict::Settled { radius, .. } => assert!(radius < 0.2, "radius {radius}"),
+        v => panic!("{v}"),
+    }
+}
