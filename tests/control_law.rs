@@ -89,31 +89,99 @@ fn car_drift(d: f64) -> impl Fn(f64, &SVector<f64, 4>) -> SVector<f64, 4> {
     move |t: f64, _x: &SVector<f64, 4>| SVector::from([d * (3.0 * t).sin(), d, 0.0, 0.0])
 }
 
+/// Is `d` a sampling-condition note (`gamma eps >= 1`)?
+fn is_sampling_note(d: &Diagnostic) -> bool {
+    matches!(d, Diagnostic::SamplingConditionViolated { .. })
+}
+
 #[test]
 fn theorem_1_sampled_feedback_is_practically_exponentially_stable() {
-    let c = Controller::builder(FrontWheelCar).gamma(1.0).eps(0.05).build().unwrap();
+    // Theory: at the sampling instants t_j = j eps the period moves x by -gamma eps (x - x*) +
+    // o(eps), so |x(t_j)| falls as (1 - gamma eps)^j = e^{-lambda t_j} with
+    // lambda = -ln(1 - gamma eps) / eps = 1.026 down to the drift's offset (about d / gamma,
+    // linear in d); between the samples the triple's oscillations add about (eps |a|)^(1/3),
+    // so the envelope's radius shrinks about as the cube root of d (a factor 0.63 for d / 4).
+    //
+    // Every constant below was fixed beforehand from separate runs of this loop with
+    // Dormand-Prince at rtol 1e-8 and 1e-11 and RK4 at 112 and 448 steps per period, which agree
+    // to 1e-4 (recording 56 times per period). Measured, for d = 0.2, 0.05, 0.0125:
+    // - max |x(t_j)| over t_j in [6, 12]: 0.2140, 0.05343, 0.01337 (1.07 d);
+    // - max |x(t)| over t in [6, 12]: 0.5566, 0.3085, 0.1868 (ratios 0.554, 0.605);
+    // - the smallest r with |x(t)| <= |x0| e^{-0.9 t} + r at every record: 0.556, 0.306, 0.185
+    //   (at the samples: 0.214, 0.0530, 0.0132);
+    // - with d = 0, |x(t_j)| falls at the rate 1.03 from 0.49 at t = 1 to 1.7e-5 at t = 11.
+    const LAMBDA0: f64 = 0.9;
+    // (drift bound d, bound on the samples' radius, bound on the envelope's radius)
+    const LEVELS: [(f64, f64, f64); 3] =
+        [(0.2, 0.26, 0.65), (0.05, 0.065, 0.37), (0.0125, 0.0163, 0.23)];
+    let (gamma, eps) = (1.0, 0.05);
+    let c = Controller::builder(FrontWheelCar)
+        .gamma(gamma)
+        .eps(eps)
+        .pair_frequencies([1])
+        .triple_frequencies([(2, 5)])
+        .build()
+        .unwrap();
     assert!(!c.violates_sampling_condition());
     let x0 = SVector::from([1.0, -0.8, 0.5, 0.3]);
-    let mut radii = Vec::new();
-    for d in [0.2, 0.05, 0.0125] {
-        let tr =
-            c.simulate(x0, 12.0).drift(car_drift(d)).feedback(Feedback::Sampled).run().unwrap();
-        assert!(tr.diagnostics.is_empty());
-        let lambda = tr.decay_rate().expect("enough points to fit");
-        let rho = tr.practical_radius();
-        // |x(t)| <= |x0| e^{-lambda t} + rho at every recorded time.
-        let e0 = x0.norm();
-        for (t, e) in tr.times.iter().zip(tr.errors()) {
-            assert!(e <= e0 * (-0.5 * lambda * t).exp() + rho + 1e-9, "t = {t}: {e}");
+    let e0 = x0.norm();
+    let run = |d: f64, every: f64| {
+        let tr = c
+            .simulate(x0, 12.0)
+            .drift(car_drift(d))
+            .feedback(Feedback::Sampled)
+            .integrator(Integrator::dormand_prince(1e-8, 1e-10))
+            .record_every(every)
+            .run()
+            .unwrap();
+        assert!(!tr.diagnostics.iter().any(is_sampling_note), "{:?}", tr.diagnostics);
+        tr
+    };
+    let radius = |tr: &liestab::Trajectory<4, 2>| tr.max_error_after(6.0);
+    let (mut sample_radii, mut radii) = (Vec::new(), Vec::new());
+    for (d, sample_bound, bound) in LEVELS {
+        // The theorem's estimate |x(t)| <= |x0| e^{-lambda t} + rho, at the samples and at every
+        // record in between, with lambda and rho fixed above.
+        let samples = run(d, eps);
+        for (t, e) in samples.times.iter().zip(samples.errors()) {
+            assert!(e <= e0 * (-LAMBDA0 * t).exp() + sample_bound, "d = {d}, sample t = {t}: {e}");
         }
-        assert!(lambda > 0.3, "lambda = {lambda}");
-        assert!(tr.max_error_after(8.0) <= rho);
-        radii.push(rho);
+        let fine = run(d, eps / 56.0);
+        for (t, e) in fine.times.iter().zip(fine.errors()) {
+            assert!(e <= e0 * (-LAMBDA0 * t).exp() + bound, "d = {d}, t = {t}: {e}");
+        }
+        let (rs, r) = (radius(&samples), radius(&fine));
+        assert!(rs <= sample_bound && rs >= 0.8 * d, "d = {d}: samples' radius {rs}");
+        assert!(r <= bound, "d = {d}: radius {r}");
+        sample_radii.push(rs);
+        radii.push(r);
     }
-    // The radius shrinks with the drift bound, about as its cube root (the third-order
-    // bracket's oscillations scale as (eps |a|)^(1/3)).
+    // Drift scaling, a factor 4 per level: linear at the samples, about a cube root in between.
+    for w in sample_radii.windows(2) {
+        let ratio = w[1] / w[0];
+        assert!(ratio > 0.2 && ratio < 0.3, "samples' radii {sample_radii:?}");
+    }
     for w in radii.windows(2) {
-        assert!(w[1] < 0.8 * w[0], "radius shrinks with the drift bound: {radii:?}");
+        let ratio = w[1] / w[0];
+        assert!(ratio > 0.45 && ratio < 0.7, "radii {radii:?}");
+    }
+    // Without drift the samples decay at the theory's rate, to zero.
+    let samples = run(0.0, eps);
+    let pts: Vec<(f64, f64)> = samples
+        .times
+        .iter()
+        .zip(samples.errors())
+        .filter(|(t, _)| **t >= 1.0 && **t <= 11.0)
+        .map(|(t, e)| (*t, e.ln()))
+        .collect();
+    let n = pts.len() as f64;
+    let (mt, my) = pts.iter().fold((0.0, 0.0), |(a, b), (t, y)| (a + t / n, b + y / n));
+    let slope = pts.iter().map(|(t, y)| (t - mt) * (y - my)).sum::<f64>()
+        / pts.iter().map(|(t, _)| (t - mt).powi(2)).sum::<f64>();
+    let lambda = -(1.0 - gamma * eps).ln() / eps;
+    assert!((-slope / lambda - 1.0).abs() < 0.1, "rate {} against {lambda}", -slope);
+    for (t, e) in samples.times.iter().zip(samples.errors()) {
+        assert!(e <= e0 * (-LAMBDA0 * t).exp() + 1e-12, "d = 0, sample t = {t}: {e}");
     }
 }
 
@@ -124,7 +192,13 @@ fn corollary_1_cubic_drift_goes_to_zero() {
     let cubic = |t: f64, x: &SVector<f64, 4>| {
         SVector::from([0.0, x[0].powi(3), x[1].powi(3) * t.sin(), 0.0])
     };
-    let tr = c.simulate(x0, 15.0).drift(cubic).feedback(Feedback::Sampled).run().unwrap();
+    let tr = c
+        .simulate(x0, 15.0)
+        .drift(cubic)
+        .feedback(Feedback::Sampled)
+        .integrator(Integrator::Rk4 { steps_per_period: None })
+        .run()
+        .unwrap();
     let lambda = tr.decay_rate().expect("fit");
     assert!(lambda > 0.2, "lambda = {lambda}");
     // No plateau: the envelope keeps falling by a factor exp(-lambda dt).
@@ -153,9 +227,12 @@ fn paper_and_corrected_car_frequencies() {
         .to_string()
         .contains("kappa4 = -2 is not positive for column [[drive, steer], drive]"));
     let e = build(7, 1, 3).unwrap_err();
-    assert_eq!(
-        e.to_string(),
-        "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)"
+    // The message names the relation first; a hint (the nearest valid choice) may follow.
+    assert!(
+        e.to_string().starts_with(
+            "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)"
+        ),
+        "{e}"
     );
     let c = build(7, 1, 4).unwrap();
     assert_eq!(c.frequencies()[3], ColumnFrequency::Triple(1, 4));
@@ -216,7 +293,12 @@ fn invalid_parameters_are_build_errors() {
         "first-order brackets: the frame has 1 such column(s) but 2 value(s) were given"
     );
     let c = Controller::builder(FrontWheelCar).build().unwrap();
-    let e = c.simulate(SVector::zeros(), -1.0).run().unwrap_err();
+    let e = c
+        .simulate(SVector::zeros(), -1.0)
+        .feedback(Feedback::Continuous)
+        .integrator(Integrator::Rk4 { steps_per_period: None })
+        .run()
+        .unwrap_err();
     assert!(
         matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "t_end", .. })),
         "{e}"
@@ -252,6 +334,7 @@ fn leaving_the_domain_keeps_the_trajectory_and_the_last_good_state() {
     let sim = c
         .simulate(x0, 10.0)
         .feedback(Feedback::Sampled)
+        .integrator(Integrator::Rk4 { steps_per_period: None })
         .domain(|x: &SVector<f64, 6>| x[4].abs() < PI / 2.0);
     assert_eq!(sim.diagnostics(), [Diagnostic::SamplingConditionViolated { gamma_eps: 1.0 }]);
     let e = sim.run().unwrap_err();
@@ -318,7 +401,14 @@ fn rk4_shows_order_four_on_the_sampled_closed_loop() {
 fn recorded_inputs_follow_the_control_law() {
     let c = Controller::builder(ChainedForm).gamma(2.0).eps(0.2).build().unwrap();
     let x0 = SVector::from([0.5, 0.1, -0.2, 0.3]);
-    let tr = c.simulate(x0, 1.0).record_inputs(true).record_every(0.05).run().unwrap();
+    let tr = c
+        .simulate(x0, 1.0)
+        .feedback(Feedback::Continuous)
+        .integrator(Integrator::Rk4 { steps_per_period: None })
+        .record_inputs(true)
+        .record_every(0.05)
+        .run()
+        .unwrap();
     assert_eq!(tr.inputs.len(), tr.times.len());
     for ((t, x), u) in tr.times.iter().zip(&tr.states).zip(&tr.inputs) {
         assert_eq!(*u, c.inputs(*t, x).unwrap());
@@ -333,7 +423,9 @@ fn recorded_inputs_follow_the_control_law() {
 fn the_final_state_is_recorded_at_t_end() {
     let c = Controller::builder(ChainedForm).gamma(1.0).eps(0.1).build().unwrap();
     let x0 = SVector::from([0.5, 0.1, -0.2, 0.3]);
-    for integrator in [Integrator::default(), Integrator::dormand_prince(1e-8, 1e-10)] {
+    for integrator in
+        [Integrator::Rk4 { steps_per_period: None }, Integrator::dormand_prince(1e-8, 1e-10)]
+    {
         for feedback in [Feedback::Continuous, Feedback::Sampled] {
             let tr = c
                 .simulate(x0, 1.03)

@@ -6,7 +6,10 @@ use liestab_symbolic::eval::eval;
 use liestab_symbolic::lower::{lower_str, Scope, FUNCTIONS};
 use liestab_symbolic::Graph;
 use num_dual::{Dual64, DualNum};
+use std::cell::Cell;
+
 use proptest::prelude::*;
+use proptest::test_runner::TestRunner;
 
 #[derive(Clone, Debug)]
 enum E {
@@ -118,31 +121,59 @@ fn the_generator_covers_every_supported_function() {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: 2000,
+/// The property over `CASES` random trees (fixed seed), counting what it really compares.
+#[test]
+fn symbolic_derivative_matches_dual_numbers() {
+    const CASES: u32 = 2000;
+    let config = ProptestConfig {
+        cases: CASES,
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x5eed_1e57),
+        failure_persistence: None,
         ..ProptestConfig::default()
-    })]
-    #[test]
-    fn symbolic_derivative_matches_dual_numbers(e in expr(), x in -2.0f64..2.0, y in -2.0f64..2.0) {
+    };
+    let mut runner = TestRunner::new(config);
+    // Trees that lowered, and comparisons made per slot: the value, d/dx and d/dy.
+    let lowered = Cell::new(0usize);
+    let compared = Cell::new([0usize; 3]);
+    let result = runner.run(&(expr(), -2.0f64..2.0, -2.0f64..2.0), |(e, x, y)| {
         let src = e.dsl();
         let names = ["x".to_string(), "y".to_string()];
         let scope = Scope { state: &names, params: &[], other_fields: &[] };
         let mut g = Graph::new();
         // Constant subexpressions such as `ln(-1)` are rightly rejected; skip those trees.
         let Ok(id) = lower_str(&mut g, &src, &scope) else { return Ok(()) };
+        lowered.set(lowered.get() + 1);
         let dx = g.diff(id, 0);
         let dy = g.diff(id, 1);
         let sym = eval(&g, &[id, dx, dy], &[x, y], &[]);
         let ad_x = e.eval(Dual64::new(x, 1.0), Dual64::new(y, 0.0));
         let ad_y = e.eval(Dual64::new(x, 0.0), Dual64::new(y, 1.0));
-        for (s, a) in [(sym[0], ad_x.re), (sym[1], ad_x.eps), (sym[2], ad_y.eps)] {
+        for (slot, (s, a)) in
+            [(sym[0], ad_x.re), (sym[1], ad_x.eps), (sym[2], ad_y.eps)].into_iter().enumerate()
+        {
             if !(s.is_finite() && a.is_finite()) || a.abs() > 1e8 || !ad_x.re.is_finite() {
                 continue;
             }
             let tol = 1e-7 * (1.0 + a.abs().max(s.abs()));
             prop_assert!((s - a).abs() <= tol, "{src} at ({x}, {y}): symbolic {s} vs dual {a}");
+            let mut counts = compared.get();
+            counts[slot] += 1;
+            compared.set(counts);
         }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    // Measured with this seed: 1696 of the 2000 trees lowered, and 1192, 1176 and 1172
+    // comparisons of the value, d/dx and d/dy (the rest are non-finite or beyond 1e8 at the
+    // sampled point). The minimums keep the property from passing when most cases are skipped.
+    let (lowered, compared) = (lowered.get(), compared.get());
+    assert!(lowered >= 1500, "only {lowered} of {CASES} trees lowered");
+    for (slot, n) in ["value", "d/dx", "d/dy"].iter().zip(compared) {
+        assert!(
+            n >= 1000,
+            "only {n} comparisons of the {slot} (lowered {lowered}, compared {compared:?})"
+        );
     }
 }
