@@ -35,7 +35,7 @@ fn main() {
             .simulate(three_input_x0(), t_end)
             .feedback(feedback)
             .integrator(cli.integrator())
-                .estimate_error(true)
+            .estimate_error(true)
             .progress(p)
             .run()
     });
@@ -45,7 +45,7 @@ fn main() {
             .drift(drift)
             .feedback(feedback)
             .integrator(cli.integrator())
-                .estimate_error(true)
+            .estimate_error(true)
             .progress(p)
             .run()
     });

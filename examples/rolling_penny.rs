@@ -80,7 +80,12 @@ fn main() {
             run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
         {
             write_csv(&out, &format!("{file}.csv"), tr);
-            save_plot(&out, &format!("{file}.png"), &format!("Rolling penny: {label}"), &[("", tr)]);
+            save_plot(
+                &out,
+                &format!("{file}.png"),
+                &format!("Rolling penny: {label}"),
+                &[("", tr)],
+            );
         }
     }
     println!("CSV and PNG files are in {}", out.display());

@@ -29,7 +29,10 @@ fn main() {
     // Sideways parking: the sideways direction is the bracket [roll, turn].
     let controller = or_exit(
         "invalid controller",
-        Controller::builder(robot).gamma(cli.gamma.unwrap_or(1.0)).eps(cli.eps.unwrap_or(0.1)).build(),
+        Controller::builder(robot)
+            .gamma(cli.gamma.unwrap_or(1.0))
+            .eps(cli.eps.unwrap_or(0.1))
+            .build(),
     );
     let feedback = cli.feedback_or(Feedback::Sampled);
     let t_end = cli.t_end.unwrap_or(10.0);

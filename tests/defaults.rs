@@ -86,6 +86,8 @@ fn a_coarse_fixed_step_is_flagged_and_a_fine_one_is_not() {
     let fine = run(Integrator::default());
     let est = fine.error_estimate.expect("estimate requested");
     assert!(est.final_deviation < 1e-6 && est.max_deviation < 1e-3, "{est:?}");
-    assert!(!fine.diagnostics.iter().any(|d| matches!(d, Diagnostic::InaccurateIntegration { .. })));
+    assert!(!fine
+        .diagnostics
+        .iter()
+        .any(|d| matches!(d, Diagnostic::InaccurateIntegration { .. })));
 }
-

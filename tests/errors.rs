@@ -5,7 +5,8 @@
 use liestab::models::{Hovercraft, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{
-    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SimError, MAX_KAPPA,
+    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SimError,
+    MAX_KAPPA,
 };
 
 type V3 = SVector<f64, 3>;
@@ -30,7 +31,11 @@ fn a_non_finite_stage_reports_its_state_and_the_last_accepted_one() {
             .run()
             .unwrap_err();
         match e.sim_error() {
-            Some(SimError::Control { error: ControlError::NonFiniteState { t: ts, x: xs }, t, x }) => {
+            Some(SimError::Control {
+                error: ControlError::NonFiniteState { t: ts, x: xs },
+                t,
+                x,
+            }) => {
                 assert!(x.iter().all(|v| v.is_finite()), "last accepted state {x}");
                 assert!(xs.iter().any(|v| v.is_nan()), "stage state {xs}");
                 assert!(*t <= 0.5 + 1e-12 && *t > 0.5 - 0.01 - 1e-12, "last accepted t = {t}");
@@ -156,12 +161,8 @@ fn extreme_settings_are_typed_errors() {
     );
     let e = c.simulate(x0, 1e300).run().unwrap_err();
     assert!(matches!(e, RunError::Invalid(BuildError::InvalidSetting { .. })), "{e}");
-    let e = c
-        .simulate(x0, 1e9)
-        .record_every(100.0)
-        .integrator(Integrator::rk4())
-        .run()
-        .unwrap_err();
+    let e =
+        c.simulate(x0, 1e9).record_every(100.0).integrator(Integrator::rk4()).run().unwrap_err();
     assert_eq!(
         e.to_string(),
         "invalid setting t_end = 1000000000: the run would take more than 1e11 RK4 steps"

@@ -186,7 +186,9 @@ pub fn validate(
     for f in &all {
         if f.value <= 0 {
             let hint = match f.name {
-                "kappa4" => "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1",
+                "kappa4" => {
+                    "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1"
+                }
                 _ => "",
             };
             return Err(FrequencyError::NotPositive {
@@ -350,7 +352,8 @@ pub fn choose(frame: &[FrameColumn], order: ResonanceRule) -> Vec<ColumnFrequenc
     let names: Vec<String> = (0..frame.len()).map(|j| format!("column {j}")).collect();
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     let none = vec![None; frame.len()];
-    complete(frame, &none, &names, order).unwrap_or_else(|_| vec![ColumnFrequency::None; frame.len()])
+    complete(frame, &none, &names, order)
+        .unwrap_or_else(|_| vec![ColumnFrequency::None; frame.len()])
 }
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).

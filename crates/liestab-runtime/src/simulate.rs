@@ -142,10 +142,9 @@ impl std::fmt::Display for Integrator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Integrator::Rk4 { steps_per_period: Some(n) } => write!(f, "RK4, {n} steps per period"),
-            Integrator::Rk4 { steps_per_period: None } => write!(
-                f,
-                "RK4, {RK4_STEPS_PER_OSCILLATION} steps per fastest oscillation"
-            ),
+            Integrator::Rk4 { steps_per_period: None } => {
+                write!(f, "RK4, {RK4_STEPS_PER_OSCILLATION} steps per fastest oscillation")
+            }
             Integrator::DormandPrince { rtol, atol, .. } => {
                 write!(f, "Dormand-Prince, rtol {rtol:e}, atol {atol:e}")
             }
@@ -163,7 +162,7 @@ pub enum RunError<const N: usize, const M: usize> {
     #[error("{error}")]
     Interrupted {
         /// Why it stopped.
-        error: SimError<N>,
+        error: Box<SimError<N>>,
         /// Everything recorded before.
         trajectory: Box<Trajectory<N, M>>,
     },
@@ -579,7 +578,10 @@ where
         self.traj.rhs_evals = self.rhs_evals;
         match result {
             Ok(()) => Ok(self.traj),
-            Err(error) => Err(RunError::Interrupted { error, trajectory: Box::new(self.traj) }),
+            Err(error) => Err(RunError::Interrupted {
+                error: Box::new(error),
+                trajectory: Box::new(self.traj),
+            }),
         }
     }
 
@@ -588,7 +590,11 @@ where
         let eps = c.eps();
         let x0 = self.sim.x0;
         if x0.iter().any(|v| !v.is_finite()) {
-            return Err(SimError::control(ControlError::NonFiniteState { t: 0.0, x: x0 }, 0.0, &x0));
+            return Err(SimError::control(
+                ControlError::NonFiniteState { t: 0.0, x: x0 },
+                0.0,
+                &x0,
+            ));
         }
         if !self.sim.domain.contains(&x0) {
             return Err(SimError::LeftDomain { t: 0.0, x: x0 });

@@ -156,7 +156,8 @@ impl ErrorEstimate {
         };
         let Some(r) = reference else { return est };
         let mut max: f64 = 0.0;
-        for ((t, x), (tr, xr)) in run.times.iter().zip(&run.states).zip(r.times.iter().zip(&r.states))
+        for ((t, x), (tr, xr)) in
+            run.times.iter().zip(&run.states).zip(r.times.iter().zip(&r.states))
         {
             if (t - tr).abs() <= 1e-9 * t.abs().max(1.0) {
                 max = max.max((x - xr).norm());
