@@ -158,7 +158,7 @@ fn closed_loop_benches(c: &mut Criterion) {
         ("sampled_eps0.02", &sampled, Feedback::Sampled),
     ] {
         for (iname, integrator) in [
-            ("rk4", Integrator::default()),
+            ("rk4", Integrator::rk4()),
             ("dopri5_rtol1e-8", Integrator::dormand_prince(1e-8, 1e-10)),
         ] {
             g.bench_function(format!("{name}/{iname}"), |b| {

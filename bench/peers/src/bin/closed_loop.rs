@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use liestab::models::UnderwaterVehicle;
 use liestab::nalgebra::SVector;
-use liestab::{Controller, Integrator};
+use liestab::{Controller, Feedback, Integrator};
 
 fn main() {
     let args: Vec<f64> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
@@ -37,6 +37,7 @@ fn main() {
             .drift(|t: f64, _x: &SVector<f64, 6>| {
                 SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0])
             })
+            .feedback(Feedback::Continuous)
             .integrator(Integrator::DormandPrince { rtol, atol, max_step: Some(max_step) })
             .record_every(10.0)
             .run()
