@@ -48,7 +48,7 @@ fn the_step_loop_does_not_allocate() {
     let x0 = SVector::from([1.0, -0.8, 0.5, 0.3]);
     let drift = |t: f64, _x: &SVector<f64, 4>| SVector::from([0.1 * t.sin(), 0.1, 0.0, 0.0]);
     for feedback in [Feedback::Continuous, Feedback::Sampled] {
-        for integrator in [Integrator::default(), Integrator::dormand_prince(1e-6, 1e-9)] {
+        for integrator in [Integrator::rk4(), Integrator::dormand_prince(1e-6, 1e-9)] {
             let count = |t_end: f64| {
                 let sim = c
                     .simulate(x0, t_end)
@@ -65,7 +65,8 @@ fn the_step_loop_does_not_allocate() {
             };
             let (short, long) = (count(0.5), count(50.0));
             assert_eq!(short, long, "{feedback:?} {integrator:?}: {short} vs {long} allocations");
-            assert!(long <= 4, "{long} allocations");
+            // The three recording buffers, the diagnostics and the verdict's error list.
+            assert!(long <= 5, "{long} allocations");
         }
     }
 }
