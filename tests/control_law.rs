@@ -310,7 +310,8 @@ fn singular_frame_is_a_typed_error_with_time_state_and_condition() {
     let c = Controller::builder(UnderwaterVehicle).max_condition(1e6).build().unwrap();
     let x = SVector::from([0.0, 0.0, 0.0, 0.1, PI / 2.0 - 1e-9, 0.0]);
     match c.coefficients(1.5, &x) {
-        Err(ControlError::SingularFrame { t, x: at, condition }) => {
+        Err(ControlError::SingularFrame { t, x: at, condition, max_condition }) => {
+            assert_eq!(max_condition, 1e6);
             assert_eq!(t, 1.5);
             assert_eq!(at, x);
             assert!(condition > 1e6, "{condition}");

@@ -61,7 +61,7 @@ fn a_frame_singular_inside_a_stage_reports_the_last_accepted_state() {
         .unwrap_err();
     match e.sim_error() {
         Some(SimError::Control {
-            error: ControlError::SingularFrame { t: ts, x: xs, condition },
+            error: ControlError::SingularFrame { t: ts, x: xs, condition, .. },
             t,
             x,
         }) => {

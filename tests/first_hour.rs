@@ -96,7 +96,7 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
     assert_eq!(
         e.to_string(),
         "resonance of order 3: 2*kappa1 = kappa4 for column [[roll, steer], steer] (2*1 = 2); \
-         nearest valid choice: kappa1 = 1, kappa2 = 4 for column [[roll, steer], steer] (all \
+         here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1; nearest valid choice: kappa1 = 1, kappa2 = 4 for column [[roll, steer], steer] (all \
          other values were given; [roll, steer] not given, chosen automatically around them)"
     );
     let e = Controller::builder(penny())
@@ -107,7 +107,8 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
     assert_eq!(
         e.to_string(),
         "frequencies must be pairwise distinct: kappa of [roll, steer] = kappa3 of [[roll, \
-         steer], steer] (5 = 5); nearest valid choice: kappa = 6 for column [roll, \
+         steer], steer] (5 = 5); here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1; \
+         nearest valid choice: kappa = 6 for column [roll, \
          steer]"
     );
     let e = Controller::builder(penny()).triple_frequencies([(1, u32::MAX)]).build().unwrap_err();

@@ -340,11 +340,22 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         }
         let rhs = (x - self.target) * (-self.gamma);
         let Some((a, condition)) = self.plan.solve(frame, &rhs) else {
-            return Err(ControlError::SingularFrame { t, x: *x, condition: f64::INFINITY });
+            let max_condition = self.max_condition;
+            return Err(ControlError::SingularFrame {
+                t,
+                x: *x,
+                condition: f64::INFINITY,
+                max_condition,
+            });
         };
         if condition.is_nan() || condition > self.max_condition || a.iter().any(|v| !v.is_finite())
         {
-            return Err(ControlError::SingularFrame { t, x: *x, condition });
+            return Err(ControlError::SingularFrame {
+                t,
+                x: *x,
+                condition,
+                max_condition: self.max_condition,
+            });
         }
         Ok(a)
     }

@@ -101,8 +101,9 @@ pub enum ControlError<const N: usize> {
     /// `F(x)` is singular or its condition estimate exceeds the bound
     /// ([`crate::DEFAULT_MAX_CONDITION`] = 1e10 unless set with `max_condition`).
     #[error(
-        "the frame F(x) is singular or badly conditioned at t = {t} (condition estimate \
-         {condition:.3e}), x = {}",
+        "the frame F(x) is singular or badly conditioned at t = {t}, x = {}: condition \
+         estimate {condition:.3e} (ratio of the largest to the smallest LU pivot) above \
+         max_condition = {max_condition:.1e}",
         StateFmt(.x.as_slice())
     )]
     SingularFrame {
@@ -112,6 +113,8 @@ pub enum ControlError<const N: usize> {
         x: SVector<f64, N>,
         /// Ratio of the largest to the smallest pivot of the LU factorisation.
         condition: f64,
+        /// The bound it exceeded (the controller's `max_condition`).
+        max_condition: f64,
     },
     /// The state has a non-finite entry.
     #[error("the state is not finite at t = {t}: x = {}", StateFmt(.x.as_slice()))]

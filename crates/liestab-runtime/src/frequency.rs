@@ -202,15 +202,26 @@ pub fn validate(
     for (i, a) in all.iter().enumerate() {
         if let Some(b) = all[..i].iter().find(|b| b.value == a.value) {
             let relation = describe(&[(1, b), (-1, a)], columns);
-            return Err(FrequencyError::NotDistinct { relation, hint: String::new() });
+            let hint = definitions(&relation);
+            return Err(FrequencyError::NotDistinct { relation, hint });
         }
     }
     for k in 3..=order.max_order() {
         if let Some(relation) = find_resonance(&all, k, columns, order) {
-            return Err(FrequencyError::Resonance { order: k, relation, hint: String::new() });
+            let hint = definitions(&relation);
+            return Err(FrequencyError::Resonance { order: k, relation, hint });
         }
     }
     Ok(())
+}
+
+/// What `kappa3` and `kappa4` are, when a message names them.
+fn definitions(relation: &str) -> String {
+    if relation.contains("kappa3") || relation.contains("kappa4") {
+        "; here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1".to_string()
+    } else {
+        String::new()
+    }
 }
 
 /// Every frequency at most [`MAX_KAPPA`] (checked even for unchecked frequencies).
@@ -511,7 +522,8 @@ mod tests {
         let e = car(7, 1, 3).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)"
+            "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2); \
+             here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
         );
     }
 
@@ -533,7 +545,8 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "resonance of order 3: kappa of [drive, steer] = kappa2 of [[drive, steer], drive] + \
-             kappa4 of [[drive, steer], drive] (7 = 4 + 3)"
+             kappa4 of [[drive, steer], drive] (7 = 4 + 3); here kappa3 = kappa1 + kappa2 and \
+             kappa4 = kappa2 - kappa1"
         );
     }
 
@@ -545,7 +558,7 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "frequencies must be pairwise distinct: kappa of [drive, steer] = kappa3 of [[drive, \
-             steer], drive] (5 = 5)"
+             steer], drive] (5 = 5); here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
         );
         // Two triples: 2*kappa1 of one equals kappa4 of the other.
         let two = [
@@ -559,7 +572,7 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "resonance of order 3: kappa1 of [[a, b], a] + kappa4 of [[a, b], b] = kappa4 of \
-             [[a, b], a] (1 + 2 = 3)"
+             [[a, b], a] (1 + 2 = 3); here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
         );
     }
 
