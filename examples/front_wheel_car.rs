@@ -1,6 +1,8 @@
 //! The paper's Fig. 2: the front-wheel drive car with control errors `n1 = 2 cos(10 pi t)`,
-//! `n2 = sin(20 pi t)`, once with the paper's frequencies (through the unchecked path, since
-//! they break Assumption 3) and once with valid ones, side by side.
+//! `n2 = sin(20 pi t)`: as published (the printed law is the general law with the bracket
+//! columns' gains divided by 7 and 4; the paper's frequencies go through the unchecked path,
+//! since they break Assumption 3), with valid frequencies and bracket gains below `2 / eps`,
+//! and with the scalar gain of the paper's text, which overshoots.
 //!
 //! `cargo run --release --example front_wheel_car -- --help`
 
@@ -46,8 +48,10 @@ fn main() {
     println!();
 
     let controllers = [
-        ("paper: kappa = 7; (3, 1), unchecked", car_controller_paper(gamma, eps)),
-        ("valid: kappa = 7; (1, 4)", car_controller_valid(gamma, eps)),
+        ("published: (7; 3, 1), gains /7, /4", car_controller_published(gamma, eps)),
+        ("valid: (7; 1, 4), gains /7, 3", car_controller_valid_gains(gamma, eps)),
+        ("scalar gain: (7; 3, 1), unchecked", car_controller_paper(gamma, eps)),
+        ("scalar gain: (7; 1, 4)", car_controller_valid(gamma, eps)),
     ];
     let mut rows = Vec::new();
     let mut runs = Vec::new();
@@ -83,14 +87,21 @@ fn main() {
                 .map(|t| (*l, t))
         })
         .collect();
-    for ((_, tr), file) in trajectories.iter().zip(["fig2_paper.csv", "fig2_valid.csv"]) {
+    println!(
+        "The printed law of the paper is the general law with the bracket columns' gains divided \
+         by kappa = 7\nand kappa3 = 4: a bracket column acts only through the average over a \
+         period, so gamma_j * eps above ~2\novershoots (the scalar gain has 15 * 0.5 = 7.5).\n"
+    );
+    let files =
+        ["fig2_published.csv", "fig2_valid.csv", "fig2_scalar.csv", "fig2_scalar_valid.csv"];
+    for ((_, tr), file) in trajectories.iter().zip(files) {
         write_csv(&out, file, tr);
     }
     save_plot(
         &out,
         "fig2.png",
-        "Fig. 2: front-wheel drive car, paper's vs valid frequencies",
-        &trajectories,
+        "Fig. 2: front-wheel drive car, published (bracket gains 15/7, 15/4) vs valid vs scalar",
+        &trajectories[..trajectories.len().min(3)],
     );
     println!("CSV and PNG files are in {}", out.display());
 }

@@ -93,6 +93,23 @@ fn car_paper_and_valid_frequencies_both_settle_at_radius_about_3() {
 }
 
 #[test]
+fn car_as_published_and_with_valid_frequencies_and_small_bracket_gains() {
+    let expected = [(0.0538, 0.1397), (0.0691, 0.2558)];
+    let controllers = [car_controller_published(15.0, 0.5), car_controller_valid_gains(15.0, 0.5)];
+    for (c, (mean, max)) in controllers.into_iter().zip(expected) {
+        let tr = c
+            .unwrap()
+            .simulate(car_x0(), 10.0)
+            .drift(car_drift)
+            .feedback(Feedback::Continuous)
+            .run()
+            .unwrap();
+        near("mean |x| over the last half", tr.mean_error_after(5.0), mean, 2e-2);
+        near("max |x| over the last half", tr.max_error_after(5.0), max, 2e-2);
+    }
+}
+
+#[test]
 fn car_sampling_at_the_papers_gamma_eps_diverges() {
     let c = car_controller_valid(15.0, 0.5).unwrap();
     match c

@@ -126,6 +126,7 @@ pub struct Row {
     pub outcome: String,
     pub final_norm: f64,
     pub max_last_half: f64,
+    pub mean_last_half: f64,
     pub rate: Option<f64>,
     pub verdict: String,
     /// `|x(t_end) - x_ref(t_end)|` against the finer run, if it was made.
@@ -161,6 +162,9 @@ impl Row {
             outcome,
             final_norm: tr.map_or(f64::NAN, |t| t.final_error()),
             max_last_half: tr.map_or(f64::NAN, |t| t.practical_radius()),
+            mean_last_half: tr.map_or(f64::NAN, |t| {
+                t.mean_error_after(0.5 * t.times.last().copied().unwrap_or(0.0))
+            }),
             rate: tr.and_then(|t| t.decay_rate()),
             verdict: match run {
                 Ok(t) => t.verdict().short(),
@@ -177,16 +181,25 @@ impl Row {
 /// Prints the rows as a table; warnings follow the row they belong to.
 pub fn print_table(rows: &[Row]) {
     println!(
-        "{:<38} {:>10} {:>13} {:>7} {:<18} {:>7} {:>9} {:>10}",
-        "run", "final |x|", "max |x| t>T/2", "rate", "verdict", "steps", "wall", "finer Δ"
+        "{:<38} {:>10} {:>10} {:>10} {:>6} {:<18} {:>7} {:>9} {:>8}",
+        "run",
+        "final |x|",
+        "mean t>T/2",
+        "max t>T/2",
+        "rate",
+        "verdict",
+        "steps",
+        "wall",
+        "finer Δ"
     );
     for r in rows {
         let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.2}"));
         let dev = r.deviation.map_or("-".to_string(), |d| format!("{d:.1e}"));
         println!(
-            "{:<38} {:>10.3e} {:>13.3e} {:>7} {:<18} {:>7} {:>7.1}ms {:>10}",
+            "{:<38} {:>10.3e} {:>10.3e} {:>10.3e} {:>6} {:<18} {:>7} {:>7.1}ms {:>8}",
             r.name,
             r.final_norm,
+            r.mean_last_half,
             r.max_last_half,
             rate,
             r.verdict,

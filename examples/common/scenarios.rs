@@ -55,7 +55,7 @@ pub fn car_controller_paper(
     gamma: f64,
     eps: f64,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
-    car_controller(gamma, eps, (3, 1), true)
+    car_controller([gamma; 4], eps, (3, 1), true)
 }
 
 /// Valid car frequencies: `kappa = 7`, `(kappa1, kappa2) = (1, 4)`.
@@ -63,17 +63,34 @@ pub fn car_controller_valid(
     gamma: f64,
     eps: f64,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
-    car_controller(gamma, eps, (1, 4), false)
+    car_controller([gamma; 4], eps, (1, 4), false)
+}
+
+/// Fig. 2 as published: the printed `cont_car` is the general law with the paper's frequencies
+/// and the bracket columns' gains divided by `kappa = 7` and `kappa3 = 4`.
+pub fn car_controller_published(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+    car_controller([gamma, gamma, gamma / 7.0, gamma / 4.0], eps, (3, 1), true)
+}
+
+/// Valid frequencies with bracket gains below `2 / eps`: `(gamma, gamma, gamma / 7, 3)`.
+pub fn car_controller_valid_gains(
+    gamma: f64,
+    eps: f64,
+) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
+    car_controller([gamma, gamma, gamma / 7.0, 3.0], eps, (1, 4), false)
 }
 
 fn car_controller(
-    gamma: f64,
+    gains: [f64; 4],
     eps: f64,
     triple: (u32, u32),
     unchecked: bool,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
     let b = Controller::builder(FrontWheelCar)
-        .gamma(gamma)
+        .column_gains(gains)
         .eps(eps)
         .pair_frequencies([7])
         .triple_frequencies([triple]);

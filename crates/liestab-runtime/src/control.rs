@@ -1,5 +1,6 @@
-//! The control law of Grushkovskaya and Zuyev: `a(x) = -gamma F(x)^{-1} (x - x*)` and the
-//! oscillating inputs of equations (3) to (5), with the corrections listed in the notes.
+//! The control law of Grushkovskaya and Zuyev: `a(x) = -Gamma F(x)^{-1} (x - x*)` with
+//! `Gamma = gamma I` (the paper's) or a gain per column, and the oscillating inputs of
+//! equations (3) to (5), with the corrections listed in the notes.
 
 use std::f64::consts::PI;
 
@@ -32,11 +33,16 @@ pub enum Feedback {
 /// LU pivot) beyond which the frame counts as singular: `1e10`.
 pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
 
+/// `gamma_j * eps` above which a bracket column's gain overshoots: a bracket column acts only
+/// through the average over one period, like a sampled loop (see [`ControllerBuilder::column_gains`]).
+pub const BRACKET_GAIN_LIMIT: f64 = 2.0;
+
 /// The controller for one system: gains, target, frequencies and the frame's description.
 #[derive(Clone, Debug)]
 pub struct Controller<S, const N: usize, const M: usize> {
     system: S,
-    gamma: f64,
+    /// The gain per column (all equal to `gamma` unless set with `column_gains`).
+    gains: [f64; N],
     eps: f64,
     target: SVector<f64, N>,
     frequencies: [ColumnFrequency; N],
@@ -55,6 +61,7 @@ pub struct Controller<S, const N: usize, const M: usize> {
 pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     system: S,
     gamma: f64,
+    gains: Option<[f64; N]>,
     eps: f64,
     target: SVector<f64, N>,
     pairs: Option<Vec<u32>>,
@@ -65,9 +72,32 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
-    /// The gain `gamma > 0` of `a(x) = -gamma F(x)^{-1} (x - x*)`.
+    /// The gain `gamma > 0` of `a(x) = -gamma F(x)^{-1} (x - x*)`, the same for every column
+    /// (the paper's law; replaces earlier `column_gains`).
     pub fn gamma(mut self, gamma: f64) -> Self {
         self.gamma = gamma;
+        self.gains = None;
+        self
+    }
+
+    /// A gain per frame column, in frame order: `a(x) = -Gamma F(x)^{-1} (x - x*)` with
+    /// `Gamma = diag(gains)` (replaces `gamma`).
+    ///
+    /// A field column moves the state continuously, but a bracket column acts only through
+    /// the average over one period, like a sampled loop, so its `gamma_j * eps` should stay
+    /// below about 1 to 2 ([`BRACKET_GAIN_LIMIT`]; a run above it gets a
+    /// [`crate::Diagnostic::BracketGainTooLarge`]). The paper's printed car law is the general
+    /// law with gains `(15, 15, 15/7, 15/4)`.
+    ///
+    /// What carries over from Theorem 1: the averaged one-period map becomes
+    /// `x -> x - eps F Gamma F^{-1} (x - x*)`. `F Gamma F^{-1}` is similar to `Gamma`, so at a
+    /// frozen `F` its eigenvalues `1 - eps gamma_j` lie in `(0, 1)` when every
+    /// `eps gamma_j < 1`, and the averaged map contracts locally. The proof's decrease of
+    /// `|x - x*|` in one step needs `F Gamma F^{-1}` to have a positive symmetric part, which
+    /// is automatic for a scalar gain but not when `F` is far from orthogonal and the gains
+    /// differ; that part is only checked numerically (the tests and the car example).
+    pub fn column_gains(mut self, gains: [f64; N]) -> Self {
+        self.gains = Some(gains);
         self
     }
 
@@ -126,6 +156,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         if !(self.gamma > 0.0 && self.gamma.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
         }
+        let gains = self.gains.unwrap_or([self.gamma; N]);
+        if let Some(&g) = gains.iter().find(|g| !(**g > 0.0 && g.is_finite())) {
+            return Err(BuildError::InvalidParameter { name: "column_gains", value: g });
+        }
         if !(self.eps > 0.0 && self.eps.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
         }
@@ -181,7 +215,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         Ok(Controller {
             system: self.system,
-            gamma: self.gamma,
+            gains,
             eps: self.eps,
             target: self.target,
             frequencies,
@@ -274,6 +308,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         ControllerBuilder {
             system,
             gamma: 1.0,
+            gains: None,
             eps: 0.1,
             target: SVector::zeros(),
             pairs: None,
@@ -289,9 +324,23 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         &self.system
     }
 
-    /// The gain `gamma`.
+    /// The largest gain `max_j gamma_j` (`gamma` itself for a scalar gain).
     pub fn gamma(&self) -> f64 {
-        self.gamma
+        self.gains.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// The gain of each column, in frame order.
+    pub fn column_gains(&self) -> &[f64; N] {
+        &self.gains
+    }
+
+    /// The bracket columns whose `gamma_j * eps` exceeds [`BRACKET_GAIN_LIMIT`]: column index
+    /// and `gamma_j * eps`.
+    pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
+            let ge = self.gains[j] * self.eps;
+            (!matches!(c, FrameColumn::Field(_)) && ge > BRACKET_GAIN_LIMIT).then_some((j, ge))
+        })
     }
 
     /// The period `eps`.
@@ -322,12 +371,13 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             .unwrap_or(1)
     }
 
-    /// True when sampled feedback runs outside the theorem's `eps < 1/gamma`.
+    /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
+    /// the largest `gamma_j`).
     pub fn violates_sampling_condition(&self) -> bool {
-        self.gamma * self.eps >= 1.0
+        self.gamma() * self.eps >= 1.0
     }
 
-    /// `a(x) = -gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
+    /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
     /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
         &self,
@@ -338,8 +388,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
-        let rhs = (x - self.target) * (-self.gamma);
-        let Some((a, condition)) = self.plan.solve(frame, &rhs) else {
+        let rhs = self.target - x;
+        let Some((mut a, condition)) = self.plan.solve(frame, &rhs) else {
             let max_condition = self.max_condition;
             return Err(ControlError::SingularFrame {
                 t,
@@ -348,6 +398,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
                 max_condition,
             });
         };
+        for (aj, g) in a.iter_mut().zip(&self.gains) {
+            *aj *= g;
+        }
         if condition.is_nan() || condition > self.max_condition || a.iter().any(|v| !v.is_finite())
         {
             return Err(ControlError::SingularFrame {

@@ -12,7 +12,9 @@ mod simulate;
 mod system;
 mod trajectory;
 
-pub use control::{Controller, ControllerBuilder, Feedback, DEFAULT_MAX_CONDITION};
+pub use control::{
+    Controller, ControllerBuilder, Feedback, BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION,
+};
 pub use error::{format_state, BuildError, ControlError, SimError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 pub use simulate::{

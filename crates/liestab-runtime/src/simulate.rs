@@ -344,14 +344,22 @@ where
         self
     }
 
-    /// Notes that apply to this configuration, e.g. sampling with `gamma * eps >= 1`.
+    /// Notes that apply to this configuration: sampling with `max_j gamma_j * eps >= 1`, and
+    /// bracket columns whose `gamma_j * eps` exceeds [`crate::BRACKET_GAIN_LIMIT`].
     pub fn diagnostics(&self) -> Vec<Diagnostic> {
         let c = self.controller;
+        let mut notes = Vec::new();
         if self.feedback == Feedback::Sampled && c.violates_sampling_condition() {
-            vec![Diagnostic::SamplingConditionViolated { gamma_eps: c.gamma() * c.eps() }]
-        } else {
-            Vec::new()
+            notes.push(Diagnostic::SamplingConditionViolated { gamma_eps: c.gamma() * c.eps() });
         }
+        for (j, gamma_eps) in c.overshooting_bracket_columns() {
+            notes.push(Diagnostic::BracketGainTooLarge {
+                column: S::COLUMN_NAMES[j],
+                gamma_eps,
+                suggested_gain: 1.0 / c.eps(),
+            });
+        }
+        notes
     }
 
     fn check_settings(&self) -> Result<(), BuildError> {

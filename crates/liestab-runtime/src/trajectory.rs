@@ -14,6 +14,16 @@ pub enum Diagnostic {
         /// The product `gamma * eps`.
         gamma_eps: f64,
     },
+    /// A bracket column's `gamma_j * eps` exceeds [`crate::BRACKET_GAIN_LIMIT`]: the column acts
+    /// only through the average over one period, like a sampled loop, and overshoots.
+    BracketGainTooLarge {
+        /// The column, e.g. `[drive, steer]`.
+        column: &'static str,
+        /// Its `gamma_j * eps`.
+        gamma_eps: f64,
+        /// A gain with `gamma_j * eps = 1`, i.e. `1 / eps`.
+        suggested_gain: f64,
+    },
     /// A finer integration ([`crate::Simulation::estimate_error`]) ends elsewhere: the
     /// trajectory is not accurate enough to draw conclusions from.
     InaccurateIntegration {
@@ -35,6 +45,12 @@ impl std::fmt::Display for Diagnostic {
                 f,
                 "sampled feedback with gamma*eps = {gamma_eps} >= 1: Theorem 1 needs eps < 1/gamma, \
                  so convergence is not guaranteed"
+            ),
+            Diagnostic::BracketGainTooLarge { column, gamma_eps, suggested_gain } => write!(
+                f,
+                "bracket column {column} has gamma_j*eps = {gamma_eps} > 2: it acts only through \
+                 the average over a period and overshoots; try column_gains with {suggested_gain} \
+                 (gamma_j*eps = 1) for it"
             ),
             Diagnostic::InaccurateIntegration {
                 reference,
@@ -246,6 +262,22 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
             .filter(|(t, _)| **t >= after)
             .map(|(_, x)| (x - self.target).norm())
             .fold(f64::NAN, f64::max)
+    }
+
+    /// The mean of `|x - x*|` over the recorded times `t >= after` (a time average when the
+    /// recording is uniform).
+    pub fn mean_error_after(&self, after: f64) -> f64 {
+        let (sum, n) = self
+            .times
+            .iter()
+            .zip(&self.states)
+            .filter(|(t, _)| **t >= after)
+            .fold((0.0, 0usize), |(s, n), (_, x)| (s + (x - self.target).norm(), n + 1));
+        if n == 0 {
+            f64::NAN
+        } else {
+            sum / n as f64
+        }
     }
 
     /// The practical radius: the largest `|x - x*|` over the last half of the run.
