@@ -27,6 +27,39 @@
 //! assert!(trajectory.decay_rate().unwrap() > 0.3);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! Which `eps` and `gamma` work, and from how far? A [`Sweep`] runs a grid of parameters
+//! crossed with initial states in parallel, one row per run (a failing run is a row with its
+//! error), with per-cell summaries, CSV export and shards for batch schedulers:
+//!
+//! ```
+//! # use liestab::nalgebra::SVector;
+//! # #[liestab::system(
+//! #     state = [x, y, theta],
+//! #     fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
+//! #     frame = [roll, turn, [roll, turn]],
+//! # )]
+//! # #[derive(Clone)]
+//! # struct Unicycle { r: f64 }
+//! use liestab::Sweep;
+//!
+//! let table = Sweep::new(Unicycle { r: 0.5 }, 8.0)
+//!     .eps([0.05, 0.1, 0.2])
+//!     .gamma([0.5, 1.0, 10.0])
+//!     .sample_ball(SVector::zeros(), 1.0, 8, 42) // 8 starts in the unit ball, seed 42
+//!     .norm_bound(10.0)
+//!     .run();
+//! assert_eq!(table.rows.len(), 3 * 3 * 8);
+//! for cell in table.cells() {
+//!     println!(
+//!         "eps {} gamma {}: {:.0}% converged, worst final error {:.1e}",
+//!         cell.eps, cell.gamma, 100.0 * cell.fraction_converged, cell.worst_final_error
+//!     );
+//! }
+//! let mut csv = Vec::new();
+//! table.write_csv(&mut csv)?; // shards (`.shard(k, n)`) merge with SweepTable::merge
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 #![warn(missing_docs)]
 

@@ -9,6 +9,7 @@ mod error;
 pub mod frequency;
 pub mod integrate;
 mod simulate;
+mod sweep;
 mod system;
 mod trajectory;
 
@@ -20,6 +21,9 @@ pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 pub use simulate::{
     Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, DEFAULT_ATOL,
     DEFAULT_RTOL, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
+};
+pub use sweep::{
+    CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepRow, SweepTable,
 };
 pub use system::{ControlAffine, FrameColumn};
 pub use trajectory::{Diagnostic, ErrorEstimate, Trajectory, Verdict};

@@ -1,0 +1,147 @@
+//! Sweeps: shards merge into the whole sweep row for row, failing runs are rows, cell
+//! summaries agree with the rows, and the theorem's scaling of the practical radius with eps.
+
+use liestab::models::{Hovercraft, RollingPenny};
+use liestab::nalgebra::SVector;
+use liestab::{Feedback, FrequencyChoice, Integrator, RunOutcome, Sweep, SweepTable};
+
+type V3 = SVector<f64, 3>;
+
+fn hovercraft_sweep() -> Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2> {
+    Sweep::new(Hovercraft, 6.0)
+        .eps([0.05, 0.1, 0.2])
+        .gamma([0.5, 1.0, 20.0])
+        .frequencies([
+            FrequencyChoice::automatic(),
+            FrequencyChoice { pairs: Some(vec![0]), triples: None },
+        ])
+        .sample_ball(V3::zeros(), 1.0, 3, 11)
+        .initial_states([V3::new(0.5, -0.5, 0.2)])
+        .integrator(Integrator::Rk4 { steps_per_period: Some(32) })
+        .norm_bound(5.0)
+}
+
+fn csv<const N: usize>(t: &SweepTable<N>) -> String {
+    let mut out = Vec::new();
+    t.write_csv(&mut out).unwrap();
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn shards_merge_into_the_whole_sweep_row_for_row() {
+    let whole = hovercraft_sweep().run();
+    assert_eq!(whole.rows.len(), 3 * 3 * 2 * 4);
+    assert!(whole.rows.iter().enumerate().all(|(k, r)| r.index == k));
+    for n in [2, 3, 5] {
+        let shards: Vec<SweepTable<3>> = (0..n)
+            .map(|k| {
+                let text = csv(&hovercraft_sweep().shard(k, n).threads(1).run());
+                SweepTable::read_csv(text.as_bytes()).unwrap()
+            })
+            .collect();
+        let merged = SweepTable::merge(shards);
+        // Row for row (as text: invalid runs carry NaN, which no float comparison equals).
+        assert_eq!(merged.rows.len(), whole.rows.len());
+        assert!(csv(&merged) == csv(&whole), "{n} shards differ from the whole sweep");
+    }
+}
+
+#[test]
+fn failing_runs_are_rows() {
+    let table = hovercraft_sweep().run();
+    let invalid: Vec<_> =
+        table.rows.iter().filter(|r| matches!(r.outcome, RunOutcome::Invalid(_))).collect();
+    // kappa = 0 in every cell of the second frequency choice.
+    assert_eq!(invalid.len(), 3 * 3 * 4);
+    for r in &invalid {
+        assert_eq!(r.frequencies, "0; auto");
+        let RunOutcome::Invalid(m) = &r.outcome else { unreachable!() };
+        assert!(m.starts_with("kappa = 0 is not positive for column [thrust, turn]"), "{m}");
+        assert!(r.final_error.is_nan() && r.steps == 0);
+    }
+    // gamma * eps = 4 diverges and hits the norm bound: a stopped row with the partial run.
+    let stopped: Vec<_> =
+        table.rows.iter().filter(|r| matches!(r.outcome, RunOutcome::Stopped(_))).collect();
+    assert!(!stopped.is_empty());
+    for r in &stopped {
+        assert!(r.gamma * r.eps >= 1.0, "{} {}", r.gamma, r.eps);
+        let RunOutcome::Stopped(m) = &r.outcome else { unreachable!() };
+        assert!(m.contains("exceeded the bound 5"), "{m}");
+        assert!(r.steps > 0);
+    }
+}
+
+#[test]
+fn cell_summaries_agree_with_the_rows() {
+    let table = hovercraft_sweep().run();
+    let cells = table.cells();
+    assert_eq!(cells.len(), 3 * 3 * 2);
+    for c in &cells {
+        let rows: Vec<_> = table
+            .rows
+            .iter()
+            .filter(|r| r.eps == c.eps && r.gamma == c.gamma && r.frequencies == c.frequencies)
+            .collect();
+        assert_eq!(c.runs, 4);
+        let mut finals: Vec<f64> = rows
+            .iter()
+            .map(|r| {
+                if matches!(r.outcome, RunOutcome::Finished(_)) {
+                    r.final_error
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        finals.sort_by(f64::total_cmp);
+        assert_eq!(c.median_final_error, 0.5 * (finals[1] + finals[2]));
+        assert_eq!(c.worst_final_error, finals[3]);
+        let converged = rows
+            .iter()
+            .filter(|r| matches!(&r.outcome, RunOutcome::Finished(v) if v.converged()))
+            .count();
+        assert_eq!(c.fraction_converged, converged as f64 / 4.0);
+    }
+    // gamma = 1 with eps < 1/gamma converges from every start in 6 s; gamma = 20 with
+    // gamma * eps >= 1 never does.
+    for c in cells.iter().filter(|c| c.frequencies == "auto") {
+        match c.gamma {
+            1.0 => assert_eq!(c.fraction_converged, 1.0, "{c:?}"),
+            20.0 if c.eps >= 0.1 => assert_eq!(c.fraction_converged, 0.0, "{c:?}"),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn the_practical_radius_shrinks_with_eps() {
+    // A bounded drift: the radius of practical stability shrinks as eps does (Theorem 1).
+    let drift = |t: f64, _x: &SVector<f64, 4>| SVector::from([0.05 * t.sin(), 0.05, 0.0, 0.0]);
+    let eps = [0.2, 0.1, 0.05, 0.025];
+    let table = Sweep::new(RollingPenny { r: 0.5 }, 30.0)
+        .eps(eps)
+        .gamma([1.0])
+        .initial_states([SVector::from([0.5, -0.5, 0.5, 0.5])])
+        .drift(drift)
+        .feedback(Feedback::Sampled)
+        .run();
+    let radii: Vec<f64> = table.rows.iter().map(|r| r.practical_radius).collect();
+    let pts: Vec<(f64, f64)> = eps.iter().zip(&radii).map(|(e, r)| (e.ln(), r.ln())).collect();
+    let n = pts.len() as f64;
+    let (mx, my) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+    let slope = pts.iter().map(|(x, y)| (x - mx) * (y - my)).sum::<f64>()
+        / pts.iter().map(|(x, _)| (x - mx).powi(2)).sum::<f64>();
+    // About a cube root (the third-order bracket's amplitude scales as eps^(1/3)); measured:
+    // radii 0.63, 0.49, 0.38, 0.30 and exponent 0.36 (README).
+    assert!(slope > 0.25 && slope < 0.5, "radius ~ eps^{slope}: {radii:?}");
+}
+
+#[test]
+fn unreadable_csv_is_a_typed_error() {
+    let e = SweepTable::<3>::read_csv("index,eps\n0,0.1\n".as_bytes()).unwrap_err();
+    assert_eq!(e.to_string(), "the header has 2 columns, expected 14");
+    let table = Sweep::new(Hovercraft, 1.0).initial_states([V3::new(0.3, 0.0, 0.0)]).run();
+    let text = csv(&table).replace(",0.1,", ",zero point one,");
+    let e = SweepTable::<3>::read_csv(text.as_bytes()).unwrap_err();
+    assert_eq!(e.to_string(), "line 2: cannot read column eps: \"zero point one\"");
+}
