@@ -1,0 +1,61 @@
+//! The compiled output of `#[liestab::system]` against num-dual, entry by entry, on the
+//! systems that the build script generates and on those of the repository's DSL data files.
+
+use liestab_emit_check::Report;
+
+#[allow(dead_code, unused_variables, unused_parens, missing_docs, clippy::all, clippy::pedantic)]
+mod generated {
+    include!(concat!(env!("OUT_DIR"), "/generated.rs"));
+}
+
+/// Comparisons below which the test would not be worth its name, whatever the generator says.
+const MIN_GENERATED_COMPARISONS: usize = 100_000;
+
+#[test]
+fn emitted_code_agrees_with_num_dual_on_generated_systems() {
+    let mut report = Report::default();
+    generated::check_generated(&mut report);
+    println!("{report}");
+    assert_eq!(report.failures, 0, "{report}");
+    assert_eq!(report.systems, generated::GENERATED_SYSTEMS);
+    assert!(report.systems >= 200, "{report}");
+    assert_eq!(report.comparisons, generated::GENERATED_COMPARISONS);
+    assert!(report.comparisons >= MIN_GENERATED_COMPARISONS, "{report}");
+    assert_eq!(report.joint_comparisons * 2, report.comparisons);
+}
+
+#[test]
+fn emitted_code_agrees_with_num_dual_on_the_data_files() {
+    let mut report = Report::default();
+    generated::check_data_files(&mut report);
+    println!("{report}");
+    assert_eq!(report.failures, 0, "{report}");
+    assert_eq!(report.systems, 4);
+    assert_eq!(report.comparisons, generated::DATA_FILES_COMPARISONS);
+    assert!(report.comparisons >= 2_000, "{report}");
+}
+
+#[test]
+fn generated_systems_cover_the_whole_dsl() {
+    let expected = [
+        "sin", "cos", "tan", "sec", "csc", "cot", "asin", "acos", "atan", "atan2", "sinh", "cosh",
+        "tanh", "exp", "ln", "sqrt", "abs", "signum", "powi", "powf", "pow",
+    ];
+    let names: Vec<&str> = generated::FUNCTION_USES.iter().map(|(f, _)| *f).collect();
+    assert_eq!(names, expected);
+    for (f, uses) in generated::FUNCTION_USES {
+        assert!(uses >= 20, "`{f}` occurs only {uses} times");
+    }
+    let [fields, first, second] = generated::COLUMN_KINDS;
+    let minimums = [
+        ("calls in method syntax", generated::METHOD_CALLS, 100),
+        ("uses of pi", generated::PI_USES, 20),
+        ("uses of parameters", generated::PARAM_USES, 50),
+        ("fields as frame columns", fields, 200),
+        ("first-order brackets", first, 100),
+        ("second-order brackets", second, 50),
+    ];
+    for (what, count, min) in minimums {
+        assert!(count >= min, "only {count} {what}");
+    }
+}
