@@ -382,3 +382,20 @@ fn recorded_inputs_follow_the_formula_in_both_feedback_modes() {
     assert!(compared[0] >= 140 && compared[1] >= 60, "records compared: {compared:?}");
     assert_eq!(signs, [[true; 2]; 2], "signs of (a3, a4) seen: [[+, -]; 2]");
 }
+
+#[test]
+fn the_phase_is_reduced_to_one_period_so_late_times_are_exact() {
+    // eps = 0.5 and t = eps (2^30 + 1/4) are exact binary numbers: after reduction the inputs
+    // equal those at t = eps / 4 to rounding. Without it, 2 pi t / eps carries an error of
+    // about 1e-6 rad.
+    let c = Controller::builder(FrontWheelCar)
+        .eps(0.5)
+        .pair_frequencies([7])
+        .triple_frequencies([(1, 4)])
+        .build()
+        .unwrap();
+    let a = SVector::from([0.3, -0.2, 0.7, -1.1]);
+    let early = c.inputs_from_coefficients(0.125, &a);
+    let late = c.inputs_from_coefficients(0.5 * ((1u64 << 30) as f64 + 0.25), &a);
+    assert!((early - late).norm() < 1e-9 * early.norm(), "{early} vs {late}");
+}

@@ -101,6 +101,14 @@ fn cell_summaries_agree_with_the_rows() {
             .filter(|r| matches!(&r.outcome, RunOutcome::Finished(v) if v.converged()))
             .count();
         assert_eq!(c.fraction_converged, converged as f64 / 4.0);
+        let failed = rows
+            .iter()
+            .filter(|r| match &r.outcome {
+                RunOutcome::Finished(v) => v.diverged(),
+                _ => true,
+            })
+            .count();
+        assert_eq!(c.fraction_failed, failed as f64 / 4.0);
     }
     // gamma = 1 with eps < 1/gamma converges from every start in 6 s; gamma = 20 with
     // gamma * eps >= 1 never does.
@@ -134,6 +142,28 @@ fn the_practical_radius_shrinks_with_eps() {
     // About a cube root (the third-order bracket's amplitude scales as eps^(1/3)); measured:
     // radii 0.63, 0.49, 0.38, 0.30 and exponent 0.36 (README).
     assert!(slope > 0.25 && slope < 0.5, "radius ~ eps^{slope}: {radii:?}");
+}
+
+#[test]
+fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
+    let center = V3::new(1.0, -2.0, 0.5);
+    let starts = |sweep: Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2>| {
+        sweep.run().rows.into_iter().map(|r| r.x0).collect::<Vec<V3>>()
+    };
+    let ball = starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 3));
+    assert_eq!(ball.len(), 50);
+    assert!(ball.iter().all(|x| (x - center).norm() <= 2.0));
+    // Uniform in the ball: about (1/2)^3 of the points within half the radius.
+    let inner = ball.iter().filter(|x| (*x - center).norm() < 1.0).count();
+    assert!(inner < 20, "{inner} of 50 within half the radius");
+    assert_eq!(ball, starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 3)));
+    assert_ne!(ball, starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 4)));
+    let sphere = starts(Sweep::new(Hovercraft, 0.1).sample_sphere(center, 2.0, 20, 3));
+    assert!(sphere.iter().all(|x| ((x - center).norm() - 2.0).abs() < 1e-12));
+    let lo = V3::new(-1.0, 0.0, 2.0);
+    let hi = V3::new(1.0, 0.5, 3.0);
+    let boxed = starts(Sweep::new(Hovercraft, 0.1).sample_box(lo, hi, 30, 9));
+    assert!(boxed.iter().all(|x| (0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k])));
 }
 
 #[test]

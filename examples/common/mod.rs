@@ -12,7 +12,7 @@ use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use liestab::{Diagnostic, Feedback, Integrator, RunError, Trajectory};
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
+use plotters::style::FontStyle;
 
 /// Command-line options common to every example.
 #[derive(Parser, Debug, Clone)]
@@ -260,11 +260,12 @@ pub fn write_csv<const N: usize, const M: usize>(dir: &Path, file: &str, tr: &Tr
 const COLORS: [RGBColor; 4] =
     [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
 
-fn register() {
+/// Registers the embedded font (once).
+pub fn register_font() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         // An embedded font: no system font library is needed.
-        let _ = register_font(
+        let _ = plotters::style::register_font(
             "sans-serif",
             FontStyle::Normal,
             include_bytes!("../assets/DejaVuSans.ttf"),
@@ -279,7 +280,7 @@ pub fn plot<const N: usize, const M: usize>(
     title: &str,
     runs: &[(&str, &Trajectory<N, M>)],
 ) -> Result<(), Box<dyn std::error::Error>> {
-    register();
+    register_font();
     let panels = N + 1;
     let height = 170 * panels as u32 + 60;
     let root = BitMapBackend::new(path, (900, height)).into_drawing_area();

@@ -176,6 +176,16 @@ pub enum SimError<const N: usize> {
         /// Last accepted state.
         x: SVector<f64, N>,
     },
+    /// The run took more integrator steps than `max_steps` allows.
+    #[error("the run took more than {steps} steps by t = {t}; x = {}", StateFmt(.x.as_slice()))]
+    StepLimit {
+        /// The limit.
+        steps: usize,
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
     /// The adaptive integrator could not meet its tolerance.
     #[error("the step size fell below {h:.3e} at t = {t}; x = {}", StateFmt(.x.as_slice()))]
     StepSizeUnderflow {
@@ -196,6 +206,7 @@ impl<const N: usize> SimError<N> {
             | SimError::NonFinite { t, x }
             | SimError::LeftDomain { t, x }
             | SimError::NormBound { t, x, .. }
+            | SimError::StepLimit { t, x, .. }
             | SimError::StepSizeUnderflow { t, x, .. } => (*t, x),
         }
     }

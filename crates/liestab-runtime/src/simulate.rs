@@ -203,6 +203,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     record_every: Option<f64>,
     record_inputs: bool,
     estimate: bool,
+    max_steps: Option<usize>,
     progress: Option<&'c dyn Fn(f64)>,
 }
 
@@ -226,6 +227,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             record_every: None,
             record_inputs: false,
             estimate: false,
+            max_steps: None,
             progress: None,
         }
     }
@@ -279,6 +281,7 @@ where
             record_every,
             record_inputs,
             estimate,
+            max_steps,
             progress,
         } = self;
         let (drift, domain) = f(drift, domain);
@@ -294,6 +297,7 @@ where
             record_every,
             record_inputs,
             estimate,
+            max_steps,
             progress,
         }
     }
@@ -335,6 +339,15 @@ where
     /// large. Costs about two to three times the run.
     pub fn estimate_error(mut self, yes: bool) -> Self {
         self.estimate = yes;
+        self
+    }
+
+    /// Ends the run with [`SimError::StepLimit`] after `n` integrator steps (accepted and
+    /// rejected), e.g. to bound the cost of each run in a sweep. Continuous feedback is not
+    /// smooth where a coefficient changes sign (`sqrt |a|`, `cbrt a`), and an adaptive
+    /// integrator can take millions of steps there.
+    pub fn max_steps(mut self, n: usize) -> Self {
+        self.max_steps = Some(n);
         self
     }
 
@@ -581,6 +594,14 @@ where
         Ok(())
     }
 
+    /// The step limit, checked after each step with the last accepted state.
+    fn check_steps(&self, steps: usize, t: f64, x: &SVector<f64, N>) -> Result<(), SimError<N>> {
+        match self.sim.max_steps {
+            Some(max) if steps > max => Err(SimError::StepLimit { steps: max, t, x: *x }),
+            _ => Ok(()),
+        }
+    }
+
     fn run(mut self) -> Result<Trajectory<N, M>, RunError<N, M>> {
         let result = self.run_loop();
         self.traj.rhs_evals = self.rhs_evals;
@@ -641,6 +662,7 @@ where
                     x = x1;
                     t = tk + hk;
                     self.traj.steps += 1;
+                    self.check_steps(self.traj.steps, t, &x)?;
                 }
                 // The final state is always recorded, on the grid or not.
                 let hold = sampled.then_some(&held);
@@ -666,6 +688,7 @@ where
                         match step {
                             Step::Accepted(t1, x1, dense) => {
                                 self.accept(t, &x, &x1)?;
+                                self.check_steps(dp.accepted + dp.rejected, t, &x)?;
                                 while self.record_time() <= t1 + 1e-12 * t1.abs().max(1.0)
                                     && self.record_time() <= self.sim.t_end + 1e-12
                                 {

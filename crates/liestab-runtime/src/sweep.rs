@@ -114,6 +114,8 @@ pub struct CellSummary {
     pub worst_final_error: f64,
     /// Fraction of runs with the verdict "converged".
     pub fraction_converged: f64,
+    /// Fraction of runs that diverged, stopped early or could not be built.
+    pub fraction_failed: f64,
     /// Median fitted decay rate over the runs that have one (NaN if none).
     pub median_decay_rate: f64,
 }
@@ -140,6 +142,7 @@ pub struct Sweep<'p, S, G, const N: usize, const M: usize> {
     feedback: Feedback,
     integrator: Integrator,
     norm_bound: Option<f64>,
+    max_steps: Option<usize>,
     threads: Option<usize>,
     shard: (usize, usize),
     progress: Option<&'p (dyn Fn(usize, usize) + Sync)>,
@@ -164,6 +167,7 @@ where
             feedback: Feedback::default(),
             integrator: Integrator::default(),
             norm_bound: None,
+            max_steps: None,
             threads: None,
             shard: (0, 1),
             progress: None,
@@ -244,6 +248,30 @@ where
         self
     }
 
+    /// Adds `count` initial states drawn uniformly from the sphere of `radius` around `center`
+    /// with `seed` (all at the same distance, e.g. to judge practical stability from outside
+    /// the neighbourhood that a drift allows).
+    pub fn sample_sphere(
+        mut self,
+        center: SVector<f64, N>,
+        radius: f64,
+        count: usize,
+        seed: u64,
+    ) -> Self {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+        let mut added = 0;
+        while added < count {
+            let v = SVector::<f64, N>::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);
+            let n = v.norm();
+            // Inside the unit ball (uniform directions), away from 0 (well-defined ones).
+            if n <= 1.0 && n > 1e-3 {
+                self.initial.push(center + v * (radius / n));
+                added += 1;
+            }
+        }
+        self
+    }
+
     /// The drift of every run.
     pub fn drift<G2>(self, drift: G2) -> Sweep<'p, S, G2, N, M>
     where
@@ -261,6 +289,7 @@ where
             feedback,
             integrator,
             norm_bound,
+            max_steps,
             threads,
             shard,
             progress,
@@ -277,6 +306,7 @@ where
             feedback,
             integrator,
             norm_bound,
+            max_steps,
             threads,
             shard,
             progress,
@@ -298,6 +328,12 @@ where
     /// Ends a run when `|x - x*|` exceeds `bound` (a diverging run then costs little).
     pub fn norm_bound(mut self, bound: f64) -> Self {
         self.norm_bound = Some(bound);
+        self
+    }
+
+    /// Ends a run after `n` integrator steps (it becomes a stopped row).
+    pub fn max_steps(mut self, n: usize) -> Self {
+        self.max_steps = Some(n);
         self
     }
 
@@ -379,6 +415,9 @@ where
             .integrator(self.integrator);
         if let Some(bound) = self.norm_bound {
             sim = sim.norm_bound(bound);
+        }
+        if let Some(n) = self.max_steps {
+            sim = sim.max_steps(n);
         }
         let (tr, outcome): (Option<&Trajectory<N, M>>, RunOutcome);
         let result = sim.run();
@@ -633,6 +672,17 @@ impl<const N: usize> SweepTable<N> {
                         matches!(r.outcome, RunOutcome::Finished(Verdict::Converged { .. }))
                     })
                     .count();
+                let failed = rows
+                    .iter()
+                    .filter(|r| {
+                        !matches!(
+                            r.outcome,
+                            RunOutcome::Finished(
+                                Verdict::Converged { .. } | Verdict::Settled { .. }
+                            )
+                        )
+                    })
+                    .count();
                 CellSummary {
                     eps,
                     gamma,
@@ -641,6 +691,7 @@ impl<const N: usize> SweepTable<N> {
                     median_final_error: median(&finals),
                     worst_final_error: finals.iter().copied().fold(f64::NEG_INFINITY, f64::max),
                     fraction_converged: converged as f64 / rows.len() as f64,
+                    fraction_failed: failed as f64 / rows.len() as f64,
                     median_decay_rate: median(&rates),
                 }
             })

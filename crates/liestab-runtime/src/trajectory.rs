@@ -71,7 +71,9 @@ impl std::fmt::Display for Diagnostic {
 ///
 /// With `e0` the first and `e_end` the last error, `m3` and `m4` the largest errors over the
 /// third and the last quarter of the run:
-/// - diverged if `e_end > e0 > 0`, or if `m4 > 2 m3` (growing over the last half);
+/// - diverged if `e_end > e0 > 0`, or if `m4 > 2 m3` (growing over the last half); a start
+///   inside the neighbourhood that a drift allows therefore counts as diverged, so judge
+///   practical stability from starts farther out;
 /// - converged if `e_end <= 1e-9 e0`, or if `m4 < m3 / 2` (still falling) and
 ///   `e_end < 1e-2 e0`;
 /// - settled in the practical neighbourhood of radius `max(m3, m4)` otherwise.
@@ -131,8 +133,8 @@ impl std::fmt::Display for Verdict {
             ),
             Verdict::Settled { initial_error, radius } => write!(
                 f,
-                "settled: |x - x*| fell from {initial_error:.3e} into a neighbourhood of radius \
-                 {radius:.3e} (its largest value over the last half)"
+                "settled: |x - x*| stays within {radius:.3e} over the last half (it started at \
+                 {initial_error:.3e})"
             ),
             Verdict::Diverged { initial_error, final_error } => write!(
                 f,
@@ -326,7 +328,8 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
         let (m3, m4) = (max_over(0.5 * t_end, 0.75 * t_end), max_over(0.75 * t_end, t_end));
         let quarters = m3.is_finite() && m4.is_finite();
         let growing = quarters && m4 > 2.0 * m3 && m4 > 1e-9 * e0;
-        if !e_end.is_finite() || (e0 > 0.0 && e_end > e0) || growing {
+        let above_start = e0 > 0.0 && e_end > e0;
+        if !e_end.is_finite() || above_start || growing {
             return Verdict::Diverged { initial_error: e0, final_error: e_end };
         }
         let falling = quarters && m4 < 0.5 * m3;
