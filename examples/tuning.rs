@@ -183,12 +183,12 @@ fn report_table<const N: usize>(
     }
     let rate = |c: &CellSummary| c.median_decay_rate;
     let error = |c: &CellSummary| c.median_final_error.max(1e-12).log10();
-    for (what, f, file) in [
-        ("median decay rate", &rate as &dyn Fn(&CellSummary) -> f64, "rate"),
-        ("log10 median final error", &error, "error"),
+    for (what, f, file, higher_is_better) in [
+        ("median decay rate", &rate as &dyn Fn(&CellSummary) -> f64, "rate", true),
+        ("log10 median final error", &error, "error", false),
     ] {
         let png = out.join(format!("{name}_{file}.png"));
-        match heatmap(&png, &format!("{label}: {what}"), &cells, f) {
+        match heatmap(&png, &format!("{label}: {what}"), &cells, f, higher_is_better) {
             Ok(()) => println!("    wrote {}", png.display()),
             Err(e) => eprintln!("cannot plot {}: {e}", png.display()),
         }
@@ -201,9 +201,10 @@ fn heatmap(
     title: &str,
     cells: &[CellSummary],
     value: &dyn Fn(&CellSummary) -> f64,
+    higher_is_better: bool,
 ) -> Result<(), Box<dyn std::error::Error>> {
     common::register_font();
-    let root = BitMapBackend::new(path, (760, 640)).into_drawing_area();
+    let root = BitMapBackend::new(path, (760, 660)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut es: Vec<f64> = cells.iter().map(|c| c.eps).collect();
     let mut gs: Vec<f64> = cells.iter().map(|c| c.gamma).collect();
@@ -218,8 +219,14 @@ fn heatmap(
     let vals: Vec<f64> = cells.iter().map(value).filter(|v| v.is_finite()).collect();
     let (lo, hi) =
         vals.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
+    let (top, body) = root.split_vertically(56);
+    top.draw(&Text::new(title.to_string(), (12, 8), ("sans-serif", 20)))?;
+    top.draw(&Text::new(
+        "green = better; black line: gamma * eps = 1; grey: most runs failed",
+        (12, 34),
+        ("sans-serif", 13),
+    ))?;
+    let mut chart = ChartBuilder::on(&body)
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(56)
@@ -237,9 +244,10 @@ fn heatmap(
         let v = value(c);
         let color = if v.is_finite() && hi > lo {
             let s = (v - lo) / (hi - lo);
-            HSLColor(0.66 * (1.0 - s), 0.8, 0.5).to_rgba()
+            let good = if higher_is_better { s } else { 1.0 - s };
+            HSLColor(0.33 * good, 0.75, 0.5).to_rgba()
         } else if v.is_finite() {
-            HSLColor(0.33, 0.8, 0.5).to_rgba()
+            HSLColor(0.33, 0.75, 0.5).to_rgba()
         } else {
             RGBAColor(200, 200, 200, 1.0)
         };
@@ -252,19 +260,7 @@ fn heatmap(
         Text::new(text, (c.eps.ln() - 0.4 * he, c.gamma.ln()), ("sans-serif", 12))
     }))?;
     // gamma * eps = 1: ln gamma = -ln eps.
-    chart
-        .draw_series(LineSeries::new(
-            [(e0, -e0), (e1, -e1)].into_iter().filter(|_| true),
-            BLACK.stroke_width(3),
-        ))?
-        .label("gamma * eps = 1")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.3))
-        .label_font(("sans-serif", 13))
-        .draw()?;
+    chart.draw_series(LineSeries::new([(e0, -e0), (e1, -e1)], BLACK.stroke_width(3)))?;
     root.present()?;
     Ok(())
 }
