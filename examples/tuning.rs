@@ -15,7 +15,9 @@ use common::scenarios::*;
 use indicatif::{ProgressBar, ProgressStyle};
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
-use liestab::{CellSummary, ControlAffine, Feedback, FrequencyChoice, Sweep, SweepTable};
+use liestab::{
+    CellSummary, ControlAffine, Feedback, FrequencyChoice, Integrator, Sweep, SweepTable,
+};
 use plotters::prelude::*;
 
 /// Command line of the tuning example.
@@ -33,6 +35,9 @@ struct Args {
     /// Simulated time per run in seconds.
     #[arg(long, default_value_t = 6.0)]
     t_end: f64,
+    /// Also run every sweep at tolerances 100x tighter and count the runs whose outcome changes.
+    #[arg(long)]
+    verify: bool,
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), String> {
@@ -81,54 +86,56 @@ fn main() {
         args.grid, args.grid, args.t_end
     );
 
+    let car_drift_small = |t: f64, x: &SVector<f64, 4>| {
+        FrontWheelCar.fields(x)
+            * SVector::<f64, 2>::new(
+                0.2 * (10.0 * std::f64::consts::PI * t).cos(),
+                0.1 * (20.0 * std::f64::consts::PI * t).sin(),
+            )
+    };
     for feedback in [Feedback::Sampled, Feedback::Continuous] {
         let mode = format!("{feedback:?}").to_lowercase();
         // The underwater vehicle from the paper's start and three more at distance 2 (a start
         // inside the neighbourhood that the drift allows would count as diverging).
+        let vehicle = |integrator: Integrator| {
+            Sweep::new(UnderwaterVehicle, args.t_end)
+                .eps(eps.iter().copied())
+                .gamma(gamma.iter().copied())
+                .frequencies([FrequencyChoice { pairs: Some(vec![1, 2]), triples: None }])
+                .initial_states([underwater_x0()])
+                .sample_sphere(SVector::zeros(), 2.0, 3, 1)
+                .drift(underwater_drift_1a)
+                .feedback(feedback)
+                .integrator(integrator)
+                .norm_bound(20.0)
+                .max_steps(200_000)
+                .shard(k, n)
+        };
         let label = format!("underwater vehicle, {mode}");
-        let sweep = Sweep::new(UnderwaterVehicle, args.t_end)
-            .eps(eps.iter().copied())
-            .gamma(gamma.iter().copied())
-            .frequencies([FrequencyChoice { pairs: Some(vec![1, 2]), triples: None }])
-            .initial_states([underwater_x0()])
-            .sample_sphere(SVector::zeros(), 2.0, 3, 1)
-            .drift(underwater_drift_1a)
-            .feedback(feedback)
-            .norm_bound(20.0)
-            .max_steps(200_000)
-            .shard(k, n);
-        let progress = bar(&label, sweep.len().div_ceil(n));
-        let report = |done: usize, _total: usize| progress.set_position(done as u64);
-        let t0 = Instant::now();
-        let table = sweep.progress(&report).run();
-        progress.finish_and_clear();
-        println!("{label}: {:.1} s", t0.elapsed().as_secs_f64());
+        let table = run_sweep(&label, vehicle(Integrator::default()));
+        if args.verify {
+            verify(&table, &run_sweep(&label, vehicle(Integrator::default().finer(2))));
+        }
         report_table(&out, &format!("underwater_{mode}"), &label, &table, args.shard.is_some());
 
-        let label = format!("front-wheel car, {mode}");
-        let car_drift_small = |t: f64, x: &SVector<f64, 4>| {
-            FrontWheelCar.fields(x)
-                * SVector::<f64, 2>::new(
-                    0.2 * (10.0 * std::f64::consts::PI * t).cos(),
-                    0.1 * (20.0 * std::f64::consts::PI * t).sin(),
-                )
+        let car = |integrator: Integrator| {
+            Sweep::new(FrontWheelCar, args.t_end)
+                .eps(eps.iter().copied())
+                .gamma(gamma.iter().copied())
+                .initial_states([car_x0()])
+                .sample_sphere(SVector::zeros(), 2.0, 3, 2)
+                .drift(car_drift_small)
+                .feedback(feedback)
+                .integrator(integrator)
+                .norm_bound(20.0)
+                .max_steps(200_000)
+                .shard(k, n)
         };
-        let sweep = Sweep::new(FrontWheelCar, args.t_end)
-            .eps(eps.iter().copied())
-            .gamma(gamma.iter().copied())
-            .initial_states([car_x0()])
-            .sample_sphere(SVector::zeros(), 2.0, 3, 2)
-            .drift(car_drift_small)
-            .feedback(feedback)
-            .norm_bound(20.0)
-            .max_steps(200_000)
-            .shard(k, n);
-        let progress = bar(&label, sweep.len().div_ceil(n));
-        let report = |done: usize, _total: usize| progress.set_position(done as u64);
-        let t0 = Instant::now();
-        let table = sweep.progress(&report).run();
-        progress.finish_and_clear();
-        println!("{label}: {:.1} s", t0.elapsed().as_secs_f64());
+        let label = format!("front-wheel car, {mode}");
+        let table = run_sweep(&label, car(Integrator::default()));
+        if args.verify {
+            verify(&table, &run_sweep(&label, car(Integrator::default().finer(7))));
+        }
         report_table(&out, &format!("car_{mode}"), &label, &table, args.shard.is_some());
     }
 
@@ -139,6 +146,39 @@ fn main() {
         "total {:.1} s; CSV and PNG files are in {}",
         start.elapsed().as_secs_f64(),
         out.display()
+    );
+}
+
+/// Runs a sweep with a progress bar and reports its wall time.
+fn run_sweep<S, G, const N: usize, const M: usize>(
+    label: &str,
+    sweep: Sweep<'_, S, G, N, M>,
+) -> SweepTable<N>
+where
+    S: ControlAffine<N, M> + Clone + Sync,
+    G: liestab::Drift<N> + Sync,
+{
+    let progress = bar(label, sweep.len());
+    let report = |done: usize, _total: usize| progress.set_position(done as u64);
+    let t0 = Instant::now();
+    let table = sweep.progress(&report).run();
+    progress.finish_and_clear();
+    println!("{label}: {} runs in {:.1} s", table.rows.len(), t0.elapsed().as_secs_f64());
+    table
+}
+
+/// Compares a sweep with the same sweep at tolerances 100x tighter: how many runs change
+/// their outcome.
+fn verify<const N: usize>(table: &SweepTable<N>, finer: &SweepTable<N>) {
+    let changed = table
+        .rows
+        .iter()
+        .zip(&finer.rows)
+        .filter(|(a, b)| a.outcome.kind() != b.outcome.kind())
+        .count();
+    println!(
+        "    at rtol 1e-12, {changed} of {} runs end with another outcome",
+        table.rows.len()
     );
 }
 
