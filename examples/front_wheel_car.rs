@@ -67,6 +67,7 @@ fn main() {
             controller
                 .simulate(car_x0(), t_end)
                 .drift(car_drift)
+                .disturbance_frequencies(&[5.0, 10.0])
                 .feedback(feedback)
                 .integrator(cli.integrator())
                 .estimate_error(true)

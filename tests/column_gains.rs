@@ -114,3 +114,33 @@ fn invalid_column_gains_are_build_errors() {
     let c = Controller::builder(FrontWheelCar).column_gains([1.0, 2.0, 3.0, 4.0]).gamma(0.5);
     assert_eq!(c.build().unwrap().column_gains(), &[0.5; 4]);
 }
+
+#[test]
+fn a_disturbance_at_a_controller_frequency_is_reported() {
+    // Fig. 2's n2 = sin(20 pi t) is 10 Hz: at eps = 0.5 that is kappa = 5, kappa3 of (1, 4).
+    let c = car_controller_valid_gains(15.0, 0.5).unwrap();
+    let hz = [5.0, 10.0];
+    let notes = c
+        .simulate(car_x0(), 1.0)
+        .feedback(Feedback::Continuous)
+        .disturbance_frequencies(&hz)
+        .diagnostics();
+    assert_eq!(
+        notes,
+        [Diagnostic::DisturbanceResonance {
+            frequency_hz: 10.0,
+            column: "[[drive, steer], drive]",
+            name: "kappa3",
+            kappa: 5
+        }]
+    );
+    assert_eq!(
+        notes[0].to_string(),
+        "the disturbance at 10 Hz oscillates at kappa3 = 5 of column [[drive, steer], drive] (f \
+         eps = kappa); choose other frequencies or another eps"
+    );
+    // The paper's (7; 3, 1) has kappa3 = 4: no coincidence.
+    let c = car_controller_published(15.0, 0.5).unwrap();
+    let sim = c.simulate(car_x0(), 1.0).feedback(Feedback::Continuous);
+    assert!(sim.disturbance_frequencies(&hz).diagnostics().is_empty());
+}

@@ -358,6 +358,26 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         &self.frequencies
     }
 
+    /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a first-order
+    /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
+    /// kappa1` of a second-order one (`kappa4` as its absolute value, for unchecked choices).
+    pub fn frequency_list(&self) -> Vec<(&'static str, &'static str, u32)> {
+        let mut out = Vec::new();
+        for (f, column) in self.frequencies.iter().zip(S::COLUMN_NAMES) {
+            match *f {
+                ColumnFrequency::None => {}
+                ColumnFrequency::Pair(k) => out.push((column, "kappa", k)),
+                ColumnFrequency::Triple(a, b) => out.extend([
+                    (column, "kappa1", a),
+                    (column, "kappa2", b),
+                    (column, "kappa3", a + b),
+                    (column, "kappa4", a.abs_diff(b)),
+                ]),
+            }
+        }
+        out
+    }
+
     /// The largest `kappa` in use (1 when the frame has no brackets).
     pub fn max_kappa(&self) -> u32 {
         self.frequencies

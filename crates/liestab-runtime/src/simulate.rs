@@ -204,6 +204,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     record_inputs: bool,
     estimate: bool,
     max_steps: Option<usize>,
+    disturbances: Option<&'c [f64]>,
     progress: Option<&'c dyn Fn(f64)>,
 }
 
@@ -228,6 +229,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             record_inputs: false,
             estimate: false,
             max_steps: None,
+            disturbances: None,
             progress: None,
         }
     }
@@ -282,6 +284,7 @@ where
             record_inputs,
             estimate,
             max_steps,
+            disturbances,
             progress,
         } = self;
         let (drift, domain) = f(drift, domain);
@@ -298,6 +301,7 @@ where
             record_inputs,
             estimate,
             max_steps,
+            disturbances,
             progress,
         }
     }
@@ -351,6 +355,15 @@ where
         self
     }
 
+    /// The frequencies (in Hz) of a periodic drift or disturbance, e.g. `&[5.0, 10.0]` for
+    /// `cos(10 pi t)` and `sin(20 pi t)`. A disturbance at `f` Hz acts like an input at
+    /// `kappa = f eps`; one that meets a frequency of the controller gets a
+    /// [`Diagnostic::DisturbanceResonance`].
+    pub fn disturbance_frequencies(mut self, hz: &'c [f64]) -> Self {
+        self.disturbances = Some(hz);
+        self
+    }
+
     /// Calls `report(t)` at the start of every period (for a progress indicator).
     pub fn progress(mut self, report: &'c dyn Fn(f64)) -> Self {
         self.progress = Some(report);
@@ -364,6 +377,19 @@ where
         let mut notes = Vec::new();
         if self.feedback == Feedback::Sampled && c.violates_sampling_condition() {
             notes.push(Diagnostic::SamplingConditionViolated { gamma_eps: c.gamma() * c.eps() });
+        }
+        for &hz in self.disturbances.unwrap_or(&[]) {
+            let kappa = hz.abs() * c.eps();
+            for (column, name, k) in c.frequency_list() {
+                if (kappa - k as f64).abs() <= 1e-9 * kappa.max(1.0) {
+                    notes.push(Diagnostic::DisturbanceResonance {
+                        frequency_hz: hz,
+                        column,
+                        name,
+                        kappa: k,
+                    });
+                }
+            }
         }
         for (j, gamma_eps) in c.overshooting_bracket_columns() {
             notes.push(Diagnostic::BracketGainTooLarge {

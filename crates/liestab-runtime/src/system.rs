@@ -49,7 +49,8 @@ pub trait ControlAffine<const N: usize, const M: usize> {
         (self.fields(x), self.frame(x))
     }
 
-    /// A readable listing of the state, the fields and the derived frame columns.
+    /// A readable listing of the state, the fields, the frame as the `frame = [...]` line of
+    /// `#[liestab::system]` (to paste in place of `frame = auto`) and the derived columns.
     fn describe(&self) -> String {
         use std::fmt::Write;
         let mut s = String::new();
@@ -60,6 +61,7 @@ pub trait ControlAffine<const N: usize, const M: usize> {
         for (name, f) in Self::FIELD_NAMES.iter().zip(Self::FIELD_FORMULAS.iter()) {
             let _ = writeln!(s, "field {name} = [{}]", f.join(", "));
         }
+        let _ = writeln!(s, "frame = [{}]", Self::COLUMN_NAMES.join(", "));
         for (j, (name, f)) in Self::COLUMN_NAMES.iter().zip(Self::FRAME_FORMULAS.iter()).enumerate()
         {
             let _ = writeln!(s, "F column {j}: {name} = [{}]", f.join(", "));

@@ -24,6 +24,19 @@ pub enum Diagnostic {
         /// A gain with `gamma_j * eps = 1`, i.e. `1 / eps`.
         suggested_gain: f64,
     },
+    /// A disturbance named with [`crate::Simulation::disturbance_frequencies`] oscillates at one
+    /// of the controller's frequencies (`f = kappa / eps`), so its average over a period need
+    /// not vanish and it can masquerade as a bracket input.
+    DisturbanceResonance {
+        /// The disturbance's frequency in Hz.
+        frequency_hz: f64,
+        /// The column whose frequency it meets.
+        column: &'static str,
+        /// `kappa`, `kappa1`, ... of that column.
+        name: &'static str,
+        /// The value.
+        kappa: u32,
+    },
     /// A finer integration ([`crate::Simulation::estimate_error`]) ends elsewhere: the
     /// trajectory is not accurate enough to draw conclusions from.
     InaccurateIntegration {
@@ -51,6 +64,11 @@ impl std::fmt::Display for Diagnostic {
                 "bracket column {column} has gamma_j*eps = {gamma_eps} > 2: it acts only through \
                  the average over a period and overshoots; try column_gains with {suggested_gain} \
                  (gamma_j*eps = 1) for it"
+            ),
+            Diagnostic::DisturbanceResonance { frequency_hz, column, name, kappa } => write!(
+                f,
+                "the disturbance at {frequency_hz} Hz oscillates at {name} = {kappa} of column \
+                 {column} (f eps = kappa); choose other frequencies or another eps"
             ),
             Diagnostic::InaccurateIntegration {
                 reference,
