@@ -5,7 +5,6 @@
 //! `cargo bench --bench sweep` (about two minutes on 2 cores).
 
 #[path = "../examples/common/scenarios.rs"]
-#[allow(dead_code)]
 mod scenarios;
 
 use std::time::Instant;
