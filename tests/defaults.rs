@@ -24,14 +24,7 @@ fn error_at<const N: usize, const M: usize>(tr: &liestab::Trajectory<N, M>, t: f
 #[test]
 fn default_integrator_reproduces_fig_1b() {
     let c = underwater_controller(10.0, 0.1).unwrap();
-    let tr = c
-        .simulate(underwater_x0(), 10.0)
-        .drift(underwater_drift_1b)
-        .domain(underwater_domain)
-        .feedback(Feedback::Continuous)
-        .record_every(0.05)
-        .run()
-        .unwrap();
+    let tr = underwater_fig1(&c, underwater_drift_1b).record_every(0.05).run().unwrap();
     assert_eq!(tr.integrator, Integrator::default());
     assert!(tr.final_error() < 1e-4, "final |x| = {}", tr.final_error());
     for (t, expected) in FIG_1B_SCIPY {
@@ -48,13 +41,7 @@ fn default_integrator_reproduces_fig_1b() {
 #[test]
 fn default_integrator_reproduces_fig_1a() {
     let c = underwater_controller(10.0, 0.1).unwrap();
-    let tr = c
-        .simulate(underwater_x0(), 10.0)
-        .drift(underwater_drift_1a)
-        .domain(underwater_domain)
-        .feedback(Feedback::Continuous)
-        .run()
-        .unwrap();
+    let tr = underwater_fig1(&c, underwater_drift_1a).run().unwrap();
     let e = tr.final_error();
     assert!((e - FIG_1A_SCIPY_FINAL).abs() < 1e-4, "final |x| = {e}, SciPy {FIG_1A_SCIPY_FINAL}");
     assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
@@ -64,10 +51,7 @@ fn default_integrator_reproduces_fig_1a() {
 fn a_coarse_fixed_step_is_flagged_and_a_fine_one_is_not() {
     let c = underwater_controller(10.0, 0.1).unwrap();
     let run = |integrator| {
-        c.simulate(underwater_x0(), 10.0)
-            .drift(underwater_drift_1b)
-            .domain(underwater_domain)
-            .feedback(Feedback::Continuous)
+        underwater_fig1(&c, underwater_drift_1b)
             .integrator(integrator)
             .estimate_error(true)
             .run()

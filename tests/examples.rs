@@ -18,13 +18,7 @@ fn near(what: &str, value: f64, expected: f64, rel: f64) {
 #[test]
 fn underwater_fig_1a_settles_near_the_origin() {
     let c = underwater_controller(10.0, 0.1).unwrap();
-    let tr = c
-        .simulate(underwater_x0(), 10.0)
-        .drift(underwater_drift_1a)
-        .domain(underwater_domain)
-        .feedback(Feedback::Continuous)
-        .run()
-        .unwrap();
+    let tr = underwater_fig1(&c, underwater_drift_1a).run().unwrap();
     near("final |x|", tr.final_error(), 0.5129, 1e-3);
     near("max |x| over the last half", tr.practical_radius(), 1.177, 1e-2);
     assert!(matches!(tr.verdict(), Verdict::Settled { .. }), "{}", tr.verdict());
@@ -33,13 +27,7 @@ fn underwater_fig_1a_settles_near_the_origin() {
 #[test]
 fn underwater_fig_1b_converges_to_the_origin() {
     let c = underwater_controller(10.0, 0.1).unwrap();
-    let tr = c
-        .simulate(underwater_x0(), 10.0)
-        .drift(underwater_drift_1b)
-        .domain(underwater_domain)
-        .feedback(Feedback::Continuous)
-        .run()
-        .unwrap();
+    let tr = underwater_fig1(&c, underwater_drift_1b).run().unwrap();
     // README: about 1e-6 at t = 10 (5.6e-7 at rtol 1e-12; the tail amplifies rounding).
     assert!(tr.final_error() < 3e-6, "{}", tr.final_error());
     assert!(tr.verdict().converged(), "{}", tr.verdict());

@@ -131,6 +131,12 @@ pub struct SweepTable<const N: usize> {
 
 /// A grid of closed-loop runs; see the [module documentation](self).
 pub struct Sweep<'p, S, G, const N: usize, const M: usize> {
+    grid: Grid<'p, S, N>,
+    drift: G,
+}
+
+/// Everything of a sweep but its drift (whose type changes with [`Sweep::drift`]).
+struct Grid<'p, S, const N: usize> {
     system: S,
     t_end: f64,
     eps: Vec<f64>,
@@ -138,7 +144,6 @@ pub struct Sweep<'p, S, G, const N: usize, const M: usize> {
     frequencies: Vec<FrequencyChoice>,
     target: SVector<f64, N>,
     initial: Vec<SVector<f64, N>>,
-    drift: G,
     feedback: Feedback,
     integrator: Integrator,
     norm_bound: Option<f64>,
@@ -155,7 +160,7 @@ where
     /// A sweep of `system` over `[0, t_end]`: by default `eps = 0.1`, `gamma = 1`, automatic
     /// frequencies, the origin as target, no drift, sampled feedback, the default integrator.
     pub fn new(system: S, t_end: f64) -> Self {
-        Sweep {
+        let grid = Grid {
             system,
             t_end,
             eps: vec![0.1],
@@ -163,7 +168,6 @@ where
             frequencies: vec![FrequencyChoice::automatic()],
             target: SVector::zeros(),
             initial: Vec::new(),
-            drift: NoDrift,
             feedback: Feedback::default(),
             integrator: Integrator::default(),
             norm_bound: None,
@@ -171,7 +175,8 @@ where
             threads: None,
             shard: (0, 1),
             progress: None,
-        }
+        };
+        Sweep { grid, drift: NoDrift }
     }
 }
 
@@ -182,31 +187,31 @@ where
 {
     /// The periods to try.
     pub fn eps(mut self, values: impl IntoIterator<Item = f64>) -> Self {
-        self.eps = values.into_iter().collect();
+        self.grid.eps = values.into_iter().collect();
         self
     }
 
     /// The gains to try.
     pub fn gamma(mut self, values: impl IntoIterator<Item = f64>) -> Self {
-        self.gamma = values.into_iter().collect();
+        self.grid.gamma = values.into_iter().collect();
         self
     }
 
     /// The frequency choices to try (by default one, automatic).
     pub fn frequencies(mut self, choices: impl IntoIterator<Item = FrequencyChoice>) -> Self {
-        self.frequencies = choices.into_iter().collect();
+        self.grid.frequencies = choices.into_iter().collect();
         self
     }
 
     /// The target `x*` of every run.
     pub fn target(mut self, target: SVector<f64, N>) -> Self {
-        self.target = target;
+        self.grid.target = target;
         self
     }
 
     /// Adds the given initial states.
     pub fn initial_states(mut self, states: impl IntoIterator<Item = SVector<f64, N>>) -> Self {
-        self.initial.extend(states);
+        self.grid.initial.extend(states);
         self
     }
 
@@ -221,7 +226,7 @@ where
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         for _ in 0..count {
             let x = SVector::from_fn(|k, _| lo[k] + (hi[k] - lo[k]) * rng.random::<f64>());
-            self.initial.push(x);
+            self.grid.initial.push(x);
         }
         self
     }
@@ -235,16 +240,8 @@ where
         count: usize,
         seed: u64,
     ) -> Self {
-        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-        let mut added = 0;
-        // Rejection from the cube: exact and cheap in the dimensions of these systems.
-        while added < count {
-            let v = SVector::<f64, N>::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);
-            if v.norm_squared() <= 1.0 {
-                self.initial.push(center + v * radius);
-                added += 1;
-            }
-        }
+        let points = unit_ball::<N>(count, seed);
+        self.grid.initial.extend(points.into_iter().map(|v| center + v * radius));
         self
     }
 
@@ -258,17 +255,9 @@ where
         count: usize,
         seed: u64,
     ) -> Self {
-        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-        let mut added = 0;
-        while added < count {
-            let v = SVector::<f64, N>::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);
-            let n = v.norm();
-            // Inside the unit ball (uniform directions), away from 0 (well-defined ones).
-            if n <= 1.0 && n > 1e-3 {
-                self.initial.push(center + v * (radius / n));
-                added += 1;
-            }
-        }
+        // Points of the ball have uniform directions; scale each to the radius.
+        let points = unit_ball::<N>(count, seed);
+        self.grid.initial.extend(points.into_iter().map(|v| center + v * (radius / v.norm())));
         self
     }
 
@@ -277,69 +266,36 @@ where
     where
         G2: Fn(f64, &SVector<f64, N>) -> SVector<f64, N> + Sync,
     {
-        let Sweep {
-            system,
-            t_end,
-            eps,
-            gamma,
-            frequencies,
-            target,
-            initial,
-            drift: _,
-            feedback,
-            integrator,
-            norm_bound,
-            max_steps,
-            threads,
-            shard,
-            progress,
-        } = self;
-        Sweep {
-            system,
-            t_end,
-            eps,
-            gamma,
-            frequencies,
-            target,
-            initial,
-            drift,
-            feedback,
-            integrator,
-            norm_bound,
-            max_steps,
-            threads,
-            shard,
-            progress,
-        }
+        Sweep { grid: self.grid, drift }
     }
 
     /// Sampled (the default) or continuous feedback.
     pub fn feedback(mut self, feedback: Feedback) -> Self {
-        self.feedback = feedback;
+        self.grid.feedback = feedback;
         self
     }
 
     /// The integrator of every run.
     pub fn integrator(mut self, integrator: Integrator) -> Self {
-        self.integrator = integrator;
+        self.grid.integrator = integrator;
         self
     }
 
     /// Ends a run when `|x - x*|` exceeds `bound` (a diverging run then costs little).
     pub fn norm_bound(mut self, bound: f64) -> Self {
-        self.norm_bound = Some(bound);
+        self.grid.norm_bound = Some(bound);
         self
     }
 
     /// Ends a run after `n` integrator steps (it becomes a stopped row).
     pub fn max_steps(mut self, n: usize) -> Self {
-        self.max_steps = Some(n);
+        self.grid.max_steps = Some(n);
         self
     }
 
     /// Runs on `n` threads (by default rayon's, one per core).
     pub fn threads(mut self, n: usize) -> Self {
-        self.threads = Some(n.max(1));
+        self.grid.threads = Some(n.max(1));
         self
     }
 
@@ -347,19 +303,22 @@ where
     /// (or CSV files) merge into the whole sweep's with [`SweepTable::merge`].
     pub fn shard(mut self, k: usize, n: usize) -> Self {
         let n = n.max(1);
-        self.shard = (k.min(n - 1), n);
+        self.grid.shard = (k.min(n - 1), n);
         self
     }
 
     /// Calls `report(done, total)` after every run, from the worker threads.
     pub fn progress(mut self, report: &'p (dyn Fn(usize, usize) + Sync)) -> Self {
-        self.progress = Some(report);
+        self.grid.progress = Some(report);
         self
     }
 
     /// The number of runs of the whole sweep (all shards).
     pub fn len(&self) -> usize {
-        self.eps.len() * self.gamma.len() * self.frequencies.len() * self.initial.len()
+        self.grid.eps.len()
+            * self.grid.gamma.len()
+            * self.grid.frequencies.len()
+            * self.grid.initial.len()
     }
 
     /// True when the sweep has no runs.
@@ -369,13 +328,13 @@ where
 
     /// The run with this index: `(eps, gamma, frequencies, x0)`.
     fn run_parameters(&self, index: usize) -> (f64, f64, &FrequencyChoice, &SVector<f64, N>) {
-        let s = self.initial.len();
-        let f = self.frequencies.len();
-        let g = self.gamma.len();
+        let s = self.grid.initial.len();
+        let f = self.grid.frequencies.len();
+        let g = self.grid.gamma.len();
         let (rest, si) = (index / s, index % s);
         let (rest, fi) = (rest / f, rest % f);
         let (ei, gi) = (rest / g, rest % g);
-        (self.eps[ei], self.gamma[gi], &self.frequencies[fi], &self.initial[si])
+        (self.grid.eps[ei], self.grid.gamma[gi], &self.grid.frequencies[fi], &self.grid.initial[si])
     }
 
     fn run_one(&self, index: usize) -> SweepRow<N> {
@@ -386,15 +345,17 @@ where
             gamma,
             frequencies: freq.label(),
             x0: *x0,
-            initial_error: (x0 - self.target).norm(),
+            initial_error: (x0 - self.grid.target).norm(),
             final_error: f64::NAN,
             decay_rate: None,
             practical_radius: f64::NAN,
             steps: 0,
             outcome: RunOutcome::Invalid(String::new()),
         };
-        let mut b =
-            Controller::builder(self.system.clone()).eps(eps).gamma(gamma).target(self.target);
+        let mut b = Controller::builder(self.grid.system.clone())
+            .eps(eps)
+            .gamma(gamma)
+            .target(self.grid.target);
         if let Some(p) = &freq.pairs {
             b = b.pair_frequencies(p.iter().copied());
         }
@@ -409,14 +370,14 @@ where
             }
         };
         let mut sim = controller
-            .simulate(*x0, self.t_end)
+            .simulate(*x0, self.grid.t_end)
             .drift_term(Shared(&self.drift))
-            .feedback(self.feedback)
-            .integrator(self.integrator);
-        if let Some(bound) = self.norm_bound {
+            .feedback(self.grid.feedback)
+            .integrator(self.grid.integrator);
+        if let Some(bound) = self.grid.norm_bound {
             sim = sim.norm_bound(bound);
         }
-        if let Some(n) = self.max_steps {
+        if let Some(n) = self.grid.max_steps {
             sim = sim.max_steps(n);
         }
         let (tr, outcome): (Option<&Trajectory<N, M>>, RunOutcome);
@@ -446,7 +407,7 @@ where
 
     /// Runs the sweep (this shard of it) in parallel; a failing run is a row, never an abort.
     pub fn run(&self) -> SweepTable<N> {
-        let (k, n) = self.shard;
+        let (k, n) = self.grid.shard;
         let indices: Vec<usize> = (k..self.len()).step_by(n).collect();
         let total = indices.len();
         let done = AtomicUsize::new(0);
@@ -456,7 +417,7 @@ where
                 .map(|&i| {
                     let row = self.run_one(i);
                     let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if let Some(report) = self.progress {
+                    if let Some(report) = self.grid.progress {
                         report(d, total);
                     }
                     row
@@ -464,7 +425,8 @@ where
                 .collect()
         };
         let rows =
-            match self.threads.map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build()) {
+            match self.grid.threads.map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build())
+            {
                 Some(Ok(pool)) => pool.install(work),
                 // No pool (or none requested): rayon's global one.
                 _ => work(),
@@ -697,6 +659,21 @@ impl<const N: usize> SweepTable<N> {
             })
             .collect()
     }
+}
+
+/// `count` points drawn uniformly from the unit ball with `seed`, none within 1e-3 of 0 (so
+/// that each has a direction). Rejection from the cube: exact and cheap in the dimensions of
+/// these systems.
+fn unit_ball<const N: usize>(count: usize, seed: u64) -> Vec<SVector<f64, N>> {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(count);
+    while out.len() < count {
+        let v = SVector::<f64, N>::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);
+        if v.norm_squared() <= 1.0 && v.norm() > 1e-3 {
+            out.push(v);
+        }
+    }
+    out
 }
 
 /// The median (NaN for no values; NaN values sort last).
