@@ -29,22 +29,21 @@ pub fn underwater_drift_1b(t: f64, x: &SVector<f64, 6>) -> SVector<f64, 6> {
     SVector::from([0.0, x[0].powi(3), x[1].powi(3) * t.sin(), 0.0, 0.0, 0.0])
 }
 
+/// A drift of the vehicle as a function pointer.
+pub type VehicleDrift = fn(f64, &SVector<f64, 6>) -> SVector<f64, 6>;
+
+/// The vehicle's domain as a function pointer.
+pub type VehicleDomain = fn(&SVector<f64, 6>) -> bool;
+
 /// Fig. 1's closed loop as the paper runs it: from its initial state over 10 s under `drift`,
 /// continuous feedback, inside the domain `|x5| < pi/2`.
 pub fn underwater_fig1(
     c: &Controller<UnderwaterVehicle, 6, 4>,
-    drift: fn(f64, &SVector<f64, 6>) -> SVector<f64, 6>,
-) -> liestab::Simulation<
-    '_,
-    UnderwaterVehicle,
-    fn(f64, &SVector<f64, 6>) -> SVector<f64, 6>,
-    fn(&SVector<f64, 6>) -> bool,
-    6,
-    4,
-> {
+    drift: VehicleDrift,
+) -> liestab::Simulation<'_, UnderwaterVehicle, VehicleDrift, VehicleDomain, 6, 4> {
     c.simulate(underwater_x0(), 10.0)
         .drift(drift)
-        .domain(underwater_domain as fn(&SVector<f64, 6>) -> bool)
+        .domain(underwater_domain as VehicleDomain)
         .feedback(liestab::Feedback::Continuous)
 }
 
