@@ -5,7 +5,7 @@
 #[path = "../examples/common/scenarios.rs"]
 mod scenarios;
 
-use liestab::{Diagnostic, Feedback, Integrator, Verdict};
+use liestab::{Diagnostic, Integrator, Verdict};
 use scenarios::*;
 
 /// `|x(t)|` of Fig. 1b at `t = 1, 2, 4, 8, 10` from SciPy's DOP853 at rtol 1e-10, atol 1e-12
