@@ -26,6 +26,17 @@ use proc_macro::TokenStream;
 /// - `frame = [...]`: the `n` columns of `F(x)` in order, each a field name (the paper's S1), a
 ///   first-order bracket `[a, b]` (S2) or a second-order bracket `[[a, b], c]` (S3), with
 ///   `[f, g] = Dg f - Df g`.
+/// - `frame = auto`: the macro chooses `n` columns among the fields and their brackets up to
+///   degree 3 (a Hall basis: no `[b, a]` next to `[a, b]`, no `[[b, c], a]` that the Jacobi
+///   identity expresses by others) that are independent at `x = 0` and at sample states near
+///   it (coordinates in `[-0.5, 0.5]`, parameters drawn in `[0.5, 2]`): fields first, then
+///   first-order brackets, then second-order ones, each time the candidate best conditioned
+///   against those already chosen, ties to the earlier one in Hall order (fields as declared,
+///   then `[f_i, f_j]`, `i < j`, then `[[f_i, f_j], f_k]`, `k >= i`, lexicographically). The
+///   columns are listed in Hall order and are an ordinary frame afterwards; `describe()` and the
+///   struct's documentation show the `frame = [...]` line to paste instead. When no such frame
+///   exists the error says how many directions the candidates span at `x = 0`. `frame` is
+///   required: omitting it is an error, so that a frame never changes unannounced.
 ///
 /// Named `f64` fields of the struct are parameters and may be used by name in expressions.
 ///

@@ -16,13 +16,24 @@ const UNDERWATER: &str = include_str!("../tests/data/underwater.txt");
 
 const STRESS: &str = include_str!("../tests/data/stress.txt");
 
+/// `attr` with its written frame replaced by `frame = auto`.
+fn auto(attr: &str) -> String {
+    let start = attr.find("frame = [").expect("a written frame");
+    format!("{}frame = auto", &attr[..start])
+}
+
 fn bench(c: &mut Criterion) {
-    for (name, attr) in [("car", CAR), ("underwater_vehicle", UNDERWATER), ("stress_8x3", STRESS)] {
-        let attr = TokenStream::from_str(attr).expect("tokens");
+    let written = [("car", CAR), ("underwater_vehicle", UNDERWATER), ("stress_8x3", STRESS)];
+    let chosen: Vec<(String, String)> =
+        written.iter().map(|(name, attr)| (format!("{name}_auto"), auto(attr))).collect();
+    let all = written.iter().map(|&(n, a)| (n.to_string(), a.to_string())).chain(chosen);
+    for (name, attr) in all {
+        let attr = TokenStream::from_str(&attr).expect("tokens");
         let item = TokenStream::from_str("pub struct S;").expect("tokens");
         let e = expand_system(attr.clone(), item.clone()).expect("expands");
         println!(
-            "{name}: {} DAG nodes; fields {}; frame {}; fields+frame {}; {} bytes of code",
+            "{name}: {}; {} DAG nodes; fields {}; frame {}; fields+frame {}; {} bytes of code",
+            e.system.frame_line(),
             e.system.graph.len(),
             e.stats.fields,
             e.stats.frame,

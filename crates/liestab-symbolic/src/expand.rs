@@ -37,7 +37,25 @@ pub fn expand_system(attr: TokenStream, item: TokenStream) -> syn::Result<Expans
     };
     let system = System::build(attr, &info, Span::call_site())?;
     let (imp, stats) = emit_impl(&system, &strukt);
+    let mut strukt = strukt;
+    if system.frame_chosen {
+        // The choice shows in the struct's documentation, ready to paste into the attribute.
+        let doc = format!(" Frame chosen by `frame = auto`: `{}`.", system.frame_line());
+        if strukt.attrs.iter().any(|a| a.path().is_ident("doc")) {
+            strukt.attrs.push(syn::parse_quote!(#[doc = ""]));
+        }
+        strukt.attrs.push(syn::parse_quote!(#[doc = #doc]));
+    }
     Ok(Expansion { tokens: quote!(#strukt #imp), system, stats })
+}
+
+/// [`expand_system`] of the attribute's arguments and the item written as text (for tests,
+/// benches and tools).
+pub fn expand_str(attr: &str, item: &str) -> syn::Result<Expansion> {
+    let tokens = |src: &str| {
+        src.parse::<TokenStream>().map_err(|e| syn::Error::new(Span::call_site(), e.to_string()))
+    };
+    expand_system(tokens(attr)?, tokens(item)?)
 }
 
 /// The macro's output: the expansion, or the item unchanged followed by the compile errors

@@ -7,6 +7,7 @@
 
 #![warn(missing_docs)]
 
+pub mod auto_frame;
 pub mod bracket;
 pub mod cse;
 mod diff;
@@ -15,14 +16,17 @@ pub mod errors;
 pub mod eval;
 pub mod expand;
 pub mod expr;
+pub mod hall;
+pub mod independence;
 pub mod lower;
 pub mod parse;
 pub mod print;
+pub mod sample;
 mod simplify;
 pub mod system;
 
 pub use bracket::lie_bracket;
-pub use expand::{expand, expand_system, Expansion};
+pub use expand::{expand, expand_str, expand_system, Expansion};
 pub use expr::{Func, Graph, Id, Node};
 pub use system::{ColumnKind, System};
 

@@ -17,8 +17,18 @@ pub struct SystemAttr {
     pub state: Option<(Ident, Vec<Ident>)>,
     /// `fields = { ... }`: the key and the fields.
     pub fields: Option<(Ident, Vec<FieldDef>)>,
-    /// `frame = [...]`: the key, the columns and the span of the list.
-    pub frame: Option<(Ident, Vec<FrameItem>, Span)>,
+    /// `frame = [...]` or `frame = auto`: the key, the columns or `auto`, and the span of the
+    /// value.
+    pub frame: Option<(Ident, FrameSpec, Span)>,
+}
+
+/// The value of `frame`: columns written by the user, or `auto` (liestab chooses them).
+#[derive(Debug)]
+pub enum FrameSpec {
+    /// `frame = [...]`: the columns as written.
+    Written(Vec<FrameItem>),
+    /// `frame = auto`: the `auto` token.
+    Auto(Ident),
 }
 
 /// One named vector field: `name: [e1, ..., en]`.
@@ -90,10 +100,8 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
                     attr.fields = Some((key, defs));
                 }
                 "frame" => {
-                    let content;
-                    let list = bracketed!(content in input);
-                    let items = separated(&content, "columns", parse_frame_item)?;
-                    attr.frame = Some((key, items, list.span.join()));
+                    let (spec, span) = parse_frame(input)?;
+                    attr.frame = Some((key, spec, span));
                 }
                 other => {
                     errors.push(
@@ -149,6 +157,33 @@ fn parse_field(input: ParseStream) -> syn::Result<FieldDef> {
     let list = bracketed!(content in input);
     let entries = Punctuated::<Expr, Token![,]>::parse_terminated(&content)?;
     Ok(FieldDef { name, entries: entries.into_iter().collect(), span: list.span.join() })
+}
+
+/// The value of `frame`: `auto` or a bracketed list of columns.
+fn parse_frame(input: ParseStream) -> syn::Result<(FrameSpec, Span)> {
+    if input.peek(Ident) {
+        let word: Ident = input.parse()?;
+        if word == "auto" {
+            let span = word.span();
+            return Ok((FrameSpec::Auto(word), span));
+        }
+        let hint = did_you_mean(&word.to_string(), ["auto"]);
+        return Err(syn::Error::new(
+            word.span(),
+            format!(
+                "expected `auto` or a list of columns such as `[drive, steer, [drive, steer]]`{hint}"
+            ),
+        ));
+    }
+    if !input.peek(syn::token::Bracket) {
+        return Err(input.error(
+            "expected `auto` or a list of columns such as `[drive, steer, [drive, steer]]`",
+        ));
+    }
+    let content;
+    let list = bracketed!(content in input);
+    let items = separated(&content, "columns", parse_frame_item)?;
+    Ok((FrameSpec::Written(items), list.span.join()))
 }
 
 fn parse_frame_item(input: ParseStream) -> syn::Result<FrameItem> {

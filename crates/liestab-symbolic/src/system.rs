@@ -5,12 +5,15 @@ use std::collections::HashMap;
 use proc_macro2::Span;
 use syn::spanned::Spanned;
 
+use crate::auto_frame::{self, choose_frame, frame_line};
 use crate::bracket::lie_bracket;
 use crate::errors::{did_you_mean, Errors};
 use crate::eval::eval;
 use crate::expr::{Graph, Id};
+use crate::independence::dependent_column;
 use crate::lower::{lower, Scope};
-use crate::parse::{FrameItem, SystemAttr};
+use crate::parse::{FrameItem, FrameSpec, SystemAttr};
+use crate::sample::Sampler;
 
 /// What a column of the frame `F(x)` is, by field index (the paper's S1, S2, S3).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -49,6 +52,8 @@ pub struct System {
     pub fields: Vec<Vec<Id>>,
     /// The frame's columns in declared order.
     pub columns: Vec<Column>,
+    /// True when `frame = auto` chose the columns.
+    pub frame_chosen: bool,
 }
 
 /// The struct-side input: parameters and the other named fields.
@@ -82,7 +87,7 @@ impl System {
         if attr.frame.is_none() {
             errors.push_error(missing("frame", "[field, [field, field], ...]"));
         }
-        let (Some((state_key, state)), Some((_, field_defs)), Some((_, frame, frame_span))) =
+        let (Some((state_key, state)), Some((_, field_defs)), Some((frame_key, frame, frame_span))) =
             (attr.state, attr.fields, attr.frame)
         else {
             return Err(errors.finish().err().unwrap_or_else(|| missing("state", "[...]")));
@@ -157,25 +162,52 @@ impl System {
         }
 
         // Frame structure.
-        if frame.len() != n && n > 0 {
-            errors.push(
-                frame_span,
-                format!(
-                    "the frame has {} column{} but the state has {n} variables; `F(x)` must be square",
-                    frame.len(),
-                    if frame.len() == 1 { "" } else { "s" },
-                ),
-            );
-        }
-        let mut kinds: Vec<Option<(ColumnKind, Span)>> = Vec::new();
-        for item in &frame {
-            kinds.push(column_kind(item, &field_names, &mut errors));
-        }
-        check_duplicates(&kinds, &field_names, &mut errors);
+        let fields: Option<Vec<Vec<Id>>> = fields.into_iter().collect();
+        let frame_chosen = matches!(frame, FrameSpec::Auto(_));
+        let kinds: Vec<Option<(ColumnKind, Span)>> = match &frame {
+            FrameSpec::Written(items) => {
+                if items.len() != n && n > 0 {
+                    errors.push(
+                        frame_span,
+                        format!(
+                            "the frame has {} column{} but the state has {n} variables; `F(x)` must be square",
+                            items.len(),
+                            if items.len() == 1 { "" } else { "s" },
+                        ),
+                    );
+                }
+                let kinds: Vec<_> =
+                    items.iter().map(|item| column_kind(item, &field_names, &mut errors)).collect();
+                check_duplicates(&kinds, &field_names, &mut errors);
+                kinds
+            }
+            // The choice depends on every field being right, so it waits for their errors.
+            FrameSpec::Auto(auto) => match &fields {
+                Some(fields) if errors.is_empty() => {
+                    let input = auto_frame::Fields {
+                        graph: &graph,
+                        fields,
+                        names: &field_names,
+                        state: &state_names,
+                        params: info.params.len(),
+                    };
+                    match choose_frame(&input) {
+                        Ok(chosen) => chosen.into_iter().map(|k| Some((k, frame_span))).collect(),
+                        Err(msg) => {
+                            errors.push_error(syn::Error::new_spanned(
+                                quote::quote!(#frame_key = #auto),
+                                msg,
+                            ));
+                            Vec::new()
+                        }
+                    }
+                }
+                _ => Vec::new(),
+            },
+        };
 
         // Columns, for every column that parsed, so that a vanishing bracket is reported
         // together with unrelated mistakes.
-        let fields: Option<Vec<Vec<Id>>> = fields.into_iter().collect();
         let mut memo: HashMap<(usize, usize), Vec<Id>> = HashMap::new();
         let mut columns: Vec<Option<Column>> = Vec::with_capacity(kinds.len());
         for kind in &kinds {
@@ -217,8 +249,15 @@ impl System {
             field_names,
             fields,
             columns,
+            frame_chosen,
         };
-        system.check_rank(frame_span)?;
+        if let Err(msg) = system.check_rank() {
+            let hint = system
+                .auto_frame()
+                .map(|line| format!(". `frame = auto` would choose `{line}`"))
+                .unwrap_or_default();
+            return Err(syn::Error::new(frame_span, format!("{msg}{hint}")));
+        }
         Ok(system)
     }
 
@@ -237,20 +276,32 @@ impl System {
         eval(&self.graph, &self.frame_outputs(), state, params)
     }
 
-    /// Rejects a frame that is rank-deficient at every sampled state.
-    fn check_rank(&self, span: Span) -> syn::Result<()> {
-        let n = self.state.len();
-        let mut rng = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng >> 11) as f64 / (1u64 << 53) as f64
+    /// The `frame = [...]` line of the frame that `frame = auto` chooses, if there is one.
+    pub fn auto_frame(&self) -> Option<String> {
+        let input = auto_frame::Fields {
+            graph: &self.graph,
+            fields: &self.fields,
+            names: &self.field_names,
+            state: &self.state,
+            params: self.params.len(),
         };
+        choose_frame(&input).ok().map(|kinds| frame_line(&kinds, &self.field_names))
+    }
+
+    /// The `frame = [...]` line that writes this system's frame in the attribute.
+    pub fn frame_line(&self) -> String {
+        let kinds: Vec<ColumnKind> = self.columns.iter().map(|c| c.kind).collect();
+        frame_line(&kinds, &self.field_names)
+    }
+
+    /// Rejects a frame that is rank-deficient at every sampled state, saying which column.
+    fn check_rank(&self) -> Result<(), String> {
+        let n = self.state.len();
+        let mut rng = Sampler::default();
         let mut first_dependent: Option<usize> = None;
         for _ in 0..RANK_SAMPLES {
-            let x: Vec<f64> = (0..n).map(|_| 2.0 * next() - 1.0).collect();
-            let p: Vec<f64> = self.params.iter().map(|_| 0.5 + 1.5 * next()).collect();
+            let x = rng.state(n, 1.0);
+            let p = rng.params(self.params.len());
             let f = self.eval_frame(&x, &p);
             if f.iter().any(|v| !v.is_finite()) {
                 continue;
@@ -267,7 +318,7 @@ impl System {
         };
         let before: Vec<String> =
             self.columns[..j].iter().map(|c| format!("`{}`", c.name)).collect();
-        let msg = if before.is_empty() {
+        Err(if before.is_empty() {
             format!(
                 "the frame is singular at every sampled state: column `{}` vanishes there",
                 self.columns[j].name
@@ -278,31 +329,8 @@ impl System {
                 self.columns[j].name,
                 before.join(", ")
             )
-        };
-        Err(syn::Error::new(span, msg))
+        })
     }
-}
-
-/// The first column that lies in the span of the columns before it, if any (Gram-Schmidt with
-/// a relative tolerance).
-fn dependent_column(f: &[f64], n: usize) -> Option<usize> {
-    let scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
-    let mut basis: Vec<Vec<f64>> = Vec::new();
-    for j in 0..n {
-        let mut v: Vec<f64> = f[j * n..(j + 1) * n].to_vec();
-        for _ in 0..2 {
-            for b in &basis {
-                let d: f64 = v.iter().zip(b).map(|(a, b)| a * b).sum();
-                v.iter_mut().zip(b).for_each(|(a, b)| *a -= d * b);
-            }
-        }
-        let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-        if norm <= 1e-9 * scale {
-            return Some(j);
-        }
-        basis.push(v.into_iter().map(|a| a / norm).collect());
-    }
-    None
 }
 
 fn first_order(

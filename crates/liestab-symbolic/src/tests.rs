@@ -173,3 +173,110 @@ fn stress_system_expands_and_emits_code_linear_in_the_dag() {
     let tokens = e.tokens.to_string().len();
     assert!(tokens < 200 * (nodes + edges), "{tokens} bytes of code for {nodes} nodes");
 }
+
+/// `frame = auto` over the attribute text `attr`: the chosen `frame = [...]` line.
+fn auto_line(attr: &str) -> String {
+    let e = expand(attr, "pub struct S;").unwrap_or_else(|e| panic!("{attr}: {e}"));
+    assert!(e.system.frame_chosen);
+    e.system.frame_line()
+}
+
+#[test]
+fn auto_frame_reproduces_the_papers_frames() {
+    let underwater =
+        UNDERWATER.replace("frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]]", "frame = auto");
+    assert_eq!(auto_line(&underwater), "frame = [f1, f2, f3, f4, [f1, f3], [f1, f4]]");
+    let car = CAR
+        .replace("frame = [drive, steer, [drive, steer], [[drive, steer], drive]]", "frame = auto");
+    assert_eq!(auto_line(&car), "frame = [drive, steer, [drive, steer], [[drive, steer], drive]]");
+    let nilpotent = "state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, 0, 0, 0], \
+        f2: [0, 1, x1, 0, 0], f3: [0, 0, 0, 1, x3] }, frame = auto";
+    assert_eq!(auto_line(nilpotent), "frame = [f1, f2, f3, [f1, f2], [[f1, f2], f3]]");
+}
+
+#[test]
+fn auto_frame_is_the_written_frame_afterwards() {
+    let written = expand(CAR, "pub struct S;").expect("car");
+    let auto = CAR
+        .replace("frame = [drive, steer, [drive, steer], [[drive, steer], drive]]", "frame = auto");
+    let auto = expand(&auto, "pub struct S;").expect("car, auto");
+    // The search brackets candidates in a copy of the graph: the emitted code is the same.
+    assert_eq!(auto.system.graph.len(), written.system.graph.len());
+    let w = written.tokens.to_string();
+    let a = auto.tokens.to_string();
+    assert!(a.ends_with(w.trim_start_matches("pub struct S ;")), "{a}");
+    assert!(a.contains("Frame chosen by `frame = auto`"), "{a}");
+    assert!(!written.system.frame_chosen);
+}
+
+#[test]
+fn auto_frame_takes_no_more_brackets_than_needed() {
+    // Three fields in R^5 whose first-order brackets span the rest.
+    let three = "state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, 0, 0, 0], \
+        f2: [0, 1, 0, x1, 0], f3: [0, 0, 1, 0, x2] }, frame = auto";
+    assert_eq!(auto_line(three), "frame = [f1, f2, f3, [f1, f2], [f2, f3]]");
+    // Fully actuated: the fields alone.
+    assert_eq!(
+        auto_line("state = [x, y], fields = { a: [1, x], b: [y, 1] }, frame = auto"),
+        "frame = [a, b]"
+    );
+    let penny = "state = [x, y, theta, phi], fields = { roll: [r * cos(phi), r * sin(phi), 1, 0], \
+        steer: [0, 0, 0, 1] }, frame = auto";
+    let e = expand(penny, "pub struct P { pub r: f64 }").expect("penny");
+    assert_eq!(
+        e.system.frame_line(),
+        "frame = [roll, steer, [roll, steer], [[roll, steer], steer]]"
+    );
+}
+
+#[test]
+fn auto_frame_skips_brackets_that_vanish_at_the_origin() {
+    // [f1, f2] = x1 e3 is non-zero at every sample but zero at x = 0; [[f1, f2], f1] = e3.
+    let line = auto_line(
+        "state = [x1, x2, x3], fields = { f1: [1, 0, 0], f2: [0, 1, x1 * x1 / 2] }, frame = auto",
+    );
+    assert_eq!(line, "frame = [f1, f2, [[f1, f2], f1]]");
+}
+
+#[test]
+fn auto_frame_explains_why_there_is_none() {
+    let err = |attr: &str| match expand(attr, "pub struct S;") {
+        Ok(_) => panic!("{attr} expanded"),
+        Err(e) => e.to_string(),
+    };
+    let chained5 = err("state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, x2, x3, x4], \
+        f2: [0, 1, 0, 0, 0] }, frame = auto");
+    assert!(chained5.contains("span 4 of 5 directions at x = 0"), "{chained5}");
+    assert!(chained5.contains("tried `f1`, `f2`, `[f1, f2]`, `[[f1, f2], f1]`"), "{chained5}");
+    assert!(chained5.contains("`[[f1, f2], f2]` is identically zero"), "{chained5}");
+    assert!(chained5.contains("degree 4 or more"), "{chained5}");
+    let flat = err("state = [x, y, z], fields = { a: [1, 0, 0], b: [0, 1, 0] }, frame = auto");
+    assert!(flat.contains("span 2 of 3 directions"), "{flat}");
+    let vanishing = err("state = [x1, x2, x3], fields = { f1: [1, 0, 0], \
+        f2: [0, 1, powi(x1, 3)] }, frame = auto");
+    assert!(vanishing.contains("`[f1, f2]` and `[[f1, f2], f1]` vanish at x = 0"), "{vanishing}");
+    let pole = err("state = [x, y], fields = { a: [1 / x, 0], b: [0, 1] }, frame = auto");
+    assert!(pole.contains("field `a` is not finite there (its entry for `x`)"), "{pole}");
+}
+
+#[test]
+fn written_singular_frame_gets_the_auto_suggestion() {
+    let bad = CAR.replace("[[drive, steer], drive]]", "[[drive, steer], steer]]");
+    let e = match expand(&bad, "pub struct S;") {
+        Ok(_) => panic!("singular frame expanded"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        e.ends_with(". `frame = auto` would choose `frame = [drive, steer, [drive, steer], [[drive, steer], drive]]`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn frame_value_must_be_auto_or_a_list() {
+    let Err(e) = expand("state = [x], fields = { f: [1] }, frame = automatic", "pub struct S;")
+    else {
+        panic!("expanded");
+    };
+    assert!(e.to_string().contains("(did you mean `auto`?)"), "{e}");
+}

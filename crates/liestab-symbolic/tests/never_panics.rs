@@ -12,6 +12,9 @@ const CAR: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta) * c
     sin(theta) * cos(phi), sin(phi), 0], steer: [0, 0, 0, 1] }, frame = [drive, steer, \
     [drive, steer], [[drive, steer], drive]]";
 
+const CAR_AUTO: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta) * cos(phi), \
+    sin(theta) * cos(phi), sin(phi), 0], steer: [0, 0, 0, 1] }, frame = auto";
+
 const UNICYCLE_ITEM: &str = "pub struct Unicycle { pub r: f64, k: u8 }";
 
 /// Tokens that the DSL uses, and some that it does not.
@@ -20,7 +23,7 @@ const ALPHABET: &[&str] = &[
     "phi", "r", "k", "pi", "drive", "steer", "sin", "cos", "tan", "sec", "powi", "powf", "pow",
     "atan2", "sqrt", "ln", "exp", "abs", "+", "-", "*", "/", "^", "%", "0", "1", "2", "-1", "1.5",
     "1e400", "0.0", "\"s\"", "'c'", ".", ";", "::", "r#type", "if", "fn", "#", "!", "&", "1_000",
-    "2f64", "3u8", "x.sin()", "1/0", "ln(0)",
+    "2f64", "3u8", "x.sin()", "1/0", "ln(0)", "auto",
 ];
 
 fn check(attr: &str, item: &str) -> Result<(), TestCaseError> {
@@ -84,9 +87,10 @@ proptest! {
 
     #[test]
     fn mutated_systems_never_panic(
-        edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6)
+        edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6),
+        auto in any::<bool>(),
     ) {
-        let mut tokens: Vec<String> = TokenStream::from_str(CAR)
+        let mut tokens: Vec<String> = TokenStream::from_str(if auto { CAR_AUTO } else { CAR })
             .unwrap()
             .to_string()
             .split_whitespace()
