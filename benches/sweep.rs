@@ -13,7 +13,8 @@ use liestab::models::UnderwaterVehicle;
 use liestab::{Feedback, FrequencyChoice, Integrator, Sweep};
 
 fn main() {
-    let runs: usize = std::env::var("SWEEP_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
+    let runs: usize =
+        std::env::var("SWEEP_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
     // 10 x 10 parameter cells around the paper's (eps, gamma), 100 starts each.
     let cells = 10;
     let starts = runs / (cells * cells);
@@ -35,7 +36,7 @@ fn main() {
         for _ in 0..3 {
             let s = sweep(threads);
             let start = Instant::now();
-            let table = s.run();
+            let table = s.run().expect("a valid shard");
             times.push(start.elapsed().as_secs_f64());
             assert_eq!(table.rows.len(), cells * cells * starts);
         }

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Parser;
+use common::or_exit;
 use common::scenarios::*;
 use indicatif::{ProgressBar, ProgressStyle};
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
@@ -161,7 +162,7 @@ where
     let progress = bar(label, sweep.len());
     let report = |done: usize, _total: usize| progress.set_position(done as u64);
     let t0 = Instant::now();
-    let table = sweep.progress(&report).run();
+    let table = or_exit(label, sweep.progress(&report).run());
     progress.finish_and_clear();
     println!("{label}: {} runs in {:.1} s", table.rows.len(), t0.elapsed().as_secs_f64());
     table
@@ -176,10 +177,7 @@ fn verify<const N: usize>(table: &SweepTable<N>, finer: &SweepTable<N>) {
         .zip(&finer.rows)
         .filter(|(a, b)| a.outcome.kind() != b.outcome.kind())
         .count();
-    println!(
-        "    at rtol 1e-12, {changed} of {} runs end with another outcome",
-        table.rows.len()
-    );
+    println!("    at rtol 1e-12, {changed} of {} runs end with another outcome", table.rows.len());
 }
 
 /// Writes the CSV; for a whole sweep also the heatmaps and the safe region.
@@ -371,7 +369,7 @@ where
                 .sample_ball(SVector::zeros(), r, 24, 100 + k as u64)
                 .norm_bound(1e3)
                 .run();
-            table.cells().first().map_or(0.0, |c| c.fraction_converged)
+            table.ok().and_then(|t| t.cells().first().map(|c| c.fraction_converged)).unwrap_or(0.0)
         })
         .collect()
 }

@@ -48,7 +48,7 @@
 //!     .gamma([0.5, 1.0, 10.0])
 //!     .sample_ball(SVector::zeros(), 1.0, 8, 42) // 8 starts in the unit ball, seed 42
 //!     .norm_bound(10.0)
-//!     .run();
+//!     .run()?;
 //! assert_eq!(table.rows.len(), 3 * 3 * 8);
 //! for cell in table.cells() {
 //!     println!(

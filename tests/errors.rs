@@ -195,3 +195,71 @@ fn a_nan_state_is_not_a_singular_frame() {
         "{e}"
     );
 }
+
+#[test]
+fn review_findings_stay_fixed() {
+    let c = Controller::builder(Hovercraft).build().unwrap();
+    // A start outside the domain says so (it never was "inside").
+    let e = c.simulate(V3::new(2.0, 0.0, 0.0), 1.0).domain(|x| x[0] < 1.0).run().unwrap_err();
+    assert!(matches!(e.sim_error(), Some(SimError::StartOutsideDomain { .. })), "{e}");
+    assert_eq!(e.to_string(), "the initial state x = (2, 0, 0) lies outside the domain");
+    // The finer reference run gets a larger step budget than the run it checks.
+    let tr = c
+        .simulate(V3::new(0.3, 0.2, 0.1), 2.0)
+        .integrator(Integrator::rk4())
+        .max_steps(400)
+        .estimate_error(true)
+        .run()
+        .unwrap();
+    let est = tr.error_estimate.unwrap();
+    assert!(est.final_deviation.is_finite() && est.reference_final_error.is_finite(), "{est:?}");
+    // Starting at the target without drift: no deviation, no warning.
+    let tr = c.simulate(V3::zeros(), 1.0).estimate_error(true).run().unwrap();
+    assert!(!tr
+        .diagnostics
+        .iter()
+        .any(|d| matches!(d, liestab::Diagnostic::InaccurateIntegration { .. })));
+    // The finer integrator is never looser than the run.
+    let fine = Integrator::dormand_prince(1e-14, 1e-18).finer(1);
+    assert_eq!(fine, Integrator::DormandPrince { rtol: 1e-14, atol: 1e-18, max_step: None });
+    // An adaptive run that could not end is refused.
+    let e = c.simulate(V3::zeros(), 1e11).record_every(1e9).run().unwrap_err();
+    assert!(e.to_string().contains("more than 1e11 steps"), "{e}");
+    // max_condition must exceed 1; an infinite one still refuses a zero pivot at the target.
+    let e = Controller::builder(Hovercraft).max_condition(0.5).build().unwrap_err();
+    assert_eq!(e.to_string(), "invalid setting max_condition = 0.5: it must be greater than 1");
+}
+
+#[test]
+fn a_steadily_growing_error_is_a_divergence() {
+    use liestab::{Trajectory, Verdict};
+    let traj = |errors: &dyn Fn(f64) -> f64| {
+        let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
+        let states = times.iter().map(|&t| V3::new(errors(t), 0.0, 0.0)).collect();
+        Trajectory::<3, 2> {
+            times,
+            states,
+            inputs: vec![],
+            target: V3::zeros(),
+            state_names: ["x", "y", "theta"],
+            input_names: ["thrust", "turn"],
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evals: 0,
+            integrator: Integrator::default(),
+            error_estimate: None,
+            diagnostics: vec![],
+        }
+    };
+    // From the target, growing linearly: diverged although nothing "ends above" a start > 0.
+    assert!(traj(&|t| t).verdict().diverged());
+    // Drops from 5 to 0.1, then grows linearly to 4: diverged.
+    let v = traj(&|t| if t < 2.0 { 5.0 - 2.45 * t } else { 0.1 + 0.4875 * (t - 2.0) }).verdict();
+    assert!(v.diverged(), "{v}");
+    // A periodic error around a level, started at its peak: settled. (Started below its end,
+    // the rule "ends above its start" would call it diverged.)
+    let v = traj(&|t| 0.5 + 0.1 * (7.0 * t).cos()).verdict();
+    assert!(matches!(v, Verdict::Settled { .. }), "{v}");
+    // Exponential decay: converged.
+    assert!(traj(&|t| 3.0 * (-2.0 * t).exp()).verdict().converged());
+}

@@ -194,3 +194,16 @@ fn the_readme_example_runs_in_the_safe_mode() {
         v => panic!("{v}"),
     }
 }
+
+#[test]
+fn unchecked_frequencies_choose_the_rest_around_the_given_ones() {
+    use liestab::models::FrontWheelCar;
+    // kappa = 2 given: the automatic triple must not take kappa1 = 2 (the checked (2, 5)).
+    let c = Controller::builder(FrontWheelCar)
+        .pair_frequencies([2])
+        .unchecked_frequencies()
+        .build()
+        .unwrap();
+    let ColumnFrequency::Triple(k1, k2) = c.frequencies()[3] else { panic!("a triple") };
+    assert!(![k1, k2, k1 + k2, k2 - k1].contains(&2), "{k1}, {k2}");
+}

@@ -3,7 +3,7 @@
 
 use liestab::models::{Hovercraft, RollingPenny};
 use liestab::nalgebra::SVector;
-use liestab::{Feedback, FrequencyChoice, Integrator, RunOutcome, Sweep, SweepTable};
+use liestab::{Feedback, FrequencyChoice, Integrator, RunOutcome, Sweep, SweepError, SweepTable};
 
 type V3 = SVector<f64, 3>;
 
@@ -29,17 +29,17 @@ fn csv<const N: usize>(t: &SweepTable<N>) -> String {
 
 #[test]
 fn shards_merge_into_the_whole_sweep_row_for_row() {
-    let whole = hovercraft_sweep().run();
+    let whole = hovercraft_sweep().run().unwrap();
     assert_eq!(whole.rows.len(), 3 * 3 * 2 * 4);
     assert!(whole.rows.iter().enumerate().all(|(k, r)| r.index == k));
     for n in [2, 3, 5] {
         let shards: Vec<SweepTable<3>> = (0..n)
             .map(|k| {
-                let text = csv(&hovercraft_sweep().shard(k, n).threads(1).run());
+                let text = csv(&hovercraft_sweep().shard(k, n).threads(1).run().unwrap());
                 SweepTable::read_csv(text.as_bytes()).unwrap()
             })
             .collect();
-        let merged = SweepTable::merge(shards);
+        let merged = SweepTable::merge(shards).unwrap();
         // Row for row (as text: invalid runs carry NaN, which no float comparison equals).
         assert_eq!(merged.rows.len(), whole.rows.len());
         assert!(csv(&merged) == csv(&whole), "{n} shards differ from the whole sweep");
@@ -47,8 +47,23 @@ fn shards_merge_into_the_whole_sweep_row_for_row() {
 }
 
 #[test]
+fn bad_shards_and_merges_are_typed_errors() {
+    for (k, n) in [(4, 4), (0, 0)] {
+        let e = hovercraft_sweep().shard(k, n).run().unwrap_err();
+        assert_eq!(e, SweepError::InvalidShard { k, n });
+    }
+    let shard = |k| hovercraft_sweep().shard(k, 3).run().unwrap();
+    let e = SweepTable::merge([shard(0), shard(1), shard(1)]).unwrap_err();
+    assert_eq!(e, SweepError::DuplicateRun { index: 1 });
+    let mut other = shard(2);
+    other.state_names[0] = "q".to_string();
+    let e = SweepTable::merge([shard(0), other]).unwrap_err();
+    assert!(matches!(e, SweepError::DifferentStates { .. }), "{e}");
+}
+
+#[test]
 fn failing_runs_are_rows() {
-    let table = hovercraft_sweep().run();
+    let table = hovercraft_sweep().run().unwrap();
     let invalid: Vec<_> =
         table.rows.iter().filter(|r| matches!(r.outcome, RunOutcome::Invalid(_))).collect();
     // kappa = 0 in every cell of the second frequency choice.
@@ -73,7 +88,7 @@ fn failing_runs_are_rows() {
 
 #[test]
 fn cell_summaries_agree_with_the_rows() {
-    let table = hovercraft_sweep().run();
+    let table = hovercraft_sweep().run().unwrap();
     let cells = table.cells();
     assert_eq!(cells.len(), 3 * 3 * 2);
     for c in &cells {
@@ -132,7 +147,8 @@ fn the_practical_radius_shrinks_with_eps() {
         .initial_states([SVector::from([0.5, -0.5, 0.5, 0.5])])
         .drift(drift)
         .feedback(Feedback::Sampled)
-        .run();
+        .run()
+        .unwrap();
     let radii: Vec<f64> = table.rows.iter().map(|r| r.practical_radius).collect();
     let pts: Vec<(f64, f64)> = eps.iter().zip(&radii).map(|(e, r)| (e.ln(), r.ln())).collect();
     let n = pts.len() as f64;
@@ -148,7 +164,7 @@ fn the_practical_radius_shrinks_with_eps() {
 fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
     let center = V3::new(1.0, -2.0, 0.5);
     let starts = |sweep: Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2>| {
-        sweep.run().rows.into_iter().map(|r| r.x0).collect::<Vec<V3>>()
+        sweep.run().unwrap().rows.into_iter().map(|r| r.x0).collect::<Vec<V3>>()
     };
     let ball = starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 3));
     assert_eq!(ball.len(), 50);
@@ -170,7 +186,7 @@ fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
 fn unreadable_csv_is_a_typed_error() {
     let e = SweepTable::<3>::read_csv("index,eps\n0,0.1\n".as_bytes()).unwrap_err();
     assert_eq!(e.to_string(), "the header has 2 columns, expected 14");
-    let table = Sweep::new(Hovercraft, 1.0).initial_states([V3::new(0.3, 0.0, 0.0)]).run();
+    let table = Sweep::new(Hovercraft, 1.0).initial_states([V3::new(0.3, 0.0, 0.0)]).run().unwrap();
     let text = csv(&table).replace(",0.1,", ",zero point one,");
     let e = SweepTable::<3>::read_csv(text.as_bytes()).unwrap_err();
     assert_eq!(e.to_string(), "line 2: cannot read column eps: \"zero point one\"");

@@ -8,7 +8,9 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::blocks::BlockPlan;
 use crate::error::{BuildError, ControlError};
-use crate::frequency::{check_ranges, complete, ColumnFrequency, FrequencyError, ResonanceRule};
+use crate::frequency::{
+    check_ranges, complete, complete_unchecked, ColumnFrequency, FrequencyError, ResonanceRule,
+};
 use crate::system::{ControlAffine, FrameColumn};
 
 /// How the state enters the feedback.
@@ -164,9 +166,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
         }
         if self.max_condition.is_nan() || self.max_condition <= 1.0 {
-            return Err(BuildError::InvalidParameter {
+            return Err(BuildError::InvalidSetting {
                 name: "max_condition",
                 value: self.max_condition,
+                reason: "it must be greater than 1",
             });
         }
         if let Some(k) = self.target.iter().position(|v| !v.is_finite()) {
@@ -203,10 +206,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         let plan = BlockPlan::new(&S::FRAME_PATTERN);
         // a(x) must be defined where it acts: at the target itself.
         let at_target = self.system.frame(&self.target);
-        let condition = plan
-            .solve(&at_target, &SVector::repeat(1.0))
-            .map_or(f64::INFINITY, |(_, condition)| condition);
-        if condition.is_nan() || condition > self.max_condition {
+        let solved = plan.solve(&at_target, &SVector::repeat(1.0));
+        let condition = solved.map_or(f64::INFINITY, |(_, condition)| condition);
+        // A zero pivot is singular whatever the bound (even an infinite one).
+        if solved.is_none() || condition.is_nan() || condition > self.max_condition {
             return Err(BuildError::SingularAtTarget {
                 target: self.target.iter().copied().collect(),
                 condition: if condition.is_nan() { f64::INFINITY } else { condition },
@@ -262,17 +265,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             return Ok(out);
         }
         // Unchecked: the given values as they are (the paper's own break the rules), the rest
-        // chosen automatically among themselves. The amplitude still needs kappa > 0 and
-        // kappa1 != kappa2, and the integrator a bounded kappa.
-        let missing = given.iter().any(Option::is_none);
-        if missing {
-            out.copy_from_slice(&complete(frame, &[None; N], names, self.order)?);
-        }
-        for (o, g) in out.iter_mut().zip(given) {
-            if let Some(g) = g {
-                *o = g;
-            }
-        }
+        // chosen around them. The amplitude still needs kappa > 0 and kappa1 != kappa2, and the
+        // integrator a bounded kappa.
+        out.copy_from_slice(&complete_unchecked(frame, &given, names, self.order));
         let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
             ColumnFrequency::Pair(k) => *k == 0,
             ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,

@@ -152,6 +152,12 @@ pub enum SimError<const N: usize> {
         /// Last accepted state.
         x: SVector<f64, N>,
     },
+    /// The initial state lies outside the domain; nothing ran.
+    #[error("the initial state x = {} lies outside the domain", StateFmt(.x.as_slice()))]
+    StartOutsideDomain {
+        /// The initial state.
+        x: SVector<f64, N>,
+    },
     /// The next state leaves the domain.
     #[error(
         "the state left the domain after t = {t}; last state inside x = {}",
@@ -199,9 +205,11 @@ pub enum SimError<const N: usize> {
 }
 
 impl<const N: usize> SimError<N> {
-    /// The last accepted time and state.
+    /// The last accepted time and state (the initial state at `t = 0` for
+    /// [`SimError::StartOutsideDomain`]).
     pub fn last_good(&self) -> (f64, &SVector<f64, N>) {
         match self {
+            SimError::StartOutsideDomain { x } => (0.0, x),
             SimError::Control { t, x, .. }
             | SimError::NonFinite { t, x }
             | SimError::LeftDomain { t, x }

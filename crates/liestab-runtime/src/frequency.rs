@@ -420,6 +420,37 @@ pub fn complete(
     Ok(freqs)
 }
 
+/// Like [`complete`] for unchecked frequencies: the given values are kept as they are (they
+/// may break the rules), and each missing column gets the smallest candidate that is valid
+/// with the other automatic ones and coincides with no given frequency.
+pub(crate) fn complete_unchecked(
+    frame: &[FrameColumn],
+    given: &[Option<ColumnFrequency>],
+    columns: &[&str],
+    order: ResonanceRule,
+) -> Vec<ColumnFrequency> {
+    let fixed: Vec<i64> =
+        expand(&given.iter().map(|g| g.unwrap_or(ColumnFrequency::None)).collect::<Vec<_>>())
+            .iter()
+            .map(|f| f.value.abs())
+            .collect();
+    let mut auto = vec![ColumnFrequency::None; frame.len()];
+    for j in 0..frame.len() {
+        if given[j].is_some() {
+            continue;
+        }
+        let found = candidates(&frame[j]).find(|&f| {
+            auto[j] = f;
+            let clash = expand(&[f]).iter().any(|e| fixed.contains(&e.value));
+            !clash && validate(&auto, columns, order).is_ok()
+        });
+        if found.is_none() {
+            auto[j] = ColumnFrequency::None;
+        }
+    }
+    auto.iter().zip(given).map(|(a, g)| g.unwrap_or(*a)).collect()
+}
+
 /// The smallest change of one given column that makes the given values valid: the column and
 /// its new value, searching values within distance 30 (sum of absolute changes).
 fn nearest_valid(

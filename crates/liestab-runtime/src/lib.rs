@@ -23,7 +23,8 @@ pub use simulate::{
     DEFAULT_RTOL, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
 };
 pub use sweep::{
-    CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepRow, SweepTable,
+    CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepError, SweepRow,
+    SweepTable,
 };
 pub use system::{ControlAffine, FrameColumn};
 pub use trajectory::{Diagnostic, ErrorEstimate, Trajectory, Verdict};

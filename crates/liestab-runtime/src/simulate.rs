@@ -123,15 +123,17 @@ impl Integrator {
     }
 
     /// The finer run that [`Simulation::estimate_error`] compares with: RK4 with half the step,
-    /// or Dormand-Prince with tolerances 100 times tighter (at least `1e-13`).
+    /// or Dormand-Prince with tolerances 100 times tighter (but `rtol` at least `1e-13`, where
+    /// rounding takes over, and never looser than the run itself).
     pub fn finer(self, max_kappa: u32) -> Self {
         match self {
             Integrator::Rk4 { steps_per_period } => Integrator::Rk4 {
-                steps_per_period: Some(2 * rk4_steps(steps_per_period, max_kappa)),
+                steps_per_period: Some(rk4_steps(steps_per_period, max_kappa).saturating_mul(2)),
             },
+            // Never looser than the run itself.
             Integrator::DormandPrince { rtol, atol, max_step } => Integrator::DormandPrince {
-                rtol: (rtol / 100.0).max(1e-13),
-                atol: (atol / 100.0).max(1e-16),
+                rtol: (rtol / 100.0).max(1e-13).min(rtol),
+                atol: (atol / 100.0).max(1e-16).min(atol),
                 max_step,
             },
         }
@@ -358,7 +360,7 @@ where
     /// The frequencies (in Hz) of a periodic drift or disturbance, e.g. `&[5.0, 10.0]` for
     /// `cos(10 pi t)` and `sin(20 pi t)`. A disturbance at `f` Hz acts like an input at
     /// `kappa = f eps`; one that meets a frequency of the controller gets a
-    /// [`Diagnostic::DisturbanceResonance`].
+    /// [`Diagnostic::DisturbanceResonance`]. Non-finite values are ignored.
     pub fn disturbance_frequencies(mut self, hz: &'c [f64]) -> Self {
         self.disturbances = Some(hz);
         self
@@ -378,7 +380,7 @@ where
         if self.feedback == Feedback::Sampled && c.violates_sampling_condition() {
             notes.push(Diagnostic::SamplingConditionViolated { gamma_eps: c.gamma() * c.eps() });
         }
-        for &hz in self.disturbances.unwrap_or(&[]) {
+        for &hz in self.disturbances.unwrap_or(&[]).iter().filter(|f| f.is_finite()) {
             let kappa = hz.abs() * c.eps();
             for (column, name, k) in c.frequency_list() {
                 if (kappa - k as f64).abs() <= 1e-9 * kappa.max(1.0) {
@@ -435,6 +437,11 @@ where
                 }
             }
             Integrator::DormandPrince { rtol, atol, max_step } => {
+                // At least 4 steps per fastest oscillation (the default largest step).
+                let min_steps = 4.0 * c.max_kappa() as f64 * self.t_end / c.eps();
+                if min_steps > MAX_STEPS {
+                    return bad("t_end", self.t_end, "the run would take more than 1e11 steps");
+                }
                 if !positive(rtol) {
                     bad("rtol", rtol, "it must be positive and finite")
                 } else if !positive(atol) {
@@ -622,7 +629,9 @@ where
 
     /// The step limit, checked after each step with the last accepted state.
     fn check_steps(&self, steps: usize, t: f64, x: &SVector<f64, N>) -> Result<(), SimError<N>> {
-        match self.sim.max_steps {
+        // The finer reference run needs more steps than the run it checks.
+        let budget = self.sim.max_steps.map(|m| if self.report { m } else { m.saturating_mul(3) });
+        match budget {
             Some(max) if steps > max => Err(SimError::StepLimit { steps: max, t, x: *x }),
             _ => Ok(()),
         }
@@ -652,7 +661,7 @@ where
             ));
         }
         if !self.sim.domain.contains(&x0) {
-            return Err(SimError::LeftDomain { t: 0.0, x: x0 });
+            return Err(SimError::StartOutsideDomain { x: x0 });
         }
         let sampled = self.sim.feedback == Feedback::Sampled;
         let periods = (self.sim.t_end / eps).ceil() as usize;
@@ -698,11 +707,14 @@ where
                 let max_step = max_step.unwrap_or(eps / (4.0 * c.max_kappa() as f64));
                 let mut dp =
                     DormandPrince::new(Tolerances { rtol, atol, max_step }, max_step / 10.0);
+                // The coefficients held over the current period (sampled mode).
+                let mut held = None;
                 for j in 0..periods {
                     let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
                     self.progress(t);
-                    let held =
-                        if sampled { Some(c.coefficients(t, &x).map_err(at(t, x))?) } else { None };
+                    if sampled {
+                        held = Some(c.coefficients(t, &x).map_err(at(t, x))?);
+                    }
                     if sampled {
                         dp.reset_stage();
                     }
@@ -733,9 +745,8 @@ where
                     }
                 }
                 if self.traj.times.last().is_none_or(|&tl| tl < t) {
-                    // The final state, when t_end is not on the recording grid.
-                    let held =
-                        if sampled { Some(c.coefficients(t, &x).map_err(at(t, x))?) } else { None };
+                    // The final state, when t_end is not on the recording grid, with the
+                    // coefficients of the period it ends (as RK4 does).
                     self.record(t, &x, held.as_ref()).map_err(at(t, x))?;
                 }
                 self.traj.steps = dp.accepted;

@@ -9,6 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use nalgebra::SVector;
 use rand::{Rng, SeedableRng};
+use rand_distr::StandardNormal;
 use rayon::prelude::*;
 
 use crate::control::{Controller, Feedback};
@@ -108,9 +109,9 @@ pub struct CellSummary {
     pub frequencies: String,
     /// Runs in the cell.
     pub runs: usize,
-    /// Median final error (invalid runs count as infinite).
+    /// Median final error (runs that stopped early or could not be built count as infinite).
     pub median_final_error: f64,
-    /// Largest final error (infinite if a run failed).
+    /// Largest final error (infinite if a run stopped early or could not be built).
     pub worst_final_error: f64,
     /// Fraction of runs with the verdict "converged".
     pub fraction_converged: f64,
@@ -257,7 +258,15 @@ where
     ) -> Self {
         // Points of the ball have uniform directions; scale each to the radius.
         let points = unit_ball::<N>(count, seed);
-        self.grid.initial.extend(points.into_iter().map(|v| center + v * (radius / v.norm())));
+        let on_sphere = |v: SVector<f64, N>| {
+            let n = v.norm();
+            if n > 0.0 {
+                v * (radius / n)
+            } else {
+                v
+            }
+        };
+        self.grid.initial.extend(points.into_iter().map(|v| center + on_sphere(v)));
         self
     }
 
@@ -299,11 +308,11 @@ where
         self
     }
 
-    /// Runs only shard `k` of `n`: the runs whose index is `k` modulo `n`. The shards' tables
-    /// (or CSV files) merge into the whole sweep's with [`SweepTable::merge`].
+    /// Runs only shard `k` of `n` (`0 <= k < n`, checked by [`Sweep::run`]): the runs whose
+    /// index is `k` modulo `n`. The shards' tables (or CSV files) merge into the whole sweep's
+    /// with [`SweepTable::merge`].
     pub fn shard(mut self, k: usize, n: usize) -> Self {
-        let n = n.max(1);
-        self.grid.shard = (k.min(n - 1), n);
+        self.grid.shard = (k, n);
         self
     }
 
@@ -406,8 +415,14 @@ where
     }
 
     /// Runs the sweep (this shard of it) in parallel; a failing run is a row, never an abort.
-    pub fn run(&self) -> SweepTable<N> {
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidShard`] unless `0 <= k < n`.
+    pub fn run(&self) -> Result<SweepTable<N>, SweepError> {
         let (k, n) = self.grid.shard;
+        if n == 0 || k >= n {
+            return Err(SweepError::InvalidShard { k, n });
+        }
         let indices: Vec<usize> = (k..self.len()).step_by(n).collect();
         let total = indices.len();
         let done = AtomicUsize::new(0);
@@ -431,8 +446,36 @@ where
                 // No pool (or none requested): rayon's global one.
                 _ => work(),
             };
-        SweepTable { state_names: S::STATE_NAMES.iter().map(|s| s.to_string()).collect(), rows }
+        let state_names = S::STATE_NAMES.iter().map(|s| s.to_string()).collect();
+        Ok(SweepTable { state_names, rows })
     }
+}
+
+/// Why a sweep could not run or its shards could not be merged.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SweepError {
+    /// A shard `k` of `n` with `k >= n` or `n = 0`.
+    #[error("shard {k} of {n} does not exist: shards are numbered 0 to n - 1")]
+    InvalidShard {
+        /// The shard asked for.
+        k: usize,
+        /// The number of shards.
+        n: usize,
+    },
+    /// Two shards hold the same run (a shard was run twice, or the sweeps differ).
+    #[error("run {index} appears in more than one shard")]
+    DuplicateRun {
+        /// The run's index.
+        index: usize,
+    },
+    /// The shards name different states (they come from different systems).
+    #[error("the shards name different states: {first:?} and {other:?}")]
+    DifferentStates {
+        /// The first shard's state names.
+        first: Vec<String>,
+        /// Another shard's.
+        other: Vec<String>,
+    },
 }
 
 /// The sweep's drift, shared by every run.
@@ -493,8 +536,8 @@ impl<const N: usize> SweepTable<N> {
         h
     }
 
-    /// Writes one row per run as CSV (shortest round-trip numbers, so reading it back gives
-    /// the same table).
+    /// Writes one row per run as CSV (shortest round-trip numbers, so that reading it back and
+    /// writing it again gives the same text).
     pub fn write_csv(&self, w: impl Write) -> Result<(), csv::Error> {
         let mut out = csv::Writer::from_writer(w);
         out.write_record(self.header())?;
@@ -592,17 +635,29 @@ impl<const N: usize> SweepTable<N> {
     }
 
     /// Merges shard tables into the table of the whole sweep (rows ordered by index).
-    pub fn merge(shards: impl IntoIterator<Item = SweepTable<N>>) -> Self {
-        let mut state_names = Vec::new();
+    ///
+    /// # Errors
+    /// [`SweepError::DuplicateRun`] when two shards hold the same run,
+    /// [`SweepError::DifferentStates`] when they come from different systems.
+    pub fn merge(shards: impl IntoIterator<Item = SweepTable<N>>) -> Result<Self, SweepError> {
+        let mut state_names: Option<Vec<String>> = None;
         let mut rows = Vec::new();
         for s in shards {
-            if state_names.is_empty() {
-                state_names = s.state_names;
+            match &state_names {
+                None => state_names = Some(s.state_names),
+                Some(first) if *first != s.state_names => {
+                    let (first, other) = (first.clone(), s.state_names);
+                    return Err(SweepError::DifferentStates { first, other });
+                }
+                Some(_) => {}
             }
             rows.extend(s.rows);
         }
         rows.sort_by_key(|r| r.index);
-        SweepTable { state_names, rows }
+        if let Some(w) = rows.windows(2).find(|w| w[0].index == w[1].index) {
+            return Err(SweepError::DuplicateRun { index: w[0].index });
+        }
+        Ok(SweepTable { state_names: state_names.unwrap_or_default(), rows })
     }
 
     /// Summaries per `(eps, gamma, frequencies)` cell, in the sweep's order.
@@ -661,19 +716,21 @@ impl<const N: usize> SweepTable<N> {
     }
 }
 
-/// `count` points drawn uniformly from the unit ball with `seed`, none within 1e-3 of 0 (so
-/// that each has a direction). Rejection from the cube: exact and cheap in the dimensions of
-/// these systems.
+/// `count` points drawn uniformly from the unit ball with `seed`: a Gaussian direction and
+/// the radius `U^(1/N)`, which works in any dimension (zeros when `N = 0`).
 fn unit_ball<const N: usize>(count: usize, seed: u64) -> Vec<SVector<f64, N>> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let mut out = Vec::with_capacity(count);
-    while out.len() < count {
-        let v = SVector::<f64, N>::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);
-        if v.norm_squared() <= 1.0 && v.norm() > 1e-3 {
-            out.push(v);
-        }
-    }
-    out
+    (0..count)
+        .map(|_| {
+            let g = SVector::<f64, N>::from_fn(|_, _| rng.sample::<f64, _>(StandardNormal));
+            let norm = g.norm();
+            if N == 0 || norm == 0.0 {
+                return SVector::zeros();
+            }
+            let r = rng.random::<f64>().powf(1.0 / N as f64);
+            g * (r / norm)
+        })
+        .collect()
 }
 
 /// The median (NaN for no values; NaN values sort last).

@@ -89,9 +89,11 @@ impl std::fmt::Display for Diagnostic {
 ///
 /// With `e0` the first and `e_end` the last error, `m3` and `m4` the largest errors over the
 /// third and the last quarter of the run:
-/// - diverged if `e_end > e0 > 0`, or if `m4 > 2 m3` (growing over the last half); a start
-///   inside the neighbourhood that a drift allows therefore counts as diverged, so judge
-///   practical stability from starts farther out;
+/// - diverged if `e_end > e0 > 0`, or if the error grows over the last half: `m4 > 2 m3`, or
+///   the largest errors of the second, third and last quarter rise steadily
+///   (`m2 < m3 < m4` and `m4 > 1.25 m2`). A start inside the neighbourhood that a drift
+///   allows therefore counts as diverged, so judge practical stability from starts farther
+///   out;
 /// - converged if `e_end <= 1e-9 e0`, or if `m4 < m3 / 2` (still falling) and
 ///   `e_end < 1e-2 e0`;
 /// - settled in the practical neighbourhood of radius `max(m3, m4)` otherwise.
@@ -208,19 +210,20 @@ impl ErrorEstimate {
     }
 
     /// True when the deviation could change a conclusion: the final states differ by more
-    /// than a tenth of the reference's final error (plus `1e-6 |x0 - x*|`), or the paths by
-    /// more than 1% of the initial error.
-    pub fn is_large(&self, initial_error: f64) -> bool {
-        !(self.final_deviation <= 0.1 * self.reference_final_error + 1e-6 * initial_error
-            && self.max_deviation <= 1e-2 * initial_error)
+    /// than a tenth of the reference's final error (plus `1e-6 scale`), or the paths by more
+    /// than 1% of `scale`, the largest `|x - x*|` of the run (its initial error when it
+    /// decays).
+    pub fn is_large(&self, scale: f64) -> bool {
+        !(self.final_deviation <= 0.1 * self.reference_final_error + 1e-6 * scale
+            && self.max_deviation <= 1e-2 * scale)
     }
 
     pub(crate) fn diagnostic<const N: usize, const M: usize>(
         &self,
         run: &Trajectory<N, M>,
     ) -> Option<Diagnostic> {
-        let e0 = run.errors().first().copied().unwrap_or(0.0);
-        self.is_large(e0).then_some(Diagnostic::InaccurateIntegration {
+        let scale = run.errors().into_iter().fold(0.0, f64::max);
+        self.is_large(scale).then_some(Diagnostic::InaccurateIntegration {
             reference: self.reference,
             final_deviation: self.final_deviation,
             reference_final_error: self.reference_final_error,
@@ -344,8 +347,10 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
                 .fold(f64::NEG_INFINITY, f64::max)
         };
         let (m3, m4) = (max_over(0.5 * t_end, 0.75 * t_end), max_over(0.75 * t_end, t_end));
+        let m2 = max_over(0.25 * t_end, 0.5 * t_end);
         let quarters = m3.is_finite() && m4.is_finite();
-        let growing = quarters && m4 > 2.0 * m3 && m4 > 1e-9 * e0;
+        let rising = m2.is_finite() && m2 < m3 && m3 < m4 && m4 > 1.25 * m2;
+        let growing = quarters && (m4 > 2.0 * m3 || rising) && m4 > 1e-9 * e0;
         let above_start = e0 > 0.0 && e_end > e0;
         if !e_end.is_finite() || above_start || growing {
             return Verdict::Diverged { initial_error: e0, final_error: e_end };
