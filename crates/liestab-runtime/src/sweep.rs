@@ -130,7 +130,9 @@ pub struct SweepTable<const N: usize> {
     pub rows: Vec<SweepRow<N>>,
 }
 
-/// A grid of closed-loop runs; see the [module documentation](self).
+/// A grid of closed-loop runs: `eps`, `gamma` and frequency choices crossed with initial
+/// states, each run with the same drift, feedback, integrator and stop conditions, in parallel.
+/// The crate documentation of `liestab` has a complete example.
 pub struct Sweep<'p, S, G, const N: usize, const M: usize> {
     grid: Grid<'p, S, N>,
     drift: G,
