@@ -646,4 +646,29 @@ mod tests {
             validate(&f, &names, order).unwrap();
         }
     }
+
+    #[test]
+    fn the_largest_kappa_is_accepted_and_one_more_is_not() {
+        let names = ["c"];
+        validate(&[ColumnFrequency::Pair(MAX_KAPPA)], &names, ResonanceRule::Expansion).unwrap();
+        let e = validate(&[ColumnFrequency::Pair(MAX_KAPPA + 1)], &names, ResonanceRule::Expansion)
+            .unwrap_err();
+        assert!(matches!(e, FrequencyError::TooLarge { value: 10_001, max: 10_000, .. }), "{e}");
+    }
+
+    #[test]
+    fn neighbours_go_both_ways_smallest_first() {
+        use ColumnFrequency::{Pair, Triple};
+        assert_eq!(neighbours(Pair(5), 1), [Pair(4), Pair(6)]);
+        assert_eq!(neighbours(Pair(5), 2), [Pair(3), Pair(7)]);
+        assert_eq!(neighbours(Pair(1), 1), [Pair(2)]);
+        assert_eq!(
+            neighbours(Triple(5, 7), 1),
+            [Triple(4, 7), Triple(5, 6), Triple(5, 8), Triple(6, 7)]
+        );
+        assert_eq!(
+            neighbours(Triple(1, 10), 2),
+            [Triple(1, 8), Triple(2, 9), Triple(1, 12), Triple(2, 11), Triple(3, 10)]
+        );
+    }
 }
