@@ -193,12 +193,19 @@ impl ErrorEstimate {
             reference_final_error: f64::NAN,
         };
         let Some(r) = reference else { return est };
+        // Walk both recordings by time: a record missing in one does not shift the pairing.
         let mut max: f64 = 0.0;
-        for ((t, x), (tr, xr)) in
-            run.times.iter().zip(&run.states).zip(r.times.iter().zip(&r.states))
-        {
+        let (mut i, mut k) = (0, 0);
+        while i < run.times.len() && k < r.times.len() {
+            let (t, tr) = (run.times[i], r.times[k]);
             if (t - tr).abs() <= 1e-9 * t.abs().max(1.0) {
-                max = max.max((x - xr).norm());
+                max = max.max((run.states[i] - r.states[k]).norm());
+                i += 1;
+                k += 1;
+            } else if t < tr {
+                i += 1;
+            } else {
+                k += 1;
             }
         }
         if let (Some(x), Some(xr)) = (run.states.last(), r.states.last()) {
@@ -435,5 +442,37 @@ mod tests {
         let text = String::from_utf8(csv).unwrap();
         assert_eq!(text.lines().next(), Some("t,x,error"));
         assert_eq!(text.lines().count(), 102);
+    }
+
+    fn line(times: &[f64], offset: f64) -> Trajectory<1, 1> {
+        Trajectory::<1, 1> {
+            times: times.to_vec(),
+            states: times.iter().map(|t| SVector::<f64, 1>::new(1.0 + t + offset)).collect(),
+            inputs: vec![],
+            target: SVector::zeros(),
+            state_names: ["x"],
+            input_names: ["u"],
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evals: 0,
+            integrator: Integrator::default(),
+            error_estimate: None,
+            diagnostics: vec![],
+        }
+    }
+
+    #[test]
+    fn error_estimates_pair_records_by_time() {
+        let run = line(&[0.0, 1.0, 2.0, 3.0], 0.0);
+        let mut reference = line(&[0.0, 0.5, 1.0, 2.0, 3.0], 0.0);
+        reference.states[3][0] += 0.25; // at t = 2
+        let est = ErrorEstimate::compare(&run, Some(&reference), Integrator::rk4());
+        assert_eq!(est.max_deviation, 0.25);
+        assert_eq!(est.final_deviation, 0.0);
+        assert_eq!(est.reference_final_error, 4.0);
+        // 0.25 is more than 1% of a scale of 4, less than 1% of 30.
+        assert!(est.is_large(4.0) && !est.is_large(30.0));
+        let missing = ErrorEstimate::compare(&run, None, Integrator::rk4());
+        assert!(missing.final_deviation.is_infinite() && missing.is_large(4.0));
     }
 }
