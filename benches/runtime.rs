@@ -138,6 +138,22 @@ fn control_benches(c: &mut Criterion) {
             black_box(auv.inputs(k as f64 * 1e-3, &auv_x[k]))
         })
     });
+    // The pi_eps task: a sample per period (frame and solve), then only the oscillators.
+    g.bench_function("underwater/sample(t_j,x)", |b| {
+        let mut k = 0usize;
+        b.iter(|| {
+            k = (k + 1) & 1023;
+            black_box(auv.sample(0.0, &auv_x[k]).map(|s| *s.coefficients()))
+        })
+    });
+    let held = auv.sample(0.0, &auv_x[0]).expect("regular");
+    g.bench_function("underwater/Sample::inputs(t)", |b| {
+        let mut k = 0usize;
+        b.iter(|| {
+            k = (k + 1) & 1023;
+            black_box(held.inputs(k as f64 * 1e-4))
+        })
+    });
     g.bench_function("car/u(t,x)", |b| {
         let mut k = 0usize;
         b.iter(|| {

@@ -5,7 +5,8 @@
 use liestab::models::{Hovercraft, RollingPenny};
 use liestab::nalgebra::SVector;
 use liestab::{
-    BuildError, ColumnFrequency, Controller, Diagnostic, Feedback, FrequencyError, Verdict,
+    BuildError, ColumnFrequency, ControlAffine, Controller, Diagnostic, Feedback, FrequencyError,
+    Verdict,
 };
 
 fn penny() -> RollingPenny {
@@ -206,4 +207,32 @@ fn unchecked_frequencies_choose_the_rest_around_the_given_ones() {
         .unwrap();
     let ColumnFrequency::Triple(k1, k2) = c.frequencies()[3] else { panic!("a triple") };
     assert!(![k1, k2, k1 + k2, k2 - k1].contains(&2), "{k1}, {k2}");
+}
+
+#[test]
+fn a_control_task_with_samples_reproduces_the_sampled_simulation() {
+    use liestab::integrate::rk4_step;
+    // The firmware's loop: sample at t_j, then only the oscillators until t_j + eps.
+    let c = Controller::builder(penny()).build().unwrap();
+    let (eps, per) = (c.eps(), 80);
+    let h = eps / per as f64;
+    let mut x = penny_x0();
+    for j in 0..20 {
+        let s = c.sample(j as f64 * eps, &x).unwrap();
+        assert_eq!(s.next_time(), s.time() + eps);
+        for k in 0..per {
+            let t = s.time() + k as f64 * h;
+            let mut f = |t: f64, y: &SVector<f64, 4>| -> Result<_, ()> {
+                Ok(c.system().fields(y) * s.inputs(t))
+            };
+            x = rk4_step(&mut f, t, &x, h).unwrap();
+        }
+    }
+    let tr = c
+        .simulate(penny_x0(), 2.0)
+        .integrator(liestab::Integrator::Rk4 { steps_per_period: Some(per) })
+        .run()
+        .unwrap();
+    let (_, last) = tr.last().unwrap();
+    assert!((last - x).norm() < 1e-12, "{} vs {}", last, x);
 }

@@ -14,7 +14,7 @@ mod system;
 mod trajectory;
 
 pub use control::{
-    Controller, ControllerBuilder, Feedback, BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION,
+    Controller, ControllerBuilder, Feedback, Sample, BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION,
 };
 pub use error::{format_state, BuildError, ControlError, SimError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
