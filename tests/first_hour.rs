@@ -141,6 +141,14 @@ fn a_frame_singular_at_the_target_is_refused() {
         ),
         "{e}"
     );
+    // The macro saw that the written frame is singular at the origin and what `auto` picks.
+    assert!(
+        e.to_string().ends_with(
+            "choose other frame columns or another target; `frame = auto` would choose `frame = \
+             [a, c, [a, b]]`"
+        ),
+        "{e}"
+    );
     // Elsewhere the frame is regular, so another target is accepted.
     let c = Controller::builder(VanishingAtOrigin).target(SVector::from([1.0, 0.0, 0.0])).build();
     assert!(c.is_ok());

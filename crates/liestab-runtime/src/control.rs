@@ -210,10 +210,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| condition);
         // A zero pivot is singular whatever the bound (even an infinite one).
         if solved.is_none() || condition.is_nan() || condition > self.max_condition {
+            let hint = match S::ORIGIN_SUGGESTION {
+                Some(line) if self.target.iter().all(|v| *v == 0.0) => {
+                    format!("; `frame = auto` would choose `{line}`")
+                }
+                _ => String::new(),
+            };
             return Err(BuildError::SingularAtTarget {
                 target: self.target.iter().copied().collect(),
                 condition: if condition.is_nan() { f64::INFINITY } else { condition },
                 max_condition: self.max_condition,
+                hint,
             });
         }
         Ok(Controller {

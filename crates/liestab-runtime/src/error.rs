@@ -76,7 +76,7 @@ pub enum BuildError {
     #[error(
         "the frame F(x) is singular at the target x* = {} (condition estimate {condition:.3e} \
          exceeds max_condition = {max_condition:.1e}); choose other frame columns or another \
-         target",
+         target{hint}",
         StateFmt(.target)
     )]
     SingularAtTarget {
@@ -86,6 +86,9 @@ pub enum BuildError {
         condition: f64,
         /// The bound it was checked against.
         max_condition: f64,
+        /// At the origin: the frame `frame = auto` would choose (`; frame = auto would choose
+        /// ...`), or nothing.
+        hint: String,
     },
     /// A frame description names a field that does not exist (hand-written systems only).
     #[error("column {column} of the frame names a field index out of range")]

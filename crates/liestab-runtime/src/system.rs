@@ -37,6 +37,9 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// `FRAME_PATTERN[i][j]`: false where entry `(i, j)` of `F(x)` is identically zero. The
     /// controller solves with `F(x)` block by block along this structure.
     const FRAME_PATTERN: [[bool; N]; N] = [[true; N]; N];
+    /// For a written frame that is singular at the origin: the `frame = [...]` line that
+    /// `frame = auto` would choose there (quoted by [`crate::BuildError::SingularAtTarget`]).
+    const ORIGIN_SUGGESTION: Option<&'static str> = None;
 
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;

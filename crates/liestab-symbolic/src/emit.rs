@@ -21,6 +21,10 @@ pub struct EmitStats {
 
 /// The `impl ::liestab::ControlAffine<N, M>` block for `item`.
 pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStats) {
+    let origin_suggestion = match sys.origin_suggestion() {
+        Some(line) => quote!(::core::option::Option::Some(#line)),
+        None => quote!(::core::option::Option::None),
+    };
     let n = lit(sys.state.len());
     let m = lit(sys.fields.len());
     let name = &item.ident;
@@ -99,6 +103,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
             const FIELD_FORMULAS: [[&'static str; #n]; #m] = [#(#field_formulas),*];
             const FRAME_FORMULAS: [[&'static str; #n]; #n] = [#(#frame_formulas),*];
             const FRAME_PATTERN: [[bool; #n]; #n] = [#(#pattern),*];
+            const ORIGIN_SUGGESTION: ::core::option::Option<&'static str> = #origin_suggestion;
 
             #[inline]
             #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]

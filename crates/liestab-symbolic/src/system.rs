@@ -288,6 +288,25 @@ impl System {
         choose_frame(&input).ok().map(|kinds| frame_line(&kinds, &self.field_names))
     }
 
+    /// For a written frame that is singular at the origin (at every parameter draw) while
+    /// `frame = auto` finds a regular one there: that frame's `frame = [...]` line.
+    pub fn origin_suggestion(&self) -> Option<String> {
+        if self.frame_chosen {
+            return None;
+        }
+        let n = self.state.len();
+        let mut rng = Sampler::default();
+        let origin = vec![0.0; n];
+        let singular = (0..4).all(|_| {
+            let f = self.eval_frame(&origin, &rng.params(self.params.len()));
+            f.iter().any(|v| !v.is_finite()) || dependent_column(&f, n).is_some()
+        });
+        if !singular {
+            return None;
+        }
+        self.auto_frame().filter(|line| *line != self.frame_line())
+    }
+
     /// The `frame = [...]` line that writes this system's frame in the attribute.
     pub fn frame_line(&self) -> String {
         let kinds: Vec<ColumnKind> = self.columns.iter().map(|c| c.kind).collect();
