@@ -280,3 +280,33 @@ fn frame_value_must_be_auto_or_a_list() {
     };
     assert!(e.to_string().contains("(did you mean `auto`?)"), "{e}");
 }
+
+#[test]
+fn cse_binds_exactly_the_shared_nodes() {
+    use crate::cse::{schedule, Step};
+    let mut g = Graph::new();
+    let (x0, x1, x2, x3) = (g.var(0), g.var(1), g.var(2), g.var(3));
+    let t = g.mul(x0, x1);
+    let (a, b) = (g.add(t, x2), g.add(t, x3));
+    let lets = |s: &crate::cse::Schedule, id| {
+        s.steps.iter().filter(|st| matches!(st, Step::Let(i) if *i == id)).count()
+    };
+    // Used by two outputs: bound once.
+    let s = schedule(&g, &[a, b]);
+    assert!(s.bound[t.index()] && lets(&s, t) == 1);
+    // Used once (the outputs themselves are bound by the emitter): inlined.
+    let u = g.add(x2, x3);
+    let s = schedule(&g, &[u, a]);
+    assert!(!s.bound[u.index()] && !s.bound[t.index()]);
+    // An output that is also part of another output: bound, computed once.
+    let s = schedule(&g, &[t, a]);
+    assert!(s.bound[t.index()] && lets(&s, t) == 1);
+    // A chain of squares shares every level: one multiplication and one addition per level.
+    let mut c = x0;
+    for _ in 0..30 {
+        let sq = g.mul(c, c);
+        c = g.add(sq, x1);
+    }
+    let s = schedule(&g, &[c]);
+    assert!(s.ops.total() <= 2 * 30 + 2, "{}", s.ops);
+}
