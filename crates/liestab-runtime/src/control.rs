@@ -9,7 +9,8 @@ use nalgebra::{SMatrix, SVector};
 use crate::blocks::BlockPlan;
 use crate::error::{BuildError, ControlError};
 use crate::frequency::{
-    check_ranges, complete, complete_unchecked, ColumnFrequency, FrequencyError, ResonanceRule,
+    check_ranges, complete, complete_unchecked, named_frequencies, ColumnFrequency, FrequencyError,
+    ResonanceRule,
 };
 use crate::system::{ControlAffine, FrameColumn};
 
@@ -401,20 +402,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
     /// kappa1` of a second-order one (`kappa4` as its absolute value, for unchecked choices).
     pub fn frequency_list(&self) -> Vec<(&'static str, &'static str, u32)> {
-        let mut out = Vec::new();
-        for (f, column) in self.frequencies.iter().zip(S::COLUMN_NAMES) {
-            match *f {
-                ColumnFrequency::None => {}
-                ColumnFrequency::Pair(k) => out.push((column, "kappa", k)),
-                ColumnFrequency::Triple(a, b) => out.extend([
-                    (column, "kappa1", a),
-                    (column, "kappa2", b),
-                    (column, "kappa3", a + b),
-                    (column, "kappa4", a.abs_diff(b)),
-                ]),
-            }
-        }
-        out
+        // Values are at most 2 MAX_KAPPA (checked when built), so they fit a u32.
+        named_frequencies(&self.frequencies)
+            .map(|(j, name, v)| (S::COLUMN_NAMES[j], name, v.unsigned_abs() as u32))
+            .collect()
     }
 
     /// The largest `kappa` in use (1 when the frame has no brackets).
@@ -478,9 +469,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
         t: f64,
         x: &SVector<f64, N>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
-        if x.iter().any(|v| !v.is_finite()) {
-            return Err(ControlError::NonFiniteState { t, x: *x });
-        }
+        // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))
     }
 

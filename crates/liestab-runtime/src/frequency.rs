@@ -175,6 +175,15 @@ fn expand(freqs: &[ColumnFrequency]) -> Vec<Freq> {
     out
 }
 
+/// Every frequency of `freqs` as `(column index, name, value)`: `kappa`, or `kappa1`,
+/// `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 - kappa1` (negative for some
+/// unchecked choices).
+pub(crate) fn named_frequencies(
+    freqs: &[ColumnFrequency],
+) -> impl Iterator<Item = (usize, &'static str, i64)> {
+    expand(freqs).into_iter().map(|f| (f.column, f.name, f.value))
+}
+
 /// Checks the frequencies of a frame (one entry per column, `None` for field columns).
 pub fn validate(
     freqs: &[ColumnFrequency],

@@ -416,38 +416,11 @@ pub(crate) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn decay_rate_of_a_pure_exponential() {
-        let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
-        let states = times.iter().map(|t| SVector::<f64, 1>::new(3.0 * (-0.7 * t).exp())).collect();
-        let tr = Trajectory::<1, 1> {
-            times,
-            states,
-            inputs: vec![],
-            target: SVector::zeros(),
-            state_names: ["x"],
-            input_names: ["u"],
-            steps: 0,
-            rejected_steps: 0,
-            rhs_evals: 0,
-            integrator: Integrator::default(),
-            error_estimate: None,
-            diagnostics: vec![],
-        };
-        let rate = tr.decay_rate().unwrap();
-        assert!((rate - 0.7).abs() < 1e-9, "{rate}");
-        assert!((tr.final_error() - 3.0 * (-7.0f64).exp()).abs() < 1e-12);
-        let mut csv = Vec::new();
-        tr.write_csv(&mut csv).unwrap();
-        let text = String::from_utf8(csv).unwrap();
-        assert_eq!(text.lines().next(), Some("t,x,error"));
-        assert_eq!(text.lines().count(), 102);
-    }
-
-    fn line(times: &[f64], offset: f64) -> Trajectory<1, 1> {
+    /// A one-state trajectory with `x(t) = value(t)` at `times`.
+    fn recorded(times: &[f64], value: impl Fn(f64) -> f64) -> Trajectory<1, 1> {
         Trajectory::<1, 1> {
             times: times.to_vec(),
-            states: times.iter().map(|t| SVector::<f64, 1>::new(1.0 + t + offset)).collect(),
+            states: times.iter().map(|&t| SVector::<f64, 1>::new(value(t))).collect(),
             inputs: vec![],
             target: SVector::zeros(),
             state_names: ["x"],
@@ -462,9 +435,23 @@ mod tests {
     }
 
     #[test]
+    fn decay_rate_of_a_pure_exponential() {
+        let times: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
+        let tr = recorded(&times, |t| 3.0 * (-0.7 * t).exp());
+        let rate = tr.decay_rate().unwrap();
+        assert!((rate - 0.7).abs() < 1e-9, "{rate}");
+        assert!((tr.final_error() - 3.0 * (-7.0f64).exp()).abs() < 1e-12);
+        let mut csv = Vec::new();
+        tr.write_csv(&mut csv).unwrap();
+        let text = String::from_utf8(csv).unwrap();
+        assert_eq!(text.lines().next(), Some("t,x,error"));
+        assert_eq!(text.lines().count(), 102);
+    }
+
+    #[test]
     fn error_estimates_pair_records_by_time() {
-        let run = line(&[0.0, 1.0, 2.0, 3.0], 0.0);
-        let mut reference = line(&[0.0, 0.5, 1.0, 2.0, 3.0], 0.0);
+        let run = recorded(&[0.0, 1.0, 2.0, 3.0], |t| 1.0 + t);
+        let mut reference = recorded(&[0.0, 0.5, 1.0, 2.0, 3.0], |t| 1.0 + t);
         reference.states[3][0] += 0.25; // at t = 2
         let est = ErrorEstimate::compare(&run, Some(&reference), Integrator::rk4());
         assert_eq!(est.max_deviation, 0.25);
