@@ -40,6 +40,14 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// For a written frame that is singular at the origin: the `frame = [...]` line that
     /// `frame = auto` would choose there (quoted by [`crate::BuildError::SingularAtTarget`]).
     const ORIGIN_SUGGESTION: Option<&'static str> = None;
+    /// True when the macro emitted the specialised solve ([`ControlAffine::solve_frame`]) and
+    /// the fused right-hand side ([`ControlAffine::fused_rhs`]): every diagonal block of
+    /// `F(x)` in block-triangular order has at most 3 rows and its inverse (adjugate over
+    /// determinant) expands to a bounded size. Otherwise the controller's general LU solves.
+    const FUSED: bool = false;
+    /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
+    /// compile time (empty when `FUSED` is false).
+    const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
 
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;
@@ -50,6 +58,37 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// Both at once, sharing every common subexpression.
     fn fields_and_frame<T: Real>(&self, x: &SVector<T, N>) -> (SMatrix<T, N, M>, SMatrix<T, N, N>) {
         (self.fields(x), self.frame(x))
+    }
+
+    /// `F(x)^{-1} b` as straight-line code (blocks in triangular order, each inverted
+    /// symbolically), with the largest and smallest pivot magnitude that the runtime's LU with
+    /// partial pivoting would find on the blocks (their ratio is the condition estimate);
+    /// `None` when `FUSED` is false. The result is not checked: a singular block gives
+    /// non-finite entries or a zero smallest pivot.
+    #[inline]
+    fn solve_frame<T: Real>(
+        &self,
+        x: &SVector<T, N>,
+        b: &SVector<T, N>,
+    ) -> Option<(SVector<T, N>, T, T)> {
+        let _ = (x, b);
+        None
+    }
+
+    /// The control part `f(x) u` of the closed-loop right-hand side in one pass: the fields,
+    /// the frame, the solve of `F(x) a = b` as in [`ControlAffine::solve_frame`], then
+    /// `u = law(a, pivot_max, pivot_min)` (the controller's gains, checks and oscillators),
+    /// then `f(x) u`, sharing every subexpression and without intermediate matrices. `None`
+    /// when `FUSED` is false; `Some(Err(e))` when `law` refuses.
+    #[inline]
+    fn fused_rhs<T: Real, E>(
+        &self,
+        x: &SVector<T, N>,
+        b: &SVector<T, N>,
+        law: impl FnOnce(&SVector<T, N>, T, T) -> Result<SVector<T, M>, E>,
+    ) -> Option<Result<SVector<T, N>, E>> {
+        let _ = (x, b, law);
+        None
     }
 
     /// A readable listing of the state, the fields, the frame as the `frame = [...]` line of

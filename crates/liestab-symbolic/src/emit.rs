@@ -4,6 +4,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::cse::{schedule, OpCounts, Schedule, Step};
+use crate::emit_solve::{fields_times_inputs, solve_code, solve_outputs};
+use crate::solve::{plan, SolvePlan, Unsupported};
 use crate::expr::{Graph, Id, Node};
 use crate::print::{formula, Names};
 use crate::system::{ColumnKind, System};
@@ -17,6 +19,83 @@ pub struct EmitStats {
     pub frame: OpCounts,
     /// `fields_and_frame(x)`, one CSE pass over both.
     pub joint: OpCounts,
+    /// The symbolic part of `fused_rhs(x, b, law)` (fields, coupling entries, determinants,
+    /// cofactors), if the solve was specialised.
+    pub fused: Option<OpCounts>,
+    /// Why the solve was not specialised, if it was not.
+    pub solve: Option<Unsupported>,
+}
+
+/// `FUSED`, `BLOCK_DETERMINANTS`, `solve_frame` and `fused_rhs` for a specialised solve, and
+/// the operation count of the fused function's symbolic part.
+fn emit_fused(
+    g: &Graph,
+    sys: &System,
+    p: &SolvePlan,
+    columns: &[Vec<Id>],
+    field_out: &[(Id, usize, usize)],
+) -> (TokenStream, OpCounts) {
+    let n = lit(sys.state.len());
+    let m = lit(sys.fields.len());
+    let names = Names { state: &sys.state, params: &sys.params };
+    let dets = p.blocks.iter().map(|b| formula(g, b.det, names));
+    let na = quote!(::liestab::nalgebra);
+    let solve_out = solve_outputs(g, p, columns);
+    let solve_sched = schedule(g, &solve_out);
+    let fused_ids: Vec<Id> = field_out
+        .iter()
+        .map(|o| o.0)
+        .filter(|&e| !g.is_zero(e))
+        .chain(solve_out.iter().copied())
+        .collect();
+    let fused_sched = schedule(g, &fused_ids);
+    let em = |s| Emitter { g, s, params: &sys.params };
+    let (se, fe) = (em(&solve_sched), em(&fused_sched));
+    let solve_lets = se.lets();
+    let solve_body = solve_code(&se, p, columns);
+    let fused_lets = fe.lets();
+    let fused_solve = solve_code(&fe, p, columns);
+    let xdot = fields_times_inputs(&fe, &sys.fields, sys.state.len());
+    let a_vars = (0..sys.state.len()).map(|c| format_ident!("__a{}", c));
+    let a_vector = quote!(#na::SVector::<T, #n>::from([#(#a_vars),*]));
+    let tokens = quote! {
+        const FUSED: bool = true;
+        const BLOCK_DETERMINANTS: &'static [&'static str] = &[#(#dets),*];
+
+        #[inline]
+        #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+        fn solve_frame<T: ::liestab::Real>(
+            &self,
+            x: &#na::SVector<T, #n>,
+            b: &#na::SVector<T, #n>,
+        ) -> ::core::option::Option<(#na::SVector<T, #n>, T, T)> {
+            #solve_lets
+            #solve_body
+            ::core::option::Option::Some((#a_vector, __hi, __lo))
+        }
+
+        #[inline]
+        #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+        fn fused_rhs<T: ::liestab::Real, E>(
+            &self,
+            x: &#na::SVector<T, #n>,
+            b: &#na::SVector<T, #n>,
+            law: impl ::core::ops::FnOnce(&#na::SVector<T, #n>, T, T)
+                -> ::core::result::Result<#na::SVector<T, #m>, E>,
+        ) -> ::core::option::Option<::core::result::Result<#na::SVector<T, #n>, E>> {
+            #fused_lets
+            #fused_solve
+            let __a = #a_vector;
+            let __u = match law(&__a, __hi, __lo) {
+                ::core::result::Result::Ok(u) => u,
+                ::core::result::Result::Err(e) => {
+                    return ::core::option::Option::Some(::core::result::Result::Err(e))
+                }
+            };
+            ::core::option::Option::Some(::core::result::Result::Ok(#xdot))
+        }
+    };
+    (tokens, fused_sched.ops)
 }
 
 /// The `impl ::liestab::ControlAffine<N, M>` block for `item`.
@@ -30,7 +109,12 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let name = &item.ident;
     let (impl_generics, ty_generics, where_clause) = item.generics.split_for_impl();
     let names = Names { state: &sys.state, params: &sys.params };
-    let g = &sys.graph;
+    // The solve's determinants and cofactors are added to a copy of the graph; every id of
+    // the system's graph stays valid in it.
+    let mut graph = sys.graph.clone();
+    let columns: Vec<Vec<Id>> = sys.columns.iter().map(|c| c.entries.clone()).collect();
+    let solve_plan = plan(&mut graph, &columns);
+    let g = &graph;
 
     let state_names = &sys.state;
     let param_names = &sys.params;
@@ -92,6 +176,13 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let joint_frame = jo.fill(&quote!(__frame), &frame_out);
 
     let na = quote!(::liestab::nalgebra);
+    let (fused, fused_ops) = match &solve_plan {
+        Ok(p) => {
+            let (tokens, ops) = emit_fused(g, sys, p, &columns, &field_out);
+            (tokens, Some(ops))
+        }
+        Err(_) => (TokenStream::new(), None),
+    };
     let tokens = quote! {
         #[automatically_derived]
         impl #impl_generics ::liestab::ControlAffine<#n, #m> for #name #ty_generics #where_clause {
@@ -136,10 +227,17 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
                 #joint_frame
                 (__fields, __frame)
             }
+
+            #fused
         }
     };
-    let stats =
-        EmitStats { fields: fields_sched.ops, frame: frame_sched.ops, joint: joint_sched.ops };
+    let stats = EmitStats {
+        fields: fields_sched.ops,
+        frame: frame_sched.ops,
+        joint: joint_sched.ops,
+        fused: fused_ops,
+        solve: solve_plan.err(),
+    };
     (tokens, stats)
 }
 
@@ -147,10 +245,10 @@ fn ids(out: &[(Id, usize, usize)]) -> Vec<Id> {
     out.iter().map(|o| o.0).collect()
 }
 
-struct Emitter<'a> {
-    g: &'a Graph,
-    s: &'a Schedule,
-    params: &'a [String],
+pub(crate) struct Emitter<'a> {
+    pub(crate) g: &'a Graph,
+    pub(crate) s: &'a Schedule,
+    pub(crate) params: &'a [String],
 }
 
 const CF: &str = "ComplexField";
@@ -161,7 +259,7 @@ impl Emitter<'_> {
         format_ident!("{}", self.params[k as usize])
     }
 
-    fn lets(&self) -> TokenStream {
+    pub(crate) fn lets(&self) -> TokenStream {
         let mut out = TokenStream::new();
         for step in &self.s.steps {
             out.extend(match *step {
@@ -217,7 +315,7 @@ impl Emitter<'_> {
     }
 
     /// The expression for `id`: its temporary if bound, else its node inline.
-    fn expr(&self, id: Id) -> TokenStream {
+    pub(crate) fn expr(&self, id: Id) -> TokenStream {
         if self.s.bound[id.index()] {
             match self.g.node(id) {
                 Node::Var(k) => {
@@ -327,7 +425,7 @@ impl Emitter<'_> {
 }
 
 /// An unsuffixed integer literal.
-fn lit(v: usize) -> Literal {
+pub(crate) fn lit(v: usize) -> Literal {
     Literal::usize_unsuffixed(v)
 }
 
@@ -353,7 +451,7 @@ fn temp(id: Id) -> proc_macro2::Ident {
 }
 
 /// `c::<T>(v)` with `v` as an `f64` literal; negative values are negated outside.
-fn constant(v: f64) -> TokenStream {
+pub(crate) fn constant(v: f64) -> TokenStream {
     let v = if v.is_finite() { v } else { f64::NAN };
     if v.is_nan() {
         return quote!(::liestab::__private::c::<T>(::core::f64::NAN));

@@ -12,6 +12,7 @@ pub mod bracket;
 pub mod cse;
 mod diff;
 pub mod emit;
+mod emit_solve;
 pub mod errors;
 pub mod eval;
 pub mod expand;
@@ -23,6 +24,7 @@ pub mod parse;
 pub mod print;
 pub mod sample;
 mod simplify;
+pub mod solve;
 pub mod system;
 
 pub use bracket::lie_bracket;

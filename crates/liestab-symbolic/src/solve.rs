@@ -1,0 +1,395 @@
+//! The solve of `F(x) a = b` planned at compile time: the frame's block-triangular structure
+//! and, for every small diagonal block, its inverse as adjugate over determinant, expanded and
+//! simplified symbolically.
+//!
+//! The block structure is computed exactly as the runtime computes it from `FRAME_PATTERN`
+//! (`crates/liestab-runtime/src/blocks.rs`: Kuhn's matching, then Tarjan's components, in the
+//! same order), so each block's rows and columns are in the runtime's order and the pivots
+//! that the emitted code reports are those the runtime's LU with partial pivoting finds.
+//!
+//! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows and its
+//! determinant and cofactors expand into at most [`MAX_TERMS`] terms each; products of sums
+//! are multiplied out so that the Pythagorean folding of [`Graph::sum`] applies (the underwater
+//! vehicle's rotation block has determinant `-1`, its Euler-rate block `1 / cos x5`). A frame
+//! with a block that is larger or whose expansion blows up is not specialised: the runtime's
+//! general LU solves it.
+
+use std::collections::BTreeMap;
+
+use crate::expr::{Graph, Id, Node};
+
+/// Largest diagonal block that is inverted symbolically.
+pub const MAX_SYMBOLIC_BLOCK: usize = 3;
+
+/// Most terms that an expanded determinant or cofactor may have.
+pub const MAX_TERMS: usize = 400;
+
+/// One diagonal block of `F`, inverted symbolically.
+#[derive(Clone, Debug)]
+pub struct Block {
+    /// Rows of `F`, in the runtime's order within the block.
+    pub rows: Vec<usize>,
+    /// Columns of `F` (unknowns), in the runtime's order within the block.
+    pub cols: Vec<usize>,
+    /// `entries[i][j] = F[rows[i], cols[j]]`.
+    pub entries: Vec<Vec<Id>>,
+    /// The block's determinant, simplified.
+    pub det: Id,
+    /// `1 / det`, simplified.
+    pub inv_det: Id,
+    /// `adj[j][i]`: the cofactor of entry `(i, j)`, so that `a_j = inv_det * sum_i adj[j][i] y_i`.
+    pub adj: Vec<Vec<Id>>,
+}
+
+/// Why a frame's solve is left to the runtime.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Unsupported {
+    /// The pattern has no perfect matching (structurally singular).
+    StructurallySingular,
+    /// A diagonal block with this many rows.
+    TooLarge(usize),
+    /// The expansion of a block's determinant or cofactors exceeded [`MAX_TERMS`].
+    BlowUp(usize),
+}
+
+/// The solve of `F a = b`: diagonal blocks in solving order (each block only needs unknowns
+/// of earlier blocks).
+#[derive(Clone, Debug)]
+pub struct SolvePlan {
+    /// The blocks, in solving order.
+    pub blocks: Vec<Block>,
+}
+
+/// Plans the solve of the frame `columns[j][i] = F[i, j]`, adding determinants and cofactors
+/// to `g`.
+pub fn plan(g: &mut Graph, columns: &[Vec<Id>]) -> Result<SolvePlan, Unsupported> {
+    let n = columns.len();
+    let pattern: Vec<Vec<bool>> =
+        (0..n).map(|i| (0..n).map(|j| !g.is_zero(columns[j][i])).collect()).collect();
+    let structure = block_structure(&pattern).ok_or(Unsupported::StructurallySingular)?;
+    let mut blocks = Vec::with_capacity(structure.len());
+    for (rows, cols) in structure {
+        let s = rows.len();
+        if s > MAX_SYMBOLIC_BLOCK {
+            return Err(Unsupported::TooLarge(s));
+        }
+        let entries: Vec<Vec<Id>> =
+            rows.iter().map(|&r| cols.iter().map(|&c| columns[c][r]).collect()).collect();
+        let (det, adj) = invert(g, &entries).ok_or(Unsupported::BlowUp(s))?;
+        let inv_det = g.powi(det, -1);
+        blocks.push(Block { rows, cols, entries, det, inv_det, adj });
+    }
+    Ok(SolvePlan { blocks })
+}
+
+/// Determinant and adjugate (`adj[j][i]` = cofactor of `(i, j)`) of a block of size 1 to 3.
+fn invert(g: &mut Graph, m: &[Vec<Id>]) -> Option<(Id, Vec<Vec<Id>>)> {
+    let s = m.len();
+    let one = g.constant(1.0);
+    match s {
+        1 => Some((m[0][0], vec![vec![one]])),
+        2 => {
+            let det = minor(g, m[0][0], m[1][1], m[0][1], m[1][0])?;
+            let det = poly_to_id(g, &det);
+            let neg = |g: &mut Graph, v: Id| g.neg(v);
+            let (b, c) = (neg(g, m[0][1]), neg(g, m[1][0]));
+            Some((det, vec![vec![m[1][1], b], vec![c, m[0][0]]]))
+        }
+        3 => {
+            // Cofactor (i, j): the signed 2 x 2 minor without row i and column j.
+            let mut cof = vec![vec![None; 3]; 3];
+            let mut cof_poly = vec![vec![Poly::default(); 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    let (r0, r1) = others(i);
+                    let (c0, c1) = others(j);
+                    let mut p = minor(g, m[r0][c0], m[r1][c1], m[r0][c1], m[r1][c0])?;
+                    if (i + j) % 2 == 1 {
+                        p.scale(-1.0);
+                    }
+                    cof[i][j] = Some(poly_to_id(g, &p));
+                    cof_poly[i][j] = p;
+                }
+            }
+            // det = sum_j m[0][j] C[0][j], multiplied out.
+            let mut det = Poly::default();
+            for (j, cp) in cof_poly[0].iter().enumerate() {
+                let e = Poly::of(g, m[0][j])?;
+                det.add(&Poly::mul(g, &e, cp)?);
+                if det.terms.len() > MAX_TERMS {
+                    return None;
+                }
+            }
+            let det = poly_to_id(g, &det);
+            let adj = (0..3).map(|j| (0..3).map(|i| cof[i][j].unwrap_or(one)).collect()).collect();
+            Some((det, adj))
+        }
+        _ => None,
+    }
+}
+
+/// The two indices of `0..3` other than `i`, in order.
+fn others(i: usize) -> (usize, usize) {
+    match i {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    }
+}
+
+/// `a d - b c`, multiplied out.
+fn minor(g: &mut Graph, a: Id, d: Id, b: Id, c: Id) -> Option<Poly> {
+    let (pa, pd, pb, pc) = (Poly::of(g, a)?, Poly::of(g, d)?, Poly::of(g, b)?, Poly::of(g, c)?);
+    let mut out = Poly::mul(g, &pa, &pd)?;
+    let mut bc = Poly::mul(g, &pb, &pc)?;
+    bc.scale(-1.0);
+    out.add(&bc);
+    (out.terms.len() <= MAX_TERMS).then_some(out)
+}
+
+/// A polynomial over monomials (graph nodes that are neither constants nor sums): constant
+/// plus coefficient per monomial.
+#[derive(Clone, Debug, Default)]
+struct Poly {
+    constant: f64,
+    terms: BTreeMap<Id, f64>,
+}
+
+impl Poly {
+    /// `id` with every product of sums (to a positive power) multiplied out.
+    fn of(g: &mut Graph, id: Id) -> Option<Poly> {
+        let node = g.node(id).clone();
+        match node {
+            Node::Const(c) => Some(Poly { constant: c.get(), terms: BTreeMap::new() }),
+            Node::Sum(k, ts) => {
+                let mut p = Poly { constant: k.get(), terms: BTreeMap::new() };
+                for (t, c) in ts {
+                    let mut q = Poly::of(g, t)?;
+                    q.scale(c.get());
+                    p.add(&q);
+                }
+                (p.terms.len() <= MAX_TERMS).then_some(p)
+            }
+            Node::Product(fs) => {
+                let mut p = Poly { constant: 1.0, terms: BTreeMap::new() };
+                let mut atoms = Vec::new();
+                for (b, e) in fs {
+                    if e > 0 && e <= 4 && matches!(g.node(b), Node::Sum(..)) {
+                        let q = Poly::of(g, b)?;
+                        for _ in 0..e {
+                            p = Poly::mul(g, &p, &q)?;
+                        }
+                    } else {
+                        atoms.push((b, e));
+                    }
+                }
+                if atoms.is_empty() {
+                    return Some(p);
+                }
+                let atom = g.product(atoms);
+                let q = Poly::monomial(g, atom, 1.0);
+                Poly::mul(g, &p, &q)
+            }
+            _ => Some(Poly::monomial(g, id, 1.0)),
+        }
+    }
+
+    /// `c * id`, decomposed if `id` is a constant or a scaled monomial.
+    fn monomial(g: &Graph, id: Id, c: f64) -> Poly {
+        let mut p = Poly::default();
+        p.add_term(g, id, c);
+        p
+    }
+
+    fn add_term(&mut self, g: &Graph, id: Id, c: f64) {
+        match g.node(id) {
+            Node::Const(v) => self.constant += c * v.get(),
+            Node::Sum(k, ts) => {
+                self.constant += c * k.get();
+                for &(t, ct) in ts {
+                    *self.terms.entry(t).or_insert(0.0) += c * ct.get();
+                }
+            }
+            _ => *self.terms.entry(id).or_insert(0.0) += c,
+        }
+    }
+
+    fn scale(&mut self, c: f64) {
+        self.constant *= c;
+        for v in self.terms.values_mut() {
+            *v *= c;
+        }
+    }
+
+    fn add(&mut self, q: &Poly) {
+        self.constant += q.constant;
+        for (&t, &c) in &q.terms {
+            *self.terms.entry(t).or_insert(0.0) += c;
+        }
+        self.terms.retain(|_, c| *c != 0.0);
+    }
+
+    fn mul(g: &mut Graph, p: &Poly, q: &Poly) -> Option<Poly> {
+        if (p.terms.len() + 1) * (q.terms.len() + 1) > 4 * MAX_TERMS {
+            return None;
+        }
+        let mut out = Poly { constant: p.constant * q.constant, terms: BTreeMap::new() };
+        for (&t, &c) in &p.terms {
+            if q.constant != 0.0 {
+                *out.terms.entry(t).or_insert(0.0) += c * q.constant;
+            }
+        }
+        for (&t, &c) in &q.terms {
+            if p.constant != 0.0 {
+                *out.terms.entry(t).or_insert(0.0) += c * p.constant;
+            }
+        }
+        for (&a, &ca) in &p.terms {
+            for (&b, &cb) in &q.terms {
+                let m = g.product([(a, 1), (b, 1)]);
+                out.add_term(g, m, ca * cb);
+            }
+        }
+        out.terms.retain(|_, c| *c != 0.0);
+        (out.terms.len() <= MAX_TERMS).then_some(out)
+    }
+}
+
+/// The polynomial as one canonical sum (which folds `sin^2 + cos^2` pairs).
+fn poly_to_id(g: &mut Graph, p: &Poly) -> Id {
+    let terms: Vec<(Id, f64)> = p.terms.iter().map(|(&t, &c)| (t, c)).collect();
+    g.sum(p.constant, terms)
+}
+
+/// The diagonal blocks `(rows, cols)` of a pattern in block-triangular solving order, as the
+/// runtime's `BlockPlan::new` computes them; `None` without a perfect matching.
+pub fn block_structure(pattern: &[Vec<bool>]) -> Option<Vec<(Vec<usize>, Vec<usize>)>> {
+    let n = pattern.len();
+    let row_of_col = perfect_matching(pattern)?;
+    let deps: Vec<Vec<bool>> =
+        (0..n).map(|c| (0..n).map(|d| d != c && pattern[row_of_col[c]][d]).collect()).collect();
+    Some(
+        tarjan(&deps)
+            .into_iter()
+            .map(|scc| {
+                let rows = scc.iter().map(|&c| row_of_col[c]).collect();
+                (rows, scc)
+            })
+            .collect(),
+    )
+}
+
+fn perfect_matching(pattern: &[Vec<bool>]) -> Option<Vec<usize>> {
+    fn augment(
+        c: usize,
+        pattern: &[Vec<bool>],
+        seen: &mut [bool],
+        col_of_row: &mut [Option<usize>],
+    ) -> bool {
+        for r in 0..pattern.len() {
+            if pattern[r][c] && !seen[r] {
+                seen[r] = true;
+                if col_of_row[r].is_none_or(|c2| augment(c2, pattern, seen, col_of_row)) {
+                    col_of_row[r] = Some(c);
+                    return true;
+                }
+            }
+        }
+        false
+    }
+    let n = pattern.len();
+    let mut col_of_row = vec![None; n];
+    for c in 0..n {
+        if !augment(c, pattern, &mut vec![false; n], &mut col_of_row) {
+            return None;
+        }
+    }
+    let mut row_of_col = vec![0; n];
+    for (r, c) in col_of_row.iter().enumerate() {
+        row_of_col[(*c)?] = r;
+    }
+    Some(row_of_col)
+}
+
+fn tarjan(deps: &[Vec<bool>]) -> Vec<Vec<usize>> {
+    struct State {
+        index: Vec<Option<usize>>,
+        low: Vec<usize>,
+        on_stack: Vec<bool>,
+        stack: Vec<usize>,
+        next: usize,
+        out: Vec<Vec<usize>>,
+    }
+    fn visit(v: usize, deps: &[Vec<bool>], st: &mut State) {
+        st.index[v] = Some(st.next);
+        st.low[v] = st.next;
+        st.next += 1;
+        st.stack.push(v);
+        st.on_stack[v] = true;
+        for w in 0..deps.len() {
+            if !deps[v][w] {
+                continue;
+            }
+            match st.index[w] {
+                None => {
+                    visit(w, deps, st);
+                    st.low[v] = st.low[v].min(st.low[w]);
+                }
+                Some(iw) if st.on_stack[w] => st.low[v] = st.low[v].min(iw),
+                Some(_) => {}
+            }
+        }
+        if Some(st.low[v]) == st.index[v] {
+            let mut scc = Vec::new();
+            while let Some(w) = st.stack.pop() {
+                st.on_stack[w] = false;
+                scc.push(w);
+                if w == v {
+                    break;
+                }
+            }
+            st.out.push(scc);
+        }
+    }
+    let n = deps.len();
+    let mut st = State {
+        index: vec![None; n],
+        low: vec![0; n],
+        on_stack: vec![false; n],
+        stack: Vec::new(),
+        next: 0,
+        out: Vec::new(),
+    };
+    for v in 0..n {
+        if st.index[v].is_none() {
+            visit(v, deps, &mut st);
+        }
+    }
+    st.out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expand_str;
+    use crate::print::{formula, Names};
+
+    #[test]
+    fn print_underwater() {
+        let attr = include_str!("../tests/data/underwater.txt");
+        let e = expand_str(attr, "struct V;").expect("expands");
+        let sys = e.system;
+        let mut g = sys.graph.clone();
+        let cols: Vec<Vec<Id>> = sys.columns.iter().map(|c| c.entries.clone()).collect();
+        let p = plan(&mut g, &cols).expect("plan");
+        let names = Names { state: &sys.state, params: &sys.params };
+        for b in &p.blocks {
+            println!("rows {:?} cols {:?} det {}", b.rows, b.cols, formula(&g, b.det, names));
+            for r in &b.adj {
+                let s: Vec<String> = r.iter().map(|&e| formula(&g, e, names)).collect();
+                println!("  adj {s:?}");
+            }
+        }
+        panic!();
+    }
+}
