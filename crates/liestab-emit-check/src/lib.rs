@@ -204,6 +204,10 @@ pub struct Report {
     pub joint_inexact: usize,
     /// Entries that `FRAME_PATTERN` declares structurally zero, checked to be exactly zero.
     pub pattern_zeros: usize,
+    /// Systems whose solve the macro specialised (`FUSED`).
+    pub solve_systems: usize,
+    /// Residual entries of `F a = b` checked for `solve_frame`, with `F` from num-dual.
+    pub solve_comparisons: usize,
     /// Largest `|emitted - oracle| / (1 + |oracle|)` seen.
     pub worst_error: f64,
     /// All disagreements.
@@ -251,8 +255,8 @@ impl fmt::Display for Report {
         writeln!(
             f,
             "{} systems, {} states, {} comparisons with num-dual (worst relative error {:e}), \
-             {} joint-vs-separate comparisons ({} not bit-identical), {} structural zeros; \
-             {} failures",
+             {} joint-vs-separate comparisons ({} not bit-identical), {} structural zeros, \
+             {} specialised solves ({} residuals); {} failures",
             self.systems,
             self.states,
             self.comparisons,
@@ -260,6 +264,8 @@ impl fmt::Display for Report {
             self.joint_comparisons,
             self.joint_inexact,
             self.pattern_zeros,
+            self.solve_systems,
+            self.solve_comparisons,
             self.failures
         )?;
         for m in &self.messages {
@@ -288,6 +294,7 @@ pub fn check_system<S, const N: usize, const M: usize>(
     if S::FRAME != S::COLUMNS {
         report.fail(|| format!("{name}: FRAME is {:?}, meant {:?}", S::FRAME, S::COLUMNS));
     }
+    report.solve_systems += usize::from(S::FUSED);
     let mut rng = SplitMix64::new(seed);
     for _ in 0..states {
         report.states += 1;
@@ -322,8 +329,48 @@ pub fn check_system<S, const N: usize, const M: usize>(
                 }
             }
         }
+        if S::FUSED {
+            check_solve(sys, name, &xv, &want_frame, &mut rng, report);
+        }
     }
     if report.failures > failures_before && report.messages.len() < MAX_MESSAGES {
         report.messages.push(format!("{name} is\n{}", S::SOURCE));
+    }
+}
+
+/// `solve_frame(x, b)` for a random `b`: the residual `F a - b` with the oracle's `F` must be
+/// at rounding level, and the pivot magnitudes ordered and positive.
+fn check_solve<S: ControlAffine<N, M>, const N: usize, const M: usize>(
+    sys: &S,
+    name: &str,
+    x: &SVector<f64, N>,
+    frame: &[[f64; N]; N],
+    rng: &mut SplitMix64,
+    report: &mut Report,
+) {
+    let b = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+    let Some((a, hi, lo)) = sys.solve_frame(x, &b) else {
+        report.fail(|| format!("{name}: FUSED but solve_frame gives None"));
+        return;
+    };
+    if !(hi >= lo && lo > 0.0 && hi.is_finite()) {
+        report.fail(|| format!("{name} at x = {x:?}: pivots {hi:e} / {lo:e}"));
+    }
+    // The scale of the products in `F a`, so that the residual is relative to it.
+    let scale: f64 =
+        (0..N).map(|r| (0..N).map(|j| (frame[j][r] * a[j]).abs()).sum::<f64>()).fold(1.0, f64::max);
+    let condition = hi / lo;
+    for r in 0..N {
+        report.solve_comparisons += 1;
+        let fa: f64 = (0..N).map(|j| frame[j][r] * a[j]).sum();
+        let residual = (fa - b[r]).abs() / scale;
+        if !(residual <= TOLERANCE) {
+            report.fail(|| {
+                format!(
+                    "{name} at x = {x:?}: solve_frame residual {residual:e} in row {r} \
+                     (condition estimate {condition:e})"
+                )
+            });
+        }
     }
 }

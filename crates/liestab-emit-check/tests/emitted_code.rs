@@ -22,6 +22,10 @@ fn emitted_code_agrees_with_num_dual_on_generated_systems() {
     assert_eq!(report.comparisons, generated::GENERATED_COMPARISONS);
     assert!(report.comparisons >= MIN_GENERATED_COMPARISONS, "{report}");
     assert_eq!(report.joint_comparisons * 2, report.comparisons);
+    // The specialised solve covers a good part of the random frames (the others have a
+    // diagonal block larger than 3 x 3, and keep the runtime's general LU).
+    assert!(report.solve_systems >= 40, "{report}");
+    assert!(report.solve_comparisons >= 2_000, "{report}");
 }
 
 #[test]
@@ -33,6 +37,10 @@ fn emitted_code_agrees_with_num_dual_on_the_data_files() {
     assert_eq!(report.systems, 4);
     assert_eq!(report.comparisons, generated::DATA_FILES_COMPARISONS);
     assert!(report.comparisons >= 2_000, "{report}");
+    // The car, the underwater vehicle and the syntax variants; the stress system's frame has
+    // a dense 8 x 8 block.
+    assert_eq!(report.solve_systems, 3, "{report}");
+    assert!(report.solve_comparisons >= 3 * 16 * 3, "{report}");
 }
 
 #[test]

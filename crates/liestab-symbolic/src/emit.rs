@@ -5,9 +5,9 @@ use quote::{format_ident, quote};
 
 use crate::cse::{schedule, OpCounts, Schedule, Step};
 use crate::emit_solve::{fields_times_inputs, solve_code, solve_outputs};
-use crate::solve::{plan, SolvePlan, Unsupported};
 use crate::expr::{Graph, Id, Node};
 use crate::print::{formula, Names};
+use crate::solve::{plan, SolvePlan, Unsupported};
 use crate::system::{ColumnKind, System};
 
 /// Operation counts of the three emitted evaluation functions.

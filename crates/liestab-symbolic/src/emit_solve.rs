@@ -198,17 +198,19 @@ pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]
 /// `f(x) u` as the entries of an `SVector` (terms with a zero field entry dropped); the inputs
 /// are `__u[i]`.
 pub(crate) fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize) -> TokenStream {
-    let rows: Vec<TokenStream> = (0..n).map(|k| {
-        let terms: Vec<TokenStream> = fields
-            .iter()
-            .enumerate()
-            .filter_map(|(i, f)| {
-                let il = lit(i);
-                times(em, f[k], quote!(__u[#il]))
-            })
-            .collect();
-        sum(terms)
-    }).collect();
+    let rows: Vec<TokenStream> = (0..n)
+        .map(|k| {
+            let terms: Vec<TokenStream> = fields
+                .iter()
+                .enumerate()
+                .filter_map(|(i, f)| {
+                    let il = lit(i);
+                    times(em, f[k], quote!(__u[#il]))
+                })
+                .collect();
+            sum(terms)
+        })
+        .collect();
     let n = lit(n);
     quote!(::liestab::nalgebra::SVector::<T, #n>::from([#(#rows),*]))
 }

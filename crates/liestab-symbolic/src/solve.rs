@@ -371,25 +371,135 @@ fn tarjan(deps: &[Vec<bool>]) -> Vec<Vec<usize>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::eval::eval;
     use crate::expand_str;
-    use crate::print::{formula, Names};
+    use crate::sample::Sampler;
+    use crate::System;
 
-    #[test]
-    fn print_underwater() {
-        let attr = include_str!("../tests/data/underwater.txt");
-        let e = expand_str(attr, "struct V;").expect("expands");
-        let sys = e.system;
+    fn system(attr: &str) -> System {
+        expand_str(attr, "struct S;").map(|e| e.system).expect("expands")
+    }
+
+    fn planned(sys: &System) -> (Graph, Result<SolvePlan, Unsupported>) {
         let mut g = sys.graph.clone();
         let cols: Vec<Vec<Id>> = sys.columns.iter().map(|c| c.entries.clone()).collect();
-        let p = plan(&mut g, &cols).expect("plan");
-        let names = Names { state: &sys.state, params: &sys.params };
-        for b in &p.blocks {
-            println!("rows {:?} cols {:?} det {}", b.rows, b.cols, formula(&g, b.det, names));
-            for r in &b.adj {
-                let s: Vec<String> = r.iter().map(|&e| formula(&g, e, names)).collect();
-                println!("  adj {s:?}");
+        let p = plan(&mut g, &cols);
+        (g, p)
+    }
+
+    /// Every block's `inv_det * adj` times the block is the identity, and `det` is the
+    /// determinant (Leibniz), at random states: catches a flipped sign or a swapped cofactor.
+    fn check_inverses(sys: &System, g: &Graph, p: &SolvePlan) {
+        let mut rng = Sampler::default();
+        for _ in 0..20 {
+            let x = rng.state(sys.state.len(), 1.0);
+            let params = rng.params(sys.params.len());
+            let val = |id: Id| eval(g, &[id], &x, &params)[0];
+            for b in &p.blocks {
+                let s = b.rows.len();
+                let m: Vec<Vec<f64>> =
+                    b.entries.iter().map(|r| r.iter().map(|&e| val(e)).collect()).collect();
+                let det = match s {
+                    1 => m[0][0],
+                    2 => m[0][0] * m[1][1] - m[0][1] * m[1][0],
+                    _ => {
+                        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+                    }
+                };
+                assert!((val(b.det) - det).abs() < 1e-12 * (1.0 + det.abs()));
+                assert!((val(b.inv_det) * det - 1.0).abs() < 1e-12);
+                for j in 0..s {
+                    for k in 0..s {
+                        let v: f64 = (0..s).map(|i| val(b.adj[j][i]) * m[i][k]).sum::<f64>()
+                            * val(b.inv_det);
+                        let want = if j == k { 1.0 } else { 0.0 };
+                        assert!((v - want).abs() < 1e-12, "block {:?}: ({j}, {k}) = {v}", b.rows);
+                    }
+                }
             }
         }
-        panic!();
+    }
+
+    #[test]
+    fn underwater_blocks_have_the_closed_form_inverses() {
+        let sys = system(include_str!("../tests/data/underwater.txt"));
+        let (g, p) = planned(&sys);
+        let p = p.expect("specialised");
+        let sizes: Vec<usize> = p.blocks.iter().map(|b| b.rows.len()).collect();
+        assert_eq!(sizes, [3, 2, 1]);
+        // The rotation block (rows x1..x3; columns [f1, f4], [f1, f3], f1 in the runtime's
+        // order) has the constant determinant -1, and each cofactor is one entry of the
+        // rotation with its sign: the inverse is (minus) the transpose, with no arithmetic.
+        let rot = &p.blocks[0];
+        assert_eq!(rot.rows, [0, 1, 2]);
+        assert_eq!(rot.cols, [5, 4, 0]);
+        assert_eq!(g.as_const(rot.det), Some(-1.0));
+        for j in 0..3 {
+            for i in 0..3 {
+                let minus_entry = g.clone().neg(rot.entries[i][j]);
+                assert_eq!(rot.adj[j][i], minus_entry, "cofactor ({i}, {j})");
+            }
+        }
+        // The Euler-rate block (rows x5, x6; columns f4, f3): det = -1 / cos x5, so that
+        // 1 / det = -cos x5 needs no division.
+        let euler = &p.blocks[1];
+        assert_eq!(euler.rows, [4, 5]);
+        let mut g2 = g.clone();
+        let x5 = g2.var(4);
+        let c5 = g2.func(crate::Func::Cos, x5);
+        assert_eq!(euler.inv_det, g2.neg(c5));
+        // Row x4 with f2 = e4 last, det 1.
+        assert_eq!(p.blocks[2].rows, [3]);
+        assert_eq!(p.blocks[2].cols, [1]);
+        assert_eq!(g.as_const(p.blocks[2].det), Some(1.0));
+        check_inverses(&sys, &g, &p);
+    }
+
+    #[test]
+    fn car_frame_is_triangular_with_unit_determinants() {
+        let sys = system(include_str!("../tests/data/car.txt"));
+        let (g, p) = planned(&sys);
+        let p = p.expect("specialised");
+        // det F = -1 (the notes); the blocks' determinants multiply to it up to the sign of
+        // the permutation, and every one is a constant.
+        let product: f64 = p.blocks.iter().map(|b| g.as_const(b.det).expect("constant")).product();
+        assert_eq!(product.abs(), 1.0);
+        check_inverses(&sys, &g, &p);
+    }
+
+    #[test]
+    fn dense_blocks_and_blow_ups_are_left_to_the_runtime() {
+        let stress = system(include_str!("../tests/data/stress.txt"));
+        assert!(matches!(planned(&stress).1, Err(Unsupported::TooLarge(s)) if s > 3));
+        // A 3 x 3 block of sums of many products: the cofactors multiply out past the limit.
+        let terms = |v: &str| {
+            (1..12)
+                .map(|k| format!("sin({k} * {v}) * cos(x2 + {k})"))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        };
+        let attr = format!(
+            "state = [x1, x2, x3], fields = {{ a: [1 + {}, {}, {}], b: [{}, 1 + {}, {}], c: [{}, {}, 1 + {}] }}, frame = [a, b, c]",
+            terms("x1"), terms("x2"), terms("x3"), terms("x3"), terms("x1"), terms("x2"),
+            terms("x2"), terms("x3"), terms("x1")
+        );
+        let sys = system(&attr);
+        assert_eq!(planned(&sys).1.err(), Some(Unsupported::BlowUp(3)));
+    }
+
+    #[test]
+    fn block_structure_orders_blocks_for_substitution() {
+        // Lower triangular: x0 first, then x1 (needs x0), then x2 (needs both).
+        let t = true;
+        let f = false;
+        let pattern = vec![vec![t, f, f], vec![t, t, f], vec![t, t, t]];
+        let blocks = block_structure(&pattern).expect("matching");
+        let cols: Vec<Vec<usize>> = blocks.iter().map(|b| b.1.clone()).collect();
+        assert_eq!(cols, [vec![0], vec![1], vec![2]]);
+        // No perfect matching: a zero column.
+        let singular = vec![vec![t, f], vec![t, f]];
+        assert!(block_structure(&singular).is_none());
     }
 }

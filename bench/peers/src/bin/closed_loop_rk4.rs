@@ -79,7 +79,9 @@ fn main() {
             .expect("runs")
     });
 
-    let last = |tr: &liestab::Trajectory<6, 4>| tr.states.last().map(|x| x.iter().copied().collect::<Vec<f64>>());
+    let last = |tr: &liestab::Trajectory<6, 4>| {
+        tr.states.last().map(|x| x.iter().copied().collect::<Vec<f64>>())
+    };
     let auv_final = last(&auv_run).unwrap_or_default();
     let car_final: Vec<f64> =
         car_run.states.last().map(|x| x.iter().copied().collect()).unwrap_or_default();
