@@ -193,5 +193,43 @@ fn closed_loop_benches(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, frame_benches, control_benches, closed_loop_benches);
+/// One closed-loop right-hand side of Fig. 1a piece by piece: the general path (fields and
+/// frame, the block LU, the oscillators, `drift + f(x) u`) against the emitted solve
+/// (`solve_frame`: frame and solve in one straight-line function).
+fn rhs_profile_benches(c: &mut Criterion) {
+    let auv = scenarios::underwater_controller(10.0, 0.1).expect("valid");
+    let xs = states::<6>(1024, 1.2);
+    let frames: Vec<_> = xs.iter().map(|x| UnderwaterVehicle.fields_and_frame(x)).collect();
+    let coefs: Vec<_> = xs
+        .iter()
+        .zip(&frames)
+        .map(|(x, (_, f))| auv.coefficients_with_frame(0.0, x, f).expect("regular"))
+        .collect();
+    let mut g = c.benchmark_group("rhs_profile_underwater");
+    macro_rules! bench {
+        ($name:expr, $f:expr) => {
+            g.bench_function($name, |b| {
+                let mut k = 0usize;
+                b.iter(|| {
+                    k = (k + 1) & 1023;
+                    black_box($f(k))
+                })
+            });
+        };
+    }
+    bench!("general/fields_and_frame", |k: usize| UnderwaterVehicle.fields_and_frame(&xs[k]));
+    bench!("general/solve", |k: usize| auv.coefficients_with_frame(0.0, &xs[k], &frames[k].1));
+    bench!("general/oscillators", |k: usize| auv.inputs_from_coefficients(k as f64 * 1e-3, &coefs[k]));
+    bench!("general/rhs", |k: usize| {
+        let x = &xs[k];
+        let t = k as f64 * 1e-3;
+        let (fields, frame) = UnderwaterVehicle.fields_and_frame(x);
+        auv.coefficients_with_frame(t, x, &frame)
+            .map(|a| scenarios::underwater_drift_1a(t, x) + fields * auv.inputs_from_coefficients(t, &a))
+    });
+    bench!("emitted/solve_frame", |k: usize| UnderwaterVehicle.solve_frame(&xs[k], &(-xs[k])));
+    g.finish();
+}
+
+criterion_group!(benches, frame_benches, control_benches, closed_loop_benches, rhs_profile_benches);
 criterion_main!(benches);
