@@ -61,6 +61,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+//! # Without `std`
+//!
+//! With `default-features = false` the crate is `no_std` and allocation-free: the macro,
+//! [`ControlAffine`], the frequency rules, [`Controller`] and [`Sample`], in `f32` or `f64`
+//! (the math functions come from `libm`). Simulation, trajectories and sweeps need the
+//! default `std` feature. `examples/embedded` runs a closed loop on a Cortex-M4 in QEMU.
+
+#![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).

@@ -134,7 +134,8 @@ fn leaving_bounds_and_blowing_up_keep_the_last_accepted_state() {
 
 #[test]
 fn extreme_settings_are_typed_errors() {
-    let e = Controller::builder(Hovercraft).pair_frequencies([u32::MAX]).build().unwrap_err();
+    let e =
+        Controller::builder(Hovercraft).pair_frequencies([u32::MAX]).build::<f64>().unwrap_err();
     assert_eq!(
         e.to_string(),
         format!(
@@ -145,7 +146,7 @@ fn extreme_settings_are_typed_errors() {
     let e = Controller::builder(Hovercraft)
         .pair_frequencies([u32::MAX])
         .unchecked_frequencies()
-        .build()
+        .build::<f64>()
         .unwrap_err();
     assert!(e.to_string().contains("exceeds the largest accepted value"), "{e}");
     let c = Controller::builder(Hovercraft).build().unwrap();
@@ -226,7 +227,7 @@ fn review_findings_stay_fixed() {
     let e = c.simulate(V3::zeros(), 1e11).record_every(1e9).run().unwrap_err();
     assert!(e.to_string().contains("more than 1e11 steps"), "{e}");
     // max_condition must exceed 1; an infinite one still refuses a zero pivot at the target.
-    let e = Controller::builder(Hovercraft).max_condition(0.5).build().unwrap_err();
+    let e = Controller::builder(Hovercraft).max_condition(0.5).build::<f64>().unwrap_err();
     assert_eq!(e.to_string(), "invalid setting max_condition = 0.5: it must be greater than 1");
 }
 

@@ -70,3 +70,38 @@ fn the_step_loop_does_not_allocate() {
         }
     }
 }
+
+/// The control law as firmware uses it: building (also when it fails, with the nearest valid
+/// choice in the message's data), sampling and the inputs, in `f32` and `f64`.
+#[test]
+fn building_and_the_control_law_do_not_allocate() {
+    use liestab::models::UnderwaterVehicle;
+    use liestab::{BuildError, ControlError, FrequencyError};
+
+    let before = allocations();
+    let c32 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build::<f32>().unwrap();
+    let c64 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build::<f64>().unwrap();
+    let x32 = SVector::<f32, 6>::from([1.0, -0.5, 0.3, 0.2, -0.1, 0.4]);
+    let s = c32.sample(0.0, &x32).unwrap();
+    let u32 = s.inputs(0.03);
+    let u64 = c64.inputs(0.03, &x32.cast::<f64>()).unwrap();
+    let bad = Controller::builder(FrontWheelCar).pair_frequencies([7]).triple_frequencies([(3, 1)]);
+    let e = bad.build::<f32>().unwrap_err();
+    let singular = c32.inputs(0.0, &SVector::from([0.0, 0.0, 0.0, 0.0, 1.5707964, 0.0]));
+    assert_eq!(allocations(), before, "the control law allocated");
+
+    assert!((u32.cast::<f64>() - u64).norm() < 1e-4 * u64.norm(), "{u32} vs {u64}");
+    assert!(matches!(
+        e,
+        BuildError::Frequency(FrequencyError::NotPositive { name: "kappa4", value: -2, .. })
+    ));
+    assert!(
+        e.to_string().ends_with(
+            "nearest valid choice: kappa1 = 3, kappa2 = 5 for column [[drive, steer], drive]"
+        ),
+        "{e}"
+    );
+    assert!(matches!(singular, Err(ControlError::SingularFrame { .. })), "{singular:?}");
+    // Small enough to return by value (clippy's `result_large_err` limit is 128 bytes).
+    assert!(std::mem::size_of::<BuildError>() <= 128, "{}", std::mem::size_of::<BuildError>());
+}

@@ -120,7 +120,7 @@ pub fn car_paper_rejection() -> String {
     match Controller::builder(FrontWheelCar)
         .pair_frequencies([7])
         .triple_frequencies([(3, 1)])
-        .build()
+        .build::<f64>()
     {
         Err(e) => e.to_string(),
         Ok(_) => "accepted".into(),

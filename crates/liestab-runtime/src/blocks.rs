@@ -9,6 +9,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::Real;
+
 /// The block structure of a frame, computed once when the controller is built.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BlockPlan<const N: usize> {
@@ -24,45 +26,34 @@ impl<const N: usize> BlockPlan<N> {
     /// structurally singular pattern gets one dense block, which the solve then reports.
     pub(crate) fn new(pattern: &[[bool; N]; N]) -> Self {
         let dense = BlockPlan {
-            rows: std::array::from_fn(|i| i),
-            cols: std::array::from_fn(|i| i),
-            ends: std::array::from_fn(|_| N),
+            rows: core::array::from_fn(|i| i),
+            cols: core::array::from_fn(|i| i),
+            ends: core::array::from_fn(|_| N),
             blocks: usize::from(N > 0),
         };
         let Some(row_of_col) = perfect_matching(pattern) else { return dense };
         // Unknown `c` depends on unknown `d` if the row matched to `c` involves `d`.
         let deps: [[bool; N]; N] =
-            std::array::from_fn(|c| std::array::from_fn(|d| d != c && pattern[row_of_col[c]][d]));
-        let sccs = tarjan(&deps);
-        let mut plan = BlockPlan { rows: [0; N], cols: [0; N], ends: [0; N], blocks: 0 };
-        let mut pos = 0;
-        for scc in &sccs {
-            for &c in scc {
-                plan.cols[pos] = c;
-                plan.rows[pos] = row_of_col[c];
-                pos += 1;
-            }
-            plan.ends[plan.blocks] = pos;
-            plan.blocks += 1;
-        }
-        plan
+            core::array::from_fn(|c| core::array::from_fn(|d| d != c && pattern[row_of_col[c]][d]));
+        let (cols, ends, blocks) = tarjan(&deps);
+        BlockPlan { rows: core::array::from_fn(|p| row_of_col[cols[p]]), cols, ends, blocks }
     }
 
     /// Solves `F a = b`; `None` if a block is singular or the solution is not finite. Also
     /// returns the ratio of the largest
     /// to the smallest pivot over all blocks, the condition estimate.
     #[inline]
-    pub(crate) fn solve(
+    pub(crate) fn solve<T: Real>(
         &self,
-        f: &SMatrix<f64, N, N>,
-        b: &SVector<f64, N>,
-    ) -> Option<(SVector<f64, N>, f64)> {
-        let mut a = SVector::<f64, N>::zeros();
-        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        f: &SMatrix<T, N, N>,
+        b: &SVector<T, N>,
+    ) -> Option<(SVector<T, N>, T)> {
+        let mut a = SVector::<T, N>::zeros();
+        let (mut lo, mut hi) = (T::max_value()?, T::zero());
         let mut start = 0;
         // Reused by every block: only the top-left `s x s` is read, after it is written.
-        let mut m = [[0.0f64; N]; N];
-        let mut y = [0.0f64; N];
+        let mut m = [[T::zero(); N]; N];
+        let mut y = [T::zero(); N];
         for &end in &self.ends[..self.blocks] {
             let s = end - start;
             for i in 0..s {
@@ -92,7 +83,7 @@ impl<const N: usize> BlockPlan<N> {
             }
             start = end;
         }
-        let condition = if N == 0 { 1.0 } else { hi / lo };
+        let condition = if N == 0 { T::one() } else { hi / lo };
         Some((a, condition))
     }
 
@@ -116,13 +107,13 @@ impl<const N: usize> BlockPlan<N> {
 /// rather than moved: moving rows that were just written element by element stalls on store
 /// forwarding and cost more than the arithmetic.
 #[inline]
-fn lu_solve<const N: usize>(
-    m: &mut [[f64; N]; N],
-    y: &mut [f64; N],
+fn lu_solve<T: Real, const N: usize>(
+    m: &mut [[T; N]; N],
+    y: &mut [T; N],
     s: usize,
-) -> Option<(f64, f64)> {
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    let mut order: [usize; N] = std::array::from_fn(|i| i);
+) -> Option<(T, T)> {
+    let (mut lo, mut hi) = (T::max_value()?, T::zero());
+    let mut order: [usize; N] = core::array::from_fn(|i| i);
     for k in 0..s {
         let mut p = k;
         for i in k + 1..s {
@@ -133,7 +124,7 @@ fn lu_solve<const N: usize>(
         order.swap(p, k);
         let pk = order[k];
         let pivot = m[pk][k];
-        if !(pivot != 0.0 && pivot.is_finite()) {
+        if !(pivot != T::zero() && pivot.is_finite()) {
             return None;
         }
         // The pivot is finite and non-zero here, so plain comparisons suffice.
@@ -144,7 +135,7 @@ fn lu_solve<const N: usize>(
         if magnitude > hi {
             hi = magnitude;
         }
-        let inv = 1.0 / pivot;
+        let inv = T::one() / pivot;
         let yk = y[pk];
         for &r in &order[k + 1..s] {
             let l = m[r][k] * inv;
@@ -158,7 +149,7 @@ fn lu_solve<const N: usize>(
         }
         m[pk][k] = inv;
     }
-    let mut out = [0.0f64; N];
+    let mut out = [T::zero(); N];
     for i in (0..s).rev() {
         let r = order[i];
         let mut acc = y[r];
@@ -205,21 +196,28 @@ fn perfect_matching<const N: usize>(pattern: &[[bool; N]; N]) -> Option<[usize; 
 }
 
 /// Strongly connected components of `deps` (`deps[c][d]`: `c` needs `d`), each component after
-/// every component it needs (Tarjan's algorithm emits them in that order).
-fn tarjan<const N: usize>(deps: &[[bool; N]; N]) -> Vec<Vec<usize>> {
+/// every component it needs (Tarjan's algorithm emits them in that order): the vertices in that
+/// order, the end of each component in it, and the number of components.
+fn tarjan<const N: usize>(deps: &[[bool; N]; N]) -> ([usize; N], [usize; N], usize) {
     struct State<const N: usize> {
         index: [Option<usize>; N],
         low: [usize; N],
         on_stack: [bool; N],
-        stack: Vec<usize>,
+        stack: [usize; N],
+        depth: usize,
         next: usize,
-        out: Vec<Vec<usize>>,
+        order: [usize; N],
+        placed: usize,
+        ends: [usize; N],
+        components: usize,
     }
     fn visit<const N: usize>(v: usize, deps: &[[bool; N]; N], st: &mut State<N>) {
         st.index[v] = Some(st.next);
         st.low[v] = st.next;
         st.next += 1;
-        st.stack.push(v);
+        // Each vertex is pushed once, so the stack never holds more than N.
+        st.stack[st.depth] = v;
+        st.depth += 1;
         st.on_stack[v] = true;
         for w in 0..N {
             if !deps[v][w] {
@@ -235,31 +233,38 @@ fn tarjan<const N: usize>(deps: &[[bool; N]; N]) -> Vec<Vec<usize>> {
             }
         }
         if Some(st.low[v]) == st.index[v] {
-            let mut scc = Vec::new();
-            while let Some(w) = st.stack.pop() {
+            while st.depth > 0 {
+                st.depth -= 1;
+                let w = st.stack[st.depth];
                 st.on_stack[w] = false;
-                scc.push(w);
+                st.order[st.placed] = w;
+                st.placed += 1;
                 if w == v {
                     break;
                 }
             }
-            st.out.push(scc);
+            st.ends[st.components] = st.placed;
+            st.components += 1;
         }
     }
     let mut st = State {
         index: [None; N],
         low: [0; N],
         on_stack: [false; N],
-        stack: Vec::new(),
+        stack: [0; N],
+        depth: 0,
         next: 0,
-        out: Vec::new(),
+        order: [0; N],
+        placed: 0,
+        ends: [N; N],
+        components: 0,
     };
     for v in 0..N {
         if st.index[v].is_none() {
             visit(v, deps, &mut st);
         }
     }
-    st.out
+    (st.order, st.ends, st.components)
 }
 
 #[cfg(test)]
@@ -279,8 +284,8 @@ mod tests {
         let mut blocky = 0;
         for _ in 0..2000 {
             let density = 0.15 + 0.6 * xorshift(&mut s);
-            let pattern: [[bool; 6]; 6] = std::array::from_fn(|i| {
-                std::array::from_fn(|j| i == j || xorshift(&mut s) < density)
+            let pattern: [[bool; 6]; 6] = core::array::from_fn(|i| {
+                core::array::from_fn(|j| i == j || xorshift(&mut s) < density)
             });
             // Scramble rows and columns so that the structure is not already triangular.
             let f = SMatrix::<f64, 6, 6>::from_fn(|i, j| {
@@ -292,7 +297,7 @@ mod tests {
                 }
             });
             let pat: [[bool; 6]; 6] =
-                std::array::from_fn(|i| std::array::from_fn(|j| f[(i, j)] != 0.0));
+                core::array::from_fn(|i| core::array::from_fn(|j| f[(i, j)] != 0.0));
             let plan = BlockPlan::new(&pat);
             blocky += usize::from(plan.blocks > 1);
             let b = SVector::<f64, 6>::from_fn(|_, _| xorshift(&mut s) - 0.5);

@@ -2,7 +2,8 @@
 //! `Gamma = gamma I` (the paper's) or a gain per column, and the oscillating inputs of
 //! equations (3) to (5), with the corrections listed in the notes.
 
-use std::f64::consts::PI;
+use core::cmp::Ordering::{Equal, Less};
+use core::f64::consts::PI;
 
 use nalgebra::{SMatrix, SVector};
 
@@ -12,7 +13,8 @@ use crate::frequency::{
     check_ranges, complete, complete_unchecked, named_frequencies, ColumnFrequency, FrequencyError,
     ResonanceRule,
 };
-use crate::system::{ControlAffine, FrameColumn};
+use crate::system::{ControlAffine, FrameColumn, MAX_STATES};
+use crate::Real;
 
 /// How the state enters the feedback.
 ///
@@ -33,28 +35,50 @@ pub enum Feedback {
 }
 
 /// Default bound on the condition estimate of `F(x)` (the ratio of the largest to the smallest
-/// LU pivot) beyond which the frame counts as singular: `1e10`.
+/// LU pivot) beyond which the frame counts as singular, for `f64`: `1e10`. A controller in a
+/// less precise type `T` uses `min(1e10, 1e-3 / T::epsilon())` (about `8.4e3` for `f32`), so
+/// that the solve keeps about three digits.
 pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
+
+/// The default `max_condition` for a controller computing in `T`.
+fn default_max_condition<T: Real>() -> f64 {
+    DEFAULT_MAX_CONDITION.min(1e-3 / to_f64(T::default_epsilon()))
+}
+
+/// `v` as an `f64` (exact for `f32`), for errors and checks.
+#[inline]
+pub(crate) fn to_f64<T: Real>(v: T) -> f64 {
+    v.to_subset().unwrap_or(f64::NAN)
+}
+
+/// A state as `f64`, for errors.
+fn state_f64<T: Real, const N: usize>(x: &SVector<T, N>) -> SVector<f64, N> {
+    x.map(to_f64)
+}
 
 /// `gamma_j * eps` above which a bracket column's gain overshoots: a bracket column acts only
 /// through the average over one period, like a sampled loop (see [`ControllerBuilder::column_gains`]).
 pub const BRACKET_GAIN_LIMIT: f64 = 2.0;
 
 /// The controller for one system: gains, target, frequencies and the frame's description.
+///
+/// `T` is the float type the control law computes in (`f64` by default; `f32` on a
+/// microcontroller). The parameters are given and checked in `f64` by [`ControllerBuilder`]
+/// and converted once; [`ControllerBuilder::build`] infers `T` from how the controller is used.
 #[derive(Clone, Debug)]
-pub struct Controller<S, const N: usize, const M: usize> {
+pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     system: S,
     /// The gain per column (all equal to `gamma` unless set with `column_gains`).
-    gains: [f64; N],
-    eps: f64,
-    target: SVector<f64, N>,
+    gains: [T; N],
+    eps: T,
+    target: SVector<T, N>,
     frequencies: [ColumnFrequency; N],
     /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
     /// `2 pi kappa / eps`).
     kappa: [[u32; 2]; N],
     /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
-    amplitude: [f64; N],
-    max_condition: f64,
+    amplitude: [T; N],
+    max_condition: T,
     /// How `F(x) a = b` splits into blocks.
     plan: BlockPlan<N>,
 }
@@ -67,11 +91,11 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     gains: Option<[f64; N]>,
     eps: f64,
     target: SVector<f64, N>,
-    pairs: Option<Vec<u32>>,
-    triples: Option<Vec<(u32, u32)>>,
+    pairs: Option<Given<u32>>,
+    triples: Option<Given<(u32, u32)>>,
     order: ResonanceRule,
     unchecked: bool,
-    max_condition: f64,
+    max_condition: Option<f64>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
@@ -118,13 +142,13 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
 
     /// `kappa` for each first-order bracket column, in frame order.
     pub fn pair_frequencies(mut self, kappas: impl IntoIterator<Item = u32>) -> Self {
-        self.pairs = Some(kappas.into_iter().collect());
+        self.pairs = Some(Given::new(kappas));
         self
     }
 
     /// `(kappa1, kappa2)` for each second-order bracket column, in frame order.
     pub fn triple_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
-        self.triples = Some(kappas.into_iter().collect());
+        self.triples = Some(Given::new(kappas));
         self
     }
 
@@ -142,20 +166,25 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     /// The condition estimate of `F(x)` above which the frame counts as singular (by default
-    /// [`DEFAULT_MAX_CONDITION`] = `1e10`); checked at the target by `build()` and at every
-    /// evaluation of the control law.
+    /// [`DEFAULT_MAX_CONDITION`] = `1e10` in `f64`, less in `f32`); checked at the target by
+    /// `build()` and at every evaluation of the control law.
     pub fn max_condition(mut self, bound: f64) -> Self {
-        self.max_condition = bound;
+        self.max_condition = Some(bound);
         self
     }
 
-    /// Validates the parameters and builds the controller.
+    /// Validates the parameters and builds the controller, computing in `T` (`f64` or `f32`,
+    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`).
     ///
     /// # Errors
     /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
     /// frequencies that break the rules (the message names the nearest valid choice), and for
-    /// a frame that is singular at the target (condition estimate above `max_condition`).
-    pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
+    /// a frame that is singular at the target in `T` (condition estimate above
+    /// `max_condition`).
+    pub fn build<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
+        if N > MAX_STATES {
+            return Err(BuildError::TooManyStates { states: N, max: MAX_STATES });
+        }
         if !(self.gamma > 0.0 && self.gamma.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
         }
@@ -166,10 +195,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         if !(self.eps > 0.0 && self.eps.is_finite()) {
             return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
         }
-        if self.max_condition.is_nan() || self.max_condition <= 1.0 {
+        let max_condition = self.max_condition.unwrap_or_else(default_max_condition::<T>);
+        if max_condition.is_nan() || max_condition <= 1.0 {
             return Err(BuildError::InvalidSetting {
                 name: "max_condition",
-                value: self.max_condition,
+                value: max_condition,
                 reason: "it must be greater than 1",
             });
         }
@@ -205,34 +235,30 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             }
         }
         let plan = BlockPlan::new(&S::FRAME_PATTERN);
-        // a(x) must be defined where it acts: at the target itself.
-        let at_target = self.system.frame(&self.target);
-        let solved = plan.solve(&at_target, &SVector::repeat(1.0));
-        let condition = solved.map_or(f64::INFINITY, |(_, condition)| condition);
+        // a(x) must be defined where it acts: at the target itself, in the working type.
+        let target: SVector<T, N> = self.target.map(nalgebra::convert);
+        let at_target = self.system.frame(&target);
+        let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
+        let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
         // A zero pivot is singular whatever the bound (even an infinite one).
-        if solved.is_none() || condition.is_nan() || condition > self.max_condition {
-            let hint = match S::ORIGIN_SUGGESTION {
-                Some(line) if self.target.iter().all(|v| *v == 0.0) => {
-                    format!("; `frame = auto` would choose `{line}`")
-                }
-                _ => String::new(),
-            };
+        if solved.is_none() || condition.is_nan() || condition > max_condition {
+            let at_origin = self.target.iter().all(|v| *v == 0.0);
             return Err(BuildError::SingularAtTarget {
-                target: self.target.iter().copied().collect(),
+                at_origin,
                 condition: if condition.is_nan() { f64::INFINITY } else { condition },
-                max_condition: self.max_condition,
-                hint,
+                max_condition,
+                suggestion: S::ORIGIN_SUGGESTION.filter(|_| at_origin),
             });
         }
         Ok(Controller {
             system: self.system,
-            gains,
-            eps: self.eps,
-            target: self.target,
+            gains: gains.map(nalgebra::convert),
+            eps: nalgebra::convert(self.eps),
+            target,
             frequencies,
             kappa,
-            amplitude,
-            max_condition: self.max_condition,
+            amplitude: amplitude.map(nalgebra::convert),
+            max_condition: nalgebra::convert(max_condition),
             plan,
         })
     }
@@ -248,15 +274,18 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         wrong(
             "first-order brackets",
             count(|c| matches!(c, FrameColumn::Bracket(..))),
-            self.pairs.as_ref().map(Vec::len),
+            self.pairs.as_ref().map(|p| p.given),
         )?;
         wrong(
             "second-order brackets",
             count(|c| matches!(c, FrameColumn::Bracket2(..))),
-            self.triples.as_ref().map(Vec::len),
+            self.triples.as_ref().map(|p| p.given),
         )?;
         let mut given = [None; N];
-        let (mut pairs, mut triples) = (self.pairs.iter().flatten(), self.triples.iter().flatten());
+        let (mut pairs, mut triples) = (
+            self.pairs.iter().flat_map(|p| p.values.iter()),
+            self.triples.iter().flat_map(|p| p.values.iter()),
+        );
         for (j, column) in frame.iter().enumerate() {
             given[j] = match column {
                 FrameColumn::Bracket(..) => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
@@ -266,16 +295,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 FrameColumn::Field(_) => None,
             };
         }
-        let names = &S::COLUMN_NAMES;
-        let mut out = [ColumnFrequency::None; N];
+        let names = const { &S::COLUMN_NAMES };
         if !self.unchecked {
-            out.copy_from_slice(&complete(frame, &given, names, self.order)?);
-            return Ok(out);
+            return Ok(complete(frame, &given, names, self.order)?);
         }
         // Unchecked: the given values as they are (the paper's own break the rules), the rest
         // chosen around them. The amplitude still needs kappa > 0 and kappa1 != kappa2, and the
         // integrator a bounded kappa.
-        out.copy_from_slice(&complete_unchecked(frame, &given, names, self.order));
+        let out = complete_unchecked(frame, &given, names, self.order);
         let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
             ColumnFrequency::Pair(k) => *k == 0,
             ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
@@ -289,6 +316,25 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 }
 
+/// Frequencies given to the builder: the first [`MAX_STATES`] values and how many were given.
+#[derive(Clone, Debug)]
+struct Given<V> {
+    values: heapless::Vec<V, MAX_STATES>,
+    given: usize,
+}
+
+impl<V> Given<V> {
+    fn new(values: impl IntoIterator<Item = V>) -> Self {
+        let mut out = Given { values: heapless::Vec::new(), given: 0 };
+        for v in values {
+            // More values than columns is reported by the count alone.
+            let _ = out.values.push(v);
+            out.given += 1;
+        }
+        out
+    }
+}
+
 /// The coefficients `a(x(t_j))` of one sampling period: the theorem's pi_eps feedback as a
 /// control task runs it. At `t_j` the task measures `x` and calls [`Controller::sample`] (the
 /// frame and the solve, the expensive part); until `t_j + eps` it only calls
@@ -296,47 +342,47 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
 /// the underwater vehicle on the 2-core x86 sandbox (`cargo bench --bench runtime`):
 /// `sample` 146 ns, `inputs` 31 ns, against 169 ns for `Controller::inputs(t, x)` per call.
 #[derive(Clone, Copy, Debug)]
-pub struct Sample<'c, S, const N: usize, const M: usize> {
-    controller: &'c Controller<S, N, M>,
-    t: f64,
-    a: SVector<f64, N>,
+pub struct Sample<'c, S, const N: usize, const M: usize, T = f64> {
+    controller: &'c Controller<S, N, M, T>,
+    t: T,
+    a: SVector<T, N>,
 }
 
-impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Sample<'_, S, N, M> {
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_, S, N, M, T> {
     /// The inputs `u(t)` of equations (3)-(5) with the held coefficients; meant for
     /// `t` in `[t_j, t_j + eps)`.
     #[inline]
-    pub fn inputs(&self, t: f64) -> SVector<f64, M> {
+    pub fn inputs(&self, t: T) -> SVector<T, M> {
         self.controller.inputs_from_coefficients(t, &self.a)
     }
 
     /// The held coefficients `a(x(t_j))`.
-    pub fn coefficients(&self) -> &SVector<f64, N> {
+    pub fn coefficients(&self) -> &SVector<T, N> {
         &self.a
     }
 
     /// The sampling time `t_j`.
-    pub fn time(&self) -> f64 {
+    pub fn time(&self) -> T {
         self.t
     }
 
     /// When the next sample is due: `t_j + eps`.
-    pub fn next_time(&self) -> f64 {
+    pub fn next_time(&self) -> T {
         self.t + self.controller.eps
     }
 }
 
 /// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
 #[inline]
-fn harmonic((s, c): (f64, f64), k: u32) -> (f64, f64) {
-    let (mut rs, mut rc) = (0.0, 1.0);
+fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
+    let (mut rs, mut rc) = (T::zero(), T::one());
     let (mut bs, mut bc) = (s, c);
     let mut k = k;
     while k > 0 {
         if k & 1 == 1 {
             (rs, rc) = (rs * bc + rc * bs, rc * bc - rs * bs);
         }
-        (bs, bc) = (2.0 * bs * bc, bc * bc - bs * bs);
+        (bs, bc) = ((bs + bs) * bc, bc * bc - bs * bs);
         k >>= 1;
     }
     (rs, rc)
@@ -355,41 +401,44 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             triples: None,
             order: ResonanceRule::Expansion,
             unchecked: false,
-            max_condition: DEFAULT_MAX_CONDITION,
+            max_condition: None,
         }
     }
+}
 
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
     /// The system.
     pub fn system(&self) -> &S {
         &self.system
     }
 
     /// The largest gain `max_j gamma_j` (`gamma` itself for a scalar gain).
-    pub fn gamma(&self) -> f64 {
-        self.gains.iter().copied().fold(0.0, f64::max)
+    pub fn gamma(&self) -> T {
+        self.gains.iter().copied().fold(T::zero(), T::max)
     }
 
     /// The gain of each column, in frame order.
-    pub fn column_gains(&self) -> &[f64; N] {
+    pub fn column_gains(&self) -> &[T; N] {
         &self.gains
     }
 
     /// The bracket columns whose `gamma_j * eps` exceeds [`BRACKET_GAIN_LIMIT`]: column index
     /// and `gamma_j * eps`.
-    pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+    pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, T)> + '_ {
+        let limit: T = nalgebra::convert(BRACKET_GAIN_LIMIT);
         S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
             let ge = self.gains[j] * self.eps;
-            (!matches!(c, FrameColumn::Field(_)) && ge > BRACKET_GAIN_LIMIT).then_some((j, ge))
+            (!matches!(c, FrameColumn::Field(_)) && ge > limit).then_some((j, ge))
         })
     }
 
     /// The period `eps`.
-    pub fn eps(&self) -> f64 {
+    pub fn eps(&self) -> T {
         self.eps
     }
 
     /// The target `x*`.
-    pub fn target(&self) -> &SVector<f64, N> {
+    pub fn target(&self) -> &SVector<T, N> {
         &self.target
     }
 
@@ -401,11 +450,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a first-order
     /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
     /// kappa1` of a second-order one (`kappa4` as its absolute value, for unchecked choices).
-    pub fn frequency_list(&self) -> Vec<(&'static str, &'static str, u32)> {
+    pub fn frequency_list(&self) -> impl Iterator<Item = (&'static str, &'static str, u32)> {
         // Values are at most 2 MAX_KAPPA (checked when built), so they fit a u32.
         named_frequencies(&self.frequencies)
             .map(|(j, name, v)| (S::COLUMN_NAMES[j], name, v.unsigned_abs() as u32))
-            .collect()
     }
 
     /// The largest `kappa` in use (1 when the frame has no brackets).
@@ -424,74 +472,67 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
     /// the largest `gamma_j`).
     pub fn violates_sampling_condition(&self) -> bool {
-        self.gamma() * self.eps >= 1.0
+        self.gamma() * self.eps >= T::one()
     }
 
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
     /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
         &self,
-        t: f64,
-        x: &SVector<f64, N>,
-        frame: &SMatrix<f64, N, N>,
-    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        t: T,
+        x: &SVector<T, N>,
+        frame: &SMatrix<T, N, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         if x.iter().any(|v| !v.is_finite()) {
-            return Err(ControlError::NonFiniteState { t, x: *x });
+            return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
         }
         let rhs = self.target - x;
+        let singular = |condition: f64| ControlError::SingularFrame {
+            t: to_f64(t),
+            x: state_f64(x),
+            condition,
+            max_condition: to_f64(self.max_condition),
+        };
         let Some((mut a, condition)) = self.plan.solve(frame, &rhs) else {
-            let max_condition = self.max_condition;
-            return Err(ControlError::SingularFrame {
-                t,
-                x: *x,
-                condition: f64::INFINITY,
-                max_condition,
-            });
+            return Err(singular(f64::INFINITY));
         };
         for (aj, g) in a.iter_mut().zip(&self.gains) {
-            *aj *= g;
+            *aj *= *g;
         }
-        if condition.is_nan() || condition > self.max_condition || a.iter().any(|v| !v.is_finite())
-        {
-            return Err(ControlError::SingularFrame {
-                t,
-                x: *x,
-                condition,
-                max_condition: self.max_condition,
-            });
+        // A NaN estimate is refused too (it compares as neither less nor equal).
+        let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));
+        if !within || a.iter().any(|v| !v.is_finite()) {
+            return Err(singular(to_f64(condition)));
         }
         Ok(a)
     }
 
     /// `a(x)`, evaluating the frame.
-    pub fn coefficients(
-        &self,
-        t: f64,
-        x: &SVector<f64, N>,
-    ) -> Result<SVector<f64, N>, ControlError<N>> {
+    pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
         // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))
     }
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
-    pub fn inputs_from_coefficients(&self, t: f64, a: &SVector<f64, N>) -> SVector<f64, M> {
-        let mut u = SVector::<f64, M>::zeros();
+    pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
+        let mut u = SVector::<T, M>::zeros();
+        let two = T::one() + T::one();
         // Every oscillation is a harmonic of the base angle 2 pi t / eps: one sin_cos, reduced
         // modulo the period first (exact for large t), then powers of e^{i theta}.
         let periods = t / self.eps;
-        let base = (2.0 * PI * (periods - periods.floor())).sin_cos();
+        let base = (T::two_pi() * (periods - periods.floor())).sin_cos();
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
-            match (*column, self.frequencies[j]) {
-                (FrameColumn::Field(i), _) => u[i] += aj,
-                (FrameColumn::Bracket(j1, j2), _) => {
-                    let c = 2.0 * (self.amplitude[j] * aj.abs()).sqrt();
+            match *column {
+                FrameColumn::Field(i) => u[i] += aj,
+                FrameColumn::Bracket(j1, j2) => {
+                    let c = two * (self.amplitude[j] * aj.abs()).sqrt();
                     let (s, co) = harmonic(base, self.kappa[j][0]);
                     u[j1] += c * aj.signum() * co;
                     u[j2] += c * s;
                 }
-                (FrameColumn::Bracket2(l1, l2, l3), _) => {
-                    let c = 2.0 * (self.amplitude[j] * aj).cbrt();
+                FrameColumn::Bracket2(l1, l2, l3) => {
+                    let c = two * (self.amplitude[j] * aj).cbrt();
                     let c1 = harmonic(base, self.kappa[j][0]).1;
                     let s2 = harmonic(base, self.kappa[j][1]).0;
                     u[l1] += c * c1;
@@ -510,14 +551,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
     /// As [`Controller::coefficients`]: a non-finite state or a singular frame.
     pub fn sample(
         &self,
-        t: f64,
-        x: &SVector<f64, N>,
-    ) -> Result<Sample<'_, S, N, M>, ControlError<N>> {
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<Sample<'_, S, N, M, T>, ControlError<N>> {
         Ok(Sample { controller: self, t, a: self.coefficients(t, x)? })
     }
 
     /// `u = h(t, x)`.
-    pub fn inputs(&self, t: f64, x: &SVector<f64, N>) -> Result<SVector<f64, M>, ControlError<N>> {
+    pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
         Ok(self.inputs_from_coefficients(t, &a))
     }

@@ -1,6 +1,6 @@
 //! Typed errors of the runtime.
 
-use std::fmt;
+use core::fmt;
 
 use nalgebra::SVector;
 
@@ -28,12 +28,20 @@ impl fmt::Display for StateFmt<'_> {
     }
 }
 
-/// A state written as `(0, 1, 0.5)`, as in the runtime's messages.
-pub fn format_state<const N: usize>(x: &SVector<f64, N>) -> String {
-    StateFmt(x.as_slice()).to_string()
+/// The suggestion a [`BuildError::SingularAtTarget`] ends with, if any.
+struct Suggestion(Option<&'static str>);
+
+impl fmt::Display for Suggestion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(line) => write!(f, "; `frame = auto` would choose `{line}`"),
+            None => Ok(()),
+        }
+    }
 }
 
 /// An invalid controller parameter, found when the controller is built.
+///
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum BuildError {
     /// A parameter outside its range (`gamma <= 0`, `eps <= 0`, non-finite values, ...).
@@ -74,21 +82,30 @@ pub enum BuildError {
     /// `F(x)` is singular, or its condition estimate exceeds `max_condition`, at the target
     /// itself, so `a(x) = -gamma F(x)^{-1} (x - x*)` is undefined where it must act.
     #[error(
-        "the frame F(x) is singular at the target x* = {} (condition estimate {condition:.3e} \
+        "the frame F(x) is singular at the target x* {} (condition estimate {condition:.3e} \
          exceeds max_condition = {max_condition:.1e}); choose other frame columns or another \
-         target{hint}",
-        StateFmt(.target)
+         target{}",
+        if *.at_origin { "= 0" } else { "given to `target`" },
+        Suggestion(*.suggestion)
     )]
     SingularAtTarget {
-        /// The target, one entry per state.
-        target: Vec<f64>,
+        /// The target is the origin (the default).
+        at_origin: bool,
         /// The condition estimate of `F(x*)` (infinite when a pivot is zero).
         condition: f64,
         /// The bound it was checked against.
         max_condition: f64,
-        /// At the origin: the frame `frame = auto` would choose (`; frame = auto would choose
-        /// ...`), or nothing.
-        hint: String,
+        /// At the origin, for a written frame: the `frame = [...]` line that `frame = auto`
+        /// would choose there.
+        suggestion: Option<&'static str>,
+    },
+    /// The system has more states than the controller's fixed-size storage holds.
+    #[error("the system has {states} states; the controller supports at most {max}")]
+    TooManyStates {
+        /// The system's number of states `N`.
+        states: usize,
+        /// [`MAX_STATES`].
+        max: usize,
     },
     /// A frame description names a field that does not exist (hand-written systems only).
     #[error("column {column} of the frame names a field index out of range")]
@@ -127,103 +144,4 @@ pub enum ControlError<const N: usize> {
         /// State.
         x: SVector<f64, N>,
     },
-}
-
-/// Why a simulation stopped early. Every variant carries the last accepted time and state
-/// (`t`, `x`): the state the run had reached when it stopped.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum SimError<const N: usize> {
-    /// The control law failed, at the last accepted state or inside an integrator stage;
-    /// `error` holds the time and state where it was evaluated.
-    #[error("{error}; last accepted state at t = {t}: x = {}", StateFmt(.x.as_slice()))]
-    Control {
-        /// Why the control law failed, with the time and (stage) state where it was evaluated.
-        error: ControlError<N>,
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-    /// The next state would not be finite.
-    #[error(
-        "the state became non-finite after t = {t}; last accepted state x = {}",
-        StateFmt(.x.as_slice())
-    )]
-    NonFinite {
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-    /// The initial state lies outside the domain; nothing ran.
-    #[error("the initial state x = {} lies outside the domain", StateFmt(.x.as_slice()))]
-    StartOutsideDomain {
-        /// The initial state.
-        x: SVector<f64, N>,
-    },
-    /// The next state leaves the domain.
-    #[error(
-        "the state left the domain after t = {t}; last state inside x = {}",
-        StateFmt(.x.as_slice())
-    )]
-    LeftDomain {
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-    /// The next state exceeds the norm bound.
-    #[error(
-        "|x - x*| exceeded the bound {bound} after t = {t}; last accepted state x = {}",
-        StateFmt(.x.as_slice())
-    )]
-    NormBound {
-        /// The bound.
-        bound: f64,
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-    /// The run took more integrator steps than `max_steps` allows.
-    #[error("the run took more than {steps} steps by t = {t}; x = {}", StateFmt(.x.as_slice()))]
-    StepLimit {
-        /// The limit.
-        steps: usize,
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-    /// The adaptive integrator could not meet its tolerance.
-    #[error("the step size fell below {h:.3e} at t = {t}; x = {}", StateFmt(.x.as_slice()))]
-    StepSizeUnderflow {
-        /// The step size.
-        h: f64,
-        /// Last accepted time.
-        t: f64,
-        /// Last accepted state.
-        x: SVector<f64, N>,
-    },
-}
-
-impl<const N: usize> SimError<N> {
-    /// The last accepted time and state (the initial state at `t = 0` for
-    /// [`SimError::StartOutsideDomain`]).
-    pub fn last_good(&self) -> (f64, &SVector<f64, N>) {
-        match self {
-            SimError::StartOutsideDomain { x } => (0.0, x),
-            SimError::Control { t, x, .. }
-            | SimError::NonFinite { t, x }
-            | SimError::LeftDomain { t, x }
-            | SimError::NormBound { t, x, .. }
-            | SimError::StepLimit { t, x, .. }
-            | SimError::StepSizeUnderflow { t, x, .. } => (*t, x),
-        }
-    }
-
-    /// The control law's failure with the last accepted time and state.
-    pub(crate) fn control(error: ControlError<N>, t: f64, x: &SVector<f64, N>) -> Self {
-        SimError::Control { error, t, x: *x }
-    }
 }

@@ -2,9 +2,9 @@
 //! notes), in one place: validation, the error that names the offending relation, and the
 //! automatic choice of the smallest valid integers.
 
-use std::fmt;
+use core::fmt;
 
-use crate::system::FrameColumn;
+use crate::system::{FrameColumn, MAX_STATES};
 
 /// Frequencies of one column of the frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,6 +67,9 @@ impl ResonanceRule {
 /// to `2 pi kappa / eps`, so larger values need more than `10^4` integrator steps per period.
 pub const MAX_KAPPA: u32 = 10_000;
 
+/// At most four frequencies per column.
+const MAX_FREQUENCIES: usize = 4 * MAX_STATES;
+
 /// Why a choice of frequencies is invalid.
 ///
 /// The frequencies of a second-order bracket column `(kappa1, kappa2)` are
@@ -85,23 +88,31 @@ pub enum FrequencyError {
         /// Values given.
         given: usize,
     },
+    /// More columns than the fixed-size checks hold.
+    #[error("the frame has {columns} columns; at most {max} are supported")]
+    TooManyColumns {
+        /// Columns given.
+        columns: usize,
+        /// [`MAX_STATES`].
+        max: usize,
+    },
     /// A frequency is zero or negative (for triples: `kappa4 = kappa2 - kappa1 <= 0`).
     #[error("{name} = {value} is not positive for column {column}{hint}")]
     NotPositive {
         /// The column, e.g. `[[drive, steer], drive]`.
-        column: String,
+        column: &'static str,
         /// `kappa`, `kappa1`, `kappa2` or `kappa4`.
         name: &'static str,
         /// The offending value.
         value: i64,
         /// How to fix it.
-        hint: String,
+        hint: Hint,
     },
     /// A frequency is larger than [`MAX_KAPPA`].
     #[error("{name} = {value} of column {column} exceeds the largest accepted value {max}{hint}")]
     TooLarge {
         /// The column.
-        column: String,
+        column: &'static str,
         /// `kappa`, `kappa2` or `kappa3`.
         name: &'static str,
         /// The offending value.
@@ -109,15 +120,15 @@ pub enum FrequencyError {
         /// [`MAX_KAPPA`].
         max: u32,
         /// How to fix it.
-        hint: String,
+        hint: Hint,
     },
     /// Two frequencies coincide.
     #[error("frequencies must be pairwise distinct: {relation}{hint}")]
     NotDistinct {
         /// E.g. `kappa of [f1, f3] = kappa1 of [[f1, f3], f2] (= 2)`.
-        relation: String,
+        relation: Relation,
         /// How to fix it.
-        hint: String,
+        hint: Hint,
     },
     /// A resonance of low order that the definitions do not impose.
     #[error("resonance of order {order}: {relation}{hint}")]
@@ -125,21 +136,147 @@ pub enum FrequencyError {
         /// Its order `|c_1| + ... + |c_k|`.
         order: i64,
         /// E.g. `2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)`.
-        relation: String,
+        relation: Relation,
         /// How to fix it.
-        hint: String,
+        hint: Hint,
     },
 }
 
+/// The end of a [`FrequencyError`]'s message: what the names mean and how to fix the choice.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Hint {
+    /// The offending value is `kappa4 = kappa2 - kappa1 <= 0`.
+    kappa4_not_positive: bool,
+    /// The message names `kappa3` or `kappa4`, so it defines them.
+    defines_kappa34: bool,
+    /// The smallest change of one given column that makes the choice valid.
+    nearest_valid: Option<(u8, ColumnFrequency)>,
+    /// Bit `j` set: column `j` was not given (chosen automatically around the given ones).
+    automatic: u32,
+    /// The frame's column names.
+    columns: &'static [&'static str],
+}
+
+impl Hint {
+    /// The smallest change of one given column that makes the choice valid: the column's name
+    /// and its new value.
+    pub fn nearest_valid(&self) -> Option<(&'static str, ColumnFrequency)> {
+        self.nearest_valid.map(|(j, f)| (self.columns[j as usize], f))
+    }
+
+    /// The columns that were not given, chosen automatically around the given ones.
+    pub fn automatic(&self) -> impl Iterator<Item = &'static str> + '_ {
+        let mask = self.automatic;
+        self.columns.iter().enumerate().filter(move |(j, _)| mask >> j & 1 == 1).map(|(_, n)| *n)
+    }
+}
+
+impl fmt::Display for Hint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.kappa4_not_positive {
+            write!(f, "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1")?;
+        }
+        if self.defines_kappa34 {
+            write!(f, "; here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1")?;
+        }
+        if let Some((column, choice)) = self.nearest_valid() {
+            write!(f, "; nearest valid choice: {choice} for column {column}")?;
+        }
+        if self.automatic != 0 {
+            write!(f, " (all other values were given; ")?;
+            for (k, name) in self.automatic().enumerate() {
+                write!(f, "{}{name}", if k > 0 { ", " } else { "" })?;
+            }
+            write!(f, " not given, chosen automatically around them)")?;
+        }
+        Ok(())
+    }
+}
+
+/// The names of the frequencies of a column.
+const NAMES: [&str; 5] = ["kappa", "kappa1", "kappa2", "kappa3", "kappa4"];
+
+/// A relation `sum c_i kappa_i = 0` among frequencies, shown as `lhs = rhs` with positive
+/// coefficients on both sides, e.g. `2*kappa1 = kappa4 for column [[drive, steer], drive]
+/// (2*1 = 2)`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Relation {
+    /// `(c_i, index into NAMES, column, value)`: at most four terms (the order is at most 4).
+    terms: heapless::Vec<(i8, u8, u8, i32), 4, u8>,
+    columns: &'static [&'static str],
+}
+
+impl Relation {
+    fn new(terms: &[(i64, &Freq)], columns: &'static [&'static str]) -> Self {
+        let mut out = heapless::Vec::new();
+        for &(c, f) in terms {
+            let name = NAMES.iter().position(|n| *n == f.name).unwrap_or(0) as u8;
+            // At most four terms, |c| <= 4, columns < 32, |values| <= 2 MAX_KAPPA.
+            let _ = out.push((c as i8, name, f.column as u8, f.value as i32));
+        }
+        Relation { terms: out, columns }
+    }
+
+    fn names_kappa34(&self) -> bool {
+        self.terms.iter().any(|t| t.1 >= 3)
+    }
+}
+
+impl fmt::Display for Relation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let terms = &self.terms;
+        let one_column = terms.iter().all(|t| t.2 == terms[0].2);
+        let column = |j: u8| self.columns.get(j as usize).copied().unwrap_or("?");
+        let side = |f: &mut fmt::Formatter<'_>, positive: bool, numbers: bool| {
+            let mut first = true;
+            for &(c, name, j, value) in terms.iter().filter(|t| (t.0 > 0) == positive) {
+                f.write_str(if first { "" } else { " + " })?;
+                first = false;
+                if c.abs() != 1 {
+                    write!(f, "{}*", c.abs())?;
+                }
+                let name = NAMES[name as usize];
+                match (numbers, one_column) {
+                    (true, _) => write!(f, "{value}")?,
+                    (false, true) => f.write_str(name)?,
+                    (false, false) => write!(f, "{name} of {}", column(j))?,
+                }
+            }
+            Ok(())
+        };
+        side(f, true, false)?;
+        f.write_str(" = ")?;
+        side(f, false, false)?;
+        if let (true, Some(t)) = (one_column, terms.first()) {
+            write!(f, " for column {}", column(t.2))?;
+        }
+        f.write_str(" (")?;
+        side(f, true, true)?;
+        f.write_str(" = ")?;
+        side(f, false, true)?;
+        f.write_str(")")
+    }
+}
+
 impl FrequencyError {
-    /// The same error with `extra` appended to its hint.
-    fn with_hint(mut self, extra: &str) -> Self {
+    /// The same error with the nearest valid choice and the automatic columns in its hint.
+    fn with_context(
+        mut self,
+        nearest: Option<(usize, ColumnFrequency)>,
+        automatic: u32,
+        columns: &'static [&'static str],
+    ) -> Self {
         match &mut self {
             FrequencyError::NotPositive { hint, .. }
             | FrequencyError::TooLarge { hint, .. }
             | FrequencyError::NotDistinct { hint, .. }
-            | FrequencyError::Resonance { hint, .. } => hint.push_str(extra),
-            FrequencyError::WrongCount { .. } => {}
+            | FrequencyError::Resonance { hint, .. } => {
+                // Columns are fewer than MAX_STATES = 32.
+                hint.nearest_valid = nearest.map(|(j, f)| (j as u8, f));
+                hint.automatic = automatic;
+                hint.columns = columns;
+            }
+            FrequencyError::WrongCount { .. } | FrequencyError::TooManyColumns { .. } => {}
         }
         self
     }
@@ -155,20 +292,24 @@ struct Freq {
     form: [i64; 2],
 }
 
-fn expand(freqs: &[ColumnFrequency]) -> Vec<Freq> {
-    let mut out = Vec::new();
-    for (column, f) in freqs.iter().enumerate() {
+type Frequencies = heapless::Vec<Freq, MAX_FREQUENCIES>;
+
+/// The frequencies of at most [`MAX_STATES`] columns (callers check the count).
+fn expand(freqs: &[ColumnFrequency]) -> Frequencies {
+    let mut out = Frequencies::new();
+    let mut add = |column, name, value, form| {
+        let _ = out.push(Freq { column, name, value, form });
+    };
+    for (column, f) in freqs.iter().take(MAX_STATES).enumerate() {
         match *f {
             ColumnFrequency::None => {}
-            ColumnFrequency::Pair(k) => {
-                out.push(Freq { column, name: "kappa", value: k as i64, form: [1, 0] })
-            }
+            ColumnFrequency::Pair(k) => add(column, "kappa", k as i64, [1, 0]),
             ColumnFrequency::Triple(k1, k2) => {
                 let (a, b) = (k1 as i64, k2 as i64);
-                out.push(Freq { column, name: "kappa1", value: a, form: [1, 0] });
-                out.push(Freq { column, name: "kappa2", value: b, form: [0, 1] });
-                out.push(Freq { column, name: "kappa3", value: a + b, form: [1, 1] });
-                out.push(Freq { column, name: "kappa4", value: b - a, form: [-1, 1] });
+                add(column, "kappa1", a, [1, 0]);
+                add(column, "kappa2", b, [0, 1]);
+                add(column, "kappa3", a + b, [1, 1]);
+                add(column, "kappa4", b - a, [-1, 1]);
             }
         }
     }
@@ -184,91 +325,81 @@ pub(crate) fn named_frequencies(
     expand(freqs).into_iter().map(|f| (f.column, f.name, f.value))
 }
 
-/// Checks the frequencies of a frame (one entry per column, `None` for field columns).
+/// Checks the frequencies of a frame (one entry per column, `None` for field columns;
+/// `columns` names them).
 pub fn validate(
     freqs: &[ColumnFrequency],
-    columns: &[&str],
+    columns: &'static [&'static str],
     order: ResonanceRule,
 ) -> Result<(), FrequencyError> {
     check_ranges(freqs, columns)?;
     let all = expand(freqs);
-    for f in &all {
-        if f.value <= 0 {
-            let hint = match f.name {
-                "kappa4" => {
-                    "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1"
-                }
-                _ => "",
-            };
-            return Err(FrequencyError::NotPositive {
-                column: columns[f.column].to_string(),
-                name: f.name,
-                value: f.value,
-                hint: hint.to_string(),
-            });
-        }
+    if let Some(f) = all.iter().find(|f| f.value <= 0) {
+        return Err(FrequencyError::NotPositive {
+            column: columns[f.column],
+            name: f.name,
+            value: f.value,
+            hint: Hint { kappa4_not_positive: f.name == "kappa4", ..Hint::default() },
+        });
     }
     for (i, a) in all.iter().enumerate() {
         if let Some(b) = all[..i].iter().find(|b| b.value == a.value) {
-            let relation = describe(&[(1, b), (-1, a)], columns);
-            let hint = definitions(&relation);
+            let relation = Relation::new(&[(1, b), (-1, a)], columns);
+            let hint = Hint { defines_kappa34: relation.names_kappa34(), ..Hint::default() };
             return Err(FrequencyError::NotDistinct { relation, hint });
         }
     }
     for k in 3..=order.max_order() {
         if let Some(relation) = find_resonance(&all, k, columns, order) {
-            let hint = definitions(&relation);
+            let hint = Hint { defines_kappa34: relation.names_kappa34(), ..Hint::default() };
             return Err(FrequencyError::Resonance { order: k, relation, hint });
         }
     }
     Ok(())
 }
 
-/// What `kappa3` and `kappa4` are, when a message names them.
-fn definitions(relation: &str) -> String {
-    if relation.contains("kappa3") || relation.contains("kappa4") {
-        "; here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1".to_string()
-    } else {
-        String::new()
-    }
-}
-
-/// Every frequency at most [`MAX_KAPPA`] (checked even for unchecked frequencies).
+/// At most [`MAX_STATES`] columns, every frequency at most [`MAX_KAPPA`] (checked even for
+/// unchecked frequencies).
 pub(crate) fn check_ranges(
     freqs: &[ColumnFrequency],
-    columns: &[&str],
+    columns: &'static [&'static str],
 ) -> Result<(), FrequencyError> {
+    if freqs.len() > MAX_STATES {
+        return Err(FrequencyError::TooManyColumns { columns: freqs.len(), max: MAX_STATES });
+    }
     match expand(freqs).into_iter().find(|f| f.value > MAX_KAPPA as i64) {
         Some(f) => Err(FrequencyError::TooLarge {
-            column: columns[f.column].to_string(),
+            column: columns[f.column],
             name: f.name,
             value: f.value,
             max: MAX_KAPPA,
-            hint: String::new(),
+            hint: Hint::default(),
         }),
         None => Ok(()),
     }
 }
+
+/// The coefficients of a relation being built: `(c_i, index into the frequencies)`.
+type Terms = heapless::Vec<(i64, usize), 4>;
 
 /// The first relation `sum c_i kappa_i = 0` with `sum |c_i| = order`, relatively prime
 /// coefficients, that is not identically true by the definitions of `kappa3` and `kappa4`.
 fn find_resonance(
     all: &[Freq],
     order: i64,
-    columns: &[&str],
+    columns: &'static [&'static str],
     rule: ResonanceRule,
-) -> Option<String> {
-    let mut chosen: Vec<(i64, usize)> = Vec::new();
-    search(all, order, 0, &mut chosen, &(columns, rule))
+) -> Option<Relation> {
+    search(all, order, 0, &mut Terms::new(), &(columns, rule))
 }
 
 fn search(
     all: &[Freq],
     remaining: i64,
     start: usize,
-    chosen: &mut Vec<(i64, usize)>,
-    ctx: &(&[&str], ResonanceRule),
-) -> Option<String> {
+    chosen: &mut Terms,
+    ctx: &(&'static [&'static str], ResonanceRule),
+) -> Option<Relation> {
     if remaining == 0 {
         return check(all, chosen, ctx.0, ctx.1);
     }
@@ -279,7 +410,10 @@ fn search(
                 if chosen.is_empty() && sign < 0 {
                     continue;
                 }
-                chosen.push((sign * mag, i));
+                // Every coefficient is at least 1 in size, so an order <= 4 has <= 4 terms.
+                if chosen.push((sign * mag, i)).is_err() {
+                    continue;
+                }
                 let found = search(all, remaining - mag, i + 1, chosen, ctx);
                 chosen.pop();
                 if found.is_some() {
@@ -294,16 +428,16 @@ fn search(
 fn check(
     all: &[Freq],
     chosen: &[(i64, usize)],
-    columns: &[&str],
+    columns: &'static [&'static str],
     rule: ResonanceRule,
-) -> Option<String> {
+) -> Option<Relation> {
     let gcd = chosen.iter().fold(0, |g, &(c, _)| gcd(g, c.abs()));
     if gcd != 1 || chosen.iter().map(|&(c, i)| c * all[i].value).sum::<i64>() != 0 {
         return None;
     }
     // Imposed by the definitions: the relation vanishes for every choice of the free integers,
     // i.e. it is zero as a linear form in each column's free variables.
-    let mut forms: Vec<(usize, [i64; 2])> = Vec::new();
+    let mut forms: heapless::Vec<(usize, [i64; 2]), 4> = heapless::Vec::new();
     for &(c, i) in chosen {
         let f = &all[i];
         match forms.iter_mut().find(|(col, _)| *col == f.column) {
@@ -311,14 +445,20 @@ fn check(
                 v[0] += c * f.form[0];
                 v[1] += c * f.form[1];
             }
-            None => forms.push((f.column, [c * f.form[0], c * f.form[1]])),
+            // At most one entry per term.
+            None => {
+                let _ = forms.push((f.column, [c * f.form[0], c * f.form[1]]));
+            }
         }
     }
     if forms.iter().all(|(_, v)| *v == [0, 0]) {
         return None;
     }
-    let terms: Vec<(i64, &Freq)> = chosen.iter().map(|&(c, i)| (c, &all[i])).collect();
-    rule.rejects(&terms).then(|| describe(&terms, columns))
+    let mut terms: heapless::Vec<(i64, &Freq), 4> = heapless::Vec::new();
+    for &(c, i) in chosen {
+        let _ = terms.push((c, &all[i]));
+    }
+    rule.rejects(&terms).then(|| Relation::new(&terms, columns))
 }
 
 fn gcd(a: i64, b: i64) -> i64 {
@@ -329,95 +469,47 @@ fn gcd(a: i64, b: i64) -> i64 {
     }
 }
 
-/// `lhs = rhs` with positive coefficients on both sides, naming the column once if all terms
-/// share it, with the numbers in parentheses.
-fn describe(terms: &[(i64, &Freq)], columns: &[&str]) -> String {
-    let one_column = terms.iter().all(|(_, f)| f.column == terms[0].1.column);
-    let label = |f: &Freq| {
-        if one_column {
-            f.name.to_string()
-        } else {
-            format!("{} of {}", f.name, columns[f.column])
-        }
-    };
-    let side = |positive: bool, numbers: bool| {
-        let parts: Vec<String> = terms
-            .iter()
-            .filter(|(c, _)| (*c > 0) == positive)
-            .map(|&(c, f)| {
-                let c = c.abs();
-                let x = if numbers { f.value.to_string() } else { label(f) };
-                if c == 1 {
-                    x
-                } else {
-                    format!("{c}*{x}")
-                }
-            })
-            .collect();
-        parts.join(" + ")
-    };
-    let relation = format!("{} = {}", side(true, false), side(false, false));
-    let numbers = format!("{} = {}", side(true, true), side(false, true));
-    if one_column {
-        format!("{relation} for column {} ({numbers})", columns[terms[0].1.column])
-    } else {
-        format!("{relation} ({numbers})")
-    }
-}
-
 /// The smallest valid integers for a frame, chosen column by column in frame order: for a
 /// first-order bracket the least `kappa`, for a second-order bracket the pair with the least
 /// `kappa3 = kappa1 + kappa2` (then the least `kappa1`) that keeps all frequencies so far valid.
-pub fn choose(frame: &[FrameColumn], order: ResonanceRule) -> Vec<ColumnFrequency> {
-    let names: Vec<String> = (0..frame.len()).map(|j| format!("column {j}")).collect();
-    let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    let none = vec![None; frame.len()];
-    complete(frame, &none, &names, order)
-        .unwrap_or_else(|_| vec![ColumnFrequency::None; frame.len()])
+pub fn choose<const N: usize>(
+    frame: &[FrameColumn; N],
+    order: ResonanceRule,
+) -> [ColumnFrequency; N] {
+    complete(frame, &[None; N], &[""; N], order).unwrap_or([ColumnFrequency::None; N])
 }
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
-fn candidates(column: &FrameColumn) -> Box<dyn Iterator<Item = ColumnFrequency>> {
-    match column {
-        FrameColumn::Field(_) => Box::new(std::iter::empty()),
-        FrameColumn::Bracket(..) => Box::new((1..=MAX_KAPPA).map(ColumnFrequency::Pair)),
-        FrameColumn::Bracket2(..) => Box::new(
-            (3..=MAX_KAPPA)
-                .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
-                .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2)),
-        ),
-    }
+fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
+    let pairs = matches!(column, FrameColumn::Bracket(..))
+        .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Pair));
+    let triples = matches!(column, FrameColumn::Bracket2(..)).then(|| {
+        (3..=MAX_KAPPA)
+            .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
+            .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2))
+    });
+    pairs.into_iter().flatten().chain(triples.into_iter().flatten())
 }
 
 /// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
 /// them: each missing column, in frame order, gets the smallest candidate that is valid with
 /// everything given and chosen so far. Errors for invalid given values end with the nearest
 /// valid choice and the names of the columns that were to be chosen automatically.
-pub fn complete(
-    frame: &[FrameColumn],
-    given: &[Option<ColumnFrequency>],
-    columns: &[&str],
+pub fn complete<const N: usize>(
+    frame: &[FrameColumn; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
     order: ResonanceRule,
-) -> Result<Vec<ColumnFrequency>, FrequencyError> {
-    let mut freqs: Vec<ColumnFrequency> =
-        given.iter().map(|g| g.unwrap_or(ColumnFrequency::None)).collect();
-    let automatic: Vec<usize> = (0..frame.len())
-        .filter(|&j| given[j].is_none() && !matches!(frame[j], FrameColumn::Field(_)))
-        .collect();
+) -> Result<[ColumnFrequency; N], FrequencyError> {
+    let mut freqs = given.map(|g| g.unwrap_or(ColumnFrequency::None));
+    let is_automatic = |j: usize| given[j].is_none() && !matches!(frame[j], FrameColumn::Field(_));
     if let Err(e) = validate(&freqs, columns, order) {
-        let mut hint = nearest_valid(&freqs, given, columns, order)
-            .map(|(j, f)| format!("; nearest valid choice: {f} for column {}", columns[j]))
-            .unwrap_or_default();
-        if !automatic.is_empty() {
-            let names: Vec<&str> = automatic.iter().map(|&j| columns[j]).collect();
-            hint.push_str(&format!(
-                " (all other values were given; {} not given, chosen automatically around them)",
-                names.join(", ")
-            ));
-        }
-        return Err(e.with_hint(&hint));
+        let nearest = nearest_valid(&freqs, given, columns, order);
+        // validate() has refused more than MAX_STATES = 32 columns.
+        let mask = (0..N).filter(|&j| is_automatic(j)).fold(0u32, |m, j| m | 1 << j);
+        return Err(e.with_context(nearest, mask, columns));
     }
-    for &j in &automatic {
+    for j in (0..N).filter(|&j| is_automatic(j)) {
         let found = candidates(&frame[j]).find(|&f| {
             freqs[j] = f;
             validate(&freqs, columns, order).is_ok()
@@ -432,48 +524,44 @@ pub fn complete(
 /// Like [`complete`] for unchecked frequencies: the given values are kept as they are (they
 /// may break the rules), and each missing column gets the smallest candidate that is valid
 /// with the other automatic ones and coincides with no given frequency.
-pub(crate) fn complete_unchecked(
-    frame: &[FrameColumn],
-    given: &[Option<ColumnFrequency>],
-    columns: &[&str],
+pub(crate) fn complete_unchecked<const N: usize>(
+    frame: &[FrameColumn; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
     order: ResonanceRule,
-) -> Vec<ColumnFrequency> {
-    let fixed: Vec<i64> =
-        expand(&given.iter().map(|g| g.unwrap_or(ColumnFrequency::None)).collect::<Vec<_>>())
-            .iter()
-            .map(|f| f.value.abs())
-            .collect();
-    let mut auto = vec![ColumnFrequency::None; frame.len()];
-    for j in 0..frame.len() {
+) -> [ColumnFrequency; N] {
+    let fixed = expand(&given.map(|g| g.unwrap_or(ColumnFrequency::None)));
+    let mut auto = [ColumnFrequency::None; N];
+    for j in 0..N {
         if given[j].is_some() {
             continue;
         }
         let found = candidates(&frame[j]).find(|&f| {
             auto[j] = f;
-            let clash = expand(&[f]).iter().any(|e| fixed.contains(&e.value));
+            let clash = expand(&[f]).iter().any(|e| fixed.iter().any(|g| g.value.abs() == e.value));
             !clash && validate(&auto, columns, order).is_ok()
         });
         if found.is_none() {
             auto[j] = ColumnFrequency::None;
         }
     }
-    auto.iter().zip(given).map(|(a, g)| g.unwrap_or(*a)).collect()
+    core::array::from_fn(|j| given[j].unwrap_or(auto[j]))
 }
 
 /// The smallest change of one given column that makes the given values valid: the column and
 /// its new value, searching values within distance 30 (sum of absolute changes).
-fn nearest_valid(
-    freqs: &[ColumnFrequency],
-    given: &[Option<ColumnFrequency>],
-    columns: &[&str],
+fn nearest_valid<const N: usize>(
+    freqs: &[ColumnFrequency; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
     order: ResonanceRule,
 ) -> Option<(usize, ColumnFrequency)> {
-    let mut trial = freqs.to_vec();
-    for d in 1..=30i64 {
+    let mut trial = *freqs;
+    for d in 1..=NEAREST_DISTANCE {
         // Later columns first: the clash is reported at its later member.
-        for j in (0..freqs.len()).rev() {
+        for j in (0..N).rev() {
             let Some(g) = given[j] else { continue };
-            for f in neighbours(g, d) {
+            for &f in neighbours(g, d).iter() {
                 trial[j] = f;
                 if validate(&trial, columns, order).is_ok() {
                     return Some((j, f));
@@ -485,28 +573,35 @@ fn nearest_valid(
     None
 }
 
-/// The values at distance `d` (sum of absolute changes of the free integers) from `f`, with
-/// positive entries, smallest first.
-fn neighbours(f: ColumnFrequency, d: i64) -> Vec<ColumnFrequency> {
+/// How far [`nearest_valid`] searches.
+const NEAREST_DISTANCE: i64 = 30;
+
+/// The values at distance `d <= NEAREST_DISTANCE` (sum of absolute changes of the free
+/// integers) from `f`, with positive entries, smallest first.
+fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFrequency, 128> {
     let pos = |v: i64| (1..=MAX_KAPPA as i64).contains(&v).then_some(v as u32);
-    let mut out = Vec::new();
+    let mut out = heapless::Vec::new();
     match f {
         ColumnFrequency::None => {}
         ColumnFrequency::Pair(k) => {
             for v in [k as i64 - d, k as i64 + d] {
-                out.extend(pos(v).map(ColumnFrequency::Pair));
+                if let Some(v) = pos(v) {
+                    let _ = out.push(ColumnFrequency::Pair(v));
+                }
             }
         }
         ColumnFrequency::Triple(a, b) => {
+            // At most 2 (2 d + 1) values: 122 for d = 30.
             for d1 in -d..=d {
                 let r = d - d1.abs();
-                for d2 in if r == 0 { vec![0] } else { vec![-r, r] } {
+                for d2 in [-r, r].into_iter().take(if r == 0 { 1 } else { 2 }) {
                     if let (Some(x), Some(y)) = (pos(a as i64 + d1), pos(b as i64 + d2)) {
-                        out.push(ColumnFrequency::Triple(x, y));
+                        let _ = out.push(ColumnFrequency::Triple(x, y));
                     }
                 }
             }
-            out.sort_by_key(|f| match f {
+            // Keys are distinct (the sum and kappa1 fix kappa2), so an unstable sort is exact.
+            out.sort_unstable_by_key(|f| match f {
                 ColumnFrequency::Triple(x, y) => (x + y, *x),
                 _ => (0, 0),
             });
@@ -607,8 +702,8 @@ mod tests {
             ColumnFrequency::Triple(1, 4),
             ColumnFrequency::Triple(7, 9),
         ];
-        let names = ["a", "b", "[[a, b], a]", "[[a, b], b]"];
-        let e = validate(&two, &names, ResonanceRule::Expansion).unwrap_err();
+        let names: &[&str] = &["a", "b", "[[a, b], a]", "[[a, b], b]"];
+        let e = validate(&two, names, ResonanceRule::Expansion).unwrap_err();
         assert_eq!(
             e.to_string(),
             "resonance of order 3: kappa1 of [[a, b], a] + kappa4 of [[a, b], b] = kappa4 of \
@@ -644,23 +739,29 @@ mod tests {
 
     #[test]
     fn automatic_choice_is_valid_for_many_columns() {
-        let mut frame = vec![FrameColumn::Field(0), FrameColumn::Field(1)];
-        frame.extend([FrameColumn::Bracket(0, 1); 3]);
-        frame.extend([FrameColumn::Bracket2(0, 1, 0); 3]);
-        let names: Vec<String> = (0..frame.len()).map(|j| format!("c{j}")).collect();
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let frame = [
+            FrameColumn::Field(0),
+            FrameColumn::Field(1),
+            FrameColumn::Bracket(0, 1),
+            FrameColumn::Bracket(0, 1),
+            FrameColumn::Bracket(0, 1),
+            FrameColumn::Bracket2(0, 1, 0),
+            FrameColumn::Bracket2(0, 1, 0),
+            FrameColumn::Bracket2(0, 1, 0),
+        ];
+        let names: &[&str] = &["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7"];
         for order in [ResonanceRule::Expansion, ResonanceRule::Order3, ResonanceRule::Order4] {
             let f = choose(&frame, order);
             assert!(f[2..].iter().all(|c| *c != ColumnFrequency::None));
-            validate(&f, &names, order).unwrap();
+            validate(&f, names, order).unwrap();
         }
     }
 
     #[test]
     fn the_largest_kappa_is_accepted_and_one_more_is_not() {
-        let names = ["c"];
-        validate(&[ColumnFrequency::Pair(MAX_KAPPA)], &names, ResonanceRule::Expansion).unwrap();
-        let e = validate(&[ColumnFrequency::Pair(MAX_KAPPA + 1)], &names, ResonanceRule::Expansion)
+        let names: &[&str] = &["c"];
+        validate(&[ColumnFrequency::Pair(MAX_KAPPA)], names, ResonanceRule::Expansion).unwrap();
+        let e = validate(&[ColumnFrequency::Pair(MAX_KAPPA + 1)], names, ResonanceRule::Expansion)
             .unwrap_err();
         assert!(matches!(e, FrequencyError::TooLarge { value: 10_001, max: 10_000, .. }), "{e}");
     }

@@ -1,36 +1,34 @@
 //! Runtime of liestab: the trait implemented by `#[liestab::system]`, the oscillating control
 //! law of Grushkovskaya and Zuyev, feedback modes, integrators and trajectories.
+//!
+//! The control law (the system trait, the frequency rules, [`Controller`] and [`Sample`])
+//! is `no_std` and allocation-free, in any float type ([`Real`]: `f32` or `f64`). Simulation,
+//! trajectories and sweeps need the default `std` feature.
 
+#![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
 
 mod blocks;
 mod control;
 mod error;
 pub mod frequency;
-pub mod integrate;
-mod simulate;
-mod sweep;
 mod system;
-mod trajectory;
+
+/// The simulation side (`std` only).
+#[cfg(feature = "std")]
+mod sim;
 
 pub use control::{
     Controller, ControllerBuilder, Feedback, Sample, BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION,
 };
-pub use error::{format_state, BuildError, ControlError, SimError};
+pub use error::{BuildError, ControlError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
-pub use simulate::{
-    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, DEFAULT_ATOL,
-    DEFAULT_RTOL, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
-};
-pub use sweep::{
-    CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepError, SweepRow,
-    SweepTable,
-};
-pub use system::{ControlAffine, FrameColumn};
-pub use trajectory::{Diagnostic, ErrorEstimate, Trajectory, Verdict};
+#[cfg(feature = "std")]
+pub use sim::*;
+pub use system::{ControlAffine, FrameColumn, MAX_STATES};
 
-/// The float types that generated code runs on (`f32`, `f64`, and any other nalgebra
-/// `RealField` that is `Copy`).
+/// The float types that generated code and the controller run on (`f32`, `f64`, and any
+/// other nalgebra `RealField` that is `Copy`).
 pub trait Real: nalgebra::RealField + Copy {}
 
 impl<T: nalgebra::RealField + Copy> Real for T {}

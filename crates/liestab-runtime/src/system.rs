@@ -4,6 +4,10 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::Real;
 
+/// The largest number of states `N` the controller accepts: its frequency checks and errors
+/// use fixed-size storage, so that it runs without an allocator.
+pub const MAX_STATES: usize = 32;
+
 /// What a column of `F(x)` is, by field index: the paper's sets S1, S2 and S3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum FrameColumn {
@@ -54,6 +58,7 @@ pub trait ControlAffine<const N: usize, const M: usize> {
 
     /// A readable listing of the state, the fields, the frame as the `frame = [...]` line of
     /// `#[liestab::system]` (to paste in place of `frame = auto`) and the derived columns.
+    #[cfg(feature = "std")]
     fn describe(&self) -> String {
         use std::fmt::Write;
         let mut s = String::new();

@@ -2,11 +2,12 @@
 
 use nalgebra::SVector;
 
+use super::error::SimError;
+use super::integrate::{rk4_step, DormandPrince, Step, Tolerances};
+use super::trajectory::{Diagnostic, ErrorEstimate, Trajectory};
 use crate::control::{Controller, Feedback};
-use crate::error::{BuildError, ControlError, SimError};
-use crate::integrate::{rk4_step, DormandPrince, Step, Tolerances};
+use crate::error::{BuildError, ControlError};
 use crate::system::ControlAffine;
-use crate::trajectory::{Diagnostic, ErrorEstimate, Trajectory};
 
 /// A drift term `g(t, x)`; any `Fn(f64, &SVector<f64, N>) -> SVector<f64, N>` is one.
 pub trait Drift<const N: usize> {

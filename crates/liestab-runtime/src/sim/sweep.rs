@@ -12,10 +12,10 @@ use rand::{Rng, SeedableRng};
 use rand_distr::StandardNormal;
 use rayon::prelude::*;
 
+use super::simulate::{Drift, Integrator, NoDrift};
+use super::trajectory::{Trajectory, Verdict};
 use crate::control::{Controller, Feedback};
-use crate::simulate::{Drift, Integrator, NoDrift};
 use crate::system::ControlAffine;
-use crate::trajectory::{Trajectory, Verdict};
 
 /// The frequencies of one sweep cell: `None` for a kind means "chosen automatically".
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

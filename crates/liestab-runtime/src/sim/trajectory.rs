@@ -4,7 +4,7 @@ use std::io::{self, Write};
 
 use nalgebra::SVector;
 
-use crate::simulate::Integrator;
+use super::simulate::Integrator;
 
 /// A note about a run that did not stop it.
 #[derive(Clone, Debug, PartialEq)]

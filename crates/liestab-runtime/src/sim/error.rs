@@ -1,0 +1,104 @@
+//! Why a simulation stopped early.
+
+use nalgebra::SVector;
+
+use crate::error::{ControlError, StateFmt};
+
+/// Why a simulation stopped early. Every variant carries the last accepted time and state
+/// (`t`, `x`): the state the run had reached when it stopped.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SimError<const N: usize> {
+    /// The control law failed, at the last accepted state or inside an integrator stage;
+    /// `error` holds the time and state where it was evaluated.
+    #[error("{error}; last accepted state at t = {t}: x = {}", StateFmt(.x.as_slice()))]
+    Control {
+        /// Why the control law failed, with the time and (stage) state where it was evaluated.
+        error: ControlError<N>,
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The next state would not be finite.
+    #[error(
+        "the state became non-finite after t = {t}; last accepted state x = {}",
+        StateFmt(.x.as_slice())
+    )]
+    NonFinite {
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The initial state lies outside the domain; nothing ran.
+    #[error("the initial state x = {} lies outside the domain", StateFmt(.x.as_slice()))]
+    StartOutsideDomain {
+        /// The initial state.
+        x: SVector<f64, N>,
+    },
+    /// The next state leaves the domain.
+    #[error(
+        "the state left the domain after t = {t}; last state inside x = {}",
+        StateFmt(.x.as_slice())
+    )]
+    LeftDomain {
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The next state exceeds the norm bound.
+    #[error(
+        "|x - x*| exceeded the bound {bound} after t = {t}; last accepted state x = {}",
+        StateFmt(.x.as_slice())
+    )]
+    NormBound {
+        /// The bound.
+        bound: f64,
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The run took more integrator steps than `max_steps` allows.
+    #[error("the run took more than {steps} steps by t = {t}; x = {}", StateFmt(.x.as_slice()))]
+    StepLimit {
+        /// The limit.
+        steps: usize,
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+    /// The adaptive integrator could not meet its tolerance.
+    #[error("the step size fell below {h:.3e} at t = {t}; x = {}", StateFmt(.x.as_slice()))]
+    StepSizeUnderflow {
+        /// The step size.
+        h: f64,
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        x: SVector<f64, N>,
+    },
+}
+
+impl<const N: usize> SimError<N> {
+    /// The last accepted time and state (the initial state at `t = 0` for
+    /// [`SimError::StartOutsideDomain`]).
+    pub fn last_good(&self) -> (f64, &SVector<f64, N>) {
+        match self {
+            SimError::StartOutsideDomain { x } => (0.0, x),
+            SimError::Control { t, x, .. }
+            | SimError::NonFinite { t, x }
+            | SimError::LeftDomain { t, x }
+            | SimError::NormBound { t, x, .. }
+            | SimError::StepLimit { t, x, .. }
+            | SimError::StepSizeUnderflow { t, x, .. } => (*t, x),
+        }
+    }
+
+    /// The control law's failure with the last accepted time and state.
+    pub(crate) fn control(error: ControlError<N>, t: f64, x: &SVector<f64, N>) -> Self {
+        SimError::Control { error, t, x: *x }
+    }
+}
