@@ -104,7 +104,7 @@ pub enum BuildError {
     TooManyStates {
         /// The system's number of states `N`.
         states: usize,
-        /// [`MAX_STATES`].
+        /// [`crate::MAX_STATES`].
         max: usize,
     },
     /// A frame description names a field that does not exist (hand-written systems only).
