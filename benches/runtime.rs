@@ -219,13 +219,15 @@ fn rhs_profile_benches(c: &mut Criterion) {
     }
     bench!("general/fields_and_frame", |k: usize| UnderwaterVehicle.fields_and_frame(&xs[k]));
     bench!("general/solve", |k: usize| auv.coefficients_with_frame(0.0, &xs[k], &frames[k].1));
-    bench!("general/oscillators", |k: usize| auv.inputs_from_coefficients(k as f64 * 1e-3, &coefs[k]));
+    bench!("general/oscillators", |k: usize| auv
+        .inputs_from_coefficients(k as f64 * 1e-3, &coefs[k]));
     bench!("general/rhs", |k: usize| {
         let x = &xs[k];
         let t = k as f64 * 1e-3;
         let (fields, frame) = UnderwaterVehicle.fields_and_frame(x);
-        auv.coefficients_with_frame(t, x, &frame)
-            .map(|a| scenarios::underwater_drift_1a(t, x) + fields * auv.inputs_from_coefficients(t, &a))
+        auv.coefficients_with_frame(t, x, &frame).map(|a| {
+            scenarios::underwater_drift_1a(t, x) + fields * auv.inputs_from_coefficients(t, &a)
+        })
     });
     bench!("emitted/solve_frame", |k: usize| UnderwaterVehicle.solve_frame(&xs[k], &(-xs[k])));
     g.finish();

@@ -372,6 +372,18 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_,
     }
 }
 
+/// The emitted solve's result as the general solve gives it: `None` for a zero or non-finite
+/// pivot or solution (the general LU stops there), else the solution and the pivot ratio.
+#[inline]
+pub(crate) fn solved_with_condition<T: Real, const N: usize>(
+    a: SVector<T, N>,
+    hi: T,
+    lo: T,
+) -> Option<(SVector<T, N>, T)> {
+    let regular = lo > T::zero() && lo.is_finite() && hi.is_finite();
+    (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
+}
+
 /// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
 #[inline]
 fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
@@ -483,17 +495,38 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         frame: &SMatrix<T, N, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_state(t, x)?;
+        let rhs = self.target - x;
+        self.scale_solution(t, x, self.plan.solve(frame, &rhs))
+    }
+
+    /// Refuses a non-finite state.
+    #[inline]
+    pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
         }
-        let rhs = self.target - x;
+        Ok(())
+    }
+
+    /// The control law's half of the coefficients, shared by the general and the emitted
+    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
+    /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
+    /// above `max_condition` (or NaN) and non-finite coefficients.
+    #[inline]
+    pub(crate) fn scale_solution(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         let singular = |condition: f64| ControlError::SingularFrame {
             t: to_f64(t),
             x: state_f64(x),
             condition,
             max_condition: to_f64(self.max_condition),
         };
-        let Some((mut a, condition)) = self.plan.solve(frame, &rhs) else {
+        let Some((mut a, condition)) = solved else {
             return Err(singular(f64::INFINITY));
         };
         for (aj, g) in a.iter_mut().zip(&self.gains) {
@@ -507,37 +540,78 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         Ok(a)
     }
 
-    /// `a(x)`, evaluating the frame.
+    /// `a(x)`, evaluating the frame: through the macro's straight-line solve when it
+    /// specialised the frame (`S::FUSED`), else through the general block LU.
     pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        if S::FUSED {
+            self.check_state(t, x)?;
+            let b = self.target - x;
+            if let Some((a, hi, lo)) = self.system.solve_frame(x, &b) {
+                return self.scale_solution(t, x, solved_with_condition(a, hi, lo));
+            }
+        }
         // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// `a(x)` through the general block LU, whatever the frame (the reference that the
+    /// emitted solve is tested against).
+    pub fn coefficients_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (exact
+    /// for large `t`): every oscillation is a harmonic of it.
+    #[inline]
+    pub(crate) fn base_angle(&self, t: T) -> (T, T) {
+        let periods = t / self.eps;
+        (T::two_pi() * (periods - periods.floor())).sin_cos()
+    }
+
+    /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
+    /// (equation (4)): `2 sqrt(pi kappa |a| / eps) (sign(a) cos(w t), sin(w t))`.
+    #[inline]
+    pub(crate) fn pair_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+        let two = T::one() + T::one();
+        let c = two * (self.amplitude[j] * aj.abs()).sqrt();
+        let (s, co) = harmonic(base, self.kappa[j][0]);
+        (c * aj.signum() * co, c * s)
+    }
+
+    /// The terms `(u_l1, u_l2, u_l3)` of second-order bracket column `j` with coefficient
+    /// `aj` (equation (5)): `c (cos(w1 t), sin(w2 t), cos(w1 t) sin(w2 t))` with the signed
+    /// cube root `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`.
+    #[inline]
+    pub(crate) fn triple_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
+        let two = T::one() + T::one();
+        let c = two * (self.amplitude[j] * aj).cbrt();
+        let c1 = harmonic(base, self.kappa[j][0]).1;
+        let s2 = harmonic(base, self.kappa[j][1]).0;
+        (c * c1, c * s2, c * c1 * s2)
     }
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
-        let two = T::one() + T::one();
-        // Every oscillation is a harmonic of the base angle 2 pi t / eps: one sin_cos, reduced
-        // modulo the period first (exact for large t), then powers of e^{i theta}.
-        let periods = t / self.eps;
-        let base = (T::two_pi() * (periods - periods.floor())).sin_cos();
+        let base = self.base_angle(t);
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
             match *column {
                 FrameColumn::Field(i) => u[i] += aj,
                 FrameColumn::Bracket(j1, j2) => {
-                    let c = two * (self.amplitude[j] * aj.abs()).sqrt();
-                    let (s, co) = harmonic(base, self.kappa[j][0]);
-                    u[j1] += c * aj.signum() * co;
-                    u[j2] += c * s;
+                    let (p, q) = self.pair_terms(j, aj, base);
+                    u[j1] += p;
+                    u[j2] += q;
                 }
                 FrameColumn::Bracket2(l1, l2, l3) => {
-                    let c = two * (self.amplitude[j] * aj).cbrt();
-                    let c1 = harmonic(base, self.kappa[j][0]).1;
-                    let s2 = harmonic(base, self.kappa[j][1]).0;
-                    u[l1] += c * c1;
-                    u[l2] += c * s2;
-                    u[l3] += c * c1 * s2;
+                    let (p, q, r) = self.triple_terms(j, aj, base);
+                    u[l1] += p;
+                    u[l2] += q;
+                    u[l3] += r;
                 }
             }
         }

@@ -12,6 +12,7 @@ mod blocks;
 mod control;
 mod error;
 pub mod frequency;
+mod fused;
 mod system;
 
 /// The simulation side (`std` only).
@@ -25,7 +26,7 @@ pub use error::{BuildError, ControlError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 #[cfg(feature = "std")]
 pub use sim::*;
-pub use system::{ControlAffine, FrameColumn, MAX_STATES};
+pub use system::{ColumnLaw, ControlAffine, FrameColumn, MAX_STATES};
 
 /// The float types that generated code and the controller run on (`f32`, `f64`, and any
 /// other nalgebra `RealField` that is `Copy`).

@@ -8,6 +8,30 @@ use crate::Real;
 /// use fixed-size storage, so that it runs without an allocator.
 pub const MAX_STATES: usize = 32;
 
+/// The control law as [`ControlAffine::fused_rhs`] applies it, column by column: the
+/// controller implements it (gains, checks, oscillator amplitudes and frequencies are defined
+/// there once); the emitted code only routes each column's terms to the inputs its fields name.
+pub trait ColumnLaw<T: Real, const N: usize> {
+    /// Why the law refuses a solve.
+    type Error;
+    /// The coefficients `a` from the unscaled solution `F(x)^{-1} b` and the largest and
+    /// smallest LU pivot magnitude (as [`ControlAffine::solve_frame`] gives them), or the
+    /// refusal of a singular frame.
+    fn coefficients(
+        &self,
+        solved: &SVector<T, N>,
+        pivot_max: T,
+        pivot_min: T,
+    ) -> Result<SVector<T, N>, Self::Error>;
+    /// The input term of field column `j` (the paper's S1) for its coefficient `a`.
+    fn field(&self, j: usize, a: T) -> T;
+    /// The terms of `(u_j1, u_j2)` of first-order bracket column `j` = `[f_j1, f_j2]`.
+    fn pair(&self, j: usize, a: T) -> (T, T);
+    /// The terms of `(u_l1, u_l2, u_l3)` of second-order bracket column `j` =
+    /// `[[f_l1, f_l2], f_l3]`.
+    fn triple(&self, j: usize, a: T) -> (T, T, T);
+}
+
 /// What a column of `F(x)` is, by field index: the paper's sets S1, S2 and S3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum FrameColumn {
@@ -80,17 +104,19 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     }
 
     /// The control part `f(x) u` of the closed-loop right-hand side in one pass: the fields,
-    /// the frame, the solve of `F(x) a = b` as in [`ControlAffine::solve_frame`], then
-    /// `u = law(a, pivot_max, pivot_min)` (the controller's gains, checks and oscillators),
-    /// then `f(x) u`, sharing every subexpression and without intermediate matrices. `None`
-    /// when `FUSED` is false; `Some(Err(e))` when `law` refuses.
+    /// the frame, the solve of `F(x) a = b` as in [`ControlAffine::solve_frame`], the
+    /// controller's coefficients ([`ColumnLaw::coefficients`]: gains and the singular-frame
+    /// check), each column's oscillating terms ([`ColumnLaw::field`], [`ColumnLaw::pair`],
+    /// [`ColumnLaw::triple`]) added to the inputs the column names, then `f(x) u`, sharing
+    /// every subexpression and without intermediate matrices. `None` when `FUSED` is false;
+    /// `Some(Err(e))` when the law refuses.
     #[inline]
-    fn fused_rhs<T: Real, E>(
+    fn fused_rhs<T: Real, L: ColumnLaw<T, N>>(
         &self,
         x: &SVector<T, N>,
         b: &SVector<T, N>,
-        law: impl FnOnce(&SVector<T, N>, T, T) -> Result<SVector<T, M>, E>,
-    ) -> Option<Result<SVector<T, N>, E>> {
+        law: &L,
+    ) -> Option<Result<SVector<T, N>, L::Error>> {
         let _ = (x, b, law);
         None
     }

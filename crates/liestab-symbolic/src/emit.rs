@@ -4,7 +4,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::cse::{schedule, OpCounts, Schedule, Step};
-use crate::emit_solve::{fields_times_inputs, solve_code, solve_outputs};
+use crate::emit_solve::{fields_times_inputs, route_inputs, solve_code, solve_outputs};
 use crate::expr::{Graph, Id, Node};
 use crate::print::{formula, Names};
 use crate::solve::{plan, SolvePlan, Unsupported};
@@ -36,7 +36,6 @@ fn emit_fused(
     field_out: &[(Id, usize, usize)],
 ) -> (TokenStream, OpCounts) {
     let n = lit(sys.state.len());
-    let m = lit(sys.fields.len());
     let names = Names { state: &sys.state, params: &sys.params };
     let dets = p.blocks.iter().map(|b| formula(g, b.det, names));
     let na = quote!(::liestab::nalgebra);
@@ -56,6 +55,10 @@ fn emit_fused(
     let fused_lets = fe.lets();
     let fused_solve = solve_code(&fe, p, columns);
     let xdot = fields_times_inputs(&fe, &sys.fields, sys.state.len());
+    let inputs = route_inputs(sys);
+    // Small bodies inline into the integrator's stages; large ones stay one call each.
+    let inline =
+        if fused_sched.ops.total() <= 400 { quote!(inline(always)) } else { quote!(inline) };
     let a_vars = (0..sys.state.len()).map(|c| format_ident!("__a{}", c));
     let a_vector = quote!(#na::SVector::<T, #n>::from([#(#a_vars),*]));
     let tokens = quote! {
@@ -74,24 +77,24 @@ fn emit_fused(
             ::core::option::Option::Some((#a_vector, __hi, __lo))
         }
 
-        #[inline]
+        #[#inline]
         #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
-        fn fused_rhs<T: ::liestab::Real, E>(
+        fn fused_rhs<T: ::liestab::Real, L: ::liestab::ColumnLaw<T, #n>>(
             &self,
             x: &#na::SVector<T, #n>,
             b: &#na::SVector<T, #n>,
-            law: impl ::core::ops::FnOnce(&#na::SVector<T, #n>, T, T)
-                -> ::core::result::Result<#na::SVector<T, #m>, E>,
-        ) -> ::core::option::Option<::core::result::Result<#na::SVector<T, #n>, E>> {
+            law: &L,
+        ) -> ::core::option::Option<::core::result::Result<#na::SVector<T, #n>, L::Error>> {
             #fused_lets
             #fused_solve
-            let __a = #a_vector;
-            let __u = match law(&__a, __hi, __lo) {
-                ::core::result::Result::Ok(u) => u,
+            let __solved = #a_vector;
+            let __ga = match law.coefficients(&__solved, __hi, __lo) {
+                ::core::result::Result::Ok(a) => a,
                 ::core::result::Result::Err(e) => {
                     return ::core::option::Option::Some(::core::result::Result::Err(e))
                 }
             };
+            #inputs
             ::core::option::Option::Some(::core::result::Result::Ok(#xdot))
         }
     };

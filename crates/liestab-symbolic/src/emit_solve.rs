@@ -21,6 +21,7 @@ use quote::{format_ident, quote};
 use crate::emit::{constant, lit, Emitter};
 use crate::expr::{Graph, Id};
 use crate::solve::SolvePlan;
+use crate::system::{ColumnKind, System};
 
 /// The outputs the numeric solve refers to, once per reference (a node referred to twice is
 /// bound to a temporary by the schedule).
@@ -195,8 +196,47 @@ pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]
     code
 }
 
+/// The inputs `__u{i}` from the scaled coefficients `__ga`: each column's terms from the law
+/// (`field`, `pair`, `triple`), added to the inputs the column names in column order, as the
+/// runtime's `inputs_from_coefficients` adds them.
+pub(crate) fn route_inputs(sys: &System) -> TokenStream {
+    let m = sys.fields.len();
+    let mut code = TokenStream::new();
+    let mut terms: Vec<Vec<TokenStream>> = vec![Vec::new(); m];
+    for (j, c) in sys.columns.iter().enumerate() {
+        let jl = lit(j);
+        let v = |q: usize| format_ident!("__c{}_{}", j, q);
+        match c.kind {
+            ColumnKind::Field(i) => {
+                let v0 = v(0);
+                code.extend(quote!(let #v0: T = law.field(#jl, __ga[#jl]);));
+                terms[i].push(quote!(#v0));
+            }
+            ColumnKind::Bracket(a, b) => {
+                let (v0, v1) = (v(0), v(1));
+                code.extend(quote!(let (#v0, #v1): (T, T) = law.pair(#jl, __ga[#jl]);));
+                terms[a].push(quote!(#v0));
+                terms[b].push(quote!(#v1));
+            }
+            ColumnKind::Bracket2(a, b, l3) => {
+                let (v0, v1, v2) = (v(0), v(1), v(2));
+                code.extend(quote!(let (#v0, #v1, #v2): (T, T, T) = law.triple(#jl, __ga[#jl]);));
+                terms[a].push(quote!(#v0));
+                terms[b].push(quote!(#v1));
+                terms[l3].push(quote!(#v2));
+            }
+        }
+    }
+    for (i, t) in terms.into_iter().enumerate() {
+        let u = format_ident!("__u{}", i);
+        let e = sum(t);
+        code.extend(quote!(let #u: T = #e;));
+    }
+    code
+}
+
 /// `f(x) u` as the entries of an `SVector` (terms with a zero field entry dropped); the inputs
-/// are `__u[i]`.
+/// are `__u{i}`.
 pub(crate) fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize) -> TokenStream {
     let rows: Vec<TokenStream> = (0..n)
         .map(|k| {
@@ -204,8 +244,8 @@ pub(crate) fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize
                 .iter()
                 .enumerate()
                 .filter_map(|(i, f)| {
-                    let il = lit(i);
-                    times(em, f[k], quote!(__u[#il]))
+                    let u = format_ident!("__u{}", i);
+                    times(em, f[k], quote!(#u))
                 })
                 .collect();
             sum(terms)

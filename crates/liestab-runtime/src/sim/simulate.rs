@@ -572,15 +572,13 @@ where
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
-        let (fields, u) = match held {
-            Some(a) => (c.system().fields(x), c.inputs_from_coefficients(t, a)),
-            None => {
-                let (fields, frame) = c.system().fields_and_frame(x);
-                let a = c.coefficients_with_frame(t, x, &frame)?;
-                (fields, c.inputs_from_coefficients(t, &a))
-            }
+        let control = match held {
+            Some(a) => c.system().fields(x) * c.inputs_from_coefficients(t, a),
+            // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
+            // macro specialised the frame.
+            None => c.control_rhs(t, x)?,
         };
-        Ok(self.sim.drift.drift(t, x) + fields * u)
+        Ok(self.sim.drift.drift(t, x) + control)
     }
 
     fn record(

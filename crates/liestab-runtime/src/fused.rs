@@ -1,0 +1,127 @@
+//! The closed-loop right-hand side in one call, and a lean fixed-step RK4 over it.
+//!
+//! When the macro specialised the frame (`S::FUSED`), [`Controller::control_rhs`] calls the
+//! emitted [`ControlAffine::fused_rhs`]: fields, frame, the solve of `F(x) a = x* - x` by
+//! symbolic block inverses, this controller's law through [`ColumnLaw`] and `f(x) u`, as
+//! straight-line code without intermediate matrices. Otherwise it takes the general path
+//! (`fields_and_frame`, the block LU, [`Controller::inputs_from_coefficients`]). Both use the
+//! same law: the gains and the singular-frame check of `Controller::scale_solution`, the
+//! oscillator terms of `Controller::pair_terms` and `Controller::triple_terms`.
+
+use nalgebra::SVector;
+
+use crate::control::{solved_with_condition, Controller};
+use crate::error::ControlError;
+use crate::system::{ColumnLaw, ControlAffine};
+use crate::Real;
+
+/// The controller's law at one time and state, as the emitted code applies it.
+struct Law<'a, S, const N: usize, const M: usize, T> {
+    controller: &'a Controller<S, N, M, T>,
+    t: T,
+    x: &'a SVector<T, N>,
+    base: (T, T),
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<T, N>
+    for Law<'_, S, N, M, T>
+{
+    type Error = ControlError<N>;
+
+    #[inline(always)]
+    fn coefficients(
+        &self,
+        solved: &SVector<T, N>,
+        pivot_max: T,
+        pivot_min: T,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let solution = solved_with_condition(*solved, pivot_max, pivot_min);
+        self.controller.scale_solution(self.t, self.x, solution)
+    }
+
+    #[inline(always)]
+    fn field(&self, _j: usize, a: T) -> T {
+        a
+    }
+
+    #[inline(always)]
+    fn pair(&self, j: usize, a: T) -> (T, T) {
+        self.controller.pair_terms(j, a, self.base)
+    }
+
+    #[inline(always)]
+    fn triple(&self, j: usize, a: T) -> (T, T, T) {
+        self.controller.triple_terms(j, a, self.base)
+    }
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// The control part `f(x) u(t, x)` of the closed-loop right-hand side (continuous
+    /// feedback), in one fused evaluation when the macro specialised the frame.
+    ///
+    /// # Errors
+    /// A non-finite state or a singular frame, as [`Controller::coefficients`].
+    #[inline]
+    pub fn control_rhs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_state(t, x)?;
+        if S::FUSED {
+            let law = Law { controller: self, t, x, base: self.base_angle(t) };
+            let b = *self.target() - x;
+            if let Some(r) = self.system().fused_rhs(x, &b, &law) {
+                return r;
+            }
+        }
+        self.control_rhs_general(t, x)
+    }
+
+    /// [`Controller::control_rhs`] through the general path whatever the frame: fields and
+    /// frame as matrices, the block LU, the oscillators, `f(x) u`.
+    ///
+    /// # Errors
+    /// As [`Controller::control_rhs`].
+    pub fn control_rhs_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let (fields, frame) = self.system().fields_and_frame(x);
+        let a = self.coefficients_with_frame(t, x, &frame)?;
+        Ok(fields * self.inputs_from_coefficients(t, &a))
+    }
+
+    /// The closed loop `xdot = g(t, x) + f(x) u(t, x)` (continuous feedback) from `x0` at
+    /// `t = 0` to `t_end` with `steps` classical RK4 steps, returning only the final state:
+    /// the lean path for sweeps and embedded targets (no recording, no allocation, any float
+    /// type). The steps are those of [`crate::Integrator::Rk4`] in a simulation: `t_k = k h`,
+    /// the last one ending exactly at `t_end`.
+    ///
+    /// # Errors
+    /// The first failure of the control law (non-finite state, singular frame) in any stage.
+    pub fn rk4_final_state(
+        &self,
+        x0: SVector<T, N>,
+        t_end: T,
+        steps: usize,
+        mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let steps = steps.max(1);
+        let h = t_end / nalgebra::convert::<f64, T>(steps as f64);
+        let half: T = nalgebra::convert(0.5);
+        let two: T = nalgebra::convert(2.0);
+        let six: T = nalgebra::convert(6.0);
+        let mut rhs = |t: T, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
+            Ok(drift(t, y) + self.control_rhs(t, y)?)
+        };
+        let mut x = x0;
+        for k in 0..steps {
+            let tk = nalgebra::convert::<f64, T>(k as f64) * h;
+            let hk = if k + 1 == steps { t_end - tk } else { h };
+            let k1 = rhs(tk, &x)?;
+            let k2 = rhs(tk + half * hk, &(x + k1 * (half * hk)))?;
+            let k3 = rhs(tk + half * hk, &(x + k2 * (half * hk)))?;
+            let k4 = rhs(tk + hk, &(x + k3 * hk))?;
+            x += (k1 + k2 * two + k3 * two + k4) * (hk / six);
+        }
+        Ok(x)
+    }
+}
