@@ -433,6 +433,7 @@ fn write_system(out: &mut String, s: &Sys) {
     let generics = if s.generic { "<Tag>" } else { "" };
     let _ = writeln!(out, "/// {}", s.doc);
     let _ = writeln!(out, "#[liestab::system(\n{}\n)]", s.attr.trim_end());
+    out.push_str("#[derive(Clone)]\n");
     if s.names.params.is_empty() && !s.generic {
         let _ = writeln!(out, "pub struct {name};");
     } else {

@@ -208,6 +208,15 @@ pub struct Report {
     pub solve_systems: usize,
     /// Residual entries of `F a = b` checked for `solve_frame`, with `F` from num-dual.
     pub solve_comparisons: usize,
+    /// States at which the controller's fused and general paths were compared.
+    pub path_comparisons: usize,
+    /// Of those, the states whose condition estimate is at most [`WELL_CONDITIONED`], where
+    /// the paths must agree to [`PATH_TOLERANCE`].
+    pub path_well_conditioned: usize,
+    /// Largest relative difference between the paths at well-conditioned states.
+    pub worst_path_difference: f64,
+    /// Largest relative difference between the paths' condition estimates.
+    pub worst_condition_difference: f64,
     /// Largest `|emitted - oracle| / (1 + |oracle|)` seen.
     pub worst_error: f64,
     /// All disagreements.
@@ -256,7 +265,8 @@ impl fmt::Display for Report {
             f,
             "{} systems, {} states, {} comparisons with num-dual (worst relative error {:e}), \
              {} joint-vs-separate comparisons ({} not bit-identical), {} structural zeros, \
-             {} specialised solves ({} residuals); {} failures",
+             {} specialised solves ({} residuals, fused vs general path at {} states, {} well \
+             conditioned: worst difference {:e}, condition estimates {:e}); {} failures",
             self.systems,
             self.states,
             self.comparisons,
@@ -266,6 +276,10 @@ impl fmt::Display for Report {
             self.pattern_zeros,
             self.solve_systems,
             self.solve_comparisons,
+            self.path_comparisons,
+            self.path_well_conditioned,
+            self.worst_path_difference,
+            self.worst_condition_difference,
             self.failures
         )?;
         for m in &self.messages {
@@ -287,7 +301,7 @@ pub fn check_system<S, const N: usize, const M: usize>(
     states: usize,
     report: &mut Report,
 ) where
-    S: ControlAffine<N, M> + Oracle<N, M>,
+    S: ControlAffine<N, M> + Oracle<N, M> + Clone,
 {
     report.systems += 1;
     let failures_before = report.failures;
@@ -333,6 +347,9 @@ pub fn check_system<S, const N: usize, const M: usize>(
             check_solve(sys, name, &xv, &want_frame, &mut rng, report);
         }
     }
+    if S::FUSED {
+        check_paths(sys, name, seed, states, report);
+    }
     if report.failures > failures_before && report.messages.len() < MAX_MESSAGES {
         report.messages.push(format!("{name} is\n{}", S::SOURCE));
     }
@@ -371,6 +388,83 @@ fn check_solve<S: ControlAffine<N, M>, const N: usize, const M: usize>(
                      (condition estimate {condition:e})"
                 )
             });
+        }
+    }
+}
+
+/// Condition estimate up to which the fused and the general path must agree to
+/// [`PATH_TOLERANCE`] (beyond it both only agree to about `condition * 1e-16`).
+pub const WELL_CONDITIONED: f64 = 1e3;
+
+/// How far the fused right-hand side may be from the general one: `PATH_TOLERANCE * (1 +
+/// |general|)` in every entry.
+pub const PATH_TOLERANCE: f64 = 1e-12;
+
+/// The controller's fused path (`control_rhs`, `coefficients` through the emitted solve)
+/// against its general path (block LU, `inputs_from_coefficients`) at random states and
+/// times, with default settings (`gamma = 1`, `eps = 0.1`, automatic frequencies): the same
+/// results, the same refusals, the same condition estimates.
+fn check_paths<S, const N: usize, const M: usize>(
+    sys: &S,
+    name: &str,
+    seed: u64,
+    states: usize,
+    report: &mut Report,
+) where
+    S: ControlAffine<N, M> + Clone,
+{
+    use liestab::{ControlError, Controller};
+    // The random frames are regular at generic states but often singular at the origin
+    // (their brackets come from `x_r e_s` terms): the target is a random state.
+    let mut rng = SplitMix64::new(seed ^ 0xA5A5_5A5A);
+    let mut built = None;
+    for _ in 0..8 {
+        let target = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        if let Ok(c) = Controller::builder(sys.clone()).target(target).build::<f64>() {
+            built = Some(c);
+            break;
+        }
+    }
+    let Some(c) = built else {
+        report.fail(|| format!("{name}: no controller at 8 random targets"));
+        return;
+    };
+    for _ in 0..states {
+        let x = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let t = rng.uniform(0.0, 10.0);
+        report.path_comparisons += 1;
+        let (cg, cf) = c.condition_estimates(&x);
+        match cf {
+            Some(cf) if cg.is_infinite() && cf.is_infinite() => {}
+            Some(cf) => {
+                let d = (cf - cg).abs() / cg;
+                if d <= 1e-9 {
+                    report.worst_condition_difference = report.worst_condition_difference.max(d);
+                } else {
+                    report.fail(|| {
+                        format!(
+                            "{name} at x = {x:?}: condition estimate {cf:e} fused, {cg:e} general"
+                        )
+                    });
+                }
+            }
+            None => report.fail(|| format!("{name}: FUSED but no emitted condition estimate")),
+        }
+        match (c.control_rhs(t, &x), c.control_rhs_general(t, &x)) {
+            (Ok(f), Ok(g)) => {
+                let d =
+                    (0..N).map(|k| (f[k] - g[k]).abs() / (1.0 + g[k].abs())).fold(0.0, f64::max);
+                let tolerance = PATH_TOLERANCE * (cg / WELL_CONDITIONED).max(1.0);
+                if cg <= WELL_CONDITIONED {
+                    report.path_well_conditioned += 1;
+                    report.worst_path_difference = report.worst_path_difference.max(d);
+                }
+                if !(d <= tolerance) {
+                    report.fail(|| format!("{name} at x = {x:?}, t = {t}: fused {f:?}, general {g:?} (condition {cg:e})"));
+                }
+            }
+            (Err(ControlError::SingularFrame { .. }), Err(ControlError::SingularFrame { .. })) => {}
+            (f, g) => report.fail(|| format!("{name} at x = {x:?}: fused {f:?}, general {g:?}")),
         }
     }
 }

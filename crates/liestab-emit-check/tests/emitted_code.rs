@@ -26,6 +26,8 @@ fn emitted_code_agrees_with_num_dual_on_generated_systems() {
     // diagonal block larger than 3 x 3, and keep the runtime's general LU).
     assert!(report.solve_systems >= 40, "{report}");
     assert!(report.solve_comparisons >= 2_000, "{report}");
+    assert!(report.path_comparisons >= 16 * 40, "{report}");
+    assert!(report.path_well_conditioned * 2 >= report.path_comparisons, "{report}");
 }
 
 #[test]

@@ -564,6 +564,22 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.coefficients_with_frame(t, x, &self.system.frame(x))
     }
 
+    /// The condition estimate of `F(x)` that the singular-frame check compares with
+    /// `max_condition` (the ratio of the largest to the smallest LU pivot over the diagonal
+    /// blocks; infinite for a zero or non-finite pivot), from the general block LU and from
+    /// the macro's emitted solve (`None` when the frame is not specialised). Both see the same
+    /// pivots, so they agree to rounding.
+    pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
+        let inf = T::one() / T::zero();
+        let b = self.target - x;
+        let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
+        let fused = self
+            .system
+            .solve_frame(x, &b)
+            .map(|(a, hi, lo)| solved_with_condition(a, hi, lo).map_or(inf, |(_, c)| c));
+        (general, fused)
+    }
+
     /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (exact
     /// for large `t`): every oscillation is a harmonic of it.
     #[inline]
