@@ -41,7 +41,14 @@ fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
         let close = |f: &[f64], g: &[f64]| {
             f.iter().zip(g).all(|(f, g)| (f - g).abs() <= tolerance * (1.0 + g.abs()))
         };
-        match (c.control_rhs(t, &x), c.control_rhs_general(t, &x)) {
+        // Control errors on the inputs enter the fused sum and the general f(x) (u + n) alike.
+        let n = SVector::<f64, M>::from_fn(|_, _| 2.0 * xorshift(&mut s) - 1.0);
+        if let (Ok(f), Ok(g)) =
+            (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n))
+        {
+            assert!(close(f.as_slice(), g.as_slice()), "x = {x}, n = {n}: {f} vs {g}");
+        }
+        match (c.control_rhs(t, &x), c.control_rhs_general(t, &x, &SVector::zeros())) {
             (Ok(f), Ok(g)) => {
                 assert!(close(f.as_slice(), g.as_slice()), "x = {x}, t = {t}: {f} vs {g}");
                 compared += 1;
@@ -112,7 +119,10 @@ fn both_paths_refuse_the_singular_vehicle_frame_alike() {
         }
         other => panic!("not refused: {other:?}"),
     };
-    let (f, g) = (refused(c.control_rhs(0.3, &x)), refused(c.control_rhs_general(0.3, &x)));
+    let (f, g) = (
+        refused(c.control_rhs(0.3, &x)),
+        refused(c.control_rhs_general(0.3, &x, &SVector::zeros())),
+    );
     assert!(f > 1e15 && (f - g).abs() <= 1e-6 * g, "{f} vs {g}");
     let (f, g) = (refused(c.coefficients(0.3, &x)), refused(c.coefficients_general(0.3, &x)));
     assert!((f - g).abs() <= 1e-6 * g);
@@ -122,7 +132,7 @@ fn both_paths_refuse_the_singular_vehicle_frame_alike() {
     let (general, fused) = tight.condition_estimates(&x);
     assert!(general > 2.0 && (fused.expect("fused") - general).abs() < 1e-12 * general);
     refused(tight.control_rhs(0.0, &x));
-    refused(tight.control_rhs_general(0.0, &x));
+    refused(tight.control_rhs_general(0.0, &x, &SVector::zeros()));
     // A non-finite state is refused before any solve.
     let nan = SVector::<f64, 6>::from([f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0]);
     assert!(matches!(c.control_rhs(0.0, &nan), Err(ControlError::NonFiniteState { .. })));
@@ -140,7 +150,7 @@ fn the_lean_rk4_is_the_simulation_s_rk4() {
     let drift =
         |t: f64, _x: &SVector<f64, 6>| SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0]);
     // 2 s: 640 steps at 32 per period.
-    let lean = c.rk4_final_state(x0, 2.0, 640, drift).expect("runs");
+    let lean = c.rk4_final_state(x0, 2.0, 640, drift, |_| SVector::zeros()).expect("runs");
     let tr = c
         .simulate(x0, 2.0)
         .drift(drift)
@@ -161,10 +171,38 @@ fn the_lean_rk4_is_the_simulation_s_rk4() {
         .build::<f32>()
         .expect("valid");
     let lean32 = c32
-        .rk4_final_state(x0.map(|v| v as f32), 2.0, 640, |t: f32, _x: &SVector<f32, 6>| {
-            SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0])
-        })
+        .rk4_final_state(
+            x0.map(|v| v as f32),
+            2.0,
+            640,
+            |t: f32, _x: &SVector<f32, 6>| SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0]),
+            |_| SVector::zeros(),
+        )
         .expect("runs");
     let diff = (lean32.map(f64::from) - lean).norm();
     assert!(diff < 1e-2 * (1.0 + lean.norm()), "f32 {lean32} vs f64 {lean}: {diff}");
+}
+
+#[test]
+fn control_errors_on_the_inputs_are_the_drift_through_the_fields() {
+    // Fig. 2: n = (2 cos 10 pi t, sin 20 pi t) as input errors, or as the drift f(x) n.
+    let c = Controller::builder(FrontWheelCar)
+        .column_gains([15.0, 15.0, 15.0 / 7.0, 3.0])
+        .eps(0.5)
+        .pair_frequencies([7])
+        .triple_frequencies([(1, 4)])
+        .build()
+        .expect("valid");
+    let x0 = SVector::<f64, 4>::from([5.0, 3.0, -PI / 2.0, PI / 4.0]);
+    let n = |t: f64| SVector::<f64, 2>::new(2.0 * (10.0 * PI * t).cos(), (20.0 * PI * t).sin());
+    let errors = c.rk4_final_state(x0, 2.0, 448, |_t, _x| SVector::zeros(), n).expect("runs");
+    let drift = c
+        .rk4_final_state(x0, 2.0, 448, |t, x| FrontWheelCar.fields(x) * n(t), |_| SVector::zeros())
+        .expect("runs");
+    assert!((errors - drift).norm() < 1e-9, "{errors} vs {drift}");
+    // And they matter: without them the run ends elsewhere.
+    let none = c
+        .rk4_final_state(x0, 2.0, 448, |_t, _x| SVector::zeros(), |_| SVector::zeros())
+        .expect("runs");
+    assert!((none - drift).norm() > 1e-3);
 }

@@ -450,7 +450,9 @@ fn check_paths<S, const N: usize, const M: usize>(
             }
             None => report.fail(|| format!("{name}: FUSED but no emitted condition estimate")),
         }
-        match (c.control_rhs(t, &x), c.control_rhs_general(t, &x)) {
+        // Control errors on the inputs, so that a dropped offset shows too.
+        let n = SVector::<f64, M>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        match (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n)) {
             (Ok(f), Ok(g)) => {
                 let d =
                     (0..N).map(|k| (f[k] - g[k]).abs() / (1.0 + g[k].abs())).fold(0.0, f64::max);

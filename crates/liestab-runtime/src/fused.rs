@@ -21,6 +21,8 @@ struct Law<'a, S, const N: usize, const M: usize, T> {
     t: T,
     x: &'a SVector<T, N>,
     base: (T, T),
+    /// Control errors added to the inputs.
+    offset: SVector<T, M>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<T, N>
@@ -53,6 +55,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
     fn triple(&self, j: usize, a: T) -> (T, T, T) {
         self.controller.triple_terms(j, a, self.base)
     }
+
+    #[inline(always)]
+    fn input_offset(&self, i: usize) -> T {
+        self.offset[i]
+    }
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
@@ -63,19 +70,35 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// A non-finite state or a singular frame, as [`Controller::coefficients`].
     #[inline]
     pub fn control_rhs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        self.control_rhs_with_input_errors(t, x, &SVector::zeros())
+    }
+
+    /// `f(x) (u(t, x) + n)`: the control part with control errors `n` on the inputs (such as
+    /// Fig. 2's `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)`), which then share the fields with
+    /// the control law instead of evaluating them again in a drift `g = f(x) n`.
+    ///
+    /// # Errors
+    /// As [`Controller::control_rhs`].
+    #[inline]
+    pub fn control_rhs_with_input_errors(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         self.check_state(t, x)?;
         if S::FUSED {
-            let law = Law { controller: self, t, x, base: self.base_angle(t) };
+            let law = Law { controller: self, t, x, base: self.base_angle(t), offset: *n };
             let b = *self.target() - x;
             if let Some(r) = self.system().fused_rhs(x, &b, &law) {
                 return r;
             }
         }
-        self.control_rhs_general(t, x)
+        self.control_rhs_general(t, x, n)
     }
 
-    /// [`Controller::control_rhs`] through the general path whatever the frame: fields and
-    /// frame as matrices, the block LU, the oscillators, `f(x) u`.
+    /// [`Controller::control_rhs_with_input_errors`] through the general path whatever the
+    /// frame: fields and frame as matrices, the block LU, the oscillators, `f(x) (u + n)`.
     ///
     /// # Errors
     /// As [`Controller::control_rhs`].
@@ -83,17 +106,19 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         &self,
         t: T,
         x: &SVector<T, N>,
+        n: &SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         let (fields, frame) = self.system().fields_and_frame(x);
         let a = self.coefficients_with_frame(t, x, &frame)?;
-        Ok(fields * self.inputs_from_coefficients(t, &a))
+        Ok(fields * (n + self.inputs_from_coefficients(t, &a)))
     }
 
-    /// The closed loop `xdot = g(t, x) + f(x) u(t, x)` (continuous feedback) from `x0` at
-    /// `t = 0` to `t_end` with `steps` classical RK4 steps, returning only the final state:
-    /// the lean path for sweeps and embedded targets (no recording, no allocation, any float
-    /// type). The steps are those of [`crate::Integrator::Rk4`] in a simulation: `t_k = k h`,
-    /// the last one ending exactly at `t_end`.
+    /// The closed loop `xdot = g(t, x) + f(x) (u(t, x) + n(t))` (continuous feedback, control
+    /// errors `n`; pass `|_| SVector::zeros()` for none) from `x0` at `t = 0` to `t_end` with
+    /// `steps` classical RK4 steps, returning only the final state: the lean path for sweeps
+    /// and embedded targets (no recording, no allocation, any float type). The steps are those
+    /// of [`crate::Integrator::Rk4`] in a simulation: `t_k = k h`, the last one ending exactly
+    /// at `t_end`, the same stage arithmetic.
     ///
     /// # Errors
     /// The first failure of the control law (non-finite state, singular frame) in any stage.
@@ -103,6 +128,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         t_end: T,
         steps: usize,
         mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
+        mut input_errors: impl FnMut(T) -> SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         let steps = steps.max(1);
         let h = t_end / nalgebra::convert::<f64, T>(steps as f64);
@@ -110,7 +136,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let two: T = nalgebra::convert(2.0);
         let six: T = nalgebra::convert(6.0);
         let mut rhs = |t: T, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
-            Ok(drift(t, y) + self.control_rhs(t, y)?)
+            let n = input_errors(t);
+            Ok(drift(t, y) + self.control_rhs_with_input_errors(t, y, &n)?)
         };
         let mut x = x0;
         for k in 0..steps {

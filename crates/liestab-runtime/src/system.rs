@@ -30,6 +30,13 @@ pub trait ColumnLaw<T: Real, const N: usize> {
     /// The terms of `(u_l1, u_l2, u_l3)` of second-order bracket column `j` =
     /// `[[f_l1, f_l2], f_l3]`.
     fn triple(&self, j: usize, a: T) -> (T, T, T);
+    /// What input `i` starts from before the columns' terms are added: a control error
+    /// `n_i(t)` that enters through the field `f_i` like the input (zero by default).
+    #[inline(always)]
+    fn input_offset(&self, i: usize) -> T {
+        let _ = i;
+        T::zero()
+    }
 }
 
 /// What a column of `F(x)` is, by field index: the paper's sets S1, S2 and S3.

@@ -196,9 +196,9 @@ pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]
     code
 }
 
-/// The inputs `__u{i}` from the scaled coefficients `__ga`: each column's terms from the law
-/// (`field`, `pair`, `triple`), added to the inputs the column names in column order, as the
-/// runtime's `inputs_from_coefficients` adds them.
+/// The inputs `__u{i}` from the scaled coefficients `__ga`: the law's `input_offset(i)`, then
+/// each column's terms from the law (`field`, `pair`, `triple`) added to the inputs the
+/// column names in column order, as the runtime's `inputs_from_coefficients` adds them.
 pub(crate) fn route_inputs(sys: &System) -> TokenStream {
     let m = sys.fields.len();
     let mut code = TokenStream::new();
@@ -229,6 +229,9 @@ pub(crate) fn route_inputs(sys: &System) -> TokenStream {
     }
     for (i, t) in terms.into_iter().enumerate() {
         let u = format_ident!("__u{}", i);
+        let il = lit(i);
+        let mut t = t;
+        t.insert(0, quote!(law.input_offset(#il)));
         let e = sum(t);
         code.extend(quote!(let #u: T = #e;));
     }
