@@ -193,6 +193,48 @@ fn closed_loop_benches(c: &mut Criterion) {
     g.finish();
 }
 
+/// What the emitter's alternative to symbolic block inverses would produce for the vehicle:
+/// the same blocks (rows 0..3 with columns 5, 4, 0; rows 4, 5 with columns 3, 2; row 3 with
+/// column 1), each eliminated as straight-line code in a pivot order fixed at compile time
+/// (no search), multiplying by reciprocal pivots, with the pivot magnitudes for the check.
+#[inline]
+fn auv_fixed_pivot_lu(f: &SMatrix<f64, 6, 6>, b: &SVector<f64, 6>) -> (SVector<f64, 6>, f64, f64) {
+    let mut a = [0.0f64; 6];
+    // 3 x 3 block, pivot order as stored.
+    let m = |i: usize, j: usize| f[([0, 1, 2][i], [5, 4, 0][j])];
+    let r0 = 1.0 / m(0, 0);
+    let (l1, l2) = (m(1, 0) * r0, m(2, 0) * r0);
+    let (m11, m12) = (m(1, 1) - l1 * m(0, 1), m(1, 2) - l1 * m(0, 2));
+    let (m21, m22) = (m(2, 1) - l2 * m(0, 1), m(2, 2) - l2 * m(0, 2));
+    let r1 = 1.0 / m11;
+    let l21 = m21 * r1;
+    let m22 = m22 - l21 * m12;
+    let r2 = 1.0 / m22;
+    let y0 = b[0];
+    let y1 = b[1] - l1 * y0;
+    let y2 = b[2] - l2 * y0 - l21 * y1;
+    a[0] = y2 * r2;
+    a[4] = (y1 - m12 * a[0]) * r1;
+    a[5] = (y0 - m(0, 1) * a[4] - m(0, 2) * a[0]) * r0;
+    let (p0, p1, p2) = (m(0, 0).abs(), m11.abs(), m22.abs());
+    // 2 x 2 block: rows 4, 5, columns 3, 2.
+    let r3 = 1.0 / f[(4, 3)];
+    let l = f[(5, 3)] * r3;
+    let u = f[(5, 2)] - l * f[(4, 2)];
+    let r4 = 1.0 / u;
+    let y3 = b[4];
+    let y4 = b[5] - l * y3;
+    a[2] = y4 * r4;
+    a[3] = (y3 - f[(4, 2)] * a[2]) * r3;
+    let (p3, p4) = (f[(4, 3)].abs(), u.abs());
+    // Row 3: f2 = e4 and the couplings to f3, f4.
+    a[1] = (b[3] - f[(3, 2)] * a[2] - f[(3, 3)] * a[3]) / f[(3, 1)];
+    let p5 = f[(3, 1)].abs();
+    let hi = p0.max(p1).max(p2).max(p3).max(p4).max(p5);
+    let lo = p0.min(p1).min(p2).min(p3).min(p4).min(p5);
+    (SVector::from(a), hi, lo)
+}
+
 /// One closed-loop right-hand side of Fig. 1a piece by piece: the general path (fields and
 /// frame, the block LU, the oscillators, `drift + f(x) u`) against the emitted solve
 /// (`solve_frame`: frame and solve in one straight-line function).
@@ -205,6 +247,13 @@ fn rhs_profile_benches(c: &mut Criterion) {
         .zip(&frames)
         .map(|(x, (_, f))| auv.coefficients_with_frame(0.0, x, f).expect("regular"))
         .collect();
+    // The alternative solve must solve: same solution and pivot range as the emitted one.
+    for x in &xs {
+        let (a, hi, lo) = auv_fixed_pivot_lu(&UnderwaterVehicle.frame(x), &(-x));
+        let (e, _, _) = UnderwaterVehicle.solve_frame(x, &(-x)).expect("specialised");
+        assert!((a - e).norm() <= 1e-9 * (1.0 + e.norm()), "{a} vs {e}");
+        assert!(hi >= lo && lo > 0.0);
+    }
     let mut g = c.benchmark_group("rhs_profile_underwater");
     macro_rules! bench {
         ($name:expr, $f:expr) => {
@@ -221,6 +270,9 @@ fn rhs_profile_benches(c: &mut Criterion) {
     bench!("general/solve", |k: usize| auv.coefficients_with_frame(0.0, &xs[k], &frames[k].1));
     bench!("general/oscillators", |k: usize| auv
         .inputs_from_coefficients(k as f64 * 1e-3, &coefs[k]));
+    bench!("general/control_rhs", |k: usize| {
+        auv.control_rhs_general(k as f64 * 1e-3, &xs[k], &SVector::zeros())
+    });
     bench!("general/rhs", |k: usize| {
         let x = &xs[k];
         let t = k as f64 * 1e-3;
@@ -230,6 +282,14 @@ fn rhs_profile_benches(c: &mut Criterion) {
         })
     });
     bench!("emitted/solve_frame", |k: usize| UnderwaterVehicle.solve_frame(&xs[k], &(-xs[k])));
+    bench!("alternative/frame_then_fixed_pivot_lu", |k: usize| {
+        auv_fixed_pivot_lu(&UnderwaterVehicle.frame(&xs[k]), &(-xs[k]))
+    });
+    let fused = |k: usize| auv.control_rhs(k as f64 * 1e-3, &xs[k]);
+    bench!("emitted/control_rhs", fused);
+    bench!("emitted/oscillators_and_checks", |k: usize| {
+        auv.inputs_from_coefficients(k as f64 * 1e-3, &coefs[k])
+    });
     g.finish();
 }
 

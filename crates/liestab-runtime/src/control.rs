@@ -384,6 +384,83 @@ pub(crate) fn solved_with_condition<T: Real, const N: usize>(
     (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
 }
 
+/// `p - round(p)`, in `[-1/2, 1/2]` and exact: the reduction of `p` periods to one period.
+/// Rounds by adding and subtracting `1 / epsilon` (`2^52` in `f64`), which needs no `floor`
+/// call on targets without SSE4.1; beyond that magnitude every float is an integer.
+#[inline]
+fn fraction<T: Real>(p: T) -> T {
+    let big = T::one() / T::default_epsilon();
+    if p.abs() < big {
+        let rounded = if p >= T::zero() { (p + big) - big } else { (p - big) + big };
+        p - rounded
+    } else {
+        T::zero()
+    }
+}
+
+/// The real cube root of `v` (signed), for the amplitude of a second-order bracket.
+///
+/// In `f64` (and `f32`, computed in `f64`), FreeBSD's `s_cbrt.c` as in musl (error below
+/// 0.667 ulp): about half the time of the correctly rounded `cbrt` that Rust links on this
+/// target. Types more precise than `f64` take one Newton step in their own precision.
+#[inline]
+fn cbrt<T: Real>(v: T) -> T {
+    let Some(x) = v.to_subset() else { return v.cbrt() };
+    let mut y: T = nalgebra::convert(cbrt_f64(x));
+    if T::default_epsilon() < nalgebra::convert(f64::EPSILON) && y != T::zero() && y.is_finite() {
+        let three = T::one() + T::one() + T::one();
+        y -= (y * y * y - v) / (three * y * y);
+    }
+    y
+}
+
+/// `cbrt` of FreeBSD's `s_cbrt.c` (as in musl): a bit-level first guess, a polynomial to 23
+/// bits, rounding to 32 bits and one Newton step.
+///
+/// Developed at SunPro, a Sun Microsystems, Inc. business. Copyright (C) 1993 by Sun
+/// Microsystems, Inc. All rights reserved. Permission to use, copy, modify, and distribute
+/// this software is freely granted, provided that this notice is preserved. Optimized by
+/// Bruce D. Evans.
+#[inline]
+fn cbrt_f64(x: f64) -> f64 {
+    const B1: u32 = 715_094_163; // (1023 - 1023/3 - 0.03306235651) * 2^20
+    const B2: u32 = 696_219_795; // (1023 - 1023/3 - 54/3 - 0.03306235651) * 2^20
+                                 // |1/cbrt(x) - p(x)| < 2^-23.5.
+    const P0: f64 = 1.875_951_824_271_770_1;
+    const P1: f64 = -1.884_979_795_433_771_7;
+    const P2: f64 = 1.621_429_720_105_354_5;
+    const P3: f64 = -0.758_397_934_778_766_1;
+    const P4: f64 = 0.145_996_192_886_612_45;
+    let mut bits = x.to_bits();
+    let mut hx = ((bits >> 32) as u32) & 0x7fff_ffff;
+    if hx >= 0x7ff0_0000 {
+        // NaN and infinities are their own cube roots.
+        return x + x;
+    }
+    if hx < 0x0010_0000 {
+        // Zero or subnormal: scale by 2^54 first.
+        bits = (x * f64::from_bits(0x4350_0000_0000_0000)).to_bits();
+        hx = ((bits >> 32) as u32) & 0x7fff_ffff;
+        if hx == 0 {
+            return x;
+        }
+        hx = hx / 3 + B2;
+    } else {
+        hx = hx / 3 + B1;
+    }
+    bits &= 1 << 63;
+    bits |= u64::from(hx) << 32;
+    let mut t = f64::from_bits(bits);
+    let r = (t * t) * (t / x);
+    t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
+    let t = f64::from_bits((t.to_bits() + 0x8000_0000) & 0xffff_ffff_c000_0000);
+    let s = t * t;
+    let r = x / s;
+    let w = t + t;
+    let r = (r - t) / (w + r);
+    t + t * r
+}
+
 /// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
 #[inline]
 fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
@@ -581,11 +658,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (exact
-    /// for large `t`): every oscillation is a harmonic of it.
+    /// for large `t`, to an angle in `[-pi, pi]`): every oscillation is a harmonic of it.
     #[inline]
     pub(crate) fn base_angle(&self, t: T) -> (T, T) {
-        let periods = t / self.eps;
-        (T::two_pi() * (periods - periods.floor())).sin_cos()
+        (T::two_pi() * fraction(t / self.eps)).sin_cos()
     }
 
     /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
@@ -604,7 +680,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     #[inline]
     pub(crate) fn triple_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
         let two = T::one() + T::one();
-        let c = two * (self.amplitude[j] * aj).cbrt();
+        let c = two * cbrt(self.amplitude[j] * aj);
         let c1 = harmonic(base, self.kappa[j][0]).1;
         let s2 = harmonic(base, self.kappa[j][1]).0;
         (c * c1, c * s2, c * c1 * s2)
@@ -656,7 +732,43 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
 #[cfg(test)]
 mod tests {
-    use super::harmonic;
+    use super::{cbrt, fraction, harmonic};
+
+    #[test]
+    fn cube_roots_match_std_to_an_ulp() {
+        let mut worst = 0.0f64;
+        for i in 0..200_000 {
+            // Signs, magnitudes from 1e-300 to 1e300, subnormals, integers.
+            let x = (i as f64 - 1e5) * 1.37e-3 * 10f64.powi((i % 601) - 300);
+            let (got, want) = (cbrt(x), x.cbrt());
+            if want != 0.0 {
+                worst = worst.max(((got - want) / want).abs());
+            } else {
+                assert_eq!(got, 0.0);
+            }
+        }
+        assert!(worst <= 2.3e-16, "{worst:e}");
+        assert_eq!(cbrt(-27.0f64), -3.0);
+        assert_eq!(cbrt(8.0f32), 2.0);
+        assert_eq!(cbrt(5e-320f64), 5e-320f64.cbrt());
+        assert!(cbrt(f64::NAN).is_nan() && cbrt(f64::NEG_INFINITY) == f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn fractions_reduce_exactly() {
+        for &(p, want) in
+            &[(2.25f64, 0.25), (2.75, -0.25), (-2.25, -0.25), (-0.5, -0.5), (3e15, 0.0)]
+        {
+            assert_eq!(fraction(p), want, "{p}");
+        }
+        assert_eq!(fraction(1e300f64), 0.0);
+        assert_eq!(fraction(1.75f32), -0.25);
+        for i in 0..1000 {
+            let p = i as f64 * 0.731 - 300.0;
+            let f = fraction(p);
+            assert!(f.abs() <= 0.5 && (p - f).fract() == 0.0, "{p}");
+        }
+    }
 
     #[test]
     fn harmonics_match_direct_evaluation() {

@@ -86,9 +86,22 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         n: &SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.control_rhs_at(t, self.base_angle(t), x, n)
+    }
+
+    /// [`Controller::control_rhs_with_input_errors`] with the base angle's `(sin, cos)` at
+    /// `t` already computed (the integrator's middle stages share it).
+    #[inline(always)]
+    fn control_rhs_at(
+        &self,
+        t: T,
+        base: (T, T),
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         self.check_state(t, x)?;
         if S::FUSED {
-            let law = Law { controller: self, t, x, base: self.base_angle(t), offset: *n };
+            let law = Law { controller: self, t, x, base, offset: *n };
             let b = *self.target() - x;
             if let Some(r) = self.system().fused_rhs(x, &b, &law) {
                 return r;
@@ -135,18 +148,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let half: T = nalgebra::convert(0.5);
         let two: T = nalgebra::convert(2.0);
         let six: T = nalgebra::convert(6.0);
-        let mut rhs = |t: T, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
+        let mut rhs = |t: T, base, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
             let n = input_errors(t);
-            Ok(drift(t, y) + self.control_rhs_with_input_errors(t, y, &n)?)
+            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
         };
         let mut x = x0;
         for k in 0..steps {
             let tk = nalgebra::convert::<f64, T>(k as f64) * h;
             let hk = if k + 1 == steps { t_end - tk } else { h };
-            let k1 = rhs(tk, &x)?;
-            let k2 = rhs(tk + half * hk, &(x + k1 * (half * hk)))?;
-            let k3 = rhs(tk + half * hk, &(x + k2 * (half * hk)))?;
-            let k4 = rhs(tk + hk, &(x + k3 * hk))?;
+            let (t2, t4) = (tk + half * hk, tk + hk);
+            // The two middle stages share their time, so the oscillators' angle too.
+            let mid = self.base_angle(t2);
+            let k1 = rhs(tk, self.base_angle(tk), &x)?;
+            let k2 = rhs(t2, mid, &(x + k1 * (half * hk)))?;
+            let k3 = rhs(t2, mid, &(x + k2 * (half * hk)))?;
+            let k4 = rhs(t4, self.base_angle(t4), &(x + k3 * hk))?;
             x += (k1 + k2 * two + k3 * two + k4) * (hk / six);
         }
         Ok(x)
