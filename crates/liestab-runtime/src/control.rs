@@ -400,9 +400,10 @@ fn fraction<T: Real>(p: T) -> T {
 
 /// The real cube root of `v` (signed), for the amplitude of a second-order bracket.
 ///
-/// In `f64` (and `f32`, computed in `f64`), FreeBSD's `s_cbrt.c` as in musl (error below
-/// 0.667 ulp): about half the time of the correctly rounded `cbrt` that Rust links on this
-/// target. Types more precise than `f64` take one Newton step in their own precision.
+/// In `f64` (and `f32`, computed in `f64`), after FreeBSD's `s_cbrt.c` as in musl (within
+/// 2.5 ulp): faster than the correctly rounded `cbrt` that Rust links on this target, and
+/// shorter on the dependency chain of the right-hand side. Types more precise than `f64`
+/// take one Newton step in their own precision.
 #[inline]
 fn cbrt<T: Real>(v: T) -> T {
     let Some(x) = v.to_subset() else { return v.cbrt() };
@@ -414,8 +415,12 @@ fn cbrt<T: Real>(v: T) -> T {
     y
 }
 
-/// `cbrt` of FreeBSD's `s_cbrt.c` (as in musl): a bit-level first guess, a polynomial to 23
-/// bits, rounding to 32 bits and one Newton step.
+/// `cbrt` after FreeBSD's `s_cbrt.c` (as in musl): a bit-level first guess, a polynomial to
+/// 23 bits, rounding to 32 bits, then one Halley step `t (t^3 + 2x) / (2 t^3 + x)`. For
+/// `2^-340 <= |x| < 2^340` the polynomial's division is a multiplication by `1 / x` computed
+/// beside the first guess and the final step has one division, which shortens the latency
+/// chain by a third (within 2.5 ulp of the correctly rounded root); elsewhere FreeBSD's own
+/// steps (within 0.667 ulp).
 ///
 /// Developed at SunPro, a Sun Microsystems, Inc. business. Copyright (C) 1993 by Sun
 /// Microsystems, Inc. All rights reserved. Permission to use, copy, modify, and distribute
@@ -433,6 +438,7 @@ fn cbrt_f64(x: f64) -> f64 {
     const P4: f64 = 0.145_996_192_886_612_45;
     let mut bits = x.to_bits();
     let mut hx = ((bits >> 32) as u32) & 0x7fff_ffff;
+    let short = (0x2ab0_0000..0x5530_0000).contains(&hx);
     if hx >= 0x7ff0_0000 {
         // NaN and infinities are their own cube roots.
         return x + x;
@@ -448,12 +454,18 @@ fn cbrt_f64(x: f64) -> f64 {
     } else {
         hx = hx / 3 + B1;
     }
+    let rx = 1.0 / x;
     bits &= 1 << 63;
     bits |= u64::from(hx) << 32;
     let mut t = f64::from_bits(bits);
-    let r = (t * t) * (t / x);
+    let r = if short { (t * t) * (t * rx) } else { (t * t) * (t / x) };
     t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
     let t = f64::from_bits((t.to_bits() + 0x8000_0000) & 0xffff_ffff_c000_0000);
+    if short {
+        // t^2 is exact (t has 32 significant bits).
+        let t3 = (t * t) * t;
+        return t * ((t3 + x) + x) / ((t3 + t3) + x);
+    }
     let s = t * t;
     let r = x / s;
     let w = t + t;
@@ -471,8 +483,12 @@ fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
         if k & 1 == 1 {
             (rs, rc) = (rs * bc + rc * bs, rc * bc - rs * bs);
         }
-        (bs, bc) = ((bs + bs) * bc, bc * bc - bs * bs);
         k >>= 1;
+        // No square after the highest bit: it would only lengthen the dependency chain.
+        if k == 0 {
+            break;
+        }
+        (bs, bc) = ((bs + bs) * bc, bc * bc - bs * bs);
     }
     (rs, rc)
 }
@@ -735,7 +751,7 @@ mod tests {
     use super::{cbrt, fraction, harmonic};
 
     #[test]
-    fn cube_roots_match_std_to_an_ulp() {
+    fn cube_roots_match_std_within_three_ulp() {
         let mut worst = 0.0f64;
         for i in 0..200_000 {
             // Signs, magnitudes from 1e-300 to 1e300, subnormals, integers.
@@ -747,7 +763,7 @@ mod tests {
                 assert_eq!(got, 0.0);
             }
         }
-        assert!(worst <= 2.3e-16, "{worst:e}");
+        assert!(worst <= 5.6e-16, "{worst:e}");
         assert_eq!(cbrt(-27.0f64), -3.0);
         assert_eq!(cbrt(8.0f32), 2.0);
         assert_eq!(cbrt(5e-320f64), 5e-320f64.cbrt());

@@ -58,12 +58,16 @@ fn abs(e: TokenStream) -> TokenStream {
     quote!(<T as ::liestab::__private::ComplexField>::abs(#e))
 }
 
+/// The larger of two pivot magnitudes as one comparison (`maxsd`), without `f64::max`'s NaN
+/// handling: a NaN pivot comes from a NaN entry, which makes the block's solution NaN, and
+/// the law refuses that whatever the estimate.
 fn max(a: TokenStream, b: TokenStream) -> TokenStream {
-    quote!(<T as ::liestab::__private::RealField>::max(#a, #b))
+    quote!({ let (__p, __q): (T, T) = (#a, #b); if __p > __q { __p } else { __q } })
 }
 
+/// The smaller of two pivot magnitudes, as [`max`].
 fn min(a: TokenStream, b: TokenStream) -> TokenStream {
-    quote!(<T as ::liestab::__private::RealField>::min(#a, #b))
+    quote!({ let (__p, __q): (T, T) = (#a, #b); if __p < __q { __p } else { __q } })
 }
 
 /// `coef * v`, dropping a unit coefficient; `None` for a zero coefficient.
