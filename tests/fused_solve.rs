@@ -102,7 +102,7 @@ fn the_vehicle_blocks_are_the_closed_forms() {
     // Rotation block, Euler-rate block, and the row of f2 = e4 (docs/paper-notes.md:
     // det F = 1 / cos x5 up to the sign of the block permutation).
     assert_eq!(UnderwaterVehicle::BLOCK_DETERMINANTS, ["-1", "-1/cos(x5)", "1"]);
-    assert!(FrontWheelCar::FUSED);
+    const { assert!(FrontWheelCar::FUSED) };
     // The unicycle's frame (roll, turn, [roll, turn]) has det r^2 in total.
     assert!(!Unicycle::BLOCK_DETERMINANTS.is_empty());
 }

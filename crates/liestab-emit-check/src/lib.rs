@@ -381,7 +381,8 @@ fn check_solve<S: ControlAffine<N, M>, const N: usize, const M: usize>(
         report.solve_comparisons += 1;
         let fa: f64 = (0..N).map(|j| frame[j][r] * a[j]).sum();
         let residual = (fa - b[r]).abs() / scale;
-        if !(residual <= TOLERANCE) {
+        // A NaN residual fails too.
+        if residual.is_nan() || residual > TOLERANCE {
             report.fail(|| {
                 format!(
                     "{name} at x = {x:?}: solve_frame residual {residual:e} in row {r} \
@@ -461,7 +462,7 @@ fn check_paths<S, const N: usize, const M: usize>(
                     report.path_well_conditioned += 1;
                     report.worst_path_difference = report.worst_path_difference.max(d);
                 }
-                if !(d <= tolerance) {
+                if d.is_nan() || d > tolerance {
                     report.fail(|| format!("{name} at x = {x:?}, t = {t}: fused {f:?}, general {g:?} (condition {cg:e})"));
                 }
             }

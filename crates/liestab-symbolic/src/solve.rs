@@ -410,10 +410,11 @@ mod tests {
                 };
                 assert!((val(b.det) - det).abs() < 1e-12 * (1.0 + det.abs()));
                 assert!((val(b.inv_det) * det - 1.0).abs() < 1e-12);
-                for j in 0..s {
+                for (j, adj) in b.adj.iter().enumerate() {
                     for k in 0..s {
-                        let v: f64 = (0..s).map(|i| val(b.adj[j][i]) * m[i][k]).sum::<f64>()
-                            * val(b.inv_det);
+                        let v: f64 =
+                            adj.iter().zip(&m).map(|(&c, row)| val(c) * row[k]).sum::<f64>()
+                                * val(b.inv_det);
                         let want = if j == k { 1.0 } else { 0.0 };
                         assert!((v - want).abs() < 1e-12, "block {:?}: ({j}, {k}) = {v}", b.rows);
                     }
