@@ -200,6 +200,18 @@ fn control_errors_on_the_inputs_are_the_drift_through_the_fields() {
         .rk4_final_state(x0, 2.0, 448, |t, x| FrontWheelCar.fields(x) * n(t), |_| SVector::zeros())
         .expect("runs");
     assert!((errors - drift).norm() < 1e-9, "{errors} vs {drift}");
+    // The simulation API with input errors is the same run.
+    let tr = c
+        .simulate(x0, 2.0)
+        .input_errors(&n)
+        .feedback(Feedback::Continuous)
+        .integrator(Integrator::rk4())
+        .record_every(2.0)
+        .run()
+        .expect("runs");
+    assert_eq!(tr.steps, 448);
+    let sim = tr.states.last().expect("final state");
+    assert!((sim - drift).norm() < 1e-9, "{sim} vs {drift}");
     // And they matter: without them the run ends elsewhere.
     let none = c
         .rk4_final_state(x0, 2.0, 448, |_t, _x| SVector::zeros(), |_| SVector::zeros())

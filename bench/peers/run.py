@@ -282,14 +282,16 @@ def main():
     report["rk4"] = {"casadi": cas, "liestab": ls}
     for name in ("auv", "car"):
         c, l = cas[name], ls[name]
-        diff = float(np.max(np.abs(np.array(c["final"]) - np.array(l["f64"]["final"]))))
-        d32 = float(np.max(np.abs(np.array(c["final"]) - np.array(l["f32"]["final"]))))
-        ratio = l["f64"]["median_s"] / c["median_s"]
-        report["rk4"][name + "_ratio_liestab_over_casadi"] = ratio
-        report["rk4"][name + "_final_state_max_abs_diff"] = diff
-        print(f"RK4 {name}, {c['rhs_evals']} evaluations: CasADi C {c['median_s'] * 1e3:.3f} ms, "
-              f"liestab f64 {l['f64']['median_s'] * 1e3:.3f} ms (ratio {ratio:.2f}, final states "
-              f"differ by {diff:.1e}), liestab f32 {l['f32']['median_s'] * 1e3:.3f} ms (differs by {d32:.1e})")
+        print(f"RK4 {name}, {c['rhs_evals']} evaluations: CasADi C {c['median_s'] * 1e3:.3f} ms")
+        for way in ("f64", "f64_input_errors", "f64_lean", "f32"):
+            if way not in l:
+                continue
+            diff = float(np.max(np.abs(np.array(c["final"]) - np.array(l[way]["final"]))))
+            ratio = l[way]["median_s"] / c["median_s"]
+            report["rk4"][f"{name}_{way}_ratio_liestab_over_casadi"] = ratio
+            report["rk4"][f"{name}_{way}_final_state_max_abs_diff"] = diff
+            print(f"  liestab {way}: {l[way]['median_s'] * 1e3:.3f} ms (ratio {ratio:.2f}), "
+                  f"final states differ by {diff:.1e}")
     for rtol in (1e-6, 1e-8):
         cv = cas[f"cvodes_rtol{rtol:g}"]
         diff = float(np.max(np.abs(np.array(cv["final"]) - np.array(ls["auv"]["f64"]["final"]))))

@@ -3,8 +3,9 @@
 //! 10 s, continuous feedback, fixed-step RK4 at liestab's default 16 steps per fastest
 //! oscillation (3200 and 2240 steps). Three ways each: the simulation API (`simulate` with
 //! `Integrator::Rk4`, records and checks included; the car's control errors as a drift
-//! `f(x) n(t)`), the lean `Controller::rk4_final_state` (the car's control errors as input
-//! errors, sharing the fields with the law), and the lean path in `f32`. Prints the median
+//! `f(x) n(t)` and, fourth, as `.input_errors(n)`, sharing the fields with the law), the lean
+//! `Controller::rk4_final_state` (control errors as input errors), and the lean path in
+//! `f32`. Prints the median
 //! wall time of repeated runs and the final states as one JSON line, for `bench/peers/run.py`.
 //!
 //! `cargo run --release -p liestab-peers --bin closed_loop_rk4 -- REPEATS`
@@ -123,6 +124,17 @@ fn main() {
     });
     assert_eq!(run.steps, car_steps);
     let sim_final = state(run.states.last().expect("recorded"));
+    let errors = |t: f64| car_errors(t);
+    let (t_sim_errors, run_errors) = timed(repeats, || {
+        car.simulate(x0, 10.0)
+            .input_errors(&errors)
+            .feedback(Feedback::Continuous)
+            .integrator(Integrator::rk4())
+            .record_every(10.0)
+            .run()
+            .expect("runs")
+    });
+    let sim_errors_final = state(run_errors.states.last().expect("recorded"));
     let none = |_t, _x: &SVector<f64, 4>| SVector::zeros();
     let (t_lean, lean) = timed(repeats, || {
         car.rk4_final_state(x0, 10.0, car_steps, none, car_errors::<f64>).expect("runs")
@@ -134,8 +146,9 @@ fn main() {
     });
     let evals = 4 * car_steps;
     let car_json = format!(
-        "{{\"f64\": {}, \"f64_lean\": {}, \"f32\": {}}}",
+        "{{\"f64\": {}, \"f64_input_errors\": {}, \"f64_lean\": {}, \"f32\": {}}}",
         json(t_sim, &sim_final, run.rhs_evals),
+        json(t_sim_errors, &sim_errors_final, run_errors.rhs_evals),
         json(t_lean, &state(&lean), evals),
         json(t_32, &state(&lean32), evals)
     );

@@ -209,6 +209,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     max_steps: Option<usize>,
     disturbances: Option<&'c [f64]>,
     progress: Option<&'c dyn Fn(f64)>,
+    input_errors: Option<&'c dyn Fn(f64) -> SVector<f64, M>>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -234,6 +235,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             max_steps: None,
             disturbances: None,
             progress: None,
+            input_errors: None,
         }
     }
 }
@@ -289,6 +291,7 @@ where
             max_steps,
             disturbances,
             progress,
+            input_errors,
         } = self;
         let (drift, domain) = f(drift, domain);
         Simulation {
@@ -306,6 +309,7 @@ where
             max_steps,
             disturbances,
             progress,
+            input_errors,
         }
     }
 
@@ -364,6 +368,15 @@ where
     /// [`Diagnostic::DisturbanceResonance`]. Non-finite values are ignored.
     pub fn disturbance_frequencies(mut self, hz: &'c [f64]) -> Self {
         self.disturbances = Some(hz);
+        self
+    }
+
+    /// Control errors `n(t)` on the inputs: the closed loop becomes `xdot = g(t, x) + f(x)
+    /// (u + n(t))` (Fig. 2's `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)`). The same as the drift
+    /// `f(x) n(t)`, but the fields are evaluated once, together with the control law. Recorded
+    /// inputs are the controller's `u`, without `n`.
+    pub fn input_errors(mut self, n: &'c dyn Fn(f64) -> SVector<f64, M>) -> Self {
+        self.input_errors = Some(n);
         self
     }
 
@@ -572,11 +585,12 @@ where
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
+        let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
         let control = match held {
-            Some(a) => c.system().fields(x) * c.inputs_from_coefficients(t, a),
+            Some(a) => c.system().fields(x) * (n + c.inputs_from_coefficients(t, a)),
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
-            None => c.control_rhs(t, x)?,
+            None => c.control_rhs_with_input_errors(t, x, &n)?,
         };
         Ok(self.sim.drift.drift(t, x) + control)
     }
