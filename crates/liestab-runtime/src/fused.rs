@@ -92,7 +92,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// [`Controller::control_rhs_with_input_errors`] with the base angle's `(sin, cos)` at
     /// `t` already computed (the integrator's middle stages share it).
     #[inline(always)]
-    fn control_rhs_at(
+    pub(crate) fn control_rhs_at(
         &self,
         t: T,
         base: (T, T),

@@ -530,6 +530,9 @@ struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
     record_dt: f64,
     next_record: usize,
     rhs_evals: usize,
+    /// The last stage time with what depends on it only (the oscillators' angle, the input
+    /// errors): RK4's middle stages share their time.
+    memo: (f64, (f64, f64), SVector<f64, M>),
 }
 
 impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
@@ -563,7 +566,8 @@ where
             error_estimate: None,
             diagnostics: sim.diagnostics(),
         };
-        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0 }
+        let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
+        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0, memo }
     }
 
     fn progress(&self, t: f64) {
@@ -585,12 +589,16 @@ where
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
-        let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
+        if self.memo.0 != t {
+            let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
+            self.memo = (t, c.base_angle(t), n);
+        }
+        let (_, base, n) = self.memo;
         let control = match held {
             Some(a) => c.system().fields(x) * (n + c.inputs_from_coefficients(t, a)),
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
-            None => c.control_rhs_with_input_errors(t, x, &n)?,
+            None => c.control_rhs_at(t, base, x, &n)?,
         };
         Ok(self.sim.drift.drift(t, x) + control)
     }
@@ -691,18 +699,25 @@ where
                 let total = ((t_end / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
                 let every = ((self.record_dt / h).round() as usize).max(1);
                 let mut held = SVector::<f64, N>::zeros();
+                // Countdowns instead of `k % per` and `k % every`: two integer divisions per
+                // step cost about as much as the control law's checks.
+                let (mut to_period, mut to_record) = (0, 0);
                 for k in 0..total {
                     let tk = k as f64 * h;
-                    if k % per == 0 {
+                    if to_period == 0 {
+                        to_period = per;
                         self.progress(tk);
                         if sampled {
                             held = c.coefficients(tk, &x).map_err(at(tk, x))?;
                         }
                     }
+                    to_period -= 1;
                     let hold = sampled.then_some(&held);
-                    if k % every == 0 {
+                    if to_record == 0 {
+                        to_record = every;
                         self.record(tk, &x, hold).map_err(at(tk, x))?;
                     }
+                    to_record -= 1;
                     let hk = if k + 1 == total { t_end - tk } else { h };
                     let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
                     let x1 = rk4_step(&mut f, tk, &x, hk).map_err(at(tk, x))?;
