@@ -71,6 +71,9 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// The gain per column (all equal to `gamma` unless set with `column_gains`).
     gains: [T; N],
     eps: T,
+    /// `eps = eps_hi + eps_lo` with `eps_hi` on half the mantissa, so that `n eps_hi` is
+    /// exact for `n` below `2^12` (`f32`) or `2^26` (`f64`) periods.
+    eps_split: [T; 2],
     target: SVector<T, N>,
     frequencies: [ColumnFrequency; N],
     /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
@@ -254,6 +257,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             system: self.system,
             gains: gains.map(nalgebra::convert),
             eps: nalgebra::convert(self.eps),
+            eps_split: split(nalgebra::convert(self.eps)),
             target,
             frequencies,
             kappa,
@@ -370,6 +374,23 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_,
     pub fn next_time(&self) -> T {
         self.t + self.controller.eps
     }
+}
+
+/// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).
+fn split<T: Real>(v: T) -> [T; 2] {
+    // Significand bits p from the machine epsilon 2^(1 - p): 24 for f32, 53 for f64.
+    let (two, mut e, mut p) = (T::one() + T::one(), T::default_epsilon(), 1u32);
+    while e < T::one() && p < 256 {
+        e *= two;
+        p += 1;
+    }
+    let mut factor = T::one();
+    for _ in 0..p.div_ceil(2) {
+        factor *= two;
+    }
+    let c = (factor + T::one()) * v;
+    let hi = c - (c - v);
+    [hi, v - hi]
 }
 
 /// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
@@ -518,9 +539,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let mut u = SVector::<T, M>::zeros();
         let two = T::one() + T::one();
         // Every oscillation is a harmonic of the base angle 2 pi t / eps: one sin_cos, reduced
-        // modulo the period first (exact for large t), then powers of e^{i theta}.
-        let periods = t / self.eps;
-        let base = (T::two_pi() * (periods - periods.floor())).sin_cos();
+        // modulo the period first, then powers of e^{i theta}. The remainder t - n eps is
+        // exact while n eps_hi is (Cody-Waite); the quotient's fraction alone would lose the
+        // phase's low bits at large t (2e-5 of the inputs at t = 10 in f32).
+        let n = (t / self.eps).floor();
+        let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) / self.eps;
+        let base = (T::two_pi() * phase).sin_cos();
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
             match *column {

@@ -55,7 +55,7 @@ impl ResonanceRule {
                 // 6 p = 6 order - 3 (per S2 frequency) - 4 (per S3 frequency) <= 6.
                 let six_p: i64 = terms
                     .iter()
-                    .map(|(c, f)| c.abs() * if f.name == "kappa" { 3 } else { 2 })
+                    .map(|(c, f)| c.abs() * if f.name() == "kappa" { 3 } else { 2 })
                     .sum();
                 six_p <= 6
             }
@@ -210,9 +210,8 @@ impl Relation {
     fn new(terms: &[(i64, &Freq)], columns: &'static [&'static str]) -> Self {
         let mut out = heapless::Vec::new();
         for &(c, f) in terms {
-            let name = NAMES.iter().position(|n| *n == f.name).unwrap_or(0) as u8;
-            // At most four terms, |c| <= 4, columns < 32, |values| <= 2 MAX_KAPPA.
-            let _ = out.push((c as i8, name, f.column as u8, f.value as i32));
+            // At most four terms, |c| <= 4, |values| <= 2 MAX_KAPPA.
+            let _ = out.push((c as i8, f.name, f.column, f.value as i32));
         }
         Relation { terms: out, columns }
     }
@@ -285,11 +284,19 @@ impl FrequencyError {
 /// One frequency of the controller as a linear form in the free integers of its column.
 #[derive(Clone, Debug)]
 struct Freq {
-    column: usize,
-    name: &'static str,
+    /// The column (fewer than [`MAX_STATES`] = 32).
+    column: u8,
+    /// Index into [`NAMES`].
+    name: u8,
     value: i64,
     /// Coefficients of the column's free integers `(kappa or kappa1, kappa2)`.
-    form: [i64; 2],
+    form: [i8; 2],
+}
+
+impl Freq {
+    fn name(&self) -> &'static str {
+        NAMES[self.name as usize]
+    }
 }
 
 type Frequencies = heapless::Vec<Freq, MAX_FREQUENCIES>;
@@ -301,15 +308,16 @@ fn expand(freqs: &[ColumnFrequency]) -> Frequencies {
         let _ = out.push(Freq { column, name, value, form });
     };
     for (column, f) in freqs.iter().take(MAX_STATES).enumerate() {
+        let column = column as u8;
         match *f {
             ColumnFrequency::None => {}
-            ColumnFrequency::Pair(k) => add(column, "kappa", k as i64, [1, 0]),
+            ColumnFrequency::Pair(k) => add(column, 0, k as i64, [1, 0]),
             ColumnFrequency::Triple(k1, k2) => {
                 let (a, b) = (k1 as i64, k2 as i64);
-                add(column, "kappa1", a, [1, 0]);
-                add(column, "kappa2", b, [0, 1]);
-                add(column, "kappa3", a + b, [1, 1]);
-                add(column, "kappa4", b - a, [-1, 1]);
+                add(column, 1, a, [1, 0]);
+                add(column, 2, b, [0, 1]);
+                add(column, 3, a + b, [1, 1]);
+                add(column, 4, b - a, [-1, 1]);
             }
         }
     }
@@ -322,7 +330,7 @@ fn expand(freqs: &[ColumnFrequency]) -> Frequencies {
 pub(crate) fn named_frequencies(
     freqs: &[ColumnFrequency],
 ) -> impl Iterator<Item = (usize, &'static str, i64)> {
-    expand(freqs).into_iter().map(|f| (f.column, f.name, f.value))
+    expand(freqs).into_iter().map(|f| (f.column as usize, f.name(), f.value))
 }
 
 /// Checks the frequencies of a frame (one entry per column, `None` for field columns;
@@ -336,10 +344,10 @@ pub fn validate(
     let all = expand(freqs);
     if let Some(f) = all.iter().find(|f| f.value <= 0) {
         return Err(FrequencyError::NotPositive {
-            column: columns[f.column],
-            name: f.name,
+            column: columns[f.column as usize],
+            name: f.name(),
             value: f.value,
-            hint: Hint { kappa4_not_positive: f.name == "kappa4", ..Hint::default() },
+            hint: Hint { kappa4_not_positive: f.name() == "kappa4", ..Hint::default() },
         });
     }
     for (i, a) in all.iter().enumerate() {
@@ -369,8 +377,8 @@ pub(crate) fn check_ranges(
     }
     match expand(freqs).into_iter().find(|f| f.value > MAX_KAPPA as i64) {
         Some(f) => Err(FrequencyError::TooLarge {
-            column: columns[f.column],
-            name: f.name,
+            column: columns[f.column as usize],
+            name: f.name(),
             value: f.value,
             max: MAX_KAPPA,
             hint: Hint::default(),
@@ -437,17 +445,17 @@ fn check(
     }
     // Imposed by the definitions: the relation vanishes for every choice of the free integers,
     // i.e. it is zero as a linear form in each column's free variables.
-    let mut forms: heapless::Vec<(usize, [i64; 2]), 4> = heapless::Vec::new();
+    let mut forms: heapless::Vec<(u8, [i64; 2]), 4> = heapless::Vec::new();
     for &(c, i) in chosen {
         let f = &all[i];
         match forms.iter_mut().find(|(col, _)| *col == f.column) {
             Some((_, v)) => {
-                v[0] += c * f.form[0];
-                v[1] += c * f.form[1];
+                v[0] += c * f.form[0] as i64;
+                v[1] += c * f.form[1] as i64;
             }
             // At most one entry per term.
             None => {
-                let _ = forms.push((f.column, [c * f.form[0], c * f.form[1]]));
+                let _ = forms.push((f.column, [c * f.form[0] as i64, c * f.form[1] as i64]));
             }
         }
     }

@@ -1,0 +1,99 @@
+//! Firmware for a Cortex-M4F (QEMU's `mps2-an386`): runs the car's and the underwater
+//! vehicle's closed loops in `f32` and prints the final states, the stack used and the size of
+//! the code, through semihosting. `cargo run --release` in this directory runs it in QEMU.
+
+#![no_std]
+#![no_main]
+
+use core::panic::PanicInfo;
+
+use cortex_m_rt::entry;
+use cortex_m_semihosting::{debug, hprintln};
+
+/// Fills the free RAM between the statics and the stack with this word before the run.
+const PAINT: u32 = 0x5EED_C0DE;
+/// Left unpainted below the stack pointer (this function's own frame).
+const MARGIN: usize = 256;
+
+extern "C" {
+    static mut __ebss: u32;
+    static __stext: u32;
+    static __etext: u32;
+}
+
+/// Paints the free stack; returns the stack pointer at the time.
+fn paint_stack() -> usize {
+    let sp = cortex_m::register::msp::read() as usize;
+    let mut p = (&raw mut __ebss) as usize;
+    while p < sp - MARGIN {
+        // SAFETY: between the end of .bss and below the live stack, nothing is in use.
+        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+    sp
+}
+
+/// The deepest stack use since [`paint_stack`]: bytes below its stack pointer.
+fn stack_used(sp: usize) -> usize {
+    let mut p = (&raw mut __ebss) as usize;
+    // SAFETY: reads the painted region only.
+    while p < sp && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
+        p += 4;
+    }
+    sp - p
+}
+
+#[entry]
+fn main() -> ! {
+    match run() {
+        Ok(()) => debug::exit(debug::EXIT_SUCCESS),
+        Err(e) => {
+            hprintln!("error: {}", e);
+            debug::exit(debug::EXIT_FAILURE);
+        }
+    }
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+/// Builds both controllers and runs both loops, measuring the stack of each phase.
+fn run() -> Result<(), &'static str> {
+    use liestab_embedded::{car_controller, run_car, run_vehicle, vehicle_controller};
+
+    let sp = paint_stack();
+    let car = car_controller::<f32>().map_err(|_| "the car's controller does not build")?;
+    let vehicle =
+        vehicle_controller::<f32>().map_err(|_| "the vehicle's controller does not build")?;
+    let build_stack = stack_used(sp);
+
+    let sp = paint_stack();
+    let xc = run_car(&car).map_err(|_| "the car's control law failed")?;
+    let xv = run_vehicle(&vehicle).map_err(|_| "the vehicle's control law failed")?;
+    let loop_stack = stack_used(sp);
+
+    hprintln!("car x(10) = {:e} {:e} {:e} {:e}", xc[0], xc[1], xc[2], xc[3]);
+    hprintln!(
+        "vehicle x(10) = {:e} {:e} {:e} {:e} {:e} {:e}",
+        xv[0],
+        xv[1],
+        xv[2],
+        xv[3],
+        xv[4],
+        xv[5]
+    );
+    hprintln!("stack (build): {} bytes", build_stack);
+    hprintln!("stack (closed loops): {} bytes", loop_stack);
+    let code = (&raw const __etext) as usize - (&raw const __stext) as usize;
+    hprintln!(".text (whole firmware): {} bytes", code);
+    Ok(())
+}
+
+#[panic_handler]
+fn panic(info: &PanicInfo) -> ! {
+    hprintln!("panic: {}", info);
+    debug::exit(debug::EXIT_FAILURE);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}

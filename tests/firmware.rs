@@ -1,0 +1,286 @@
+//! The firmware's closed loops (`examples/embedded`): the same code on the host in `f32` and
+//! `f64`, against liestab's own simulation, and (ignored by default; `.ci/run` runs it) on a
+//! Cortex-M4 in QEMU, whose printed result must match the host's.
+
+use std::path::Path;
+use std::process::Command;
+
+use liestab::models::{FrontWheelCar, UnderwaterVehicle};
+use liestab::nalgebra::SVector;
+use liestab::{ControlAffine, Controller, Feedback, Integrator};
+use liestab_embedded::{
+    car_controller, run_car, run_vehicle, vehicle_controller, Car, CAR_START, EPS, PERIODS,
+    STEPS_PER_KAPPA, VEHICLE_START,
+};
+
+/// `|a - b| / |b|`.
+fn relative<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+#[test]
+fn the_downstream_car_is_the_papers_car() {
+    let car = Car { l: 1.0 };
+    assert_eq!(Car::COLUMN_NAMES, FrontWheelCar::COLUMN_NAMES, "frame = auto picks the paper's");
+    for x in [[0.0, 0.0, 0.0, 0.0], [1.0, -0.8, 0.5, 0.3], [-2.0, 0.4, 2.5, -1.1]] {
+        let x = SVector::from(x);
+        assert!((car.frame(&x) - FrontWheelCar.frame(&x)).norm() < 1e-15);
+        assert!((car.fields(&x) - FrontWheelCar.fields(&x)).norm() < 1e-15);
+    }
+}
+
+/// The firmware's hand-written task loop in `f64` is liestab's sampled simulation with RK4 at
+/// the same step, and converges.
+#[test]
+fn the_task_loop_is_the_sampled_simulation() {
+    let car = car_controller::<f64>().unwrap();
+    let steps = STEPS_PER_KAPPA * car.max_kappa();
+    let t_end = PERIODS as f64 * EPS;
+    let sim = Controller::builder(FrontWheelCar).gamma(1.0).eps(EPS).build().unwrap();
+    let tr = sim
+        .simulate(SVector::from(CAR_START), t_end)
+        .feedback(Feedback::Sampled)
+        .integrator(Integrator::Rk4 { steps_per_period: Some(steps as usize) })
+        .run()
+        .unwrap();
+    let x = run_car(&car).unwrap();
+    let (t, end) = tr.last().unwrap();
+    assert!((t - t_end).abs() < 1e-9, "the simulation ended at {t}");
+    assert!((x - end).norm() < 1e-12, "{x} vs {end}");
+    // gamma = 1 over 10 s: |x| shrinks by about e^-10 (the averaged map's rate).
+    let start = SVector::from(CAR_START).norm();
+    assert!(x.norm() < 1e-3 * start && x.norm() > 1e-7 * start, "|x(10)| = {}", x.norm());
+
+    let vehicle = vehicle_controller::<f64>().unwrap();
+    let steps = STEPS_PER_KAPPA * vehicle.max_kappa();
+    let sim = Controller::builder(UnderwaterVehicle)
+        .gamma(1.0)
+        .eps(EPS)
+        .pair_frequencies([1, 2])
+        .build()
+        .unwrap();
+    let tr = sim
+        .simulate(SVector::from(VEHICLE_START), t_end)
+        .feedback(Feedback::Sampled)
+        .integrator(Integrator::Rk4 { steps_per_period: Some(steps as usize) })
+        .run()
+        .unwrap();
+    let x = run_vehicle(&vehicle).unwrap();
+    let (t, end) = tr.last().unwrap();
+    assert!((t - t_end).abs() < 1e-9, "the simulation ended at {t}");
+    assert!((x - end).norm() < 1e-12, "{x} vs {end}");
+}
+
+/// The vehicle's controller in `f64` with the period `eps` rounded to `f32` as the `f32`
+/// controller has it (0.1 is 0.100000001490116 in `f32`: over 10 s the phases of the two
+/// periods drift apart by 1.5e-6 periods, 2e-4 of the inputs, which is not an error of the
+/// arithmetic).
+fn vehicle_f64_with_f32_period() -> Controller<UnderwaterVehicle, 6, 4> {
+    Controller::builder(UnderwaterVehicle)
+        .gamma(1.0)
+        .eps(EPS as f32 as f64)
+        .pair_frequencies([1, 2])
+        .build()
+        .unwrap()
+}
+
+/// `f32` end to end follows `f64`: the inputs at random states and times, by the frame's
+/// condition `1 / cos x5`, and the closed loops' final states.
+#[test]
+fn f32_follows_f64() {
+    let c32 = vehicle_controller::<f32>().unwrap();
+    let c64 = vehicle_f64_with_f32_period();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut uniform = |lo: f64, hi: f64| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        lo + (hi - lo) * (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    // Worst relative difference of u for 1 / cos x5 in [1, 2), [2, 10), [10, 100), [100, 1000).
+    let mut worst = [0.0f64; 4];
+    for _ in 0..4000 {
+        let x = SVector::<f64, 6>::from_fn(|i, _| {
+            if i == 4 {
+                uniform(-1.57, 1.57)
+            } else {
+                uniform(-3.0, 3.0)
+            }
+        });
+        let t = uniform(0.0, 10.0);
+        // The same (rounded) state and time for both.
+        let (x32, t32) = (x.cast::<f32>(), t as f32);
+        let condition = 1.0 / (x32[4] as f64).cos();
+        let bucket = match condition {
+            c if c < 2.0 => 0,
+            c if c < 10.0 => 1,
+            c if c < 100.0 => 2,
+            c if c < 1000.0 => 3,
+            _ => continue,
+        };
+        let u32 = c32.inputs(t32, &x32).unwrap().cast::<f64>();
+        let u64 = c64.inputs(t32 as f64, &x32.cast::<f64>()).unwrap();
+        worst[bucket] = worst[bucket].max(relative(&u32, &u64));
+    }
+    println!(
+        "worst relative difference of u by condition [1,2) [2,10) [10,100) [100,1000): {}",
+        worst.map(|w| format!("{w:.1e}")).join(" ")
+    );
+    // Measured: 6.1e-6, 5.8e-6, 2.6e-6, 1.5e-6. No loss with the condition: the vehicle's
+    // ill-conditioning is a scaling by sec x5 that the pivoted solve undoes exactly.
+    assert!(worst.iter().all(|w| *w < 2e-5), "{worst:?}");
+
+    let car32 = run_car(&car_controller::<f32>().unwrap()).unwrap().cast::<f64>();
+    let car64 = run_car(&car_controller::<f64>().unwrap()).unwrap();
+    let start = SVector::from(CAR_START).norm();
+    assert!((car32 - car64).norm() < 1e-5 * start, "car: {car32} vs {car64}");
+    let v32 = run_vehicle(&c32).unwrap().cast::<f64>();
+    let v64 = run_vehicle(&vehicle_controller::<f64>().unwrap()).unwrap();
+    let start = SVector::from(VEHICLE_START).norm();
+    assert!((v32 - v64).norm() < 1e-5 * start, "vehicle: {v32} vs {v64}");
+}
+
+/// The numbers after `prefix` on the line that starts with it.
+fn numbers(output: &str, prefix: &str) -> Vec<f64> {
+    let line = output.lines().find(|l| l.starts_with(prefix)).unwrap_or_else(|| {
+        panic!("the firmware printed no line `{prefix}`:\n{output}");
+    });
+    line[prefix.len()..].split_whitespace().filter_map(|w| w.parse().ok()).collect()
+}
+
+#[test]
+#[ignore = "needs `rustup target add thumbv7em-none-eabihf` and qemu-system-arm; .ci/run runs it"]
+fn firmware_in_qemu_matches_the_host() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let out = Command::new(env!("CARGO"))
+        .args(["run", "--release", "--quiet"])
+        .current_dir(&dir)
+        .env_remove("CARGO_TARGET_DIR")
+        .output()
+        .expect("cargo runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "the firmware failed:\n{stdout}\n{stderr}");
+    println!("{stdout}");
+
+    let car = SVector::<f64, 4>::from_column_slice(&numbers(&stdout, "car x(10) ="));
+    let vehicle = SVector::<f64, 6>::from_column_slice(&numbers(&stdout, "vehicle x(10) ="));
+    let car32 = run_car(&car_controller::<f32>().unwrap()).unwrap().cast::<f64>();
+    let car64 = run_car(&car_controller::<f64>().unwrap()).unwrap();
+    let v32 = run_vehicle(&vehicle_controller::<f32>().unwrap()).unwrap().cast::<f64>();
+    let v64 = run_vehicle(&vehicle_controller::<f64>().unwrap()).unwrap();
+    println!(
+        "car: firmware - host f32 {:.2e}, firmware - host f64 {:.2e}, host f32 - f64 {:.2e}",
+        (car - car32).norm(),
+        (car - car64).norm(),
+        (car32 - car64).norm()
+    );
+    println!(
+        "vehicle: firmware - host f32 {:.2e}, firmware - host f64 {:.2e}, host f32 - f64 {:.2e}",
+        (vehicle - v32).norm(),
+        (vehicle - v64).norm(),
+        (v32 - v64).norm()
+    );
+    // The device's libm differs from the host's sin/cos in the last bits: the firmware is as
+    // close to f64 as the host's f32 run is.
+    let car_start = SVector::from(CAR_START).norm();
+    let vehicle_start = SVector::from(VEHICLE_START).norm();
+    assert!((car - car64).norm() < 1e-5 * car_start, "car: {car} vs {car64}");
+    assert!((vehicle - v64).norm() < 1e-5 * vehicle_start, "vehicle: {vehicle} vs {v64}");
+    assert!((car - car32).norm() < 1e-5 * car_start);
+    assert!((vehicle - v32).norm() < 1e-5 * vehicle_start);
+
+    let stack = numbers(&stdout, "stack (closed loops):")[0];
+    assert!(stack > 0.0 && stack < 4096.0, "the closed loops used {stack} bytes of stack");
+
+    // The control law's code: what the sampling and actuator steps reach.
+    let elf = std::fs::read(dir.join("target/thumbv7em-none-eabihf/release/liestab-embedded"))
+        .expect("the firmware's ELF");
+    for (name, roots) in [
+        ("car", ["liestab_embedded::car_sample", "liestab_embedded::car_inputs"]),
+        ("vehicle", ["liestab_embedded::vehicle_sample", "liestab_embedded::vehicle_inputs"]),
+    ] {
+        let functions = code_size(&elf, &roots);
+        let total: u64 = functions.iter().map(|f| f.1).sum();
+        let part = |pred: &dyn Fn(&str) -> bool| -> u64 {
+            functions.iter().filter(|f| pred(&f.0)).map(|f| f.1).sum()
+        };
+        let liestab = part(&|n| n.starts_with("liestab"));
+        let libm = part(&|n| n.starts_with("libm") || n.contains("ComplexField"));
+        let soft = part(&|n| n.starts_with("__aeabi") || n.starts_with("compiler_builtins"));
+        println!(
+            "{name}: control law {total} bytes of .text in {} functions: liestab {liestab} \
+             (sample, inputs, solve), libm {libm} (sin_cos, sqrt, cbrt), compiler builtins \
+             {soft} (libm's f32 kernels compute in soft f64; memcpy), the rest {} (panics)",
+            functions.len(),
+            total - liestab - libm - soft
+        );
+        // Measured: car 17244 (liestab 4304), vehicle 17652 (liestab 4712); libm's sincosf
+        // alone is 6816.
+        assert!(liestab > 1024 && liestab < 8 * 1024, "{name}: {functions:?}");
+        assert!(total < 20 * 1024, "{name}: {functions:?}");
+    }
+}
+
+/// The functions reachable from those named `roots` (demangled path prefixes) by direct calls
+/// and tail calls (Thumb-2 `BL` and `B.W`): name and size in bytes.
+fn code_size(elf: &[u8], roots: &[&str]) -> Vec<(String, u64)> {
+    use object::{Object, ObjectSection, ObjectSymbol, SymbolKind};
+    let file = object::File::parse(elf).expect("an ELF file");
+    let text = file.section_by_name(".text").expect("a .text section");
+    let (base, data) = (text.address(), text.data().expect(".text is readable"));
+    // Functions by start address (the Thumb bit cleared).
+    let mut functions: Vec<(u64, u64, String)> = file
+        .symbols()
+        .filter(|s| s.kind() == SymbolKind::Text && s.size() > 0)
+        .filter_map(|s| {
+            let name = s.name().ok()?;
+            Some((s.address() & !1, s.size(), format!("{:#}", rustc_demangle::demangle(name))))
+        })
+        .collect();
+    functions.sort();
+    functions.dedup_by_key(|f| f.0);
+    let find = |addr: u64| functions.iter().position(|f| f.0 <= addr && addr < f.0 + f.1);
+    let mut todo: Vec<usize> = functions
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| roots.iter().any(|r| f.2.starts_with(r)))
+        .map(|(i, _)| i)
+        .collect();
+    let mut seen = vec![false; functions.len()];
+    while let Some(i) = todo.pop() {
+        if std::mem::replace(&mut seen[i], true) {
+            continue;
+        }
+        let (start, size, _) = functions[i];
+        let code = &data[(start - base) as usize..(start - base + size) as usize];
+        let half = |k: usize| u16::from_le_bytes([code[k], code[k + 1]]) as u32;
+        let mut k = 0;
+        while k + 4 <= code.len() {
+            let (h1, h2) = (half(k), half(k + 2));
+            if h1 & 0xF800 == 0xF000 && matches!(h2 & 0xD000, 0xD000 | 0x9000) {
+                let s = (h1 >> 10) & 1;
+                let (j1, j2) = ((h2 >> 13) & 1, (h2 >> 11) & 1);
+                let (i1, i2) = (1 ^ (j1 ^ s), 1 ^ (j2 ^ s));
+                let imm = (s << 24)
+                    | (i1 << 23)
+                    | (i2 << 22)
+                    | ((h1 & 0x3FF) << 12)
+                    | ((h2 & 0x7FF) << 1);
+                let offset = ((imm << 7) as i32) >> 7;
+                let target = (start + k as u64 + 4).wrapping_add(offset as i64 as u64);
+                if let Some(j) = find(target) {
+                    todo.push(j);
+                }
+                k += 4;
+            } else {
+                // 32-bit Thumb-2 instructions start with 0b11101, 0b11110 or 0b11111.
+                k += if h1 >> 11 >= 0b11101 { 4 } else { 2 };
+            }
+        }
+    }
+    (0..functions.len())
+        .filter(|&i| seen[i])
+        .map(|i| (functions[i].2.clone(), functions[i].1))
+        .collect()
+}
