@@ -284,3 +284,23 @@ fn code_size(elf: &[u8], roots: &[&str]) -> Vec<(String, u64)> {
         .map(|i| (functions[i].2.clone(), functions[i].1))
         .collect()
 }
+
+/// The default bound on the frame's condition is `1e10` in `f64` and `1e-3 / f32::EPSILON`
+/// (8.4e3) in `f32`: near the vehicle's singular pitch `f32` refuses what `f64` still solves.
+#[test]
+fn f32_has_a_tighter_default_condition_bound() {
+    let x = SVector::<f64, 6>::from([0.0, 0.0, 0.0, 0.3, (2e-5f64).acos(), 0.0]);
+    let c64 = vehicle_controller::<f64>().unwrap();
+    let c32 = vehicle_controller::<f32>().unwrap();
+    assert!(c64.inputs(0.0, &x).is_ok());
+    match c32.inputs(0.0, &x.cast::<f32>()) {
+        Err(liestab::ControlError::SingularFrame { condition, max_condition, .. }) => {
+            let expected = 1e-3 / f32::EPSILON as f64;
+            assert!((max_condition / expected - 1.0).abs() < 1e-6, "{max_condition}");
+            assert!(condition > max_condition && condition < 1e10, "{condition}");
+        }
+        other => panic!("expected a singular frame in f32, got {other:?}"),
+    }
+    // Not refused where the frame is well conditioned.
+    assert!(c32.inputs(0.0, &SVector::from([0.0, 0.0, 0.0, 0.3, 1.0, 0.0])).is_ok());
+}
