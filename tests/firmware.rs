@@ -9,8 +9,8 @@ use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, Controller, Feedback, Integrator};
 use liestab_embedded::{
-    car_controller, run_car, run_vehicle, vehicle_controller, Car, CAR_START, EPS, PERIODS,
-    STEPS_PER_KAPPA, VEHICLE_START,
+    car_controller, car_inputs, car_sample, closed_loop, run_car, run_vehicle, vehicle_controller,
+    vehicle_inputs, vehicle_sample, Car, CAR_START, EPS, PERIODS, STEPS_PER_KAPPA, VEHICLE_START,
 };
 
 /// `|a - b| / |b|`.
@@ -50,6 +50,11 @@ fn the_task_loop_is_the_sampled_simulation() {
     // gamma = 1 over 10 s: |x| shrinks by about e^-10 (the averaged map's rate).
     let start = SVector::from(CAR_START).norm();
     assert!(x.norm() < 1e-3 * start && x.norm() > 1e-7 * start, "|x(10)| = {}", x.norm());
+    // The README's figures at 32 steps per period and kappa: half the step agrees.
+    let x0 = SVector::from(CAR_START);
+    let finer = closed_loop(&car, x0, PERIODS, 2 * steps, car_sample, car_inputs).unwrap();
+    println!("car: half the RK4 step changes x(10) by {:.1e}", (finer - x).norm());
+    assert!((finer - x).norm() < 1e-3 * x.norm(), "{finer} vs {x}");
 
     let vehicle = vehicle_controller::<f64>().unwrap();
     let steps = STEPS_PER_KAPPA * vehicle.max_kappa();
@@ -69,6 +74,11 @@ fn the_task_loop_is_the_sampled_simulation() {
     let (t, end) = tr.last().unwrap();
     assert!((t - t_end).abs() < 1e-9, "the simulation ended at {t}");
     assert!((x - end).norm() < 1e-12, "{x} vs {end}");
+    let x0 = SVector::from(VEHICLE_START);
+    let finer =
+        closed_loop(&vehicle, x0, PERIODS, 2 * steps, vehicle_sample, vehicle_inputs).unwrap();
+    println!("vehicle: half the RK4 step changes x(10) by {:.1e}", (finer - x).norm());
+    assert!((finer - x).norm() < 1e-3 * x.norm(), "{finer} vs {x}");
 }
 
 /// The vehicle's controller in `f64` with the period `eps` rounded to `f32` as the `f32`
