@@ -225,10 +225,10 @@ fn firmware_in_qemu_matches_the_host() {
             functions.len(),
             total - liestab - libm - soft
         );
-        // Measured: car 17244 (liestab 4304), vehicle 17652 (liestab 4712); libm's sincosf
-        // alone is 6816.
+        // Measured with the firmware's opt-level "s": car 12802 (liestab 2936), vehicle 12958
+        // (liestab 3092); at opt-level 3 17244 and 17652 (libm's sincosf grows from 3 to 6.8 KiB).
         assert!(liestab > 1024 && liestab < 8 * 1024, "{name}: {functions:?}");
-        assert!(total < 20 * 1024, "{name}: {functions:?}");
+        assert!(total < 16 * 1024, "{name}: {functions:?}");
     }
 }
 
