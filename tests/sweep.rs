@@ -191,3 +191,63 @@ fn unreadable_csv_is_a_typed_error() {
     let e = SweepTable::<3>::read_csv(text.as_bytes()).unwrap_err();
     assert_eq!(e.to_string(), "line 2: cannot read column eps: \"zero point one\"");
 }
+
+/// Column gain factors, unchecked frequencies and the condition bound reach every run: the
+/// sweep's row for the paper's printed car law (gains `gamma * (1, 1, 1/7, 1/4)`, frequencies
+/// (7; 3, 1), which break the rules) equals a direct simulation of that controller, the same
+/// sweep without `unchecked_frequencies` has only invalid rows, and a bound below the car's
+/// frame condition makes every run invalid at the target.
+#[test]
+fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() {
+    use liestab::models::FrontWheelCar;
+    use liestab::Controller;
+    type V4 = SVector<f64, 4>;
+    let x0 = V4::new(0.5, -0.3, 0.2, 0.1);
+    let paper = FrequencyChoice { pairs: Some(vec![7]), triples: Some(vec![(3, 1)]) };
+    let sweep = || {
+        Sweep::new(FrontWheelCar, 2.0)
+            .eps([0.1])
+            .gamma([2.0, 4.0])
+            .frequencies([paper.clone()])
+            .initial_states([x0])
+            .column_gain_factors([1.0, 1.0, 1.0 / 7.0, 0.25])
+            .integrator(Integrator::Rk4 { steps_per_period: Some(64) })
+    };
+    let table = sweep().unchecked_frequencies().run().unwrap();
+    assert_eq!(table.rows.len(), 2);
+    for row in &table.rows {
+        let g = row.gamma;
+        let direct = Controller::builder(FrontWheelCar)
+            .column_gains([g, g, g / 7.0, g / 4.0])
+            .eps(0.1)
+            .pair_frequencies([7])
+            .triple_frequencies([(3, 1)])
+            .unchecked_frequencies()
+            .build()
+            .unwrap()
+            .simulate(x0, 2.0)
+            .integrator(Integrator::Rk4 { steps_per_period: Some(64) })
+            .run()
+            .unwrap();
+        assert!(matches!(row.outcome, RunOutcome::Finished(_)), "{:?}", row.outcome);
+        assert_eq!(row.final_error, direct.final_error(), "gamma = {g}");
+        assert_eq!(row.steps, direct.steps);
+    }
+    // The two gammas give different runs, so the factors scale with gamma.
+    assert_ne!(table.rows[0].final_error, table.rows[1].final_error);
+
+    let checked = sweep().run().unwrap();
+    for row in &checked.rows {
+        let RunOutcome::Invalid(m) = &row.outcome else { panic!("{:?}", row.outcome) };
+        assert!(m.starts_with("kappa4 = -2 is not positive"), "{m}");
+    }
+
+    // The car's frame is orthonormal at the origin (condition 1) but not along the run: a
+    // bound of 1.01 stops every run at its first state past it.
+    let bounded = sweep().unchecked_frequencies().max_condition(1.01).run().unwrap();
+    for row in &bounded.rows {
+        let RunOutcome::Stopped(m) = &row.outcome else { panic!("{:?}", row.outcome) };
+        assert!(m.contains("above max_condition = 1.0e0"), "{m}");
+        assert!(row.steps < 64, "stopped after {} steps", row.steps);
+    }
+}

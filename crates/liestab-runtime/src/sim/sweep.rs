@@ -144,7 +144,11 @@ struct Grid<'p, S, const N: usize> {
     t_end: f64,
     eps: Vec<f64>,
     gamma: Vec<f64>,
+    /// Column gains `gamma * factor_j` instead of `gamma` for every column.
+    gain_factors: Option<[f64; N]>,
     frequencies: Vec<FrequencyChoice>,
+    unchecked: bool,
+    max_condition: Option<f64>,
     target: SVector<f64, N>,
     initial: Vec<SVector<f64, N>>,
     feedback: Feedback,
@@ -168,7 +172,10 @@ where
             t_end,
             eps: vec![0.1],
             gamma: vec![1.0],
+            gain_factors: None,
             frequencies: vec![FrequencyChoice::automatic()],
+            unchecked: false,
+            max_condition: None,
             target: SVector::zeros(),
             initial: Vec::new(),
             feedback: Feedback::default(),
@@ -197,6 +204,28 @@ where
     /// The gains to try.
     pub fn gamma(mut self, values: impl IntoIterator<Item = f64>) -> Self {
         self.grid.gamma = values.into_iter().collect();
+        self
+    }
+
+    /// A gain per frame column that scales with the cell's `gamma`: column `j` gets
+    /// `gamma * factors[j]` (see [`crate::ControllerBuilder::column_gains`]); e.g. the paper's
+    /// printed car law is `[1, 1, 1/7, 1/4]`.
+    pub fn column_gain_factors(mut self, factors: [f64; N]) -> Self {
+        self.grid.gain_factors = Some(factors);
+        self
+    }
+
+    /// Skips the frequency rules for every run (see
+    /// [`crate::ControllerBuilder::unchecked_frequencies`]), e.g. for the paper's own values.
+    pub fn unchecked_frequencies(mut self) -> Self {
+        self.grid.unchecked = true;
+        self
+    }
+
+    /// The condition bound of every run's frame (see
+    /// [`crate::ControllerBuilder::max_condition`]).
+    pub fn max_condition(mut self, bound: f64) -> Self {
+        self.grid.max_condition = Some(bound);
         self
     }
 
@@ -372,6 +401,15 @@ where
         }
         if let Some(t) = &freq.triples {
             b = b.triple_frequencies(t.iter().copied());
+        }
+        if let Some(factors) = self.grid.gain_factors {
+            b = b.column_gains(factors.map(|f| gamma * f));
+        }
+        if self.grid.unchecked {
+            b = b.unchecked_frequencies();
+        }
+        if let Some(bound) = self.grid.max_condition {
+            b = b.max_condition(bound);
         }
         let controller = match b.build() {
             Ok(c) => c,
