@@ -177,7 +177,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     /// Validates the parameters and builds the controller, computing in `T` (`f64` or `f32`,
-    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`).
+    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`, a
+    /// simulation `f64`; write `build::<f64>()` where nothing fixes it).
     ///
     /// # Errors
     /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
