@@ -71,6 +71,11 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// The gain per column (all equal to `gamma` unless set with `column_gains`).
     gains: [T; N],
     eps: T,
+    /// `eps = eps_hi + eps_lo` with `eps_hi` on half the mantissa, so that `n eps_hi` is
+    /// exact for `n` below `2^12` (`f32`) or `2^26` (`f64`) periods.
+    eps_split: [T; 2],
+    /// `1 / eps`, so that the phase needs no division.
+    inv_eps: T,
     target: SVector<T, N>,
     frequencies: [ColumnFrequency; N],
     /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
@@ -174,7 +179,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     /// Validates the parameters and builds the controller, computing in `T` (`f64` or `f32`,
-    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`).
+    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`, a
+    /// simulation `f64`; write `build::<f64>()` where nothing fixes it).
     ///
     /// # Errors
     /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
@@ -254,6 +260,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             system: self.system,
             gains: gains.map(nalgebra::convert),
             eps: nalgebra::convert(self.eps),
+            eps_split: split(nalgebra::convert(self.eps)),
+            inv_eps: nalgebra::convert(1.0 / self.eps),
             target,
             frequencies,
             kappa,
@@ -473,6 +481,23 @@ fn cbrt_f64(x: f64) -> f64 {
     t + t * r
 }
 
+/// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).
+fn split<T: Real>(v: T) -> [T; 2] {
+    // Significand bits p from the machine epsilon 2^(1 - p): 24 for f32, 53 for f64.
+    let (two, mut e, mut p) = (T::one() + T::one(), T::default_epsilon(), 1u32);
+    while e < T::one() && p < 256 {
+        e *= two;
+        p += 1;
+    }
+    let mut factor = T::one();
+    for _ in 0..p.div_ceil(2) {
+        factor *= two;
+    }
+    let c = (factor + T::one()) * v;
+    let hi = c - (c - v);
+    [hi, v - hi]
+}
+
 /// `(sin k theta, cos k theta)` from `(sin theta, cos theta)` by binary powers of `e^{i theta}`.
 #[inline]
 fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
@@ -673,11 +698,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         (general, fused)
     }
 
-    /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (exact
-    /// for large `t`, to an angle in `[-pi, pi]`): every oscillation is a harmonic of it.
+    /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (to an
+    /// angle in `[-pi, pi]`): every oscillation is a harmonic of it.
     #[inline]
     pub(crate) fn base_angle(&self, t: T) -> (T, T) {
-        (T::two_pi() * fraction(t / self.eps)).sin_cos()
+        // The remainder t - n eps is exact while n eps_hi is (Cody-Waite); the quotient's
+        // fraction alone would lose the phase's low bits at large t (2e-5 of the inputs at
+        // t = 10 in f32). n is the nearest integer, so the phase is in [-1/2, 1/2].
+        let q = t * self.inv_eps;
+        let n = q - fraction(q);
+        let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) * self.inv_eps;
+        (T::two_pi() * phase).sin_cos()
     }
 
     /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
