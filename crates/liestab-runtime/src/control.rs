@@ -664,9 +664,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if S::FUSED {
             self.check_state(t, x)?;
             let b = self.target - x;
-            if let Some((a, hi, lo)) = self.system.solve_frame(x, &b) {
-                return self.scale_solution(t, x, solved_with_condition(a, hi, lo));
-            }
+            // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
+            // the general path is not compiled in beside the emitted one.
+            let solved = self.system.solve_frame(x, &b);
+            let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
+            return self.scale_solution(t, x, solved);
         }
         // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))

@@ -103,9 +103,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if S::FUSED {
             let law = Law { controller: self, t, x, base, offset: *n };
             let b = *self.target() - x;
-            if let Some(r) = self.system().fused_rhs(x, &b, &law) {
-                return r;
-            }
+            // `FUSED` promises `Some`; an implementation that breaks it reads as singular.
+            return match self.system().fused_rhs(x, &b, &law) {
+                Some(r) => r,
+                None => self.scale_solution(t, x, None),
+            };
         }
         self.control_rhs_general(t, x, n)
     }

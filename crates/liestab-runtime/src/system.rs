@@ -79,6 +79,8 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// the fused right-hand side ([`ControlAffine::fused_rhs`]): every diagonal block of
     /// `F(x)` in block-triangular order has at most 3 rows and its inverse (adjugate over
     /// determinant) expands to a bounded size. Otherwise the controller's general LU solves.
+    /// `true` promises that both methods return `Some` (the controller then compiles only
+    /// the emitted path, and would read a `None` as a singular frame).
     const FUSED: bool = false;
     /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
     /// compile time (empty when `FUSED` is false).
