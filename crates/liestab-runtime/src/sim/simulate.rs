@@ -591,7 +591,9 @@ where
         }
         if self.memo.0 != t {
             let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
-            self.memo = (t, c.base_angle(t), n);
+            // Held coefficients take their oscillators from inputs_from_coefficients.
+            let base = if held.is_none() { c.base_angle(t) } else { (0.0, 1.0) };
+            self.memo = (t, base, n);
         }
         let (_, base, n) = self.memo;
         let control = match held {
