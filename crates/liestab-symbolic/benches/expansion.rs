@@ -1,5 +1,6 @@
-//! Expansion time of `#[liestab::system]` (parse, validate, differentiate, CSE, emit), by calling
-//! the symbolic core directly, with the operation counts of the emitted code.
+//! Expansion time of `#[liestab::system]` (parse, validate, differentiate, CSE, plan and invert
+//! the solve's blocks, emit), by calling the symbolic core directly, with the operation counts
+//! of the emitted code (`fused`: the symbolic part of `fused_rhs`).
 //!
 //! `cargo bench -p liestab-symbolic --bench expansion`
 
@@ -32,12 +33,13 @@ fn bench(c: &mut Criterion) {
         let item = TokenStream::from_str("pub struct S;").expect("tokens");
         let e = expand_system(attr.clone(), item.clone()).expect("expands");
         println!(
-            "{name}: {}; {} DAG nodes; fields {}; frame {}; fields+frame {}; {} bytes of code",
+            "{name}: {}; {} DAG nodes; fields {}; frame {}; fields+frame {}; fused {}; {} bytes of code",
             e.system.frame_line(),
             e.system.graph.len(),
             e.stats.fields,
             e.stats.frame,
             e.stats.joint,
+            e.stats.fused.as_ref().map_or_else(|| format!("not specialised ({:?})", e.stats.solve), |o| o.to_string()),
             e.tokens.to_string().len()
         );
         c.bench_function(&format!("expand/{name}"), |b| {
