@@ -292,6 +292,10 @@ def main():
             report["rk4"][f"{name}_{way}_final_state_max_abs_diff"] = diff
             print(f"  liestab {way}: {l[way]['median_s'] * 1e3:.3f} ms (ratio {ratio:.2f}), "
                   f"final states differ by {diff:.1e}")
+            # Equal steps, equal final states: otherwise the ratio compares different runs.
+            limit = 1e-9 if way.startswith("f64") else 1e-4
+            if not diff <= limit:
+                raise SystemExit(f"{name} {way}: final states differ by {diff:.1e} > {limit:g}")
     for rtol in (1e-6, 1e-8):
         cv = cas[f"cvodes_rtol{rtol:g}"]
         diff = float(np.max(np.abs(np.array(cv["final"]) - np.array(ls["auv"]["f64"]["final"]))))
