@@ -591,7 +591,37 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
 #[cfg(test)]
 mod tests {
-    use super::harmonic;
+    use super::{harmonic, split};
+
+    /// Significant bits of `v` (its significand without trailing zeros).
+    fn bits(v: f64) -> u32 {
+        let m = (v.to_bits() & ((1 << 52) - 1)) | (1 << 52);
+        53 - m.trailing_zeros()
+    }
+
+    #[test]
+    fn the_period_splits_into_half_significands() {
+        // As many bits as the exactness allows (0.1 has no trailing zeros to spare).
+        assert_eq!(bits(split(0.1f64)[0]), 26);
+        assert_eq!(bits(split(0.1f32)[0] as f64), 12);
+        for v in [0.1f64, 0.05, 0.3, 1.0 / 3.0, 0.0123456789] {
+            let [hi, lo] = split(v);
+            assert_eq!(hi + lo, v);
+            assert!(bits(hi) <= 26, "{v}: hi = {hi}");
+            // n hi is exact for n < 2^27: the fused multiply-add sees no rounding error.
+            for n in [3.0, 1000.0, 123_456.0, 134_217_727.0f64] {
+                assert_eq!(n.mul_add(hi, -(n * hi)), 0.0, "n = {n}");
+            }
+            let v32 = v as f32;
+            let [hi, lo] = split(v32);
+            assert_eq!(hi + lo, v32);
+            assert!(bits(hi as f64) <= 12, "{v32}: hi = {hi}");
+            // n hi is exact in f32 for every n < 2^12.
+            for n in 1..4096u32 {
+                assert_eq!((n as f32 * hi) as f64, n as f64 * hi as f64, "n = {n}");
+            }
+        }
+    }
 
     #[test]
     fn harmonics_match_direct_evaluation() {

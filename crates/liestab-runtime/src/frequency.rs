@@ -694,6 +694,26 @@ mod tests {
     }
 
     #[test]
+    fn relations_without_kappa3_or_kappa4_do_not_define_them() {
+        let auv = [
+            ColumnFrequency::None,
+            ColumnFrequency::None,
+            ColumnFrequency::Pair(2),
+            ColumnFrequency::Pair(2),
+        ];
+        let names: &[&str] = &["f1", "f2", "[f1, f3]", "[f1, f4]"];
+        let e = validate(&auv, names, ResonanceRule::Expansion).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "frequencies must be pairwise distinct: kappa of [f1, f3] = kappa of [f1, f4] (2 = 2)"
+        );
+        // A pair and kappa1 under the strict rule: naming no kappa3 or kappa4.
+        let f = [ColumnFrequency::Pair(4), ColumnFrequency::Triple(2, 7)];
+        let e = validate(&f, &["p", "t"], ResonanceRule::Order3).unwrap_err();
+        assert_eq!(e.to_string(), "resonance of order 3: kappa of p = 2*kappa1 of t (4 = 2*2)");
+    }
+
+    #[test]
     fn cross_column_relations_are_found() {
         // kappa = 5 equals kappa3 = 1 + 4 of the triple.
         let e = car(5, 1, 4).unwrap_err();
