@@ -694,6 +694,16 @@ mod tests {
     }
 
     #[test]
+    fn at_most_max_states_columns() {
+        let names: &[&str] = &["c"; MAX_STATES + 1];
+        let none = [ColumnFrequency::None; MAX_STATES + 1];
+        validate(&none[..MAX_STATES], &names[..MAX_STATES], ResonanceRule::Expansion).unwrap();
+        let e = validate(&none, names, ResonanceRule::Expansion).unwrap_err();
+        assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
+        assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
+    }
+
+    #[test]
     fn relations_without_kappa3_or_kappa4_do_not_define_them() {
         let auv = [
             ColumnFrequency::None,
