@@ -74,6 +74,8 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// `eps = eps_hi + eps_lo` with `eps_hi` on half the mantissa, so that `n eps_hi` is
     /// exact for `n` below `2^12` (`f32`) or `2^26` (`f64`) periods.
     eps_split: [T; 2],
+    /// `1 / eps`, so that the phase needs no division.
+    inv_eps: T,
     target: SVector<T, N>,
     frequencies: [ColumnFrequency; N],
     /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
@@ -259,6 +261,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             gains: gains.map(nalgebra::convert),
             eps: nalgebra::convert(self.eps),
             eps_split: split(nalgebra::convert(self.eps)),
+            inv_eps: nalgebra::convert(1.0 / self.eps),
             target,
             frequencies,
             kappa,
@@ -377,6 +380,107 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_,
     }
 }
 
+/// The emitted solve's result as the general solve gives it: `None` for a zero or non-finite
+/// pivot or solution (the general LU stops there), else the solution and the pivot ratio.
+#[inline]
+pub(crate) fn solved_with_condition<T: Real, const N: usize>(
+    a: SVector<T, N>,
+    hi: T,
+    lo: T,
+) -> Option<(SVector<T, N>, T)> {
+    let regular = lo > T::zero() && lo.is_finite() && hi.is_finite();
+    (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
+}
+
+/// `p - round(p)`, in `[-1/2, 1/2]` and exact: the reduction of `p` periods to one period.
+/// Rounds by adding and subtracting `1 / epsilon` (`2^52` in `f64`), which needs no `floor`
+/// call on targets without SSE4.1; beyond that magnitude every float is an integer.
+#[inline]
+fn fraction<T: Real>(p: T) -> T {
+    let big = T::one() / T::default_epsilon();
+    if p.abs() < big {
+        let rounded = if p >= T::zero() { (p + big) - big } else { (p - big) + big };
+        p - rounded
+    } else {
+        T::zero()
+    }
+}
+
+/// The real cube root of `v` (signed), for the amplitude of a second-order bracket.
+///
+/// In `f64` (and `f32`, computed in `f64`), after FreeBSD's `s_cbrt.c` as in musl (within
+/// 2.5 ulp): faster than the correctly rounded `cbrt` that Rust links on this target, and
+/// shorter on the dependency chain of the right-hand side. Types more precise than `f64`
+/// take one Newton step in their own precision.
+#[inline]
+fn cbrt<T: Real>(v: T) -> T {
+    let Some(x) = v.to_subset() else { return v.cbrt() };
+    let mut y: T = nalgebra::convert(cbrt_f64(x));
+    if T::default_epsilon() < nalgebra::convert(f64::EPSILON) && y != T::zero() && y.is_finite() {
+        let three = T::one() + T::one() + T::one();
+        y -= (y * y * y - v) / (three * y * y);
+    }
+    y
+}
+
+/// `cbrt` after FreeBSD's `s_cbrt.c` (as in musl): a bit-level first guess, a polynomial to
+/// 23 bits, rounding to 32 bits, then one Halley step `t (t^3 + 2x) / (2 t^3 + x)`. For
+/// `2^-340 <= |x| < 2^340` the polynomial's division is a multiplication by `1 / x` computed
+/// beside the first guess and the final step has one division, which shortens the latency
+/// chain by a third (within 2.5 ulp of the correctly rounded root); elsewhere FreeBSD's own
+/// steps (within 0.667 ulp).
+///
+/// Developed at SunPro, a Sun Microsystems, Inc. business. Copyright (C) 1993 by Sun
+/// Microsystems, Inc. All rights reserved. Permission to use, copy, modify, and distribute
+/// this software is freely granted, provided that this notice is preserved. Optimized by
+/// Bruce D. Evans.
+#[inline]
+fn cbrt_f64(x: f64) -> f64 {
+    const B1: u32 = 715_094_163; // (1023 - 1023/3 - 0.03306235651) * 2^20
+    const B2: u32 = 696_219_795; // (1023 - 1023/3 - 54/3 - 0.03306235651) * 2^20
+                                 // |1/cbrt(x) - p(x)| < 2^-23.5.
+    const P0: f64 = f64::from_bits(0x3ffe_03e6_0f61_e692); // 1.87595182427177009643
+    const P1: f64 = f64::from_bits(0xbffe_28e0_92f0_2420); // -1.88497979543377169875
+    const P2: f64 = f64::from_bits(0x3ff9_f160_4a49_d6c2); // 1.621429720105354466140
+    const P3: f64 = f64::from_bits(0xbfe8_44cb_bee7_51d9); // -0.758397934778766047437
+    const P4: f64 = f64::from_bits(0x3fc2_b000_d4e4_edd7); // 0.145996192886612446982
+    let mut bits = x.to_bits();
+    let mut hx = ((bits >> 32) as u32) & 0x7fff_ffff;
+    let short = (0x2ab0_0000..0x5530_0000).contains(&hx);
+    if hx >= 0x7ff0_0000 {
+        // NaN and infinities are their own cube roots.
+        return x + x;
+    }
+    if hx < 0x0010_0000 {
+        // Zero or subnormal: scale by 2^54 first.
+        bits = (x * f64::from_bits(0x4350_0000_0000_0000)).to_bits();
+        hx = ((bits >> 32) as u32) & 0x7fff_ffff;
+        if hx == 0 {
+            return x;
+        }
+        hx = hx / 3 + B2;
+    } else {
+        hx = hx / 3 + B1;
+    }
+    let rx = 1.0 / x;
+    bits &= 1 << 63;
+    bits |= u64::from(hx) << 32;
+    let mut t = f64::from_bits(bits);
+    let r = if short { (t * t) * (t * rx) } else { (t * t) * (t / x) };
+    t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
+    let t = f64::from_bits((t.to_bits() + 0x8000_0000) & 0xffff_ffff_c000_0000);
+    if short {
+        // t^2 is exact (t has 32 significant bits).
+        let t3 = (t * t) * t;
+        return t * ((t3 + x) + x) / ((t3 + t3) + x);
+    }
+    let s = t * t;
+    let r = x / s;
+    let w = t + t;
+    let r = (r - t) / (w + r);
+    t + t * r
+}
+
 /// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).
 fn split<T: Real>(v: T) -> [T; 2] {
     // Significand bits p from the machine epsilon 2^(1 - p): 24 for f32, 53 for f64.
@@ -404,8 +508,12 @@ fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
         if k & 1 == 1 {
             (rs, rc) = (rs * bc + rc * bs, rc * bc - rs * bs);
         }
-        (bs, bc) = ((bs + bs) * bc, bc * bc - bs * bs);
         k >>= 1;
+        // No square after the highest bit: it would only lengthen the dependency chain.
+        if k == 0 {
+            break;
+        }
+        (bs, bc) = ((bs + bs) * bc, bc * bc - bs * bs);
     }
     (rs, rc)
 }
@@ -505,17 +613,38 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         frame: &SMatrix<T, N, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_state(t, x)?;
+        let rhs = self.target - x;
+        self.scale_solution(t, x, self.plan.solve(frame, &rhs))
+    }
+
+    /// Refuses a non-finite state.
+    #[inline]
+    pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
         }
-        let rhs = self.target - x;
+        Ok(())
+    }
+
+    /// The control law's half of the coefficients, shared by the general and the emitted
+    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
+    /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
+    /// above `max_condition` (or NaN) and non-finite coefficients.
+    #[inline]
+    pub(crate) fn scale_solution(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         let singular = |condition: f64| ControlError::SingularFrame {
             t: to_f64(t),
             x: state_f64(x),
             condition,
             max_condition: to_f64(self.max_condition),
         };
-        let Some((mut a, condition)) = self.plan.solve(frame, &rhs) else {
+        let Some((mut a, condition)) = solved else {
             return Err(singular(f64::INFINITY));
         };
         for (aj, g) in a.iter_mut().zip(&self.gains) {
@@ -529,40 +658,101 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         Ok(a)
     }
 
-    /// `a(x)`, evaluating the frame.
+    /// `a(x)`, evaluating the frame: through the macro's straight-line solve when it
+    /// specialised the frame (`S::FUSED`), else through the general block LU.
     pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        if S::FUSED {
+            self.check_state(t, x)?;
+            let b = self.target - x;
+            // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
+            // the general path is not compiled in beside the emitted one.
+            let solved = self.system.solve_frame(x, &b);
+            let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
+            return self.scale_solution(t, x, solved);
+        }
         // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// `a(x)` through the general block LU, whatever the frame (the reference that the
+    /// emitted solve is tested against).
+    pub fn coefficients_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// The condition estimate of `F(x)` that the singular-frame check compares with
+    /// `max_condition` (the ratio of the largest to the smallest LU pivot over the diagonal
+    /// blocks; infinite for a zero or non-finite pivot), from the general block LU and from
+    /// the macro's emitted solve (`None` when the frame is not specialised). Both see the same
+    /// pivots, so they agree to rounding.
+    pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
+        let inf = T::one() / T::zero();
+        let b = self.target - x;
+        let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
+        let fused = self
+            .system
+            .solve_frame(x, &b)
+            .map(|(a, hi, lo)| solved_with_condition(a, hi, lo).map_or(inf, |(_, c)| c));
+        (general, fused)
+    }
+
+    /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (to an
+    /// angle in `[-pi, pi]`): every oscillation is a harmonic of it.
+    #[inline]
+    pub(crate) fn base_angle(&self, t: T) -> (T, T) {
+        // The remainder t - n eps is exact while n eps_hi is (Cody-Waite); the quotient's
+        // fraction alone would lose the phase's low bits at large t (2e-5 of the inputs at
+        // t = 10 in f32). n is the nearest integer, so the phase is in [-1/2, 1/2].
+        let q = t * self.inv_eps;
+        let n = q - fraction(q);
+        let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) * self.inv_eps;
+        (T::two_pi() * phase).sin_cos()
+    }
+
+    /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
+    /// (equation (4)): `2 sqrt(pi kappa |a| / eps) (sign(a) cos(w t), sin(w t))`.
+    #[inline]
+    pub(crate) fn pair_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+        let two = T::one() + T::one();
+        let c = two * (self.amplitude[j] * aj.abs()).sqrt();
+        let (s, co) = harmonic(base, self.kappa[j][0]);
+        (c * aj.signum() * co, c * s)
+    }
+
+    /// The terms `(u_l1, u_l2, u_l3)` of second-order bracket column `j` with coefficient
+    /// `aj` (equation (5)): `c (cos(w1 t), sin(w2 t), cos(w1 t) sin(w2 t))` with the signed
+    /// cube root `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`.
+    #[inline]
+    pub(crate) fn triple_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
+        let two = T::one() + T::one();
+        let c = two * cbrt(self.amplitude[j] * aj);
+        let c1 = harmonic(base, self.kappa[j][0]).1;
+        let s2 = harmonic(base, self.kappa[j][1]).0;
+        (c * c1, c * s2, c * c1 * s2)
     }
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
-        let two = T::one() + T::one();
-        // Every oscillation is a harmonic of the base angle 2 pi t / eps: one sin_cos, reduced
-        // modulo the period first, then powers of e^{i theta}. The remainder t - n eps is
-        // exact while n eps_hi is (Cody-Waite); the quotient's fraction alone would lose the
-        // phase's low bits at large t (2e-5 of the inputs at t = 10 in f32).
-        let n = (t / self.eps).floor();
-        let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) / self.eps;
-        let base = (T::two_pi() * phase).sin_cos();
+        let base = self.base_angle(t);
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
             match *column {
                 FrameColumn::Field(i) => u[i] += aj,
                 FrameColumn::Bracket(j1, j2) => {
-                    let c = two * (self.amplitude[j] * aj.abs()).sqrt();
-                    let (s, co) = harmonic(base, self.kappa[j][0]);
-                    u[j1] += c * aj.signum() * co;
-                    u[j2] += c * s;
+                    let (p, q) = self.pair_terms(j, aj, base);
+                    u[j1] += p;
+                    u[j2] += q;
                 }
                 FrameColumn::Bracket2(l1, l2, l3) => {
-                    let c = two * (self.amplitude[j] * aj).cbrt();
-                    let c1 = harmonic(base, self.kappa[j][0]).1;
-                    let s2 = harmonic(base, self.kappa[j][1]).0;
-                    u[l1] += c * c1;
-                    u[l2] += c * s2;
-                    u[l3] += c * c1 * s2;
+                    let (p, q, r) = self.triple_terms(j, aj, base);
+                    u[l1] += p;
+                    u[l2] += q;
+                    u[l3] += r;
                 }
             }
         }
@@ -591,7 +781,43 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
 #[cfg(test)]
 mod tests {
-    use super::{harmonic, split};
+    use super::{cbrt, fraction, harmonic, split};
+
+    #[test]
+    fn cube_roots_match_std_within_three_ulp() {
+        let mut worst = 0.0f64;
+        for i in 0..200_000 {
+            // Signs, magnitudes from 1e-300 to 1e300, subnormals, integers.
+            let x = (i as f64 - 1e5) * 1.37e-3 * 10f64.powi((i % 601) - 300);
+            let (got, want) = (cbrt(x), x.cbrt());
+            if want != 0.0 {
+                worst = worst.max(((got - want) / want).abs());
+            } else {
+                assert_eq!(got, 0.0);
+            }
+        }
+        assert!(worst <= 5.6e-16, "{worst:e}");
+        assert_eq!(cbrt(-27.0f64), -3.0);
+        assert_eq!(cbrt(8.0f32), 2.0);
+        assert_eq!(cbrt(5e-320f64), 5e-320f64.cbrt());
+        assert!(cbrt(f64::NAN).is_nan() && cbrt(f64::NEG_INFINITY) == f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn fractions_reduce_exactly() {
+        for &(p, want) in
+            &[(2.25f64, 0.25), (2.75, -0.25), (-2.25, -0.25), (-0.5, -0.5), (3e15, 0.0)]
+        {
+            assert_eq!(fraction(p), want, "{p}");
+        }
+        assert_eq!(fraction(1e300f64), 0.0);
+        assert_eq!(fraction(1.75f32), -0.25);
+        for i in 0..1000 {
+            let p = i as f64 * 0.731 - 300.0;
+            let f = fraction(p);
+            assert!(f.abs() <= 0.5 && (p - f).fract() == 0.0, "{p}");
+        }
+    }
 
     /// Significant bits of `v` (its significand without trailing zeros).
     fn bits(v: f64) -> u32 {

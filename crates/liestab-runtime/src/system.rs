@@ -8,6 +8,37 @@ use crate::Real;
 /// use fixed-size storage, so that it runs without an allocator.
 pub const MAX_STATES: usize = 32;
 
+/// The control law as [`ControlAffine::fused_rhs`] applies it, column by column: the
+/// controller implements it (gains, checks, oscillator amplitudes and frequencies are defined
+/// there once); the emitted code only routes each column's terms to the inputs its fields name.
+pub trait ColumnLaw<T: Real, const N: usize> {
+    /// Why the law refuses a solve.
+    type Error;
+    /// The coefficients `a` from the unscaled solution `F(x)^{-1} b` and the largest and
+    /// smallest LU pivot magnitude (as [`ControlAffine::solve_frame`] gives them), or the
+    /// refusal of a singular frame.
+    fn coefficients(
+        &self,
+        solved: &SVector<T, N>,
+        pivot_max: T,
+        pivot_min: T,
+    ) -> Result<SVector<T, N>, Self::Error>;
+    /// The input term of field column `j` (the paper's S1) for its coefficient `a`.
+    fn field(&self, j: usize, a: T) -> T;
+    /// The terms of `(u_j1, u_j2)` of first-order bracket column `j` = `[f_j1, f_j2]`.
+    fn pair(&self, j: usize, a: T) -> (T, T);
+    /// The terms of `(u_l1, u_l2, u_l3)` of second-order bracket column `j` =
+    /// `[[f_l1, f_l2], f_l3]`.
+    fn triple(&self, j: usize, a: T) -> (T, T, T);
+    /// What input `i` starts from before the columns' terms are added: a control error
+    /// `n_i(t)` that enters through the field `f_i` like the input (zero by default).
+    #[inline(always)]
+    fn input_offset(&self, i: usize) -> T {
+        let _ = i;
+        T::zero()
+    }
+}
+
 /// What a column of `F(x)` is, by field index: the paper's sets S1, S2 and S3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum FrameColumn {
@@ -44,6 +75,16 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// For a written frame that is singular at the origin: the `frame = [...]` line that
     /// `frame = auto` would choose there (quoted by [`crate::BuildError::SingularAtTarget`]).
     const ORIGIN_SUGGESTION: Option<&'static str> = None;
+    /// True when the macro emitted the specialised solve ([`ControlAffine::solve_frame`]) and
+    /// the fused right-hand side ([`ControlAffine::fused_rhs`]): every diagonal block of
+    /// `F(x)` in block-triangular order has at most 3 rows and its inverse (adjugate over
+    /// determinant) expands to a bounded size. Otherwise the controller's general LU solves.
+    /// `true` promises that both methods return `Some` (the controller then compiles only
+    /// the emitted path, and would read a `None` as a singular frame).
+    const FUSED: bool = false;
+    /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
+    /// compile time (empty when `FUSED` is false).
+    const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
 
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;
@@ -54,6 +95,39 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// Both at once, sharing every common subexpression.
     fn fields_and_frame<T: Real>(&self, x: &SVector<T, N>) -> (SMatrix<T, N, M>, SMatrix<T, N, N>) {
         (self.fields(x), self.frame(x))
+    }
+
+    /// `F(x)^{-1} b` as straight-line code (blocks in triangular order, each inverted
+    /// symbolically), with the largest and smallest pivot magnitude that the runtime's LU with
+    /// partial pivoting would find on the blocks (their ratio is the condition estimate);
+    /// `None` when `FUSED` is false. The result is not checked: a singular block gives
+    /// non-finite entries or a zero smallest pivot.
+    #[inline]
+    fn solve_frame<T: Real>(
+        &self,
+        x: &SVector<T, N>,
+        b: &SVector<T, N>,
+    ) -> Option<(SVector<T, N>, T, T)> {
+        let _ = (x, b);
+        None
+    }
+
+    /// The control part `f(x) u` of the closed-loop right-hand side in one pass: the fields,
+    /// the frame, the solve of `F(x) a = b` as in [`ControlAffine::solve_frame`], the
+    /// controller's coefficients ([`ColumnLaw::coefficients`]: gains and the singular-frame
+    /// check), each column's oscillating terms ([`ColumnLaw::field`], [`ColumnLaw::pair`],
+    /// [`ColumnLaw::triple`]) added to the inputs the column names, then `f(x) u`, sharing
+    /// every subexpression and without intermediate matrices. `None` when `FUSED` is false;
+    /// `Some(Err(e))` when the law refuses.
+    #[inline]
+    fn fused_rhs<T: Real, L: ColumnLaw<T, N>>(
+        &self,
+        x: &SVector<T, N>,
+        b: &SVector<T, N>,
+        law: &L,
+    ) -> Option<Result<SVector<T, N>, L::Error>> {
+        let _ = (x, b, law);
+        None
     }
 
     /// A readable listing of the state, the fields, the frame as the `frame = [...]` line of

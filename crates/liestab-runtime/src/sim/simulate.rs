@@ -209,6 +209,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     max_steps: Option<usize>,
     disturbances: Option<&'c [f64]>,
     progress: Option<&'c dyn Fn(f64)>,
+    input_errors: Option<&'c dyn Fn(f64) -> SVector<f64, M>>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -234,6 +235,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             max_steps: None,
             disturbances: None,
             progress: None,
+            input_errors: None,
         }
     }
 }
@@ -289,6 +291,7 @@ where
             max_steps,
             disturbances,
             progress,
+            input_errors,
         } = self;
         let (drift, domain) = f(drift, domain);
         Simulation {
@@ -306,6 +309,7 @@ where
             max_steps,
             disturbances,
             progress,
+            input_errors,
         }
     }
 
@@ -364,6 +368,15 @@ where
     /// [`Diagnostic::DisturbanceResonance`]. Non-finite values are ignored.
     pub fn disturbance_frequencies(mut self, hz: &'c [f64]) -> Self {
         self.disturbances = Some(hz);
+        self
+    }
+
+    /// Control errors `n(t)` on the inputs: the closed loop becomes `xdot = g(t, x) + f(x)
+    /// (u + n(t))` (Fig. 2's `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)`). The same as the drift
+    /// `f(x) n(t)`, but the fields are evaluated once, together with the control law. Recorded
+    /// inputs are the controller's `u`, without `n`.
+    pub fn input_errors(mut self, n: &'c dyn Fn(f64) -> SVector<f64, M>) -> Self {
+        self.input_errors = Some(n);
         self
     }
 
@@ -517,6 +530,9 @@ struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
     record_dt: f64,
     next_record: usize,
     rhs_evals: usize,
+    /// The last stage time with what depends on it only (the oscillators' angle, the input
+    /// errors): RK4's middle stages share their time.
+    memo: (f64, (f64, f64), SVector<f64, M>),
 }
 
 impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
@@ -550,7 +566,8 @@ where
             error_estimate: None,
             diagnostics: sim.diagnostics(),
         };
-        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0 }
+        let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
+        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0, memo }
     }
 
     fn progress(&self, t: f64) {
@@ -572,15 +589,20 @@ where
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
-        let (fields, u) = match held {
-            Some(a) => (c.system().fields(x), c.inputs_from_coefficients(t, a)),
-            None => {
-                let (fields, frame) = c.system().fields_and_frame(x);
-                let a = c.coefficients_with_frame(t, x, &frame)?;
-                (fields, c.inputs_from_coefficients(t, &a))
-            }
+        if self.memo.0 != t {
+            let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
+            // Held coefficients take their oscillators from inputs_from_coefficients.
+            let base = if held.is_none() { c.base_angle(t) } else { (0.0, 1.0) };
+            self.memo = (t, base, n);
+        }
+        let (_, base, n) = self.memo;
+        let control = match held {
+            Some(a) => c.system().fields(x) * (n + c.inputs_from_coefficients(t, a)),
+            // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
+            // macro specialised the frame.
+            None => c.control_rhs_at(t, base, x, &n)?,
         };
-        Ok(self.sim.drift.drift(t, x) + fields * u)
+        Ok(self.sim.drift.drift(t, x) + control)
     }
 
     fn record(
@@ -679,18 +701,25 @@ where
                 let total = ((t_end / h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
                 let every = ((self.record_dt / h).round() as usize).max(1);
                 let mut held = SVector::<f64, N>::zeros();
+                // Countdowns instead of `k % per` and `k % every`: two integer divisions per
+                // step cost about as much as the control law's checks.
+                let (mut to_period, mut to_record) = (0, 0);
                 for k in 0..total {
                     let tk = k as f64 * h;
-                    if k % per == 0 {
+                    if to_period == 0 {
+                        to_period = per;
                         self.progress(tk);
                         if sampled {
                             held = c.coefficients(tk, &x).map_err(at(tk, x))?;
                         }
                     }
+                    to_period -= 1;
                     let hold = sampled.then_some(&held);
-                    if k % every == 0 {
+                    if to_record == 0 {
+                        to_record = every;
                         self.record(tk, &x, hold).map_err(at(tk, x))?;
                     }
+                    to_record -= 1;
                     let hk = if k + 1 == total { t_end - tk } else { h };
                     let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
                     let x1 = rk4_step(&mut f, tk, &x, hk).map_err(at(tk, x))?;

@@ -1,0 +1,172 @@
+//! The closed-loop right-hand side in one call, and a lean fixed-step RK4 over it.
+//!
+//! When the macro specialised the frame (`S::FUSED`), [`Controller::control_rhs`] calls the
+//! emitted [`ControlAffine::fused_rhs`]: fields, frame, the solve of `F(x) a = x* - x` by
+//! symbolic block inverses, this controller's law through [`ColumnLaw`] and `f(x) u`, as
+//! straight-line code without intermediate matrices. Otherwise it takes the general path
+//! (`fields_and_frame`, the block LU, [`Controller::inputs_from_coefficients`]). Both use the
+//! same law: the gains and the singular-frame check of `Controller::scale_solution`, the
+//! oscillator terms of `Controller::pair_terms` and `Controller::triple_terms`.
+
+use nalgebra::SVector;
+
+use crate::control::{solved_with_condition, Controller};
+use crate::error::ControlError;
+use crate::system::{ColumnLaw, ControlAffine};
+use crate::Real;
+
+/// The controller's law at one time and state, as the emitted code applies it.
+struct Law<'a, S, const N: usize, const M: usize, T> {
+    controller: &'a Controller<S, N, M, T>,
+    t: T,
+    x: &'a SVector<T, N>,
+    base: (T, T),
+    /// Control errors added to the inputs.
+    offset: SVector<T, M>,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<T, N>
+    for Law<'_, S, N, M, T>
+{
+    type Error = ControlError<N>;
+
+    #[inline(always)]
+    fn coefficients(
+        &self,
+        solved: &SVector<T, N>,
+        pivot_max: T,
+        pivot_min: T,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let solution = solved_with_condition(*solved, pivot_max, pivot_min);
+        self.controller.scale_solution(self.t, self.x, solution)
+    }
+
+    #[inline(always)]
+    fn field(&self, _j: usize, a: T) -> T {
+        a
+    }
+
+    #[inline(always)]
+    fn pair(&self, j: usize, a: T) -> (T, T) {
+        self.controller.pair_terms(j, a, self.base)
+    }
+
+    #[inline(always)]
+    fn triple(&self, j: usize, a: T) -> (T, T, T) {
+        self.controller.triple_terms(j, a, self.base)
+    }
+
+    #[inline(always)]
+    fn input_offset(&self, i: usize) -> T {
+        self.offset[i]
+    }
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// The control part `f(x) u(t, x)` of the closed-loop right-hand side (continuous
+    /// feedback), in one fused evaluation when the macro specialised the frame.
+    ///
+    /// # Errors
+    /// A non-finite state or a singular frame, as [`Controller::coefficients`].
+    #[inline]
+    pub fn control_rhs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        self.control_rhs_with_input_errors(t, x, &SVector::zeros())
+    }
+
+    /// `f(x) (u(t, x) + n)`: the control part with control errors `n` on the inputs (such as
+    /// Fig. 2's `n1 = 2 cos(10 pi t)`, `n2 = sin(20 pi t)`), which then share the fields with
+    /// the control law instead of evaluating them again in a drift `g = f(x) n`.
+    ///
+    /// # Errors
+    /// As [`Controller::control_rhs`].
+    #[inline]
+    pub fn control_rhs_with_input_errors(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.control_rhs_at(t, self.base_angle(t), x, n)
+    }
+
+    /// [`Controller::control_rhs_with_input_errors`] with the base angle's `(sin, cos)` at
+    /// `t` already computed (the integrator's middle stages share it).
+    #[inline(always)]
+    pub(crate) fn control_rhs_at(
+        &self,
+        t: T,
+        base: (T, T),
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_state(t, x)?;
+        if S::FUSED {
+            let law = Law { controller: self, t, x, base, offset: *n };
+            let b = *self.target() - x;
+            // `FUSED` promises `Some`; an implementation that breaks it reads as singular.
+            return match self.system().fused_rhs(x, &b, &law) {
+                Some(r) => r,
+                None => self.scale_solution(t, x, None),
+            };
+        }
+        self.control_rhs_general(t, x, n)
+    }
+
+    /// [`Controller::control_rhs_with_input_errors`] through the general path whatever the
+    /// frame: fields and frame as matrices, the block LU, the oscillators, `f(x) (u + n)`.
+    ///
+    /// # Errors
+    /// As [`Controller::control_rhs`].
+    pub fn control_rhs_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let (fields, frame) = self.system().fields_and_frame(x);
+        let a = self.coefficients_with_frame(t, x, &frame)?;
+        Ok(fields * (n + self.inputs_from_coefficients(t, &a)))
+    }
+
+    /// The closed loop `xdot = g(t, x) + f(x) (u(t, x) + n(t))` (continuous feedback, control
+    /// errors `n`; pass `|_| SVector::zeros()` for none) from `x0` at `t = 0` to `t_end` with
+    /// `steps` classical RK4 steps, returning only the final state: the lean path for sweeps
+    /// and embedded targets (no recording, no allocation, any float type). The steps are those
+    /// of [`crate::Integrator::Rk4`] in a simulation: `t_k = k h`, the last one ending exactly
+    /// at `t_end`, the same stage arithmetic.
+    ///
+    /// # Errors
+    /// The first failure of the control law (non-finite state, singular frame) in any stage.
+    pub fn rk4_final_state(
+        &self,
+        x0: SVector<T, N>,
+        t_end: T,
+        steps: usize,
+        mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
+        mut input_errors: impl FnMut(T) -> SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let steps = steps.max(1);
+        let h = t_end / nalgebra::convert::<f64, T>(steps as f64);
+        let half: T = nalgebra::convert(0.5);
+        let two: T = nalgebra::convert(2.0);
+        let six: T = nalgebra::convert(6.0);
+        let mut rhs = |t: T, base, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
+            let n = input_errors(t);
+            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
+        };
+        let mut x = x0;
+        for k in 0..steps {
+            let tk = nalgebra::convert::<f64, T>(k as f64) * h;
+            let hk = if k + 1 == steps { t_end - tk } else { h };
+            let (t2, t4) = (tk + half * hk, tk + hk);
+            // The two middle stages share their time, so the oscillators' angle too.
+            let mid = self.base_angle(t2);
+            let k1 = rhs(tk, self.base_angle(tk), &x)?;
+            let k2 = rhs(t2, mid, &(x + k1 * (half * hk)))?;
+            let k3 = rhs(t2, mid, &(x + k2 * (half * hk)))?;
+            let k4 = rhs(t4, self.base_angle(t4), &(x + k3 * hk))?;
+            x += (k1 + k2 * two + k3 * two + k4) * (hk / six);
+        }
+        Ok(x)
+    }
+}
