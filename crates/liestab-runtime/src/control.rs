@@ -406,79 +406,19 @@ fn fraction<T: Real>(p: T) -> T {
     }
 }
 
-/// The real cube root of `v` (signed), for the amplitude of a second-order bracket.
-///
-/// In `f64` (and `f32`, computed in `f64`), after FreeBSD's `s_cbrt.c` as in musl (within
-/// 2.5 ulp): faster than the correctly rounded `cbrt` that Rust links on this target, and
-/// shorter on the dependency chain of the right-hand side. Types more precise than `f64`
-/// take one Newton step in their own precision.
+/// The real cube root of `v` (signed), for the amplitude of a second-order bracket: libm's
+/// (musl's) `cbrt` in `f64`, within an ulp and faster than the correctly rounded `cbrt` that
+/// Rust links on this target; `f32` goes through it too, more precise types take one Newton
+/// step in their own precision.
 #[inline]
 fn cbrt<T: Real>(v: T) -> T {
     let Some(x) = v.to_subset() else { return v.cbrt() };
-    let mut y: T = nalgebra::convert(cbrt_f64(x));
+    let mut y: T = nalgebra::convert(libm::cbrt(x));
     if T::default_epsilon() < nalgebra::convert(f64::EPSILON) && y != T::zero() && y.is_finite() {
         let three = T::one() + T::one() + T::one();
         y -= (y * y * y - v) / (three * y * y);
     }
     y
-}
-
-/// `cbrt` after FreeBSD's `s_cbrt.c` (as in musl): a bit-level first guess, a polynomial to
-/// 23 bits, rounding to 32 bits, then one Halley step `t (t^3 + 2x) / (2 t^3 + x)`. For
-/// `2^-340 <= |x| < 2^340` the polynomial's division is a multiplication by `1 / x` computed
-/// beside the first guess and the final step has one division, which shortens the latency
-/// chain by a third (within 2.5 ulp of the correctly rounded root); elsewhere FreeBSD's own
-/// steps (within 0.667 ulp).
-///
-/// Developed at SunPro, a Sun Microsystems, Inc. business. Copyright (C) 1993 by Sun
-/// Microsystems, Inc. All rights reserved. Permission to use, copy, modify, and distribute
-/// this software is freely granted, provided that this notice is preserved. Optimized by
-/// Bruce D. Evans.
-#[inline]
-fn cbrt_f64(x: f64) -> f64 {
-    const B1: u32 = 715_094_163; // (1023 - 1023/3 - 0.03306235651) * 2^20
-    const B2: u32 = 696_219_795; // (1023 - 1023/3 - 54/3 - 0.03306235651) * 2^20
-                                 // |1/cbrt(x) - p(x)| < 2^-23.5.
-    const P0: f64 = f64::from_bits(0x3ffe_03e6_0f61_e692); // 1.87595182427177009643
-    const P1: f64 = f64::from_bits(0xbffe_28e0_92f0_2420); // -1.88497979543377169875
-    const P2: f64 = f64::from_bits(0x3ff9_f160_4a49_d6c2); // 1.621429720105354466140
-    const P3: f64 = f64::from_bits(0xbfe8_44cb_bee7_51d9); // -0.758397934778766047437
-    const P4: f64 = f64::from_bits(0x3fc2_b000_d4e4_edd7); // 0.145996192886612446982
-    let mut bits = x.to_bits();
-    let mut hx = ((bits >> 32) as u32) & 0x7fff_ffff;
-    let short = (0x2ab0_0000..0x5530_0000).contains(&hx);
-    if hx >= 0x7ff0_0000 {
-        // NaN and infinities are their own cube roots.
-        return x + x;
-    }
-    if hx < 0x0010_0000 {
-        // Zero or subnormal: scale by 2^54 first.
-        bits = (x * f64::from_bits(0x4350_0000_0000_0000)).to_bits();
-        hx = ((bits >> 32) as u32) & 0x7fff_ffff;
-        if hx == 0 {
-            return x;
-        }
-        hx = hx / 3 + B2;
-    } else {
-        hx = hx / 3 + B1;
-    }
-    let rx = 1.0 / x;
-    bits &= 1 << 63;
-    bits |= u64::from(hx) << 32;
-    let mut t = f64::from_bits(bits);
-    let r = if short { (t * t) * (t * rx) } else { (t * t) * (t / x) };
-    t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
-    let t = f64::from_bits((t.to_bits() + 0x8000_0000) & 0xffff_ffff_c000_0000);
-    if short {
-        // t^2 is exact (t has 32 significant bits).
-        let t3 = (t * t) * t;
-        return t * ((t3 + x) + x) / ((t3 + t3) + x);
-    }
-    let s = t * t;
-    let r = x / s;
-    let w = t + t;
-    let r = (r - t) / (w + r);
-    t + t * r
 }
 
 /// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).
