@@ -264,3 +264,28 @@ fn a_steadily_growing_error_is_a_divergence() {
     // Exponential decay: converged.
     assert!(traj(&|t| 3.0 * (-2.0 * t).exp()).verdict().converged());
 }
+
+/// Parameters that are fine in `f64` but zero or infinite in `f32` are build errors, not a
+/// silently wrong law.
+#[test]
+fn parameters_must_survive_the_conversion_to_the_float_type() {
+    use liestab::models::UnderwaterVehicle;
+    let b = || Controller::builder(UnderwaterVehicle);
+    let name = |r: Result<Controller<UnderwaterVehicle, 6, 4, f32>, BuildError>| match r {
+        Err(BuildError::InvalidSetting { name, reason, .. }) => {
+            assert_eq!(reason, "it is zero or infinite in the controller's float type");
+            name
+        }
+        other => panic!("expected InvalidSetting, got {other:?}"),
+    };
+    assert_eq!(name(b().eps(1e-46).build()), "eps");
+    assert_eq!(name(b().eps(1e-39).build()), "1 / eps");
+    assert_eq!(name(b().gamma(1e-50).build()), "gamma");
+    assert_eq!(name(b().column_gains([1.0, 1.0, 1.0, 1.0, 1e39, 1.0]).build()), "column_gains");
+    let far = SVector::from([1e39, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(name(b().target(far).build()), "target");
+    assert_eq!(name(b().eps(1e-38).build()), "the oscillation amplitude pi kappa / eps");
+    // The same settings are fine in f64.
+    assert!(b().eps(1e-39).build::<f64>().is_ok());
+    assert!(b().target(far).max_condition(f64::INFINITY).build::<f64>().is_ok());
+}

@@ -81,10 +81,9 @@ fn the_task_loop_is_the_sampled_simulation() {
     assert!((finer - x).norm() < 1e-3 * x.norm(), "{finer} vs {x}");
 }
 
-/// The vehicle's controller in `f64` with the period `eps` rounded to `f32` as the `f32`
-/// controller has it (0.1 is 0.100000001490116 in `f32`: over 10 s the phases of the two
-/// periods drift apart by 1.5e-6 periods, 2e-4 of the inputs, which is not an error of the
-/// arithmetic).
+/// The controllers in `f64` with the period `eps` rounded to `f32` as the `f32` controllers
+/// have it (0.1 is 0.100000001490116 in `f32`: over 10 s the phases of the two periods drift
+/// apart by 1.5e-6 periods, 2e-4 of the inputs, which is not an error of the arithmetic).
 fn vehicle_f64_with_f32_period() -> Controller<UnderwaterVehicle, 6, 4> {
     Controller::builder(UnderwaterVehicle)
         .gamma(1.0)
@@ -94,19 +93,28 @@ fn vehicle_f64_with_f32_period() -> Controller<UnderwaterVehicle, 6, 4> {
         .unwrap()
 }
 
-/// `f32` end to end follows `f64`: the inputs at random states and times, by the frame's
-/// condition `1 / cos x5`, and the closed loops' final states.
+fn car_f64_with_f32_period() -> Controller<Car, 4, 2> {
+    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(EPS as f32 as f64).build().unwrap()
+}
+
+/// A xorshift generator of uniform numbers in `[lo, hi)`.
+fn uniform(seed: u64) -> impl FnMut(f64, f64) -> f64 {
+    let mut s = seed;
+    move |lo, hi| {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        lo + (hi - lo) * (s >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// `f32` end to end follows `f64`: the inputs at random states and times (the vehicle's by the
+/// frame's condition `1 / cos x5`, and the car's), and the closed loops' final states.
 #[test]
 fn f32_follows_f64() {
     let c32 = vehicle_controller::<f32>().unwrap();
     let c64 = vehicle_f64_with_f32_period();
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut uniform = |lo: f64, hi: f64| {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        lo + (hi - lo) * (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = uniform(0x2545_f491_4f6c_dd1d);
     // Worst relative difference of u for 1 / cos x5 in [1, 2), [2, 10), [10, 100), [100, 1000).
     let mut worst = [0.0f64; 4];
     for _ in 0..4000 {
@@ -133,21 +141,79 @@ fn f32_follows_f64() {
         worst[bucket] = worst[bucket].max(relative(&u32, &u64));
     }
     println!(
-        "worst relative difference of u by condition [1,2) [2,10) [10,100) [100,1000): {}",
+        "vehicle: worst relative difference of u by condition [1,2) [2,10) [10,100) [100,1000): {}",
         worst.map(|w| format!("{w:.1e}")).join(" ")
     );
     // Measured: 6.1e-6, 5.8e-6, 2.6e-6, 1.5e-6. No loss with the condition: the vehicle's
     // ill-conditioning is a scaling by sec x5 that the pivoted solve undoes exactly.
     assert!(worst.iter().all(|w| *w < 2e-5), "{worst:?}");
 
-    let car32 = run_car(&car_controller::<f32>().unwrap()).unwrap().cast::<f64>();
-    let car64 = run_car(&car_controller::<f64>().unwrap()).unwrap();
-    let start = SVector::from(CAR_START).norm();
-    assert!((car32 - car64).norm() < 1e-5 * start, "car: {car32} vs {car64}");
-    let v32 = run_vehicle(&c32).unwrap().cast::<f64>();
-    let v64 = run_vehicle(&vehicle_controller::<f64>().unwrap()).unwrap();
-    let start = SVector::from(VEHICLE_START).norm();
-    assert!((v32 - v64).norm() < 1e-5 * start, "vehicle: {v32} vs {v64}");
+    // The car (a second-order bracket, a cube root), by the condition estimate of its frame
+    // (the ratio of LU pivots; it grows as cos(phi) -> 0) in [1, 10), [10, 100), [100, 1e3).
+    let (car32, car64) = (car_controller::<f32>().unwrap(), car_f64_with_f32_period());
+    let mut worst_car = [0.0f64; 3];
+    for _ in 0..20000 {
+        let x = SVector::<f64, 4>::from_fn(|_, _| uniform(-4.0, 4.0));
+        let (x32, t32) = (x.cast::<f32>(), uniform(0.0, 10.0) as f32);
+        let bucket = match car64.condition_estimates(&x32.cast::<f64>()).0 {
+            c if c < 10.0 => 0,
+            c if c < 100.0 => 1,
+            c if c < 1000.0 => 2,
+            _ => continue,
+        };
+        let u32 = car32.inputs(t32, &x32).unwrap().cast::<f64>();
+        let u64 = car64.inputs(t32 as f64, &x32.cast::<f64>()).unwrap();
+        worst_car[bucket] = worst_car[bucket].max(relative(&u32, &u64));
+    }
+    println!(
+        "car: worst relative difference of u by condition [1,10) [10,100) [100,1000): {}",
+        worst_car.map(|w| format!("{w:.1e}")).join(" ")
+    );
+    // Measured: 5.3e-5 (no state reached condition 10). The car's oscillators are faster and
+    // larger than the vehicle's (kappa up to 5): the f32 angle's resolution, about 1e-7 rad
+    // times kappa, times the oscillation's amplitude over |u|; not the solve.
+    assert!(worst_car[0] < 1e-4, "{worst_car:?}");
+
+    // The closed loops, against f64 with the same (f32-rounded) period, relative to the final
+    // state (the loops shrink |x| by 1e-4 to 1e-5).
+    let x32 = run_car(&car32).unwrap().cast::<f64>();
+    let x64 = run_car(&car64).unwrap();
+    println!("car loop: f32 - f64 {:.1e} of |x(10)|", relative(&x32, &x64));
+    assert!(relative(&x32, &x64) < 1e-2, "car: {x32} vs {x64}");
+    let x32 = run_vehicle(&c32).unwrap().cast::<f64>();
+    let x64 = run_vehicle(&c64).unwrap();
+    println!("vehicle loop: f32 - f64 {:.1e} of |x(10)|", relative(&x32, &x64));
+    assert!(relative(&x32, &x64) < 1e-3, "vehicle: {x32} vs {x64}");
+}
+
+/// Long runs in `f32`: the time since the period began keeps the phase exact; an absolute
+/// `f32` time does not (the limit that `Sample`'s documentation states).
+#[test]
+fn long_runs_in_f32_pass_the_time_within_the_period() {
+    let c32 = vehicle_controller::<f32>().unwrap();
+    let c64 = vehicle_f64_with_f32_period();
+    let x = SVector::<f64, 6>::from([1.0, -2.0, 0.5, 0.7, 0.4, -1.3]);
+    let (x32, x64) = (x.cast::<f32>(), x.cast::<f32>().cast::<f64>());
+    let eps = EPS as f32 as f64;
+    for (periods, absolute_at_least) in [(10_000u32, 1e-3), (360_000, 1e-2)] {
+        let mut worst_local: f64 = 0.0;
+        let mut worst_absolute: f64 = 0.0;
+        for k in 0..50 {
+            let tau = eps * k as f64 / 50.0;
+            // f64 at the exact time j eps + tau: its own reduction is exact at this range.
+            let u64 = c64.inputs(periods as f64 * eps + tau, &x64).unwrap();
+            let local = c32.sample(0.0, &x32).unwrap().inputs(tau as f32).cast::<f64>();
+            let absolute = c32.inputs((periods as f64 * eps + tau) as f32, &x32).unwrap();
+            worst_local = worst_local.max(relative(&local, &u64));
+            worst_absolute = worst_absolute.max(relative(&absolute.cast::<f64>(), &u64));
+        }
+        println!(
+            "after {periods} periods: local time {worst_local:.1e}, absolute f32 time \
+             {worst_absolute:.1e}"
+        );
+        assert!(worst_local < 2e-5, "{worst_local:e}");
+        assert!(worst_absolute > absolute_at_least, "{worst_absolute:e}");
+    }
 }
 
 /// The numbers after `prefix` on the line that starts with it.
@@ -166,6 +232,8 @@ fn firmware_in_qemu_matches_the_host() {
         .args(["run", "--release", "--quiet"])
         .current_dir(&dir)
         .env_remove("CARGO_TARGET_DIR")
+        .env_remove("RUSTFLAGS")
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .output()
         .expect("cargo runs");
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
@@ -192,13 +260,12 @@ fn firmware_in_qemu_matches_the_host() {
         (v32 - v64).norm()
     );
     // The device's libm differs from the host's sin/cos in the last bits: the firmware is as
-    // close to f64 as the host's f32 run is.
-    let car_start = SVector::from(CAR_START).norm();
-    let vehicle_start = SVector::from(VEHICLE_START).norm();
-    assert!((car - car64).norm() < 1e-5 * car_start, "car: {car} vs {car64}");
-    assert!((vehicle - v64).norm() < 1e-5 * vehicle_start, "vehicle: {vehicle} vs {v64}");
-    assert!((car - car32).norm() < 1e-5 * car_start);
-    assert!((vehicle - v32).norm() < 1e-5 * vehicle_start);
+    // close to f64 as the host's f32 run is (relative to the final state, which the loops
+    // shrink by 1e-4 to 1e-5; the f64 runs here use eps = 0.1 exactly).
+    assert!(relative(&car, &car32) < 1e-2, "car: {car} vs {car32}");
+    assert!(relative(&vehicle, &v32) < 1e-3, "vehicle: {vehicle} vs {v32}");
+    assert!((car - car64).norm() < 2.0 * (car32 - car64).norm() + 1e-9, "car: {car} vs {car64}");
+    assert!((vehicle - v64).norm() < 2.0 * (v32 - v64).norm() + 1e-9, "{vehicle} vs {v64}");
 
     let stack = numbers(&stdout, "stack (closed loops):")[0];
     assert!(stack > 0.0 && stack < 4096.0, "the closed loops used {stack} bytes of stack");

@@ -242,6 +242,31 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         let plan = BlockPlan::new(&S::FRAME_PATTERN);
         // a(x) must be defined where it acts: at the target itself, in the working type.
+        // Every parameter must survive the conversion to T (f32 underflows below 1e-45 and
+        // overflows above 3e38): a zero or infinite value would make a silently wrong law.
+        let representable = |name: &'static str, value: f64, nonzero: bool| {
+            let v: T = nalgebra::convert(value);
+            if v.is_finite() && (!nonzero || v != T::zero()) {
+                Ok(v)
+            } else {
+                Err(BuildError::InvalidSetting {
+                    name,
+                    value,
+                    reason: "it is zero or infinite in the controller's float type",
+                })
+            }
+        };
+        representable("eps", self.eps, true)?;
+        representable("1 / eps", 1.0 / self.eps, true)?;
+        for g in gains {
+            representable(if self.gains.is_some() { "column_gains" } else { "gamma" }, g, true)?;
+        }
+        for v in self.target.iter() {
+            representable("target", *v, false)?;
+        }
+        for a in amplitude {
+            representable("the oscillation amplitude pi kappa / eps", a, false)?;
+        }
         let target: SVector<T, N> = self.target.map(nalgebra::convert);
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
@@ -349,6 +374,11 @@ impl<V> Given<V> {
 /// [`Sample::inputs`] at the actuator rate (one `sin_cos` and the harmonics). Measured for
 /// the underwater vehicle on the 2-core x86 sandbox (`cargo bench --bench runtime`):
 /// `sample` 146 ns, `inputs` 31 ns, against 169 ns for `Controller::inputs(t, x)` per call.
+///
+/// The inputs depend on `t` only modulo `eps`, so a task that counts periods can call
+/// `sample(0, &x)` at each `t_j = j eps` and `inputs(tau)` with the time `tau` since `t_j`. In
+/// `f32` that is how long runs stay exact: an absolute `f32` time loses the oscillators' phase
+/// after about `2^12` periods (`t = 410 s` at `eps = 0.1`; 0.5% of `u` at `t = 1000 s`).
 #[derive(Clone, Copy, Debug)]
 pub struct Sample<'c, S, const N: usize, const M: usize, T = f64> {
     controller: &'c Controller<S, N, M, T>,
@@ -406,19 +436,16 @@ fn fraction<T: Real>(p: T) -> T {
     }
 }
 
-/// The real cube root of `v` (signed), for the amplitude of a second-order bracket: libm's
-/// (musl's) `cbrt` in `f64`, within an ulp and faster than the correctly rounded `cbrt` that
-/// Rust links on this target; `f32` goes through it too, more precise types take one Newton
-/// step in their own precision.
+/// The real cube root of `v` (signed), for the amplitude of a second-order bracket. In `f64`
+/// the libm crate's (musl's) `cbrt`, within an ulp and faster than the correctly rounded one
+/// that Rust links on x86-64 Linux; other types their own (for `f32` on a microcontroller
+/// libm's `cbrtf`, which needs no soft `f64`).
 #[inline]
 fn cbrt<T: Real>(v: T) -> T {
-    let Some(x) = v.to_subset() else { return v.cbrt() };
-    let mut y: T = nalgebra::convert(libm::cbrt(x));
-    if T::default_epsilon() < nalgebra::convert(f64::EPSILON) && y != T::zero() && y.is_finite() {
-        let three = T::one() + T::one() + T::one();
-        y -= (y * y * y - v) / (three * y * y);
+    match v.to_subset() {
+        Some(x) if core::mem::size_of::<T>() == 8 => nalgebra::convert(libm::cbrt(x)),
+        _ => v.cbrt(),
     }
-    y
 }
 
 /// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).

@@ -513,8 +513,9 @@ pub fn complete<const N: usize>(
     let is_automatic = |j: usize| given[j].is_none() && !matches!(frame[j], FrameColumn::Field(_));
     if let Err(e) = validate(&freqs, columns, order) {
         let nearest = nearest_valid(&freqs, given, columns, order);
-        // validate() has refused more than MAX_STATES = 32 columns.
-        let mask = (0..N).filter(|&j| is_automatic(j)).fold(0u32, |m, j| m | 1 << j);
+        // Columns beyond MAX_STATES = 32 (refused by validate() itself) have no bit.
+        let mask =
+            (0..N.min(MAX_STATES)).filter(|&j| is_automatic(j)).fold(0u32, |m, j| m | 1 << j);
         return Err(e.with_context(nearest, mask, columns));
     }
     for j in (0..N).filter(|&j| is_automatic(j)) {
@@ -701,6 +702,12 @@ mod tests {
         let e = validate(&none, names, ResonanceRule::Expansion).unwrap_err();
         assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
         assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
+        // complete() and choose() report it too (no overflow of the automatic columns' mask).
+        let frame = [FrameColumn::Bracket(0, 1); MAX_STATES + 1];
+        let names: &'static [&str; MAX_STATES + 1] = &["c"; MAX_STATES + 1];
+        let e = complete(&frame, &[None; MAX_STATES + 1], names, ResonanceRule::Expansion);
+        assert_eq!(e, Err(FrequencyError::TooManyColumns { columns: 33, max: 32 }));
+        assert_eq!(choose(&frame, ResonanceRule::Expansion), [ColumnFrequency::None; 33]);
     }
 
     #[test]

@@ -5,7 +5,8 @@
 //! is `no_std` and allocation-free, in any float type ([`Real`]: `f32` or `f64`). Simulation,
 //! trajectories and sweeps need the default `std` feature.
 
-#![cfg_attr(not(feature = "std"), no_std)]
+// Unit tests use std even without the feature.
+#![cfg_attr(not(any(feature = "std", test)), no_std)]
 #![warn(missing_docs)]
 
 mod blocks;

@@ -104,13 +104,14 @@ pub fn closed_loop<S: ControlAffine<N, M>, T: Real, const N: usize, const M: usi
     let eps = c.eps();
     let h = eps / T::from_subset(&(steps as f64));
     let mut x = x0;
-    for j in 0..periods {
-        // t_j from j, not by accumulation: exact sampling times in f32 too.
-        let tj = eps * T::from_subset(&(j as f64));
-        let held = sample(c, tj, &x)?;
+    for _ in 0..periods {
+        // The law is eps-periodic in t, so the task counts periods and passes the time since
+        // the current one began: exact in f32 however long it runs (an absolute f32 time
+        // loses the phase after about 2^12 periods).
+        let held = sample(c, T::zero(), &x)?;
         for k in 0..steps {
-            let t = tj + h * T::from_subset(&(k as f64));
-            x = rk4(|t, x| c.system().fields(x) * inputs(&held, t), t, &x, h);
+            let tau = h * T::from_subset(&(k as f64));
+            x = rk4(|tau, x| c.system().fields(x) * inputs(&held, tau), tau, &x, h);
         }
     }
     Ok(x)

@@ -7,7 +7,7 @@
 
 use core::panic::PanicInfo;
 
-use cortex_m_rt::entry;
+use cortex_m_rt::{entry, exception, ExceptionFrame};
 use cortex_m_semihosting::{debug, hprintln};
 
 /// Fills the free RAM between the statics and the stack with this word before the run.
@@ -16,7 +16,8 @@ const PAINT: u32 = 0x5EED_C0DE;
 const MARGIN: usize = 256;
 
 extern "C" {
-    static mut __ebss: u32;
+    /// The lowest address the stack may grow to (above .bss, .uninit and the heap's start).
+    static mut _stack_end: u32;
     static __stext: u32;
     static __etext: u32;
 }
@@ -24,20 +25,25 @@ extern "C" {
 /// Paints the free stack; returns the stack pointer at the time.
 fn paint_stack() -> usize {
     let sp = cortex_m::register::msp::read() as usize;
-    let mut p = (&raw mut __ebss) as usize;
+    let mut p = (&raw mut _stack_end) as usize;
     while p < sp - MARGIN {
-        // SAFETY: between the end of .bss and below the live stack, nothing is in use.
-        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        // SAFETY: between the stack's limit and below the live stack, nothing is in use (no
+        // interrupts are enabled).
+        unsafe { core::ptr::write_volatile(core::ptr::with_exposed_provenance_mut(p), PAINT) };
         p += 4;
     }
     sp
 }
 
-/// The deepest stack use since [`paint_stack`]: bytes below its stack pointer.
+/// The deepest stack use since [`paint_stack`]: bytes below its stack pointer (at least
+/// `MARGIN`, which is not painted).
 fn stack_used(sp: usize) -> usize {
-    let mut p = (&raw mut __ebss) as usize;
+    let mut p = (&raw mut _stack_end) as usize;
     // SAFETY: reads the painted region only.
-    while p < sp && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
+    while p < sp
+        && unsafe { core::ptr::read_volatile(core::ptr::with_exposed_provenance::<u32>(p)) }
+            == PAINT
+    {
         p += 4;
     }
     sp - p
@@ -87,6 +93,17 @@ fn run() -> Result<(), &'static str> {
     let code = (&raw const __etext) as usize - (&raw const __stext) as usize;
     hprintln!(".text (whole firmware): {} bytes", code);
     Ok(())
+}
+
+/// A fault ends the emulation with a failure instead of cortex-m-rt's endless loop, so that
+/// CI cannot hang on it.
+#[exception]
+unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
+    hprintln!("hard fault at pc = {:#010x}", frame.pc());
+    debug::exit(debug::EXIT_FAILURE);
+    loop {
+        cortex_m::asm::wfi();
+    }
 }
 
 #[panic_handler]
