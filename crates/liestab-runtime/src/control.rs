@@ -37,7 +37,9 @@ pub enum Feedback {
 /// Default bound on the condition estimate of `F(x)` (the ratio of the largest to the smallest
 /// LU pivot) beyond which the frame counts as singular, for `f64`: `1e10`. A controller in a
 /// less precise type `T` uses `min(1e10, 1e-3 / T::epsilon())` (about `8.4e3` for `f32`), so
-/// that the solve keeps about three digits.
+/// that the solve keeps about three digits. The ratio depends on the units of the states (a
+/// unicycle with wheel radius `1e-4` has `1e4`, and the solve loses nothing to such a pure
+/// scaling): with badly scaled states in `f32`, rescale them or raise `max_condition`.
 pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
 
 /// The default `max_condition` for a controller computing in `T`.
