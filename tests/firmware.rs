@@ -144,7 +144,7 @@ fn f32_follows_f64() {
         "vehicle: worst relative difference of u by condition [1,2) [2,10) [10,100) [100,1000): {}",
         worst.map(|w| format!("{w:.1e}")).join(" ")
     );
-    // Measured: 6.1e-6, 5.8e-6, 2.6e-6, 1.5e-6. No loss with the condition: the vehicle's
+    // Measured: 3.9e-6, 2.9e-6, 1.8e-6, 1.8e-6. No loss with the condition: the vehicle's
     // ill-conditioning is a scaling by sec x5 that the pivoted solve undoes exactly.
     assert!(worst.iter().all(|w| *w < 2e-5), "{worst:?}");
 
@@ -292,8 +292,8 @@ fn firmware_in_qemu_matches_the_host() {
             functions.len(),
             total - liestab - libm - soft
         );
-        // Measured with the firmware's opt-level "s": car 12802 (liestab 2936), vehicle 12958
-        // (liestab 3092); at opt-level 3 17244 and 17652 (libm's sincosf grows from 3 to 6.8 KiB).
+        // Measured with the firmware's opt-level "s": car 10594 (liestab 1892), vehicle 10786
+        // (liestab 2084); at opt-level 3 13934 and 14426.
         assert!(liestab > 1024 && liestab < 8 * 1024, "{name}: {functions:?}");
         assert!(total < 16 * 1024, "{name}: {functions:?}");
     }
