@@ -9,8 +9,9 @@ use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, Controller, Feedback, Integrator};
 use liestab_embedded::{
-    car_controller, car_inputs, car_sample, closed_loop, run_car, run_vehicle, vehicle_controller,
-    vehicle_inputs, vehicle_sample, Car, CAR_START, EPS, PERIODS, STEPS_PER_KAPPA, VEHICLE_START,
+    car_controller, car_controller_with_eps, car_inputs, car_sample, closed_loop, run_car,
+    run_vehicle, steps_per_period, vehicle_controller, vehicle_controller_with_eps, vehicle_inputs,
+    vehicle_sample, Car, CAR_START, EPS, PERIODS, VEHICLE_START,
 };
 
 /// `|a - b| / |b|`.
@@ -34,7 +35,7 @@ fn the_downstream_car_is_the_papers_car() {
 #[test]
 fn the_task_loop_is_the_sampled_simulation() {
     let car = car_controller::<f64>().unwrap();
-    let steps = STEPS_PER_KAPPA * car.max_kappa();
+    let steps = steps_per_period(&car);
     let t_end = PERIODS as f64 * EPS;
     let sim = Controller::builder(FrontWheelCar).gamma(1.0).eps(EPS).build().unwrap();
     let tr = sim
@@ -57,7 +58,7 @@ fn the_task_loop_is_the_sampled_simulation() {
     assert!((finer - x).norm() < 1e-3 * x.norm(), "{finer} vs {x}");
 
     let vehicle = vehicle_controller::<f64>().unwrap();
-    let steps = STEPS_PER_KAPPA * vehicle.max_kappa();
+    let steps = steps_per_period(&vehicle);
     let sim = Controller::builder(UnderwaterVehicle)
         .gamma(1.0)
         .eps(EPS)
@@ -85,16 +86,11 @@ fn the_task_loop_is_the_sampled_simulation() {
 /// have it (0.1 is 0.100000001490116 in `f32`: over 10 s the phases of the two periods drift
 /// apart by 1.5e-6 periods, 2e-4 of the inputs, which is not an error of the arithmetic).
 fn vehicle_f64_with_f32_period() -> Controller<UnderwaterVehicle, 6, 4> {
-    Controller::builder(UnderwaterVehicle)
-        .gamma(1.0)
-        .eps(EPS as f32 as f64)
-        .pair_frequencies([1, 2])
-        .build()
-        .unwrap()
+    vehicle_controller_with_eps(EPS as f32 as f64).unwrap()
 }
 
 fn car_f64_with_f32_period() -> Controller<Car, 4, 2> {
-    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(EPS as f32 as f64).build().unwrap()
+    car_controller_with_eps(EPS as f32 as f64).unwrap()
 }
 
 /// A xorshift generator of uniform numbers in `[lo, hi)`.

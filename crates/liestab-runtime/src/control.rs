@@ -258,18 +258,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 })
             }
         };
-        representable("eps", self.eps, true)?;
-        representable("1 / eps", 1.0 / self.eps, true)?;
-        for g in gains {
-            representable(if self.gains.is_some() { "column_gains" } else { "gamma" }, g, true)?;
+        let eps = representable("eps", self.eps, true)?;
+        let inv_eps = representable("1 / eps", 1.0 / self.eps, true)?;
+        let gain_name = if self.gains.is_some() { "column_gains" } else { "gamma" };
+        let mut gains_t = [T::zero(); N];
+        for (gt, g) in gains_t.iter_mut().zip(gains) {
+            *gt = representable(gain_name, g, true)?;
         }
-        for v in self.target.iter() {
-            representable("target", *v, false)?;
+        let mut target = SVector::<T, N>::zeros();
+        for (xt, v) in target.iter_mut().zip(self.target.iter()) {
+            *xt = representable("target", *v, false)?;
         }
-        for a in amplitude {
-            representable("the oscillation amplitude pi kappa / eps", a, false)?;
+        let mut amplitude_t = [T::zero(); N];
+        for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
+            *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
-        let target: SVector<T, N> = self.target.map(nalgebra::convert);
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
@@ -285,14 +288,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         Ok(Controller {
             system: self.system,
-            gains: gains.map(nalgebra::convert),
-            eps: nalgebra::convert(self.eps),
-            eps_split: split(nalgebra::convert(self.eps)),
-            inv_eps: nalgebra::convert(1.0 / self.eps),
+            gains: gains_t,
+            eps,
+            eps_split: split(eps),
+            inv_eps,
             target,
             frequencies,
             kappa,
-            amplitude: amplitude.map(nalgebra::convert),
+            amplitude: amplitude_t,
             max_condition: nalgebra::convert(max_condition),
             plan,
         })

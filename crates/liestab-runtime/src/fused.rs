@@ -99,8 +99,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         n: &SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        self.check_state(t, x)?;
         if S::FUSED {
+            // The general path checks the state in `coefficients_with_frame`.
+            self.check_state(t, x)?;
             let law = Law { controller: self, t, x, base, offset: *n };
             let b = *self.target() - x;
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular.

@@ -33,6 +33,9 @@ pub struct Car {
     pub l: f64,
 }
 
+/// The paper's underwater vehicle.
+type Vehicle = liestab::models::UnderwaterVehicle;
+
 /// The car's start.
 pub const CAR_START: [f64; 4] = [1.0, -0.8, 0.5, 0.3];
 /// The underwater vehicle's start (Fig. 1 of the paper): `(5, 10, 10, 3 pi / 2, pi / 4, -pi)`.
@@ -46,15 +49,28 @@ pub const STEPS_PER_KAPPA: u32 = 32;
 
 /// The car's controller: `gamma = 1`, `eps = 0.1`, automatic frequencies.
 pub fn car_controller<T: Real>() -> Result<Controller<Car, 4, 2, T>, liestab::BuildError> {
-    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(EPS).build()
+    car_controller_with_eps(EPS)
+}
+
+/// The car's controller with another period.
+pub fn car_controller_with_eps<T: Real>(
+    eps: f64,
+) -> Result<Controller<Car, 4, 2, T>, liestab::BuildError> {
+    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(eps).build()
 }
 
 /// The underwater vehicle's controller: `gamma = 1`, `eps = 0.1`, the paper's frequencies.
-pub fn vehicle_controller<T: Real>(
-) -> Result<Controller<liestab::models::UnderwaterVehicle, 6, 4, T>, liestab::BuildError> {
+pub fn vehicle_controller<T: Real>() -> Result<Controller<Vehicle, 6, 4, T>, liestab::BuildError> {
+    vehicle_controller_with_eps(EPS)
+}
+
+/// The underwater vehicle's controller with another period.
+pub fn vehicle_controller_with_eps<T: Real>(
+    eps: f64,
+) -> Result<Controller<Vehicle, 6, 4, T>, liestab::BuildError> {
     Controller::builder(liestab::models::UnderwaterVehicle)
         .gamma(1.0)
-        .eps(EPS)
+        .eps(eps)
         .pair_frequencies([1, 2])
         .build()
 }
@@ -139,8 +155,6 @@ pub fn car_sample<'c, T: Real>(
 pub fn car_inputs<T: Real>(s: &Sample<'_, Car, 4, 2, T>, t: T) -> SVector<T, 2> {
     s.inputs(t)
 }
-
-type Vehicle = liestab::models::UnderwaterVehicle;
 
 /// The vehicle's sampling step, out of line.
 #[inline(never)]
