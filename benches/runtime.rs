@@ -79,13 +79,14 @@ fn finite_difference_frame<S: ControlAffine<N, M>, const N: usize, const M: usiz
     };
     let mut f = SMatrix::<f64, N, N>::zeros();
     for (j, c) in S::FRAME.iter().enumerate() {
-        let col = match *c {
-            FrameColumn::Field(i) => field(i, x),
-            FrameColumn::Bracket(a, b) => bracket(a, b, x),
-            FrameColumn::Bracket2(a, b, c) => {
+        let col = match *c.letters() {
+            [i] => field(i, x),
+            [a, b] => bracket(a, b, x),
+            [a, b, c] => {
                 let g = bracket(a, b, x);
                 along(&|z| field(c, z), x, &g) - along(&|z| bracket(a, b, z), x, &field(c, x))
             }
+            _ => panic!("no reference for {c:?}"),
         };
         f.set_column(j, &col);
     }

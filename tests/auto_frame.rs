@@ -103,10 +103,10 @@ fn the_car_gets_the_papers_frame() {
 
 #[test]
 fn the_three_input_system_gets_a_bracket_of_three_fields() {
-    assert_eq!(Nilpotent::FRAME[4], FrameColumn::Bracket2(0, 1, 2));
+    assert_eq!(Nilpotent::FRAME[4], FrameColumn::word([0, 1, 2]));
     assert_eq!(Nilpotent::FRAME, ThreeInputNilpotent::FRAME);
     // `[f2, f3] = x1 e5` is not chosen: it vanishes at the origin.
-    assert!(!Nilpotent::FRAME.contains(&FrameColumn::Bracket(1, 2)));
+    assert!(!Nilpotent::FRAME.contains(&FrameColumn::bracket(1, 2)));
     assert!(regularity_at_origin(&Nilpotent) > 0.5);
     converges(Nilpotent, [0.2, -0.2, 0.1, 0.2, -0.1]);
 }
@@ -116,11 +116,11 @@ fn fewer_brackets_when_fewer_suffice() {
     assert_eq!(
         FirstOrderSuffices::FRAME,
         [
-            FrameColumn::Field(0),
-            FrameColumn::Field(1),
-            FrameColumn::Field(2),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket(1, 2)
+            FrameColumn::field(0),
+            FrameColumn::field(1),
+            FrameColumn::field(2),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::bracket(1, 2)
         ]
     );
     assert!(regularity_at_origin(&FirstOrderSuffices) > 0.5);

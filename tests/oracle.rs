@@ -128,16 +128,16 @@ fn descriptions_name_the_columns_by_field_index() {
     assert_eq!(
         FrontWheelCar::FRAME,
         [
-            FrameColumn::Field(0),
-            FrameColumn::Field(1),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket2(0, 1, 0)
+            FrameColumn::field(0),
+            FrameColumn::field(1),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::word([0, 1, 0])
         ]
     );
     assert_eq!(FrontWheelCar::COLUMN_NAMES[3], "[[drive, steer], drive]");
     assert_eq!(FrontWheelCar::FRAME_FORMULAS[3], ["sin(theta)", "-cos(theta)", "0", "0"]);
     assert_eq!(Unicycle::PARAM_NAMES, ["r"]);
-    assert_eq!(ThreeInputNilpotent::FRAME[4], FrameColumn::Bracket2(0, 1, 2));
+    assert_eq!(ThreeInputNilpotent::FRAME[4], FrameColumn::word([0, 1, 2]));
     let text = FrontWheelCar.describe();
     assert!(
         text.contains(

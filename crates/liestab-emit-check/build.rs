@@ -389,9 +389,9 @@ enum Col {
 impl Col {
     fn rust(self) -> String {
         match self {
-            Col::Field(i) => format!("::liestab::FrameColumn::Field({i})"),
-            Col::Bracket(a, b) => format!("::liestab::FrameColumn::Bracket({a}, {b})"),
-            Col::Bracket2(a, b, c) => format!("::liestab::FrameColumn::Bracket2({a}, {b}, {c})"),
+            Col::Field(i) => format!("::liestab::FrameColumn::field({i})"),
+            Col::Bracket(a, b) => format!("::liestab::FrameColumn::bracket({a}, {b})"),
+            Col::Bracket2(a, b, c) => format!("::liestab::FrameColumn::word([{a}, {b}, {c}])"),
         }
     }
 

@@ -69,10 +69,11 @@ pub fn oracle_frame<S: Fields<N>, const N: usize>(
 ) -> SMatrix<f64, N, N> {
     let cols: Vec<[f64; N]> = frame
         .iter()
-        .map(|c| match *c {
-            FrameColumn::Field(i) => s.field(i, x),
-            FrameColumn::Bracket(a, b) => bracket1(s, a, b, x),
-            FrameColumn::Bracket2(a, b, c) => bracket2(s, a, b, c, x),
+        .map(|c| match *c.letters() {
+            [i] => s.field(i, x),
+            [a, b] => bracket1(s, a, b, x),
+            [a, b, c] => bracket2(s, a, b, c, x),
+            _ => panic!("no oracle for {c:?}"),
         })
         .collect();
     SMatrix::from_fn(|i, j| cols[j][i])

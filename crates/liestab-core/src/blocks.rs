@@ -44,7 +44,8 @@ impl BlockStructure {
                 *e = nonzero(i, j);
             }
         }
-        let row_of_col = perfect_matching(n, &pattern).ok_or(StructureError::StructurallySingular)?;
+        let row_of_col =
+            perfect_matching(n, &pattern).ok_or(StructureError::StructurallySingular)?;
         // Unknown `c` depends on unknown `d` if the row matched to `c` involves `d`.
         let mut deps = [[false; MAX_STATES]; MAX_STATES];
         for (c, dc) in deps.iter_mut().enumerate().take(n) {

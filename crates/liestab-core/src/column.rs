@@ -25,9 +25,10 @@ pub const MAX_DEGREE: usize = 4;
 /// degree 1 (a field) to [`MAX_DEGREE`].
 #[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FrameColumn {
-    // Unused letters stay zero, so that the derived comparisons are those of the words.
-    letters: [usize; MAX_DEGREE],
+    // Ordered by degree, then by letters (the derived order); unused letters stay zero, so
+    // that the derived comparisons are those of the words.
     degree: usize,
+    letters: [usize; MAX_DEGREE],
 }
 
 impl FrameColumn {
@@ -194,6 +195,10 @@ mod tests {
         assert_eq!(FrameColumn::word([3, 2, 1]).prefix(), Some(FrameColumn::bracket(3, 2)));
         assert_ne!(FrameColumn::bracket(0, 1), FrameColumn::bracket(1, 0));
         assert_ne!(FrameColumn::field(0), FrameColumn::bracket(0, 0));
+        // Lower degrees first, then by letters.
+        assert!(FrameColumn::field(5) < FrameColumn::bracket(0, 1));
+        assert!(FrameColumn::bracket(0, 2) < FrameColumn::bracket(1, 0));
+        assert!(FrameColumn::bracket(4, 4) < FrameColumn::word([0, 0, 0]));
     }
 
     #[test]

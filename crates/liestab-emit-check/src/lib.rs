@@ -143,10 +143,11 @@ impl<const N: usize, const M: usize> Derivatives<N, M> {
 
     /// The frame's columns.
     pub fn frame(&self, columns: &[FrameColumn; N]) -> [[f64; N]; N] {
-        columns.map(|c| match c {
-            FrameColumn::Field(i) => self.f[i],
-            FrameColumn::Bracket(a, b) => self.bracket1(a, b),
-            FrameColumn::Bracket2(a, b, c) => self.bracket2(a, b, c),
+        columns.map(|c| match *c.letters() {
+            [i] => self.f[i],
+            [a, b] => self.bracket1(a, b),
+            [a, b, c] => self.bracket2(a, b, c),
+            _ => panic!("no oracle for {c:?}"),
         })
     }
 }

@@ -1,12 +1,10 @@
 //! Solving `F a = b` block by block, using the frame's structural zeros.
 //!
-//! Frames of nonholonomic systems are sparse (the underwater vehicle's splits into a 3 x 3, a
-//! 2 x 2 and a 1 x 1 block). Permuting `F` to block triangular form (a perfect matching of rows
-//! to columns, then the strongly connected components of the dependency graph) is exact: it uses
-//! only entries that are identically zero, which the macro knows. Each diagonal block is then
-//! factorised with partial pivoting. A 6 x 6 pivoted LU is bound by its chain of dependent
-//! divisions; independent small blocks are several times faster.
+//! The blocks come from [`BlockStructure`] (shared with the macro's symbolic solve); each
+//! diagonal block is factorised with partial pivoting. A 6 x 6 pivoted LU is bound by its chain
+//! of dependent divisions; independent small blocks are several times faster.
 
+use liestab_core::{pivot_replaces, BlockStructure};
 use nalgebra::{SMatrix, SVector};
 
 use crate::Real;
@@ -31,12 +29,19 @@ impl<const N: usize> BlockPlan<N> {
             ends: core::array::from_fn(|_| N),
             blocks: usize::from(N > 0),
         };
-        let Some(row_of_col) = perfect_matching(pattern) else { return dense };
-        // Unknown `c` depends on unknown `d` if the row matched to `c` involves `d`.
-        let deps: [[bool; N]; N] =
-            core::array::from_fn(|c| core::array::from_fn(|d| d != c && pattern[row_of_col[c]][d]));
-        let (cols, ends, blocks) = tarjan(&deps);
-        BlockPlan { rows: core::array::from_fn(|p| row_of_col[cols[p]]), cols, ends, blocks }
+        let Ok(structure) = BlockStructure::new(N, |i, j| pattern[i][j]) else { return dense };
+        let mut plan =
+            BlockPlan { rows: [0; N], cols: [0; N], ends: [N; N], blocks: structure.len() };
+        let mut p = 0;
+        for (k, (rows, cols)) in structure.blocks().enumerate() {
+            for (&r, &c) in rows.iter().zip(cols) {
+                plan.rows[p] = r;
+                plan.cols[p] = c;
+                p += 1;
+            }
+            plan.ends[k] = p;
+        }
+        plan
     }
 
     /// Solves `F a = b`; `None` if a block is singular or the solution is not finite. Also
@@ -117,7 +122,7 @@ fn lu_solve<T: Real, const N: usize>(
     for k in 0..s {
         let mut p = k;
         for i in k + 1..s {
-            if m[order[i]][k].abs() > m[order[p]][k].abs() {
+            if pivot_replaces(m[order[i]][k].abs(), m[order[p]][k].abs()) {
                 p = i;
             }
         }
@@ -160,111 +165,6 @@ fn lu_solve<T: Real, const N: usize>(
     }
     y[..s].copy_from_slice(&out[..s]);
     Some((lo, hi))
-}
-
-/// `row_of_col[c]`: a row matched to each column with a structural non-zero (Kuhn's augmenting
-/// paths), if a perfect matching exists.
-fn perfect_matching<const N: usize>(pattern: &[[bool; N]; N]) -> Option<[usize; N]> {
-    fn augment<const N: usize>(
-        c: usize,
-        pattern: &[[bool; N]; N],
-        seen: &mut [bool; N],
-        col_of_row: &mut [Option<usize>; N],
-    ) -> bool {
-        for r in 0..N {
-            if pattern[r][c] && !seen[r] {
-                seen[r] = true;
-                if col_of_row[r].is_none_or(|c2| augment(c2, pattern, seen, col_of_row)) {
-                    col_of_row[r] = Some(c);
-                    return true;
-                }
-            }
-        }
-        false
-    }
-    let mut col_of_row: [Option<usize>; N] = [None; N];
-    for c in 0..N {
-        if !augment(c, pattern, &mut [false; N], &mut col_of_row) {
-            return None;
-        }
-    }
-    let mut row_of_col = [0; N];
-    for (r, c) in col_of_row.iter().enumerate() {
-        row_of_col[(*c)?] = r;
-    }
-    Some(row_of_col)
-}
-
-/// Strongly connected components of `deps` (`deps[c][d]`: `c` needs `d`), each component after
-/// every component it needs (Tarjan's algorithm emits them in that order): the vertices in that
-/// order, the end of each component in it, and the number of components.
-fn tarjan<const N: usize>(deps: &[[bool; N]; N]) -> ([usize; N], [usize; N], usize) {
-    struct State<const N: usize> {
-        index: [Option<usize>; N],
-        low: [usize; N],
-        on_stack: [bool; N],
-        stack: [usize; N],
-        depth: usize,
-        next: usize,
-        order: [usize; N],
-        placed: usize,
-        ends: [usize; N],
-        components: usize,
-    }
-    fn visit<const N: usize>(v: usize, deps: &[[bool; N]; N], st: &mut State<N>) {
-        st.index[v] = Some(st.next);
-        st.low[v] = st.next;
-        st.next += 1;
-        // Each vertex is pushed once, so the stack never holds more than N.
-        st.stack[st.depth] = v;
-        st.depth += 1;
-        st.on_stack[v] = true;
-        for w in 0..N {
-            if !deps[v][w] {
-                continue;
-            }
-            match st.index[w] {
-                None => {
-                    visit(w, deps, st);
-                    st.low[v] = st.low[v].min(st.low[w]);
-                }
-                Some(iw) if st.on_stack[w] => st.low[v] = st.low[v].min(iw),
-                Some(_) => {}
-            }
-        }
-        if Some(st.low[v]) == st.index[v] {
-            while st.depth > 0 {
-                st.depth -= 1;
-                let w = st.stack[st.depth];
-                st.on_stack[w] = false;
-                st.order[st.placed] = w;
-                st.placed += 1;
-                if w == v {
-                    break;
-                }
-            }
-            st.ends[st.components] = st.placed;
-            st.components += 1;
-        }
-    }
-    let mut st = State {
-        index: [None; N],
-        low: [0; N],
-        on_stack: [false; N],
-        stack: [0; N],
-        depth: 0,
-        next: 0,
-        order: [0; N],
-        placed: 0,
-        ends: [N; N],
-        components: 0,
-    };
-    for v in 0..N {
-        if st.index[v].is_none() {
-            visit(v, deps, &mut st);
-        }
-    }
-    (st.order, st.ends, st.components)
 }
 
 #[cfg(test)]

@@ -216,12 +216,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         let frame = S::FRAME;
         for (j, c) in frame.iter().enumerate() {
-            let ok = match *c {
-                FrameColumn::Field(i) => i < M,
-                FrameColumn::Bracket(a, b) => a < M && b < M,
-                FrameColumn::Bracket2(a, b, c) => a < M && b < M && c < M,
-            };
-            if !ok {
+            if !c.fields_below(M) || c.degree() > 3 {
                 return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
             }
         }
@@ -311,12 +306,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         };
         wrong(
             "first-order brackets",
-            count(|c| matches!(c, FrameColumn::Bracket(..))),
+            count(|c| c.degree() == 2),
             self.pairs.as_ref().map(|p| p.given),
         )?;
         wrong(
             "second-order brackets",
-            count(|c| matches!(c, FrameColumn::Bracket2(..))),
+            count(|c| c.degree() == 3),
             self.triples.as_ref().map(|p| p.given),
         )?;
         let mut given = [None; N];
@@ -325,12 +320,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             self.triples.iter().flat_map(|p| p.values.iter()),
         );
         for (j, column) in frame.iter().enumerate() {
-            given[j] = match column {
-                FrameColumn::Bracket(..) => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
-                FrameColumn::Bracket2(..) => {
-                    triples.next().map(|&(a, b)| ColumnFrequency::Triple(a, b))
-                }
-                FrameColumn::Field(_) => None,
+            given[j] = match column.degree() {
+                2 => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
+                3 => triples.next().map(|&(a, b)| ColumnFrequency::Triple(a, b)),
+                _ => None,
             };
         }
         let names = const { &S::COLUMN_NAMES };
@@ -530,7 +523,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let limit: T = nalgebra::convert(BRACKET_GAIN_LIMIT);
         S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
             let ge = self.gains[j] * self.eps;
-            (!matches!(c, FrameColumn::Field(_)) && ge > limit).then_some((j, ge))
+            (!c.is_field() && ge > limit).then_some((j, ge))
         })
     }
 
@@ -713,19 +706,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let base = self.base_angle(t);
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
-            match *column {
-                FrameColumn::Field(i) => u[i] += aj,
-                FrameColumn::Bracket(j1, j2) => {
+            match *column.letters() {
+                [i] => u[i] += aj,
+                [j1, j2] => {
                     let (p, q) = self.pair_terms(j, aj, base);
                     u[j1] += p;
                     u[j2] += q;
                 }
-                FrameColumn::Bracket2(l1, l2, l3) => {
+                [l1, l2, l3] => {
                     let (p, q, r) = self.triple_terms(j, aj, base);
                     u[l1] += p;
                     u[l2] += q;
                     u[l3] += r;
                 }
+                // `build` refuses other degrees.
+                _ => {}
             }
         }
         u

@@ -489,9 +489,8 @@ pub fn choose<const N: usize>(
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
-    let pairs = matches!(column, FrameColumn::Bracket(..))
-        .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Pair));
-    let triples = matches!(column, FrameColumn::Bracket2(..)).then(|| {
+    let pairs = (column.degree() == 2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Pair));
+    let triples = (column.degree() == 3).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
             .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2))
@@ -510,7 +509,7 @@ pub fn complete<const N: usize>(
     order: ResonanceRule,
 ) -> Result<[ColumnFrequency; N], FrequencyError> {
     let mut freqs = given.map(|g| g.unwrap_or(ColumnFrequency::None));
-    let is_automatic = |j: usize| given[j].is_none() && !matches!(frame[j], FrameColumn::Field(_));
+    let is_automatic = |j: usize| given[j].is_none() && !frame[j].is_field();
     if let Err(e) = validate(&freqs, columns, order) {
         let nearest = nearest_valid(&freqs, given, columns, order);
         // Columns beyond MAX_STATES = 32 (refused by validate() itself) have no bit.
@@ -634,10 +633,10 @@ mod tests {
     use super::*;
 
     const CAR: [FrameColumn; 4] = [
-        FrameColumn::Field(0),
-        FrameColumn::Field(1),
-        FrameColumn::Bracket(0, 1),
-        FrameColumn::Bracket2(0, 1, 0),
+        FrameColumn::field(0),
+        FrameColumn::field(1),
+        FrameColumn::bracket(0, 1),
+        FrameColumn::word([0, 1, 0]),
     ];
     const CAR_NAMES: [&str; 4] = ["drive", "steer", "[drive, steer]", "[[drive, steer], drive]"];
 
@@ -703,7 +702,7 @@ mod tests {
         assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
         assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
         // complete() and choose() report it too (no overflow of the automatic columns' mask).
-        let frame = [FrameColumn::Bracket(0, 1); MAX_STATES + 1];
+        let frame = [FrameColumn::bracket(0, 1); MAX_STATES + 1];
         let names: &'static [&str; MAX_STATES + 1] = &["c"; MAX_STATES + 1];
         let e = complete(&frame, &[None; MAX_STATES + 1], names, ResonanceRule::Expansion);
         assert_eq!(e, Err(FrequencyError::TooManyColumns { columns: 33, max: 32 }));
@@ -764,12 +763,12 @@ mod tests {
         let f4 = choose(&CAR, ResonanceRule::Order4);
         validate(&f4, &CAR_NAMES, ResonanceRule::Order4).unwrap();
         let auv = [
-            FrameColumn::Field(0),
-            FrameColumn::Field(1),
-            FrameColumn::Field(2),
-            FrameColumn::Field(3),
-            FrameColumn::Bracket(0, 2),
-            FrameColumn::Bracket(0, 3),
+            FrameColumn::field(0),
+            FrameColumn::field(1),
+            FrameColumn::field(2),
+            FrameColumn::field(3),
+            FrameColumn::bracket(0, 2),
+            FrameColumn::bracket(0, 3),
         ];
         // The paper's own values for the underwater vehicle.
         assert_eq!(
@@ -785,14 +784,14 @@ mod tests {
     #[test]
     fn automatic_choice_is_valid_for_many_columns() {
         let frame = [
-            FrameColumn::Field(0),
-            FrameColumn::Field(1),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket2(0, 1, 0),
-            FrameColumn::Bracket2(0, 1, 0),
-            FrameColumn::Bracket2(0, 1, 0),
+            FrameColumn::field(0),
+            FrameColumn::field(1),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::word([0, 1, 0]),
+            FrameColumn::word([0, 1, 0]),
+            FrameColumn::word([0, 1, 0]),
         ];
         let names: &[&str] = &["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7"];
         for order in [ResonanceRule::Expansion, ResonanceRule::Order3, ResonanceRule::Order4] {

@@ -42,17 +42,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
     }
 
     #[inline(always)]
-    fn field(&self, _j: usize, a: T) -> T {
+    fn degree1(&self, _j: usize, a: T) -> T {
         a
     }
 
     #[inline(always)]
-    fn pair(&self, j: usize, a: T) -> (T, T) {
+    fn degree2(&self, j: usize, a: T) -> (T, T) {
         self.controller.pair_terms(j, a, self.base)
     }
 
     #[inline(always)]
-    fn triple(&self, j: usize, a: T) -> (T, T, T) {
+    fn degree3(&self, j: usize, a: T) -> (T, T, T) {
         self.controller.triple_terms(j, a, self.base)
     }
 

@@ -38,6 +38,7 @@ impl<T: nalgebra::RealField + Copy> Real for T {}
 /// Items the generated code refers to; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
+    pub use liestab_core::pivot_replaces;
     pub use nalgebra::{ComplexField, RealField};
 
     /// Converts an `f64` constant or parameter into the working float type.

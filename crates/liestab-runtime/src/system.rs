@@ -2,11 +2,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::Real;
+pub use liestab_core::{FrameColumn, MAX_STATES};
 
-/// The largest number of states `N` the controller accepts: its frequency checks and errors
-/// use fixed-size storage, so that it runs without an allocator.
-pub const MAX_STATES: usize = 32;
+use crate::Real;
 
 /// The control law as [`ControlAffine::fused_rhs`] applies it, column by column: the
 /// controller implements it (gains, checks, oscillator amplitudes and frequencies are defined
@@ -23,13 +21,12 @@ pub trait ColumnLaw<T: Real, const N: usize> {
         pivot_max: T,
         pivot_min: T,
     ) -> Result<SVector<T, N>, Self::Error>;
-    /// The input term of field column `j` (the paper's S1) for its coefficient `a`.
-    fn field(&self, j: usize, a: T) -> T;
-    /// The terms of `(u_j1, u_j2)` of first-order bracket column `j` = `[f_j1, f_j2]`.
-    fn pair(&self, j: usize, a: T) -> (T, T);
-    /// The terms of `(u_l1, u_l2, u_l3)` of second-order bracket column `j` =
-    /// `[[f_l1, f_l2], f_l3]`.
-    fn triple(&self, j: usize, a: T) -> (T, T, T);
+    /// The input term of column `j` of degree 1 (the field `f_i`) for its coefficient `a`.
+    fn degree1(&self, j: usize, a: T) -> T;
+    /// The terms of `(u_a, u_b)` of column `j` of degree 2, `[f_a, f_b]`.
+    fn degree2(&self, j: usize, a: T) -> (T, T);
+    /// The terms of `(u_a, u_b, u_c)` of column `j` of degree 3, `[[f_a, f_b], f_c]`.
+    fn degree3(&self, j: usize, a: T) -> (T, T, T);
     /// What input `i` starts from before the columns' terms are added: a control error
     /// `n_i(t)` that enters through the field `f_i` like the input (zero by default).
     #[inline(always)]
@@ -37,17 +34,6 @@ pub trait ColumnLaw<T: Real, const N: usize> {
         let _ = i;
         T::zero()
     }
-}
-
-/// What a column of `F(x)` is, by field index: the paper's sets S1, S2 and S3.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum FrameColumn {
-    /// The field `f_i` (S1).
-    Field(usize),
-    /// The bracket `[f_a, f_b]` (S2).
-    Bracket(usize, usize),
-    /// The bracket `[[f_a, f_b], f_c]` (S3).
-    Bracket2(usize, usize, usize),
 }
 
 /// A control-affine system `xdot = sum_i f_i(x) u_i` with `N` states and `M` inputs, and a
@@ -115,8 +101,8 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// The control part `f(x) u` of the closed-loop right-hand side in one pass: the fields,
     /// the frame, the solve of `F(x) a = b` as in [`ControlAffine::solve_frame`], the
     /// controller's coefficients ([`ColumnLaw::coefficients`]: gains and the singular-frame
-    /// check), each column's oscillating terms ([`ColumnLaw::field`], [`ColumnLaw::pair`],
-    /// [`ColumnLaw::triple`]) added to the inputs the column names, then `f(x) u`, sharing
+    /// check), each column's oscillating terms ([`ColumnLaw::degree1`], [`ColumnLaw::degree2`],
+    /// [`ColumnLaw::degree3`]) added to the inputs the column names, then `f(x) u`, sharing
     /// every subexpression and without intermediate matrices. `None` when `FUSED` is false;
     /// `Some(Err(e))` when the law refuses.
     #[inline]

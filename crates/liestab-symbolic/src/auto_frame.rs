@@ -12,15 +12,15 @@
 //! agree to [`SCORE_QUANTUM`] tie. When that greedy choice cannot be completed to `n` columns
 //! the search backtracks to the next choice. The result is listed in Hall order.
 
-use std::collections::HashMap;
+use liestab_core::FrameColumn;
 
-use crate::bracket::lie_bracket;
+use crate::bracket::BracketCache;
 use crate::eval::eval;
 use crate::expr::{Graph, Id};
-use crate::hall::{degree, hall_basis, MAX_DEGREE};
+use crate::hall::{hall_basis, MAX_DEGREE};
 use crate::independence::{rank, Basis};
 use crate::sample::Sampler;
-use crate::system::{column_name, ColumnKind};
+use crate::system::column_name;
 
 /// Sample states besides the origin.
 pub const SAMPLES: usize = 8;
@@ -63,7 +63,7 @@ struct Point {
 
 /// A candidate column with its direction at every point.
 struct Candidate {
-    kind: ColumnKind,
+    kind: FrameColumn,
     /// Symbolically zero: never evaluated.
     zero: bool,
     /// Its `n` entries.
@@ -73,16 +73,16 @@ struct Candidate {
 }
 
 /// Chooses the frame, in Hall order, or explains why there is none.
-pub fn choose_frame(sys: &Fields) -> Result<Vec<ColumnKind>, String> {
+pub fn choose_frame(sys: &Fields) -> Result<Vec<FrameColumn>, String> {
     let n = sys.fields.first().map_or(0, Vec::len);
     let points = sample_points(sys, n)?;
     let mut graph = sys.graph.clone();
-    let mut first_order: HashMap<(usize, usize), Vec<Id>> = HashMap::new();
+    let mut brackets = BracketCache::default();
     let mut cands: Vec<Candidate> = Vec::new();
     let mut exhausted = false;
     for d in 1..=MAX_DEGREE {
         for kind in hall_basis(sys.fields.len(), d) {
-            cands.push(candidate(&mut graph, sys.fields, &mut first_order, kind));
+            cands.push(candidate(&mut graph, sys.fields, &mut brackets, kind));
         }
         evaluate(&graph, &mut cands, &points, n);
         let mut search = Search { cands: &cands, n, steps: 0, exhausted: false };
@@ -99,7 +99,7 @@ pub fn choose_frame(sys: &Fields) -> Result<Vec<ColumnKind>, String> {
 }
 
 /// `frame = [a, b, [a, b]]`, the line that writes `kinds` in the attribute.
-pub fn frame_line(kinds: &[ColumnKind], names: &[String]) -> String {
+pub fn frame_line(kinds: &[FrameColumn], names: &[String]) -> String {
     let cols: Vec<String> = kinds.iter().map(|&k| column_name(k, names)).collect();
     format!("frame = [{}]", cols.join(", "))
 }
@@ -138,29 +138,14 @@ fn sample_points(sys: &Fields, n: usize) -> Result<Vec<Point>, String> {
     Ok(kept)
 }
 
-/// The candidate `kind`, its entries added to `graph` (brackets of a vanishing first-order
-/// bracket are known to vanish without differentiating).
+/// The candidate `kind`, its entries added to `graph`.
 fn candidate(
     graph: &mut Graph,
     fields: &[Vec<Id>],
-    first_order: &mut HashMap<(usize, usize), Vec<Id>>,
-    kind: ColumnKind,
+    brackets: &mut BracketCache,
+    kind: FrameColumn,
 ) -> Candidate {
-    let mut bracket = |g: &mut Graph, a: usize, b: usize| {
-        first_order.entry((a, b)).or_insert_with(|| lie_bracket(g, &fields[a], &fields[b])).clone()
-    };
-    let entries = match kind {
-        ColumnKind::Field(i) => fields[i].clone(),
-        ColumnKind::Bracket(a, b) => bracket(graph, a, b),
-        ColumnKind::Bracket2(a, b, c) => {
-            let ab = bracket(graph, a, b);
-            if ab.iter().all(|&e| graph.is_zero(e)) {
-                ab
-            } else {
-                lie_bracket(graph, &ab, &fields[c])
-            }
-        }
-    };
+    let entries = brackets.entries(graph, fields, kind);
     let zero = entries.iter().all(|&e| graph.is_zero(e));
     Candidate { kind, zero, entries, at: Vec::new() }
 }
@@ -268,7 +253,7 @@ impl Search<'_> {
                 residuals.push((v, sine));
             }
             let score = (worst / SCORE_QUANTUM).round() as i64;
-            out.push(Choice { cand: c, degree: degree(cand.kind), score, residuals });
+            out.push(Choice { cand: c, degree: cand.kind.degree(), score, residuals });
         }
         out
     }

@@ -1,4 +1,9 @@
-//! The Lie bracket, the one definition that every frame column uses.
+//! The Lie bracket, the one definition that every frame column uses, and the one cache of
+//! the brackets of a system's fields.
+
+use std::collections::HashMap;
+
+use liestab_core::FrameColumn;
 
 use crate::expr::{Graph, Id};
 
@@ -26,4 +31,35 @@ pub fn lie_bracket(gr: &mut Graph, f: &[Id], g: &[Id]) -> Vec<Id> {
     let dg_f = directional(gr, g, f);
     let df_g = directional(gr, f, g);
     dg_f.into_iter().zip(df_g).map(|(a, b)| gr.sub(a, b)).collect()
+}
+
+/// The entries of bracket words of one system's fields, each computed once: a word
+/// `[w, f_c]` is the bracket of its prefix `w` (cached) with `f_c`.
+#[derive(Clone, Debug, Default)]
+pub struct BracketCache {
+    words: HashMap<FrameColumn, Vec<Id>>,
+}
+
+impl BracketCache {
+    /// The entries of `column` over `fields` (`fields[i]`: the entries of `f_i`), added to
+    /// `g`. A bracket of a vanishing word vanishes without differentiating.
+    pub fn entries(&mut self, g: &mut Graph, fields: &[Vec<Id>], column: FrameColumn) -> Vec<Id> {
+        if let Some(e) = self.words.get(&column) {
+            return e.clone();
+        }
+        let last = &fields[column.last()];
+        let entries = match column.prefix() {
+            None => last.clone(),
+            Some(prefix) => {
+                let inner = self.entries(g, fields, prefix);
+                if inner.iter().all(|&e| g.is_zero(e)) {
+                    inner
+                } else {
+                    lie_bracket(g, &inner, last)
+                }
+            }
+        };
+        self.words.insert(column, entries.clone());
+        entries
+    }
 }

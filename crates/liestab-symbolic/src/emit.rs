@@ -8,7 +8,7 @@ use crate::emit_solve::{fields_times_inputs, route_inputs, solve_code, solve_out
 use crate::expr::{Graph, Id, Node};
 use crate::print::{formula, Names};
 use crate::solve::{plan, SolvePlan, Unsupported};
-use crate::system::{ColumnKind, System};
+use crate::system::System;
 
 /// Operation counts of the three emitted evaluation functions.
 #[derive(Clone, Debug)]
@@ -123,19 +123,9 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let param_names = &sys.params;
     let field_names = &sys.field_names;
     let column_names: Vec<&String> = sys.columns.iter().map(|c| &c.name).collect();
-    let frame_desc = sys.columns.iter().map(|c| match c.kind {
-        ColumnKind::Field(i) => {
-            let i = lit(i);
-            quote!(::liestab::FrameColumn::Field(#i))
-        }
-        ColumnKind::Bracket(a, b) => {
-            let (a, b) = (lit(a), lit(b));
-            quote!(::liestab::FrameColumn::Bracket(#a, #b))
-        }
-        ColumnKind::Bracket2(a, b, c) => {
-            let (a, b, c) = (lit(a), lit(b), lit(c));
-            quote!(::liestab::FrameColumn::Bracket2(#a, #b, #c))
-        }
+    let frame_desc = sys.columns.iter().map(|c| {
+        let letters = c.kind.letters().iter().map(|&i| lit(i));
+        quote!(::liestab::FrameColumn::word([#(#letters),*]))
     });
     let field_formulas = sys.fields.iter().map(|f| {
         let s = f.iter().map(|&e| formula(g, e, names));

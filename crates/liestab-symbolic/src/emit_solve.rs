@@ -21,7 +21,7 @@ use quote::{format_ident, quote};
 use crate::emit::{constant, lit, Emitter};
 use crate::expr::{Graph, Id};
 use crate::solve::SolvePlan;
-use crate::system::{ColumnKind, System};
+use crate::system::System;
 
 /// The outputs the numeric solve refers to, once per reference (a node referred to twice is
 /// bound to a temporary by the schedule).
@@ -167,10 +167,17 @@ pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]
                     let (#p0, #p1, #p2): (T, T, T) = {
                         let (__v0, __v1, __v2): (T, T, T) = (#v0, #v1, #v2);
                         let (__m01, __m02, __m12): (T, T, T) = (#m01, #m02, #m12);
-                        // The runtime's pivot search: strictly larger replaces, so ties keep
-                        // the earlier row.
-                        let (__p, __best) = if __v1 > __v0 { (1u8, __v1) } else { (0u8, __v0) };
-                        let (__p, __best) = if __v2 > __best { (2u8, __v2) } else { (__p, __best) };
+                        // The runtime's pivot rule.
+                        let (__p, __best) = if ::liestab::__private::pivot_replaces(__v1, __v0) {
+                            (1u8, __v1)
+                        } else {
+                            (0u8, __v0)
+                        };
+                        let (__p, __best) = if ::liestab::__private::pivot_replaces(__v2, __best) {
+                            (2u8, __v2)
+                        } else {
+                            (__p, __best)
+                        };
                         let __minor: T = match __p {
                             0 => #mx01_02,
                             1 => #mx01_12,
@@ -210,25 +217,21 @@ pub(crate) fn route_inputs(sys: &System) -> TokenStream {
     for (j, c) in sys.columns.iter().enumerate() {
         let jl = lit(j);
         let v = |q: usize| format_ident!("__c{}_{}", j, q);
-        match c.kind {
-            ColumnKind::Field(i) => {
-                let v0 = v(0);
-                code.extend(quote!(let #v0: T = law.field(#jl, __ga[#jl]);));
-                terms[i].push(quote!(#v0));
-            }
-            ColumnKind::Bracket(a, b) => {
-                let (v0, v1) = (v(0), v(1));
-                code.extend(quote!(let (#v0, #v1): (T, T) = law.pair(#jl, __ga[#jl]);));
-                terms[a].push(quote!(#v0));
-                terms[b].push(quote!(#v1));
-            }
-            ColumnKind::Bracket2(a, b, l3) => {
-                let (v0, v1, v2) = (v(0), v(1), v(2));
-                code.extend(quote!(let (#v0, #v1, #v2): (T, T, T) = law.triple(#jl, __ga[#jl]);));
-                terms[a].push(quote!(#v0));
-                terms[b].push(quote!(#v1));
-                terms[l3].push(quote!(#v2));
-            }
+        let letters = c.kind.letters();
+        let vs: Vec<proc_macro2::Ident> = (0..letters.len()).map(v).collect();
+        let law_call = match letters.len() {
+            1 => quote!(law.degree1(#jl, __ga[#jl])),
+            2 => quote!(law.degree2(#jl, __ga[#jl])),
+            _ => quote!(law.degree3(#jl, __ga[#jl])),
+        };
+        let ty = vs.iter().map(|_| quote!(T));
+        code.extend(if letters.len() == 1 {
+            quote!(let #(#vs)*: T = #law_call;)
+        } else {
+            quote!(let (#(#vs),*): (#(#ty),*) = #law_call;)
+        });
+        for (&i, v) in letters.iter().zip(&vs) {
+            terms[i].push(quote!(#v));
         }
     }
     for (i, t) in terms.into_iter().enumerate() {

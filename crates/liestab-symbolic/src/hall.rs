@@ -7,36 +7,27 @@
 //! Relations particular to the system (a bracket that vanishes or lies in the span of others)
 //! are found numerically afterwards.
 
-use crate::system::ColumnKind;
+use liestab_core::FrameColumn;
 
 /// The highest bracket degree the paper's control law supports: `[[f_a, f_b], f_c]`.
 pub const MAX_DEGREE: usize = 3;
 
-/// 1 for a field, 2 for `[f_a, f_b]`, 3 for `[[f_a, f_b], f_c]`.
-pub fn degree(kind: ColumnKind) -> usize {
-    match kind {
-        ColumnKind::Field(_) => 1,
-        ColumnKind::Bracket(..) => 2,
-        ColumnKind::Bracket2(..) => 3,
-    }
-}
-
 /// The Hall basis elements of degree `d` (1 to 3) over `m` fields, in Hall order: `f_i` by
 /// index; `[f_i, f_j]` with `i < j`, lexicographically; `[[f_i, f_j], f_k]` with `i < j` and
 /// `k >= i`, lexicographically in `(i, j, k)`.
-pub fn hall_basis(m: usize, d: usize) -> Vec<ColumnKind> {
+pub fn hall_basis(m: usize, d: usize) -> Vec<FrameColumn> {
     let mut out = Vec::new();
     match d {
-        1 => out.extend((0..m).map(ColumnKind::Field)),
+        1 => out.extend((0..m).map(FrameColumn::field)),
         2 => {
             for i in 0..m {
-                out.extend((i + 1..m).map(|j| ColumnKind::Bracket(i, j)));
+                out.extend((i + 1..m).map(|j| FrameColumn::bracket(i, j)));
             }
         }
         3 => {
             for i in 0..m {
                 for j in i + 1..m {
-                    out.extend((i..m).map(|k| ColumnKind::Bracket2(i, j, k)));
+                    out.extend((i..m).map(|k| FrameColumn::word([i, j, k])));
                 }
             }
         }
@@ -64,10 +55,10 @@ mod tests {
     #[test]
     fn jacobi_keeps_one_of_each_cyclic_triple() {
         let b = hall_basis(3, 3);
-        assert!(b.contains(&ColumnKind::Bracket2(0, 1, 2)));
-        assert!(b.contains(&ColumnKind::Bracket2(0, 2, 1)));
+        assert!(b.contains(&FrameColumn::word([0, 1, 2])));
+        assert!(b.contains(&FrameColumn::word([0, 2, 1])));
         // [[f2, f3], f1] = [[f1, f3], f2] - [[f1, f2], f3].
-        assert!(!b.contains(&ColumnKind::Bracket2(1, 2, 0)));
-        assert_eq!(b[0], ColumnKind::Bracket2(0, 1, 0));
+        assert!(!b.contains(&FrameColumn::word([1, 2, 0])));
+        assert_eq!(b[0], FrameColumn::word([0, 1, 0]));
     }
 }

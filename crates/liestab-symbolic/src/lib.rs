@@ -30,7 +30,7 @@ pub mod system;
 pub use bracket::lie_bracket;
 pub use expand::{expand, expand_str, expand_system, Expansion};
 pub use expr::{Func, Graph, Id, Node};
-pub use system::{ColumnKind, System};
+pub use system::{FrameColumn, System};
 
 #[cfg(test)]
 mod tests;

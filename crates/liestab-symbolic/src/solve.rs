@@ -2,10 +2,9 @@
 //! and, for every small diagonal block, its inverse as adjugate over determinant, expanded and
 //! simplified symbolically.
 //!
-//! The block structure is computed exactly as the runtime computes it from `FRAME_PATTERN`
-//! (`crates/liestab-runtime/src/blocks.rs`: Kuhn's matching, then Tarjan's components, in the
-//! same order), so each block's rows and columns are in the runtime's order and the pivots
-//! that the emitted code reports are those the runtime's LU with partial pivoting finds.
+//! The block structure is the runtime's ([`BlockStructure`], from `liestab-core`), so each
+//! block's rows and columns are in the runtime's order and the pivots that the emitted code
+//! reports are those the runtime's LU with partial pivoting finds.
 //!
 //! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows and its
 //! determinant and cofactors expand into at most [`MAX_TERMS`] terms each; products of sums
@@ -15,6 +14,8 @@
 //! general LU solves it.
 
 use std::collections::BTreeMap;
+
+use liestab_core::BlockStructure;
 
 use crate::expr::{Graph, Id, Node};
 
@@ -262,110 +263,11 @@ fn poly_to_id(g: &mut Graph, p: &Poly) -> Id {
 }
 
 /// The diagonal blocks `(rows, cols)` of a pattern in block-triangular solving order, as the
-/// runtime's `BlockPlan::new` computes them; `None` without a perfect matching.
+/// runtime finds them ([`BlockStructure`]); `None` without a perfect matching or beyond
+/// [`liestab_core::MAX_STATES`] rows.
 pub fn block_structure(pattern: &[Vec<bool>]) -> Option<Vec<(Vec<usize>, Vec<usize>)>> {
-    let n = pattern.len();
-    let row_of_col = perfect_matching(pattern)?;
-    let deps: Vec<Vec<bool>> =
-        (0..n).map(|c| (0..n).map(|d| d != c && pattern[row_of_col[c]][d]).collect()).collect();
-    Some(
-        tarjan(&deps)
-            .into_iter()
-            .map(|scc| {
-                let rows = scc.iter().map(|&c| row_of_col[c]).collect();
-                (rows, scc)
-            })
-            .collect(),
-    )
-}
-
-fn perfect_matching(pattern: &[Vec<bool>]) -> Option<Vec<usize>> {
-    fn augment(
-        c: usize,
-        pattern: &[Vec<bool>],
-        seen: &mut [bool],
-        col_of_row: &mut [Option<usize>],
-    ) -> bool {
-        for r in 0..pattern.len() {
-            if pattern[r][c] && !seen[r] {
-                seen[r] = true;
-                if col_of_row[r].is_none_or(|c2| augment(c2, pattern, seen, col_of_row)) {
-                    col_of_row[r] = Some(c);
-                    return true;
-                }
-            }
-        }
-        false
-    }
-    let n = pattern.len();
-    let mut col_of_row = vec![None; n];
-    for c in 0..n {
-        if !augment(c, pattern, &mut vec![false; n], &mut col_of_row) {
-            return None;
-        }
-    }
-    let mut row_of_col = vec![0; n];
-    for (r, c) in col_of_row.iter().enumerate() {
-        row_of_col[(*c)?] = r;
-    }
-    Some(row_of_col)
-}
-
-fn tarjan(deps: &[Vec<bool>]) -> Vec<Vec<usize>> {
-    struct State {
-        index: Vec<Option<usize>>,
-        low: Vec<usize>,
-        on_stack: Vec<bool>,
-        stack: Vec<usize>,
-        next: usize,
-        out: Vec<Vec<usize>>,
-    }
-    fn visit(v: usize, deps: &[Vec<bool>], st: &mut State) {
-        st.index[v] = Some(st.next);
-        st.low[v] = st.next;
-        st.next += 1;
-        st.stack.push(v);
-        st.on_stack[v] = true;
-        for w in 0..deps.len() {
-            if !deps[v][w] {
-                continue;
-            }
-            match st.index[w] {
-                None => {
-                    visit(w, deps, st);
-                    st.low[v] = st.low[v].min(st.low[w]);
-                }
-                Some(iw) if st.on_stack[w] => st.low[v] = st.low[v].min(iw),
-                Some(_) => {}
-            }
-        }
-        if Some(st.low[v]) == st.index[v] {
-            let mut scc = Vec::new();
-            while let Some(w) = st.stack.pop() {
-                st.on_stack[w] = false;
-                scc.push(w);
-                if w == v {
-                    break;
-                }
-            }
-            st.out.push(scc);
-        }
-    }
-    let n = deps.len();
-    let mut st = State {
-        index: vec![None; n],
-        low: vec![0; n],
-        on_stack: vec![false; n],
-        stack: Vec::new(),
-        next: 0,
-        out: Vec::new(),
-    };
-    for v in 0..n {
-        if st.index[v].is_none() {
-            visit(v, deps, &mut st);
-        }
-    }
-    st.out
+    let structure = BlockStructure::new(pattern.len(), |i, j| pattern[i][j]).ok()?;
+    Some(structure.blocks().map(|(rows, cols)| (rows.to_vec(), cols.to_vec())).collect())
 }
 
 #[cfg(test)]

@@ -1,12 +1,10 @@
 //! A validated system: names, fields and frame columns as graph nodes.
 
-use std::collections::HashMap;
-
 use proc_macro2::Span;
 use syn::spanned::Spanned;
 
 use crate::auto_frame::{self, choose_frame, frame_line};
-use crate::bracket::lie_bracket;
+use crate::bracket::BracketCache;
 use crate::errors::{did_you_mean, Errors};
 use crate::eval::eval;
 use crate::expr::{Graph, Id};
@@ -15,22 +13,13 @@ use crate::lower::{lower, Scope};
 use crate::parse::{FrameItem, FrameSpec, SystemAttr};
 use crate::sample::Sampler;
 
-/// What a column of the frame `F(x)` is, by field index (the paper's S1, S2, S3).
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-pub enum ColumnKind {
-    /// A field `f_i` (S1).
-    Field(usize),
-    /// A first-order bracket `[f_a, f_b]` (S2).
-    Bracket(usize, usize),
-    /// A second-order bracket `[[f_a, f_b], f_c]` (S3).
-    Bracket2(usize, usize, usize),
-}
+pub use liestab_core::FrameColumn;
 
 /// One column of the frame.
 #[derive(Clone, Debug)]
 pub struct Column {
     /// Which field or bracket.
-    pub kind: ColumnKind,
+    pub kind: FrameColumn,
     /// As the user wrote it, e.g. `[drive, steer]`.
     pub name: String,
     /// Its `n` entries.
@@ -164,7 +153,7 @@ impl System {
         // Frame structure.
         let fields: Option<Vec<Vec<Id>>> = fields.into_iter().collect();
         let frame_chosen = matches!(frame, FrameSpec::Auto(_));
-        let kinds: Vec<Option<(ColumnKind, Span)>> = match &frame {
+        let kinds: Vec<Option<(FrameColumn, Span)>> = match &frame {
             FrameSpec::Written(items) => {
                 if items.len() != n && n > 0 {
                     errors.push(
@@ -208,25 +197,17 @@ impl System {
 
         // Columns, for every column that parsed, so that a vanishing bracket is reported
         // together with unrelated mistakes.
-        let mut memo: HashMap<(usize, usize), Vec<Id>> = HashMap::new();
+        let mut brackets = BracketCache::default();
         let mut columns: Vec<Option<Column>> = Vec::with_capacity(kinds.len());
         for kind in &kinds {
             let (Some(fields), Some((kind, span))) = (&fields, *kind) else {
                 columns.push(None);
                 continue;
             };
-            let entries = match kind {
-                ColumnKind::Field(i) => fields[i].clone(),
-                ColumnKind::Bracket(a, b) => first_order(&mut graph, fields, &mut memo, a, b),
-                ColumnKind::Bracket2(a, b, c) => {
-                    let ab = first_order(&mut graph, fields, &mut memo, a, b);
-                    lie_bracket(&mut graph, &ab, &fields[c])
-                }
-            };
+            let entries = brackets.entries(&mut graph, fields, kind);
             let name = column_name(kind, &field_names);
-            let self_bracket =
-                matches!(kind, ColumnKind::Bracket(a, b) | ColumnKind::Bracket2(a, b, _) if a == b);
-            let is_bracket = !matches!(kind, ColumnKind::Field(_));
+            let self_bracket = kind.degree() >= 2 && kind.letter(0) == kind.letter(1);
+            let is_bracket = !kind.is_field();
             if is_bracket && !self_bracket && entries.iter().all(|&e| graph.is_zero(e)) {
                 errors.push(
                     span,
@@ -309,7 +290,7 @@ impl System {
 
     /// The `frame = [...]` line that writes this system's frame in the attribute.
     pub fn frame_line(&self) -> String {
-        let kinds: Vec<ColumnKind> = self.columns.iter().map(|c| c.kind).collect();
+        let kinds: Vec<FrameColumn> = self.columns.iter().map(|c| c.kind).collect();
         frame_line(&kinds, &self.field_names)
     }
 
@@ -352,23 +333,10 @@ impl System {
     }
 }
 
-fn first_order(
-    g: &mut Graph,
-    fields: &[Vec<Id>],
-    memo: &mut HashMap<(usize, usize), Vec<Id>>,
-    a: usize,
-    b: usize,
-) -> Vec<Id> {
-    memo.entry((a, b)).or_insert_with(|| lie_bracket(g, &fields[a], &fields[b])).clone()
-}
-
 /// The display name of a column, e.g. `[[drive, steer], drive]`.
-pub fn column_name(kind: ColumnKind, fields: &[String]) -> String {
-    match kind {
-        ColumnKind::Field(i) => fields[i].clone(),
-        ColumnKind::Bracket(a, b) => format!("[{}, {}]", fields[a], fields[b]),
-        ColumnKind::Bracket2(a, b, c) => format!("[[{}, {}], {}]", fields[a], fields[b], fields[c]),
-    }
+pub fn column_name(kind: FrameColumn, fields: &[String]) -> String {
+    let names: Vec<&str> = fields.iter().map(String::as_str).collect();
+    kind.named(&names).to_string()
 }
 
 fn field_index(id: &syn::Ident, fields: &[String], errors: &mut Errors) -> Option<usize> {
@@ -391,21 +359,21 @@ fn column_kind(
     item: &FrameItem,
     fields: &[String],
     errors: &mut Errors,
-) -> Option<(ColumnKind, Span)> {
+) -> Option<(FrameColumn, Span)> {
     use FrameItem::{Bracket, Field};
     match item {
-        Field(id) => Some((ColumnKind::Field(field_index(id, fields, errors)?), id.span())),
+        Field(id) => Some((FrameColumn::field(field_index(id, fields, errors)?), id.span())),
         Bracket(span, l, r) => match (&**l, &**r) {
             (Field(a), Field(b)) => {
                 let (a, b) = (field_index(a, fields, errors), field_index(b, fields, errors));
-                Some((ColumnKind::Bracket(a?, b?), *span))
+                Some((FrameColumn::bracket(a?, b?), *span))
             }
             (Bracket(_, a, b), Field(c)) => match (&**a, &**b) {
                 (Field(a), Field(b)) => {
                     let a = field_index(a, fields, errors);
                     let b = field_index(b, fields, errors);
                     let c = field_index(c, fields, errors);
-                    Some((ColumnKind::Bracket2(a?, b?, c?), *span))
+                    Some((FrameColumn::word([a?, b?, c?]), *span))
                 }
                 _ => {
                     errors.push(
@@ -442,16 +410,20 @@ fn column_kind(
     }
 }
 
-fn check_duplicates(kinds: &[Option<(ColumnKind, Span)>], fields: &[String], errors: &mut Errors) {
+fn check_duplicates(kinds: &[Option<(FrameColumn, Span)>], fields: &[String], errors: &mut Errors) {
     // Antisymmetry: [a, b] = -[b, a], so both span the same line.
-    let canon = |k: ColumnKind| match k {
-        ColumnKind::Bracket(a, b) => ColumnKind::Bracket(a.min(b), a.max(b)),
-        ColumnKind::Bracket2(a, b, c) => ColumnKind::Bracket2(a.min(b), a.max(b), c),
-        f => f,
+    let canon = |k: FrameColumn| {
+        let mut letters = [0; liestab_core::MAX_DEGREE];
+        let letters = &mut letters[..k.degree()];
+        letters.copy_from_slice(k.letters());
+        if letters.len() >= 2 && letters[0] > letters[1] {
+            letters.swap(0, 1);
+        }
+        FrameColumn::from_letters(letters)
     };
     for (j, k) in kinds.iter().enumerate() {
         let Some((k, span)) = *k else { continue };
-        if let ColumnKind::Bracket(a, b) | ColumnKind::Bracket2(a, b, _) = k {
+        if let (Some(a), Some(b)) = (k.letter(0), k.letter(1)) {
             if a == b {
                 errors.push(
                     span,

@@ -25,10 +25,10 @@ fn main() {
     assert_eq!(
         Car::FRAME,
         [
-            FrameColumn::Field(0),
-            FrameColumn::Field(1),
-            FrameColumn::Bracket(0, 1),
-            FrameColumn::Bracket2(0, 1, 0)
+            FrameColumn::field(0),
+            FrameColumn::field(1),
+            FrameColumn::bracket(0, 1),
+            FrameColumn::word([0, 1, 0])
         ]
     );
     assert_eq!(Car::COLUMN_NAMES[3], "[[drive, steer], drive]");
