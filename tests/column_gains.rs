@@ -1,5 +1,6 @@
 //! Gains per frame column: Fig. 2 as published is the general law with smaller bracket gains
-//! (SciPy DOP853 at rtol 1e-9 as the oracle, numbers from issue 12 and the paper notes).
+//! (SciPy DOP853 at rtol 1e-9 as the oracle: every `near(..)` figure is printed by
+//! `python3 bench/reference/column_gains.py`, see bench/reference/README.md).
 
 #[path = "../examples/common/scenarios.rs"]
 mod scenarios;
@@ -9,7 +10,8 @@ use liestab::{BuildError, Controller, Diagnostic, Feedback, Trajectory};
 use scenarios::*;
 
 /// Mean and max of `|x|` over `t in [5, 10]` (continuous feedback, the paper's disturbances
-/// and `x0`), SciPy DOP853 at rtol 1e-9.
+/// and `x0`), SciPy DOP853 at rtol 1e-9, atol 1e-12: `python3 bench/reference/column_gains.py`
+/// (records every 0.002 s as here).
 fn run(gains: [f64; 4], triple: (u32, u32)) -> Trajectory<4, 2> {
     Controller::builder(FrontWheelCar)
         .eps(0.5)

@@ -1,6 +1,6 @@
 //! What a user gets without choosing an integrator or a feedback mode: accurate runs (the
-//! paper's Fig. 1a and 1b against an independent SciPy DOP853 solution at rtol 1e-10), error
-//! estimates for fixed steps, and a verdict on every run.
+//! paper's Fig. 1a and 1b against an independent SciPy DOP853 solution at rtol 1e-10,
+//! `bench/reference/defaults.py`), error estimates for fixed steps, and a verdict on every run.
 
 #[path = "../examples/common/scenarios.rs"]
 mod scenarios;
@@ -9,11 +9,15 @@ use liestab::{Diagnostic, Integrator, Verdict};
 use scenarios::*;
 
 /// `|x(t)|` of Fig. 1b at `t = 1, 2, 4, 8, 10` from SciPy's DOP853 at rtol 1e-10, atol 1e-12
-/// (continuous feedback, gamma 10, eps 0.1, kappa (1, 2)); see ../shared/paper/NOTES.md.
+/// (continuous feedback, gamma 10, eps 0.1, kappa (1, 2)): `python3 bench/reference/defaults.py`
+/// (see bench/reference/README.md). It prints 0.19, 0.022, 1.6e-3 as here, and 8.57e-6 and
+/// 7.79e-7 at t = 8 and 10, where atol 1e-12 limits the accuracy (7.9e-6 and 5.6e-7 converged,
+/// with `--converged`): the 8.7e-7 below, from an earlier SciPy run that has no script, is 12%
+/// above the script's value, within the factor 2 the test allows there.
 const FIG_1B_SCIPY: [(f64, f64); 5] =
     [(1.0, 0.19), (2.0, 0.022), (4.0, 1.6e-3), (8.0, 8.5e-6), (10.0, 8.7e-7)];
 
-/// `|x(10)|` of Fig. 1a from the same SciPy run.
+/// `|x(10)|` of Fig. 1a from the same script (it prints 0.512892; 0.5128921 in full).
 const FIG_1A_SCIPY_FINAL: f64 = 0.512892;
 
 fn error_at<const N: usize, const M: usize>(tr: &liestab::Trajectory<N, M>, t: f64) -> f64 {
@@ -31,7 +35,8 @@ fn default_integrator_reproduces_fig_1b() {
         let e = error_at(&tr, t);
         // Up to t = 4 the quoted digits hold to 5%. Later the loop amplifies every rounding:
         // at t = 8 and 10 this integrator gives 9.0e-6 and 9.4e-7 at rtol 1e-10 and 7.9e-6
-        // and 5.6e-7 at rtol 1e-12 (SciPy at 1e-10: 8.5e-6, 8.7e-7), so only a factor 2 holds.
+        // and 5.6e-7 at rtol 1e-12 (SciPy at rtol 1e-10, atol 1e-12: 8.6e-6, 7.8e-7; converged
+        // 7.9e-6, 5.6e-7, bench/reference/defaults.py --converged), so only a factor 2 holds.
         let tol = if t <= 4.0 { 0.05 } else { 1.0 };
         assert!((e / expected - 1.0).abs() < tol, "t = {t}: {e} vs SciPy {expected}");
     }

@@ -33,7 +33,8 @@ fn continuous_feedback_has_no_guarantee() {
     let c = Controller::builder(penny()).build().unwrap();
     let tr = c.simulate(penny_x0(), 10.0).feedback(Feedback::Continuous).run().unwrap();
     let e5 = tr.errors()[tr.times.iter().position(|t| (t - 5.0).abs() < 1e-9).unwrap()];
-    // SciPy DOP853 at rtol 1e-10: |x(5)| = 43, |x(10)| = 46.
+    // SciPy DOP853 at rtol 1e-10, atol 1e-12: |x(5)| = 43, |x(10)| = 46 (43.2 and 46.2 from
+    // `python3 bench/reference/first_hour.py`, see bench/reference/README.md).
     assert!((e5 - 43.0).abs() < 1.0, "|x(5)| = {e5}");
     assert!((tr.final_error() - 46.0).abs() < 1.0, "|x(10)| = {}", tr.final_error());
     let v = tr.verdict();

@@ -55,7 +55,8 @@ def main():
     report_1b("FIG_1B_SCIPY", t, norms)
     t, xs = simulate(law, X0, 10.0, drift_1a, t_eval=[10.0], rtol=args.rtol, atol=args.atol)
     assert np.all(np.abs(xs[:, 4]) < math.pi / 2), "left the domain |x5| < pi/2"
-    print(f"FIG_1A_SCIPY_FINAL: {np.linalg.norm(xs[-1]):.6f}  (full digits: {np.linalg.norm(xs[-1]):.10f})")
+    e = np.linalg.norm(xs[-1])
+    print(f"FIG_1A_SCIPY_FINAL: {e:.6f}  (full digits: {e:.10f})")
     if args.converged:
         t, xs = simulate(law, X0, 10.0, drift_1b, t_eval=TIMES, rtol=1e-13, atol=1e-16)
         report_1b("Fig. 1b at rtol 1e-13, atol 1e-16", t, np.linalg.norm(xs, axis=1))

@@ -8,7 +8,8 @@ checked below against brackets of finite-difference Jacobians), the coefficients
 
 - a field column `f_i`:                    `u_i += a`;
 - a pair column `[f_j1, f_j2]`, `w = 2 pi kappa / eps`:
-  `u_j1 += 2 sqrt(pi kappa |a| / eps) sign(a) cos(w t)`, `u_j2 += 2 sqrt(pi kappa |a| / eps) sin(w t)`;
+  `u_j1 += 2 sqrt(pi kappa |a| / eps) sign(a) cos(w t)`,
+  `u_j2 += 2 sqrt(pi kappa |a| / eps) sin(w t)`;
 - a triple column `[[f_l1, f_l2], f_l3]`, `w_i = 2 pi kappa_i / eps`, `kappa3 = kappa1 + kappa2`,
   `kappa4 = kappa2 - kappa1`, `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)` (signed cube root):
   `u_l1 += c cos(w1 t)`, `u_l2 += c sin(w2 t)`, `u_l3 += c cos(w1 t) sin(w2 t)`.
@@ -41,7 +42,8 @@ class Underwater:
     """The paper's underwater vehicle (section 4.1), frame (f1, f2, f3, f4, [f1,f3], [f1,f4])."""
 
     n, m = 6, 4
-    columns = [("field", 0), ("field", 1), ("field", 2), ("field", 3), ("pair", 0, 2), ("pair", 0, 3)]
+    columns = [("field", 0), ("field", 1), ("field", 2), ("field", 3),
+               ("pair", 0, 2), ("pair", 0, 3)]
 
     @staticmethod
     def fields(x):
