@@ -8,14 +8,13 @@ mod scenarios;
 use liestab::{Diagnostic, Integrator, Verdict};
 use scenarios::*;
 
-/// `|x(t)|` of Fig. 1b at `t = 1, 2, 4, 8, 10` from SciPy's DOP853 at rtol 1e-10, atol 1e-12
-/// (continuous feedback, gamma 10, eps 0.1, kappa (1, 2)): `python3 bench/reference/defaults.py`
-/// (see bench/reference/README.md). It prints 0.19, 0.022, 1.6e-3 as here, and 8.57e-6 and
-/// 7.79e-7 at t = 8 and 10, where atol 1e-12 limits the accuracy (7.9e-6 and 5.6e-7 converged,
-/// with `--converged`): the 8.7e-7 below, from an earlier SciPy run that has no script, is 12%
-/// above the script's value, within the factor 2 the test allows there.
+/// `|x(t)|` of Fig. 1b at `t = 1, 2, 4, 8, 10` from SciPy's DOP853 (continuous feedback, gamma
+/// 10, eps 0.1, kappa (1, 2)), `bench/reference/defaults.py` (see bench/reference/README.md): 0.19,
+/// 0.022, 1.6e-3 at rtol 1e-10, atol 1e-12; at t = 8 and 10 that atol limits the accuracy
+/// (8.57e-6, 7.79e-7), so the figures there are the converged ones of
+/// `python3 bench/reference/defaults.py --converged` (rtol 1e-13, atol 1e-16): 7.91e-6, 5.58e-7.
 const FIG_1B_SCIPY: [(f64, f64); 5] =
-    [(1.0, 0.19), (2.0, 0.022), (4.0, 1.6e-3), (8.0, 8.5e-6), (10.0, 8.7e-7)];
+    [(1.0, 0.19), (2.0, 0.022), (4.0, 1.6e-3), (8.0, 7.9e-6), (10.0, 5.6e-7)];
 
 /// `|x(10)|` of Fig. 1a from the same script (it prints 0.512892; 0.5128921 in full).
 const FIG_1A_SCIPY_FINAL: f64 = 0.512892;
