@@ -415,8 +415,27 @@ fn recorded_inputs_follow_the_control_law() {
         .run()
         .unwrap();
     assert_eq!(tr.inputs.len(), tr.times.len());
-    for ((t, x), u) in tr.times.iter().zip(&tr.states).zip(&tr.inputs) {
-        assert_eq!(*u, c.inputs(*t, x).unwrap());
+    // The law written out for the frame (f1, f2, [f1, f2], [[f1, f2], f1]), with `a` from
+    // nalgebra's inverse: independent of how the controller computes and records them.
+    let [_, _, ColumnFrequency::Pair(kappa), ColumnFrequency::Triple(k1, k2)] = *c.frequencies()
+    else {
+        panic!("frequencies {:?}", c.frequencies())
+    };
+    let (gamma, eps) = (2.0, 0.2);
+    let s = c.system();
+    for ((&t, x), u) in tr.times.iter().zip(&tr.states).zip(&tr.inputs) {
+        let a = s.frame(x).try_inverse().expect("regular frame") * x * (-gamma);
+        let (k, k1, k2) = (kappa as f64, k1 as f64, k2 as f64);
+        let (w, w1, w2) = (2.0 * PI * k / eps, 2.0 * PI * k1 / eps, 2.0 * PI * k2 / eps);
+        let amp = 2.0 * (PI * k * a[2].abs() / eps).sqrt();
+        let c3 = 2.0 * (2.0 * PI * PI * (k1 + k2) * (k2 - k1) * a[3] / (eps * eps)).cbrt();
+        let u1 = a[0]
+            + amp * a[2].signum() * (w * t).cos()
+            + c3 * (w1 * t).cos() * (1.0 + (w2 * t).sin());
+        let u2 = a[1] + amp * (w * t).sin() + c3 * (w2 * t).sin();
+        for (got, want) in u.iter().zip([u1, u2]) {
+            assert!((got - want).abs() <= 1e-9 * (1.0 + want.abs()), "t = {t}: {u} vs {u1}, {u2}");
+        }
     }
     let mut csv = Vec::new();
     tr.write_csv(&mut csv).unwrap();

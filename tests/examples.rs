@@ -146,4 +146,11 @@ fn the_penny_parks_at_the_origin_and_at_a_target_and_continuous_feedback_runs_aw
     let tr = c.simulate(x0, 20.0).run().unwrap();
     assert!(tr.final_error() < 1e-8, "{}", tr.final_error());
     assert!(tr.verdict().converged());
+    // README's row "penny, continuous": final 47.7, max over t > T/2 50.3 (SciPy DOP853 at
+    // rtol 1e-10: |x(20)| = 47.71, `python3 bench/reference/first_hour.py`).
+    let c = Controller::builder(RollingPenny { r: 0.5 }).build().unwrap();
+    let tr = c.simulate(x0, 20.0).feedback(Feedback::Continuous).run().unwrap();
+    assert!((tr.final_error() - 47.7).abs() < 0.05, "{}", tr.final_error());
+    assert!((tr.practical_radius() - 50.3).abs() < 0.05, "{}", tr.practical_radius());
+    assert!(tr.verdict().diverged(), "{}", tr.verdict());
 }

@@ -43,10 +43,12 @@ fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
         };
         // Control errors on the inputs enter the fused sum and the general f(x) (u + n) alike.
         let n = SVector::<f64, M>::from_fn(|_, _| 2.0 * xorshift(&mut s) - 1.0);
-        if let (Ok(f), Ok(g)) =
-            (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n))
-        {
-            assert!(close(f.as_slice(), g.as_slice()), "x = {x}, n = {n}: {f} vs {g}");
+        match (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n)) {
+            (Ok(f), Ok(g)) => {
+                assert!(close(f.as_slice(), g.as_slice()), "x = {x}, n = {n}: {f} vs {g}")
+            }
+            (Err(ControlError::SingularFrame { .. }), Err(ControlError::SingularFrame { .. })) => {}
+            (f, g) => panic!("x = {x}, n = {n}: fused {f:?}, general {g:?}"),
         }
         match (c.control_rhs(t, &x), c.control_rhs_general(t, &x, &SVector::zeros())) {
             (Ok(f), Ok(g)) => {
@@ -60,8 +62,10 @@ fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
             (f, g) => panic!("x = {x}: fused {f:?}, general {g:?}"),
         }
         let (a, b) = (c.coefficients(t, &x), c.coefficients_general(t, &x));
-        if let (Ok(a), Ok(b)) = (a, b) {
-            assert!(close(a.as_slice(), b.as_slice()), "x = {x}: {a} vs {b}");
+        match (a, b) {
+            (Ok(a), Ok(b)) => assert!(close(a.as_slice(), b.as_slice()), "x = {x}: {a} vs {b}"),
+            (Err(ControlError::SingularFrame { .. }), Err(ControlError::SingularFrame { .. })) => {}
+            (a, b) => panic!("x = {x}: fused {a:?}, general {b:?}"),
         }
     }
     compared
@@ -104,7 +108,7 @@ fn the_vehicle_blocks_are_the_closed_forms() {
     assert_eq!(UnderwaterVehicle::BLOCK_DETERMINANTS, ["-1", "-1/cos(x5)", "1"]);
     const { assert!(FrontWheelCar::FUSED) };
     // The unicycle's frame (roll, turn, [roll, turn]) has det r^2 in total.
-    assert!(!Unicycle::BLOCK_DETERMINANTS.is_empty());
+    assert_eq!(Unicycle::BLOCK_DETERMINANTS, ["powi(r, 2)", "1"]);
 }
 
 #[test]
