@@ -17,7 +17,7 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, Criterion};
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::{SMatrix, SVector};
-use liestab::{ControlAffine, Feedback, FrameColumn, Integrator};
+use liestab::{ControlAffine, Feedback, Integrator};
 
 /// States spread over the domain, so that no branch predictor or cache sees one point.
 fn states<const N: usize>(count: usize, scale: f64) -> Vec<SVector<f64, N>> {

@@ -10,7 +10,7 @@ mod scenarios;
 use std::time::Instant;
 
 use liestab::models::UnderwaterVehicle;
-use liestab::{Feedback, FrequencyChoice, Integrator, Sweep};
+use liestab::{Controller, Feedback, FrequencyChoice, Integrator, SimSettings, Sweep};
 
 fn main() {
     let runs: usize =
@@ -19,15 +19,18 @@ fn main() {
     let cells = 10;
     let starts = runs / (cells * cells);
     let sweep = |threads: usize| {
-        Sweep::new(UnderwaterVehicle, 10.0)
+        Sweep::new(Controller::builder(UnderwaterVehicle), 10.0)
             .eps((0..cells).map(|i| 0.08 + 0.004 * i as f64))
             .gamma((0..cells).map(|i| 8.0 + 0.4 * i as f64))
             .frequencies([FrequencyChoice { pairs: Some(vec![1, 2]), triples: None }])
             .sample_ball(scenarios::underwater_x0(), 0.5, starts, 1)
             .drift(scenarios::underwater_drift_1a)
-            .feedback(Feedback::Continuous)
-            .integrator(Integrator::Rk4 { steps_per_period: Some(32) })
-            .norm_bound(1e3)
+            .settings(
+                SimSettings::new()
+                    .feedback(Feedback::Continuous)
+                    .integrator(Integrator::Rk4 { steps_per_period: Some(32) })
+                    .norm_bound(1e3),
+            )
             .threads(threads)
     };
     let mut medians = Vec::new();

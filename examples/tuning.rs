@@ -17,7 +17,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{
-    CellSummary, ControlAffine, Feedback, FrequencyChoice, Integrator, Sweep, SweepTable,
+    CellSummary, ControlAffine, Controller, Feedback, FrequencyChoice, Integrator, SimSettings,
+    Sweep, SweepTable,
 };
 use plotters::prelude::*;
 
@@ -98,18 +99,23 @@ fn main() {
         let mode = format!("{feedback:?}").to_lowercase();
         // The underwater vehicle from the paper's start and three more at distance 2 (a start
         // inside the neighbourhood that the drift allows would count as diverging).
+        // Every run: this feedback and integrator, a norm bound and a step limit.
+        let settings = |integrator: Integrator| {
+            SimSettings::new()
+                .feedback(feedback)
+                .integrator(integrator)
+                .norm_bound(20.0)
+                .max_steps(200_000)
+        };
         let vehicle = |integrator: Integrator| {
-            Sweep::new(UnderwaterVehicle, args.t_end)
+            Sweep::new(Controller::builder(UnderwaterVehicle), args.t_end)
                 .eps(eps.iter().copied())
                 .gamma(gamma.iter().copied())
                 .frequencies([FrequencyChoice { pairs: Some(vec![1, 2]), triples: None }])
                 .initial_states([underwater_x0()])
                 .sample_sphere(SVector::zeros(), 2.0, 3, 1)
                 .drift(underwater_drift_1a)
-                .feedback(feedback)
-                .integrator(integrator)
-                .norm_bound(20.0)
-                .max_steps(200_000)
+                .settings(settings(integrator))
                 .shard(k, n)
         };
         let label = format!("underwater vehicle, {mode}");
@@ -120,16 +126,13 @@ fn main() {
         report_table(&out, &format!("underwater_{mode}"), &label, &table, args.shard.is_some());
 
         let car = |integrator: Integrator| {
-            Sweep::new(FrontWheelCar, args.t_end)
+            Sweep::new(Controller::builder(FrontWheelCar), args.t_end)
                 .eps(eps.iter().copied())
                 .gamma(gamma.iter().copied())
                 .initial_states([car_x0()])
                 .sample_sphere(SVector::zeros(), 2.0, 3, 2)
                 .drift(car_drift_small)
-                .feedback(feedback)
-                .integrator(integrator)
-                .norm_bound(20.0)
-                .max_steps(200_000)
+                .settings(settings(integrator))
                 .shard(k, n)
         };
         let label = format!("front-wheel car, {mode}");
@@ -363,11 +366,11 @@ where
         .iter()
         .enumerate()
         .map(|(k, &r)| {
-            let table = Sweep::new(system.clone(), 12.0)
+            let table = Sweep::new(Controller::builder(system.clone()), 12.0)
                 .eps([0.05])
                 .gamma([1.0])
                 .sample_ball(SVector::zeros(), r, 24, 100 + k as u64)
-                .norm_bound(1e3)
+                .settings(SimSettings::new().norm_bound(1e3))
                 .run();
             table.ok().and_then(|t| t.cells().first().map(|c| c.fraction_converged)).unwrap_or(0.0)
         })

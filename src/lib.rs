@@ -29,8 +29,10 @@
 //! ```
 //!
 //! Which `eps` and `gamma` work, and from how far? A [`Sweep`] runs a grid of parameters
-//! crossed with initial states in parallel, one row per run (a failing run is a row with its
-//! error), with per-cell summaries, CSV export and shards for batch schedulers:
+//! crossed with initial states in parallel, each run built from a template (a
+//! [`ControllerBuilder`] and [`SimSettings`]), one row per run (a failing run is a row with its
+//! error), with per-cell summaries, CSV export and shards for batch schedulers (the system
+//! must be `Clone`):
 //!
 //! ```
 //! # use liestab::nalgebra::SVector;
@@ -41,13 +43,15 @@
 //! # )]
 //! # #[derive(Clone)]
 //! # struct Unicycle { r: f64 }
-//! use liestab::Sweep;
+//! use liestab::{Controller, SimSettings, Sweep};
 //!
-//! let table = Sweep::new(Unicycle { r: 0.5 }, 8.0)
+//! // The template: every builder and simulation setting applies to every run.
+//! let template = Controller::builder(Unicycle { r: 0.5 });
+//! let table = Sweep::new(template, 8.0)
+//!     .settings(SimSettings::new().norm_bound(10.0))
 //!     .eps([0.05, 0.1, 0.2])
 //!     .gamma([0.5, 1.0, 10.0])
 //!     .sample_ball(SVector::zeros(), 1.0, 8, 42) // 8 starts in the unit ball, seed 42
-//!     .norm_bound(10.0)
 //!     .run()?;
 //! assert_eq!(table.rows.len(), 3 * 3 * 8);
 //! for cell in table.cells() {

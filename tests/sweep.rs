@@ -3,12 +3,15 @@
 
 use liestab::models::{Hovercraft, RollingPenny};
 use liestab::nalgebra::SVector;
-use liestab::{Feedback, FrequencyChoice, Integrator, RunOutcome, Sweep, SweepError, SweepTable};
+use liestab::{
+    Controller, Feedback, FrequencyChoice, Integrator, RunOutcome, SimSettings, Sweep, SweepError,
+    SweepTable,
+};
 
 type V3 = SVector<f64, 3>;
 
 fn hovercraft_sweep() -> Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2> {
-    Sweep::new(Hovercraft, 6.0)
+    Sweep::new(Controller::builder(Hovercraft), 6.0)
         .eps([0.05, 0.1, 0.2])
         .gamma([0.5, 1.0, 20.0])
         .frequencies([
@@ -17,8 +20,11 @@ fn hovercraft_sweep() -> Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2> {
         ])
         .sample_ball(V3::zeros(), 1.0, 3, 11)
         .initial_states([V3::new(0.5, -0.5, 0.2)])
-        .integrator(Integrator::Rk4 { steps_per_period: Some(32) })
-        .norm_bound(5.0)
+        .settings(
+            SimSettings::new()
+                .integrator(Integrator::Rk4 { steps_per_period: Some(32) })
+                .norm_bound(5.0),
+        )
 }
 
 fn csv<const N: usize>(t: &SweepTable<N>) -> String {
@@ -141,12 +147,12 @@ fn the_practical_radius_shrinks_with_eps() {
     // A bounded drift: the radius of practical stability shrinks as eps does (Theorem 1).
     let drift = |t: f64, _x: &SVector<f64, 4>| SVector::from([0.05 * t.sin(), 0.05, 0.0, 0.0]);
     let eps = [0.2, 0.1, 0.05, 0.025];
-    let table = Sweep::new(RollingPenny { r: 0.5 }, 30.0)
+    let table = Sweep::new(Controller::builder(RollingPenny { r: 0.5 }), 30.0)
         .eps(eps)
         .gamma([1.0])
         .initial_states([SVector::from([0.5, -0.5, 0.5, 0.5])])
         .drift(drift)
-        .feedback(Feedback::Sampled)
+        .settings(SimSettings::new().feedback(Feedback::Sampled))
         .run()
         .unwrap();
     let radii: Vec<f64> = table.rows.iter().map(|r| r.practical_radius).collect();
@@ -166,19 +172,27 @@ fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
     let starts = |sweep: Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2>| {
         sweep.run().unwrap().rows.into_iter().map(|r| r.x0).collect::<Vec<V3>>()
     };
-    let ball = starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 3));
+    let ball =
+        starts(Sweep::new(Controller::builder(Hovercraft), 0.1).sample_ball(center, 2.0, 50, 3));
     assert_eq!(ball.len(), 50);
     assert!(ball.iter().all(|x| (x - center).norm() <= 2.0));
     // Uniform in the ball: about (1/2)^3 of the points within half the radius.
     let inner = ball.iter().filter(|x| (*x - center).norm() < 1.0).count();
     assert!(inner < 20, "{inner} of 50 within half the radius");
-    assert_eq!(ball, starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 3)));
-    assert_ne!(ball, starts(Sweep::new(Hovercraft, 0.1).sample_ball(center, 2.0, 50, 4)));
-    let sphere = starts(Sweep::new(Hovercraft, 0.1).sample_sphere(center, 2.0, 20, 3));
+    assert_eq!(
+        ball,
+        starts(Sweep::new(Controller::builder(Hovercraft), 0.1).sample_ball(center, 2.0, 50, 3))
+    );
+    assert_ne!(
+        ball,
+        starts(Sweep::new(Controller::builder(Hovercraft), 0.1).sample_ball(center, 2.0, 50, 4))
+    );
+    let sphere =
+        starts(Sweep::new(Controller::builder(Hovercraft), 0.1).sample_sphere(center, 2.0, 20, 3));
     assert!(sphere.iter().all(|x| ((x - center).norm() - 2.0).abs() < 1e-12));
     let lo = V3::new(-1.0, 0.0, 2.0);
     let hi = V3::new(1.0, 0.5, 3.0);
-    let boxed = starts(Sweep::new(Hovercraft, 0.1).sample_box(lo, hi, 30, 9));
+    let boxed = starts(Sweep::new(Controller::builder(Hovercraft), 0.1).sample_box(lo, hi, 30, 9));
     assert!(boxed.iter().all(|x| (0..3).all(|k| x[k] >= lo[k] && x[k] <= hi[k])));
 }
 
@@ -186,7 +200,10 @@ fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
 fn unreadable_csv_is_a_typed_error() {
     let e = SweepTable::<3>::read_csv("index,eps\n0,0.1\n".as_bytes()).unwrap_err();
     assert_eq!(e.to_string(), "the header has 2 columns, expected 14");
-    let table = Sweep::new(Hovercraft, 1.0).initial_states([V3::new(0.3, 0.0, 0.0)]).run().unwrap();
+    let table = Sweep::new(Controller::builder(Hovercraft), 1.0)
+        .initial_states([V3::new(0.3, 0.0, 0.0)])
+        .run()
+        .unwrap();
     let text = csv(&table).replace(",0.1,", ",zero point one,");
     let e = SweepTable::<3>::read_csv(text.as_bytes()).unwrap_err();
     assert_eq!(e.to_string(), "line 2: cannot read column eps: \"zero point one\"");
@@ -200,20 +217,20 @@ fn unreadable_csv_is_a_typed_error() {
 #[test]
 fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() {
     use liestab::models::FrontWheelCar;
-    use liestab::Controller;
+    use liestab::ControllerBuilder;
     type V4 = SVector<f64, 4>;
     let x0 = V4::new(0.5, -0.3, 0.2, 0.1);
     let paper = FrequencyChoice { pairs: Some(vec![7]), triples: Some(vec![(3, 1)]) };
-    let sweep = || {
-        Sweep::new(FrontWheelCar, 2.0)
+    let sweep = |template: ControllerBuilder<FrontWheelCar, 4, 2>| {
+        Sweep::new(template, 2.0)
             .eps([0.1])
             .gamma([2.0, 4.0])
             .frequencies([paper.clone()])
             .initial_states([x0])
             .column_gain_factors([1.0, 1.0, 1.0 / 7.0, 0.25])
-            .integrator(Integrator::Rk4 { steps_per_period: Some(64) })
+            .settings(SimSettings::new().integrator(Integrator::Rk4 { steps_per_period: Some(64) }))
     };
-    let table = sweep().unchecked_frequencies().run().unwrap();
+    let table = sweep(Controller::builder(FrontWheelCar).unchecked_frequencies()).run().unwrap();
     assert_eq!(table.rows.len(), 2);
     for row in &table.rows {
         let g = row.gamma;
@@ -236,7 +253,7 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
     // The two gammas give different runs, so the factors scale with gamma.
     assert_ne!(table.rows[0].final_error, table.rows[1].final_error);
 
-    let checked = sweep().run().unwrap();
+    let checked = sweep(Controller::builder(FrontWheelCar)).run().unwrap();
     for row in &checked.rows {
         let RunOutcome::Invalid(m) = &row.outcome else { panic!("{:?}", row.outcome) };
         assert!(m.starts_with("kappa4 = -2 is not positive"), "{m}");
@@ -244,7 +261,10 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
 
     // The car's frame is orthonormal at the origin (condition 1) but not along the run: a
     // bound of 1.01 stops every run at its first state past it.
-    let bounded = sweep().unchecked_frequencies().max_condition(1.01).run().unwrap();
+    let bounded =
+        sweep(Controller::builder(FrontWheelCar).unchecked_frequencies().max_condition(1.01))
+            .run()
+            .unwrap();
     for row in &bounded.rows {
         let RunOutcome::Stopped(m) = &row.outcome else { panic!("{:?}", row.outcome) };
         assert!(m.contains("above max_condition = 1.0e0"), "{m}");

@@ -4,7 +4,7 @@ use core::fmt;
 
 use nalgebra::SVector;
 
-use crate::frequency::FrequencyError;
+use crate::frequency::error::FrequencyError;
 
 /// Shows a state as `(0, 1, 0.5)` in messages.
 pub(crate) struct StateFmt<'a>(pub(crate) &'a [f64]);

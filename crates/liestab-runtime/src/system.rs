@@ -4,7 +4,7 @@ use nalgebra::{SMatrix, SVector};
 
 pub use liestab_core::{FrameColumn, MAX_STATES};
 
-use crate::Real;
+use crate::real::Real;
 
 /// The control law as [`ControlAffine::fused_rhs`] applies it, column by column: the
 /// controller implements it (gains, checks, oscillator amplitudes and frequencies are defined

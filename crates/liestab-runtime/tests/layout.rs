@@ -89,7 +89,8 @@ fn paths(code: &str, children: &BTreeSet<String>) -> Vec<Vec<String>> {
             word.push(bytes[i]);
             i += 1;
         }
-        let rooted = matches!(word.as_str(), "crate" | "super" | "self") || children.contains(&word);
+        let rooted =
+            matches!(word.as_str(), "crate" | "super" | "self") || children.contains(&word);
         if !rooted || !(i + 1 < bytes.len() && bytes[i] == ':' && bytes[i + 1] == ':') {
             continue;
         }
@@ -149,7 +150,8 @@ fn paths(code: &str, children: &BTreeSet<String>) -> Vec<Vec<String>> {
 fn push_branch(prefix: &[String], branch: &str, out: &mut Vec<Vec<String>>) {
     let mut segs = prefix.to_vec();
     for seg in branch.split("::") {
-        let seg: String = seg.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        let seg: String =
+            seg.trim().chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
         if seg.is_empty() {
             break;
         }
@@ -159,11 +161,7 @@ fn push_branch(prefix: &[String], branch: &str, out: &mut Vec<Vec<String>>) {
 }
 
 /// The file a path names from module `from` (the deepest module file on the way).
-fn resolve(
-    from: &ModPath,
-    segs: &[String],
-    files: &BTreeMap<ModPath, PathBuf>,
-) -> Option<ModPath> {
+fn resolve(from: &ModPath, segs: &[String], files: &BTreeMap<ModPath, PathBuf>) -> Option<ModPath> {
     let mut module: ModPath = match segs[0].as_str() {
         "crate" => Vec::new(),
         "super" => {
@@ -296,7 +294,11 @@ fn files_import_each_other_without_circles() {
             .filter(|(a, b)| a < b && graph.get(*b).is_some_and(|o| o.contains(*a)))
             .map(|(a, b)| format!("{} <-> {}", show(a), show(b)))
             .collect();
-        panic!("import circle: {} (files importing each other: {})", shown.join(" -> "), mutual.join(", "));
+        panic!(
+            "import circle: {} (files importing each other: {})",
+            shown.join(" -> "),
+            mutual.join(", ")
+        );
     }
 }
 

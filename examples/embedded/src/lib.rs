@@ -11,8 +11,10 @@
 
 #![no_std]
 
+use core::convert::Infallible;
 use core::f64::consts::PI;
 
+use liestab::integrate::{rk4_step, TimeGrid};
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, ControlError, Controller, Real, Sample};
 
@@ -75,23 +77,6 @@ pub fn vehicle_controller_with_eps<T: Real>(
         .build()
 }
 
-/// One classical RK4 step of `xdot = f(t, x)`.
-#[inline]
-pub fn rk4<T: Real, const N: usize>(
-    f: impl Fn(T, &SVector<T, N>) -> SVector<T, N>,
-    t: T,
-    x: &SVector<T, N>,
-    h: T,
-) -> SVector<T, N> {
-    let two = T::one() + T::one();
-    let half = h / two;
-    let k1 = f(t, x);
-    let k2 = f(t + half, &(x + k1 * half));
-    let k3 = f(t + half, &(x + k2 * half));
-    let k4 = f(t + h, &(x + k3 * h));
-    x + (k1 + (k2 + k3) * two + k4) * (h / (two + two + two))
-}
-
 /// The sampling task: `Controller::sample`, once per period.
 pub type SampleFn<S, T, const N: usize, const M: usize> =
     for<'c> fn(
@@ -117,17 +102,24 @@ pub fn closed_loop<S: ControlAffine<N, M>, T: Real, const N: usize, const M: usi
     sample: SampleFn<S, T, N, M>,
     inputs: InputsFn<S, T, N, M>,
 ) -> Result<SVector<T, N>, ControlError<N>> {
-    let eps = c.eps();
-    let h = eps / T::from_subset(&(steps as f64));
+    // One period's grid of `steps` RK4 steps, the time counted from the period's start: the
+    // law is eps-periodic in t, so the task counts periods and passes the time since the
+    // current one began, exact in f32 however long it runs (an absolute f32 time loses the
+    // phase after about 2^12 periods). The grid and the step are liestab's own, those of its
+    // simulation.
+    let Some(grid) = TimeGrid::with_steps(T::zero(), c.eps(), steps as usize) else {
+        return Ok(x0);
+    };
     let mut x = x0;
     for _ in 0..periods {
-        // The law is eps-periodic in t, so the task counts periods and passes the time since
-        // the current one began: exact in f32 however long it runs (an absolute f32 time
-        // loses the phase after about 2^12 periods).
         let held = sample(c, T::zero(), &x)?;
-        for k in 0..steps {
-            let tau = h * T::from_subset(&(k as f64));
-            x = rk4(|tau, x| c.system().fields(x) * inputs(&held, tau), tau, &x, h);
+        let mut plant = |tau: T, y: &SVector<T, N>| -> Result<SVector<T, N>, Infallible> {
+            Ok(c.system().fields(y) * inputs(&held, tau))
+        };
+        for k in 0..grid.steps() {
+            let (tau, h) = grid.step(k);
+            let Ok(next) = rk4_step(&mut plant, tau, &x, h);
+            x = next;
         }
     }
     Ok(x)

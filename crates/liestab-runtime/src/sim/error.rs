@@ -1,8 +1,9 @@
-//! Why a simulation stopped early.
+//! Why a simulation stopped early, or did not run.
 
 use nalgebra::SVector;
 
-use crate::error::{ControlError, StateFmt};
+use super::trajectory::Trajectory;
+use crate::error::{BuildError, ControlError, StateFmt};
 
 /// Why a simulation stopped early. Every variant carries the last accepted time and state
 /// (`t`, `x`): the state the run had reached when it stopped.
@@ -100,5 +101,39 @@ impl<const N: usize> SimError<N> {
     /// The control law's failure with the last accepted time and state.
     pub(crate) fn control(error: ControlError<N>, t: f64, x: &SVector<f64, N>) -> Self {
         SimError::Control { error, t, x: *x }
+    }
+}
+
+/// Why [`Simulation::run`] returned no complete trajectory.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum RunError<const N: usize, const M: usize> {
+    /// A setting is invalid; nothing ran.
+    #[error(transparent)]
+    Invalid(#[from] BuildError),
+    /// The run stopped early: the error (with the last good state) and the trajectory so far.
+    #[error("{error}")]
+    Interrupted {
+        /// Why it stopped.
+        error: Box<SimError<N>>,
+        /// Everything recorded before.
+        trajectory: Box<Trajectory<N, M>>,
+    },
+}
+
+impl<const N: usize, const M: usize> RunError<N, M> {
+    /// The trajectory recorded before the run stopped, if it ran.
+    pub fn trajectory(&self) -> Option<&Trajectory<N, M>> {
+        match self {
+            RunError::Interrupted { trajectory, .. } => Some(trajectory),
+            RunError::Invalid(_) => None,
+        }
+    }
+
+    /// The error that stopped the run, if it ran.
+    pub fn sim_error(&self) -> Option<&SimError<N>> {
+        match self {
+            RunError::Interrupted { error, .. } => Some(error),
+            RunError::Invalid(_) => None,
+        }
     }
 }

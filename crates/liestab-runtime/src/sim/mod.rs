@@ -1,24 +1,49 @@
-//! The simulation side: integrators, closed-loop runs, trajectories and sweeps. Needs `std`
-//! (threads, files, growing records); the control law it drives does not.
+//! The simulation side: closed-loop runs, trajectories and sweeps. Needs `std` (threads,
+//! files, growing records); the control law it drives does not.
+//!
+//! - `settings.rs`: the plain settings of a run ([`SimSettings`]);
+//! - `integrator.rs`: which integrator ([`Integrator`]) and its defaults;
+//! - `drift.rs`, `domain.rs`: the drift `g(t, x)` and the admissible domain;
+//! - `simulation.rs`, `run.rs`: [`Simulation`], a run as it is configured, and its run;
+//! - `runner.rs`, `loops.rs`: the state of a run and its step loops;
+//! - `trajectory.rs`: what a run recorded and its figures of merit;
+//! - `verdict.rs`, `diagnostic.rs`: what a run did and notes about it;
+//! - `estimate.rs`, `compare.rs`: the difference to a finer run;
+//! - `error.rs`: why a run stopped ([`SimError`]) or did not run ([`RunError`]);
+//! - `sweep/`: grids of runs from one template.
 
+mod compare;
+pub(crate) mod diagnostic;
+pub(crate) mod domain;
+pub(crate) mod drift;
 mod error;
-pub mod integrate;
-mod simulate;
+mod estimate;
+pub(crate) mod integrator;
+mod loops;
+mod run;
+mod runner;
+pub(crate) mod settings;
+pub(crate) mod simulation;
 mod sweep;
-mod trajectory;
+pub(crate) mod trajectory;
+pub(crate) mod verdict;
 
 use nalgebra::SVector;
 
-pub use error::SimError;
-pub use simulate::{
-    Domain, Drift, Everywhere, Integrator, NoDrift, RunError, Simulation, DEFAULT_ATOL,
-    DEFAULT_RTOL, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
-};
+pub use diagnostic::Diagnostic;
+pub use domain::{Domain, Everywhere};
+pub use drift::{Drift, NoDrift};
+pub use error::{RunError, SimError};
+pub use estimate::ErrorEstimate;
+pub use integrator::{Integrator, DEFAULT_ATOL, DEFAULT_RTOL, RK4_STEPS_PER_OSCILLATION};
+pub use settings::{SimSettings, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION};
+pub use simulation::Simulation;
 pub use sweep::{
     CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepError, SweepRow,
     SweepTable,
 };
-pub use trajectory::{Diagnostic, ErrorEstimate, Trajectory, Verdict};
+pub use trajectory::Trajectory;
+pub use verdict::Verdict;
 
 /// A state written as `(0, 1, 0.5)`, as in the runtime's messages.
 pub fn format_state<const N: usize>(x: &SVector<f64, N>) -> String {

@@ -7,7 +7,7 @@
 use liestab_core::{pivot_replaces, BlockStructure};
 use nalgebra::{SMatrix, SVector};
 
-use crate::Real;
+use crate::real::Real;
 
 /// The block structure of a frame, computed once when the controller is built.
 #[derive(Clone, Copy, Debug)]

@@ -10,10 +10,11 @@
 
 use nalgebra::SVector;
 
-use crate::control::{solved_with_condition, Controller};
+use super::controller::Controller;
+use super::numerics::solved_with_condition;
 use crate::error::ControlError;
+use crate::real::Real;
 use crate::system::{ColumnLaw, ControlAffine};
-use crate::Real;
 
 /// The controller's law at one time and state, as the emitted code applies it.
 struct Law<'a, S, const N: usize, const M: usize, T> {
@@ -127,47 +128,5 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let (fields, frame) = self.system().fields_and_frame(x);
         let a = self.coefficients_with_frame(t, x, &frame)?;
         Ok(fields * (n + self.inputs_from_coefficients(t, &a)))
-    }
-
-    /// The closed loop `xdot = g(t, x) + f(x) (u(t, x) + n(t))` (continuous feedback, control
-    /// errors `n`; pass `|_| SVector::zeros()` for none) from `x0` at `t = 0` to `t_end` with
-    /// `steps` classical RK4 steps, returning only the final state: the lean path for sweeps
-    /// and embedded targets (no recording, no allocation, any float type). The steps are those
-    /// of [`crate::Integrator::Rk4`] in a simulation: `t_k = k h`, the last one ending exactly
-    /// at `t_end`, the same stage arithmetic.
-    ///
-    /// # Errors
-    /// The first failure of the control law (non-finite state, singular frame) in any stage.
-    pub fn rk4_final_state(
-        &self,
-        x0: SVector<T, N>,
-        t_end: T,
-        steps: usize,
-        mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
-        mut input_errors: impl FnMut(T) -> SVector<T, M>,
-    ) -> Result<SVector<T, N>, ControlError<N>> {
-        let steps = steps.max(1);
-        let h = t_end / nalgebra::convert::<f64, T>(steps as f64);
-        let half: T = nalgebra::convert(0.5);
-        let two: T = nalgebra::convert(2.0);
-        let six: T = nalgebra::convert(6.0);
-        let mut rhs = |t: T, base, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
-            let n = input_errors(t);
-            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
-        };
-        let mut x = x0;
-        for k in 0..steps {
-            let tk = nalgebra::convert::<f64, T>(k as f64) * h;
-            let hk = if k + 1 == steps { t_end - tk } else { h };
-            let (t2, t4) = (tk + half * hk, tk + hk);
-            // The two middle stages share their time, so the oscillators' angle too.
-            let mid = self.base_angle(t2);
-            let k1 = rhs(tk, self.base_angle(tk), &x)?;
-            let k2 = rhs(t2, mid, &(x + k1 * (half * hk)))?;
-            let k3 = rhs(t2, mid, &(x + k2 * (half * hk)))?;
-            let k4 = rhs(t4, self.base_angle(t4), &(x + k3 * hk))?;
-            x += (k1 + k2 * two + k3 * two + k4) * (hk / six);
-        }
-        Ok(x)
     }
 }

@@ -1,44 +1,6 @@
-//! Explicit integrators on `SVector`: classical RK4 and Dormand-Prince 5(4) with error control
-//! and dense output.
-//!
-//! Written here rather than taken from a crate: the closed loop needs steps that land exactly on
-//! every sampling time `t_j` (where the control jumps), a right-hand side that can fail with a
-//! typed error (a singular frame), and no allocation per step. The integrator crates on
-//! crates.io that we looked at (`ode_solvers`, `diffsol`, `russell_ode`) either store the whole
-//! solution in growing `Vec`s, take an infallible right-hand side, or work on heap vectors.
+//! Dormand-Prince 5(4) with error control and dense output, in `f64`.
 
 use nalgebra::SVector;
-
-/// One classical Runge-Kutta step of size `h`.
-#[inline]
-pub fn rk4_step<const N: usize, E>(
-    f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    t: f64,
-    x: &SVector<f64, N>,
-    h: f64,
-) -> Result<SVector<f64, N>, E> {
-    let k1 = f(t, x)?;
-    let k2 = f(t + 0.5 * h, &(x + k1 * (0.5 * h)))?;
-    let k3 = f(t + 0.5 * h, &(x + k2 * (0.5 * h)))?;
-    let k4 = f(t + h, &(x + k3 * h))?;
-    Ok(x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0))
-}
-
-/// Integrates with `steps` RK4 steps from `t0` to `t1`.
-pub fn rk4<const N: usize, E>(
-    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    t0: f64,
-    t1: f64,
-    x0: SVector<f64, N>,
-    steps: usize,
-) -> Result<SVector<f64, N>, E> {
-    let h = (t1 - t0) / steps as f64;
-    let mut x = x0;
-    for i in 0..steps {
-        x = rk4_step(&mut f, t0 + i as f64 * h, &x, h)?;
-    }
-    Ok(x)
-}
 
 // Dormand-Prince 5(4) coefficients (Hairer, Norsett, Wanner, Solving ODE I, table 5.2).
 const C2: f64 = 1.0 / 5.0;
@@ -227,19 +189,6 @@ mod tests {
 
     fn oscillator(_t: f64, x: &V2) -> Result<V2, ()> {
         Ok(V2::new(x[1], -x[0]))
-    }
-
-    #[test]
-    fn rk4_has_order_four() {
-        let exact = V2::new(1.0f64.cos(), -1.0f64.sin());
-        let errs: Vec<f64> = [10, 20, 40, 80]
-            .iter()
-            .map(|&n| (rk4(oscillator, 0.0, 1.0, V2::new(1.0, 0.0), n).unwrap() - exact).norm())
-            .collect();
-        for w in errs.windows(2) {
-            let order = (w[0] / w[1]).log2();
-            assert!((order - 4.0).abs() < 0.15, "observed order {order}, errors {errs:?}");
-        }
     }
 
     #[test]

@@ -1,0 +1,339 @@
+//! [`ControllerBuilder`]: the parameters of a controller, checked once when it is built.
+
+use core::f64::consts::PI;
+
+use liestab_core::{FrameColumn, MAX_STATES};
+use nalgebra::SVector;
+
+use super::controller::Controller;
+use super::numerics::{split, to_f64};
+use crate::error::BuildError;
+use crate::frequency::choose::{complete, complete_unchecked};
+use crate::frequency::column::ColumnFrequency;
+use crate::frequency::error::FrequencyError;
+use crate::frequency::rule::ResonanceRule;
+use crate::frequency::validate::check_ranges;
+use crate::linalg::BlockPlan;
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+/// Default bound on the condition estimate of `F(x)` (the ratio of the largest to the smallest
+/// LU pivot) beyond which the frame counts as singular, for `f64`: `1e10`. A controller in a
+/// less precise type `T` uses `min(1e10, 1e-3 / T::epsilon())` (about `8.4e3` for `f32`), so
+/// that the solve keeps about three digits. The ratio depends on the units of the states (a
+/// unicycle with wheel radius `1e-4` has `1e4`, and the solve loses nothing to such a pure
+/// scaling): with badly scaled states in `f32`, rescale them or raise `max_condition`.
+pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
+
+/// The default `max_condition` for a controller computing in `T`.
+fn default_max_condition<T: Real>() -> f64 {
+    DEFAULT_MAX_CONDITION.min(1e-3 / to_f64(T::default_epsilon()))
+}
+
+/// Builds a [`Controller`], checking every parameter.
+#[derive(Clone, Debug)]
+pub struct ControllerBuilder<S, const N: usize, const M: usize> {
+    pub(crate) system: S,
+    pub(crate) gamma: f64,
+    pub(crate) gains: Option<[f64; N]>,
+    pub(crate) eps: f64,
+    pub(crate) target: SVector<f64, N>,
+    pub(crate) pairs: Option<Given<u32>>,
+    pub(crate) triples: Option<Given<(u32, u32)>>,
+    pub(crate) order: ResonanceRule,
+    pub(crate) unchecked: bool,
+    pub(crate) max_condition: Option<f64>,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
+    /// Starts a builder with `gamma = 1`, `eps = 0.1`, target 0 and automatic frequencies.
+    pub fn builder(system: S) -> ControllerBuilder<S, N, M> {
+        ControllerBuilder {
+            system,
+            gamma: 1.0,
+            gains: None,
+            eps: 0.1,
+            target: SVector::zeros(),
+            pairs: None,
+            triples: None,
+            order: ResonanceRule::Expansion,
+            unchecked: false,
+            max_condition: None,
+        }
+    }
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
+    /// The gain `gamma > 0` of `a(x) = -gamma F(x)^{-1} (x - x*)`, the same for every column
+    /// (the paper's law; replaces earlier `column_gains`).
+    pub fn gamma(mut self, gamma: f64) -> Self {
+        self.gamma = gamma;
+        self.gains = None;
+        self
+    }
+
+    /// A gain per frame column, in frame order: `a(x) = -Gamma F(x)^{-1} (x - x*)` with
+    /// `Gamma = diag(gains)` (replaces `gamma`).
+    ///
+    /// A field column moves the state continuously, but a bracket column acts only through
+    /// the average over one period, like a sampled loop, so its `gamma_j * eps` should stay
+    /// below about 1 to 2 ([`BRACKET_GAIN_LIMIT`]; a run above it gets a
+    /// [`crate::Diagnostic::BracketGainTooLarge`]). The paper's printed car law is the general
+    /// law with gains `(15, 15, 15/7, 15/4)`.
+    ///
+    /// What carries over from Theorem 1: the averaged one-period map becomes
+    /// `x -> x - eps F Gamma F^{-1} (x - x*)`. `F Gamma F^{-1}` is similar to `Gamma`, so at a
+    /// frozen `F` its eigenvalues `1 - eps gamma_j` lie in `(0, 1)` when every
+    /// `eps gamma_j < 1`, and the averaged map contracts locally. The proof's decrease of
+    /// `|x - x*|` in one step needs `F Gamma F^{-1}` to have a positive symmetric part, which
+    /// is automatic for a scalar gain but not when `F` is far from orthogonal and the gains
+    /// differ; that part is only checked numerically (the tests and the car example).
+    pub fn column_gains(mut self, gains: [f64; N]) -> Self {
+        self.gains = Some(gains);
+        self
+    }
+
+    /// The period `eps > 0` of the oscillations.
+    pub fn eps(mut self, eps: f64) -> Self {
+        self.eps = eps;
+        self
+    }
+
+    /// The target `x*` (the origin by default).
+    pub fn target(mut self, target: SVector<f64, N>) -> Self {
+        self.target = target;
+        self
+    }
+
+    /// `kappa` for each first-order bracket column, in frame order.
+    pub fn pair_frequencies(mut self, kappas: impl IntoIterator<Item = u32>) -> Self {
+        self.pairs = Some(Given::new(kappas));
+        self
+    }
+
+    /// `(kappa1, kappa2)` for each second-order bracket column, in frame order.
+    pub fn triple_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
+        self.triples = Some(Given::new(kappas));
+        self
+    }
+
+    /// Which resonances count as invalid (also for the automatic choice).
+    pub fn resonance_rule(mut self, order: ResonanceRule) -> Self {
+        self.order = order;
+        self
+    }
+
+    /// Skips the frequency rules (positivity is still required), e.g. to reproduce the
+    /// paper's own values, which break them.
+    pub fn unchecked_frequencies(mut self) -> Self {
+        self.unchecked = true;
+        self
+    }
+
+    /// The condition estimate of `F(x)` above which the frame counts as singular (by default
+    /// [`DEFAULT_MAX_CONDITION`] = `1e10` in `f64`, less in `f32`); checked at the target by
+    /// `build()` and at every evaluation of the control law.
+    pub fn max_condition(mut self, bound: f64) -> Self {
+        self.max_condition = Some(bound);
+        self
+    }
+
+    /// Validates the parameters and builds the controller, computing in `T` (`f64` or `f32`,
+    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`, a
+    /// simulation `f64`; write `build::<f64>()` where nothing fixes it).
+    ///
+    /// # Errors
+    /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
+    /// frequencies that break the rules (the message names the nearest valid choice), and for
+    /// a frame that is singular at the target in `T` (condition estimate above
+    /// `max_condition`).
+    pub fn build<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
+        if N > MAX_STATES {
+            return Err(BuildError::TooManyStates { states: N, max: MAX_STATES });
+        }
+        if !(self.gamma > 0.0 && self.gamma.is_finite()) {
+            return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
+        }
+        let gains = self.gains.unwrap_or([self.gamma; N]);
+        if let Some(&g) = gains.iter().find(|g| !(**g > 0.0 && g.is_finite())) {
+            return Err(BuildError::InvalidParameter { name: "column_gains", value: g });
+        }
+        if !(self.eps > 0.0 && self.eps.is_finite()) {
+            return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
+        }
+        let max_condition = self.max_condition.unwrap_or_else(default_max_condition::<T>);
+        if max_condition.is_nan() || max_condition <= 1.0 {
+            return Err(BuildError::InvalidSetting {
+                name: "max_condition",
+                value: max_condition,
+                reason: "it must be greater than 1",
+            });
+        }
+        if let Some(k) = self.target.iter().position(|v| !v.is_finite()) {
+            return Err(BuildError::NonFiniteTarget { index: k, value: self.target[k] });
+        }
+        let frame = S::FRAME;
+        for (j, c) in frame.iter().enumerate() {
+            if !c.fields_below(M) || c.degree() > 3 {
+                return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
+            }
+        }
+        let frequencies = self.frequencies(&frame)?;
+        let mut kappa = [[0u32; 2]; N];
+        let mut amplitude = [0.0; N];
+        for j in 0..N {
+            match frequencies[j] {
+                ColumnFrequency::None => {}
+                ColumnFrequency::Pair(k) => {
+                    kappa[j] = [k, 0];
+                    amplitude[j] = PI * k as f64 / self.eps;
+                }
+                ColumnFrequency::Triple(k1, k2) => {
+                    kappa[j] = [k1, k2];
+                    let (k1, k2) = (k1 as f64, k2 as f64);
+                    amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
+                }
+            }
+        }
+        let plan = BlockPlan::new(&S::FRAME_PATTERN);
+        // a(x) must be defined where it acts: at the target itself, in the working type.
+        // Every parameter must survive the conversion to T (f32 underflows below 1e-45 and
+        // overflows above 3e38): a zero or infinite value would make a silently wrong law.
+        let representable = |name: &'static str, value: f64, nonzero: bool| {
+            let v: T = nalgebra::convert(value);
+            if v.is_finite() && (!nonzero || v != T::zero()) {
+                Ok(v)
+            } else {
+                Err(BuildError::InvalidSetting {
+                    name,
+                    value,
+                    reason: "it is zero or infinite in the controller's float type",
+                })
+            }
+        };
+        let eps = representable("eps", self.eps, true)?;
+        let inv_eps = representable("1 / eps", 1.0 / self.eps, true)?;
+        let gain_name = if self.gains.is_some() { "column_gains" } else { "gamma" };
+        let mut gains_t = [T::zero(); N];
+        for (gt, g) in gains_t.iter_mut().zip(gains) {
+            *gt = representable(gain_name, g, true)?;
+        }
+        let mut target = SVector::<T, N>::zeros();
+        for (xt, v) in target.iter_mut().zip(self.target.iter()) {
+            *xt = representable("target", *v, false)?;
+        }
+        let mut amplitude_t = [T::zero(); N];
+        for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
+            *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
+        }
+        let at_target = self.system.frame(&target);
+        let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
+        let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
+        // A zero pivot is singular whatever the bound (even an infinite one).
+        if solved.is_none() || condition.is_nan() || condition > max_condition {
+            let at_origin = self.target.iter().all(|v| *v == 0.0);
+            return Err(BuildError::SingularAtTarget {
+                at_origin,
+                condition: if condition.is_nan() { f64::INFINITY } else { condition },
+                max_condition,
+                suggestion: S::ORIGIN_SUGGESTION.filter(|_| at_origin),
+            });
+        }
+        Ok(Controller {
+            system: self.system,
+            gains: gains_t,
+            eps,
+            eps_split: split(eps),
+            inv_eps,
+            target,
+            frequencies,
+            kappa,
+            amplitude: amplitude_t,
+            max_condition: nalgebra::convert(max_condition),
+            plan,
+        })
+    }
+
+    fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {
+        let count = |pred: fn(&FrameColumn) -> bool| frame.iter().filter(|c| pred(c)).count();
+        let wrong = |what, expected, given: Option<usize>| match given {
+            Some(given) if given != expected => {
+                Err(FrequencyError::WrongCount { what, expected, given })
+            }
+            _ => Ok(()),
+        };
+        wrong(
+            "first-order brackets",
+            count(|c| c.degree() == 2),
+            self.pairs.as_ref().map(|p| p.given),
+        )?;
+        wrong(
+            "second-order brackets",
+            count(|c| c.degree() == 3),
+            self.triples.as_ref().map(|p| p.given),
+        )?;
+        let mut given = [None; N];
+        let (mut pairs, mut triples) = (
+            self.pairs.iter().flat_map(|p| p.values.iter()),
+            self.triples.iter().flat_map(|p| p.values.iter()),
+        );
+        for (j, column) in frame.iter().enumerate() {
+            given[j] = match column.degree() {
+                2 => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
+                3 => triples.next().map(|&(a, b)| ColumnFrequency::Triple(a, b)),
+                _ => None,
+            };
+        }
+        let names = const { &S::COLUMN_NAMES };
+        if !self.unchecked {
+            return Ok(complete(frame, &given, names, self.order)?);
+        }
+        // Unchecked: the given values as they are (the paper's own break the rules), the rest
+        // chosen around them. The amplitude still needs kappa > 0 and kappa1 != kappa2, and the
+        // integrator a bounded kappa.
+        let out = complete_unchecked(frame, &given, names, self.order);
+        let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
+            ColumnFrequency::Pair(k) => *k == 0,
+            ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
+            ColumnFrequency::None => false,
+        });
+        if let Some((_, column)) = bad {
+            return Err(BuildError::DegenerateFrequency { column });
+        }
+        check_ranges(&out, names)?;
+        Ok(out)
+    }
+}
+
+// Read by the sweeps' labels, which only the `std` build has.
+#[allow(dead_code)]
+impl<S, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
+    /// The given `kappa` of the degree-2 columns, if any (for a sweep's labels).
+    pub(crate) fn given_pairs(&self) -> Option<&[u32]> {
+        self.pairs.as_ref().map(|g| g.values.as_slice())
+    }
+
+    /// The given `(kappa1, kappa2)` of the degree-3 columns, if any.
+    pub(crate) fn given_triples(&self) -> Option<&[(u32, u32)]> {
+        self.triples.as_ref().map(|g| g.values.as_slice())
+    }
+}
+
+/// Frequencies given to the builder: the first [`MAX_STATES`] values and how many were given.
+#[derive(Clone, Debug)]
+pub(crate) struct Given<V> {
+    pub(crate) values: heapless::Vec<V, MAX_STATES>,
+    given: usize,
+}
+
+impl<V> Given<V> {
+    fn new(values: impl IntoIterator<Item = V>) -> Self {
+        let mut out = Given { values: heapless::Vec::new(), given: 0 };
+        for v in values {
+            // More values than columns is reported by the count alone.
+            let _ = out.values.push(v);
+            out.given += 1;
+        }
+        out
+    }
+}

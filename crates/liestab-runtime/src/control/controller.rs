@@ -1,0 +1,217 @@
+//! The controller: its parameters, their accessors, and the coefficients
+//! `a(x) = -Gamma F(x)^{-1} (x - x*)` with the singular-frame check.
+
+use core::cmp::Ordering::{Equal, Less};
+
+use nalgebra::{SMatrix, SVector};
+
+use super::numerics::{solved_with_condition, state_f64, to_f64};
+use crate::error::ControlError;
+use crate::frequency::column::ColumnFrequency;
+use crate::frequency::list::named_frequencies;
+use crate::linalg::BlockPlan;
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+/// `gamma_j * eps` above which a bracket column's gain overshoots: a bracket column acts only
+/// through the average over one period, like a sampled loop (see [`ControllerBuilder::column_gains`]).
+pub const BRACKET_GAIN_LIMIT: f64 = 2.0;
+
+/// The controller for one system: gains, target, frequencies and the frame's description.
+///
+/// `T` is the float type the control law computes in (`f64` by default; `f32` on a
+/// microcontroller). The parameters are given and checked in `f64` by [`ControllerBuilder`]
+/// and converted once; [`ControllerBuilder::build`] infers `T` from how the controller is used.
+#[derive(Clone, Debug)]
+pub struct Controller<S, const N: usize, const M: usize, T = f64> {
+    pub(super) system: S,
+    /// The gain per column (all equal to `gamma` unless set with `column_gains`).
+    pub(super) gains: [T; N],
+    pub(super) eps: T,
+    /// `eps = eps_hi + eps_lo` with `eps_hi` on half the mantissa, so that `n eps_hi` is
+    /// exact for `n` below `2^12` (`f32`) or `2^26` (`f64`) periods.
+    pub(super) eps_split: [T; 2],
+    /// `1 / eps`, so that the phase needs no division.
+    pub(super) inv_eps: T,
+    pub(super) target: SVector<T, N>,
+    pub(super) frequencies: [ColumnFrequency; N],
+    /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
+    /// `2 pi kappa / eps`).
+    pub(super) kappa: [[u32; 2]; N],
+    /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
+    pub(super) amplitude: [T; N],
+    pub(super) max_condition: T,
+    /// How `F(x) a = b` splits into blocks.
+    pub(super) plan: BlockPlan<N>,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// The system.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
+    /// The largest gain `max_j gamma_j` (`gamma` itself for a scalar gain).
+    pub fn gamma(&self) -> T {
+        self.gains.iter().copied().fold(T::zero(), T::max)
+    }
+
+    /// The gain of each column, in frame order.
+    pub fn column_gains(&self) -> &[T; N] {
+        &self.gains
+    }
+
+    /// The bracket columns whose `gamma_j * eps` exceeds [`BRACKET_GAIN_LIMIT`]: column index
+    /// and `gamma_j * eps`.
+    pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, T)> + '_ {
+        let limit: T = nalgebra::convert(BRACKET_GAIN_LIMIT);
+        S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
+            let ge = self.gains[j] * self.eps;
+            (!c.is_field() && ge > limit).then_some((j, ge))
+        })
+    }
+
+    /// The period `eps`.
+    pub fn eps(&self) -> T {
+        self.eps
+    }
+
+    /// The target `x*`.
+    pub fn target(&self) -> &SVector<T, N> {
+        &self.target
+    }
+
+    /// The frequencies in use, per column.
+    pub fn frequencies(&self) -> &[ColumnFrequency; N] {
+        &self.frequencies
+    }
+
+    /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a first-order
+    /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
+    /// kappa1` of a second-order one (`kappa4` as its absolute value, for unchecked choices).
+    pub fn frequency_list(&self) -> impl Iterator<Item = (&'static str, &'static str, u32)> {
+        // Values are at most 2 MAX_KAPPA (checked when built), so they fit a u32.
+        named_frequencies(&self.frequencies)
+            .map(|(j, name, v)| (S::COLUMN_NAMES[j], name, v.unsigned_abs() as u32))
+    }
+
+    /// The largest `kappa` in use (1 when the frame has no brackets).
+    pub fn max_kappa(&self) -> u32 {
+        self.frequencies
+            .iter()
+            .map(|f| match *f {
+                ColumnFrequency::None => 1,
+                ColumnFrequency::Pair(k) => k,
+                ColumnFrequency::Triple(a, b) => a + b,
+            })
+            .max()
+            .unwrap_or(1)
+    }
+
+    /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
+    /// the largest `gamma_j`).
+    pub fn violates_sampling_condition(&self) -> bool {
+        self.gamma() * self.eps >= T::one()
+    }
+
+    /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
+    /// along its structural zeros, partial pivoting within each block).
+    pub fn coefficients_with_frame(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        frame: &SMatrix<T, N, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_state(t, x)?;
+        let rhs = self.target - x;
+        self.scale_solution(t, x, self.plan.solve(frame, &rhs))
+    }
+
+    /// Refuses a non-finite state.
+    #[inline]
+    pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
+        }
+        Ok(())
+    }
+
+    /// The control law's half of the coefficients, shared by the general and the emitted
+    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
+    /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
+    /// above `max_condition` (or NaN) and non-finite coefficients.
+    #[inline]
+    pub(crate) fn scale_solution(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let singular = |condition: f64| ControlError::SingularFrame {
+            t: to_f64(t),
+            x: state_f64(x),
+            condition,
+            max_condition: to_f64(self.max_condition),
+        };
+        let Some((mut a, condition)) = solved else {
+            return Err(singular(f64::INFINITY));
+        };
+        for (aj, g) in a.iter_mut().zip(&self.gains) {
+            *aj *= *g;
+        }
+        // A NaN estimate is refused too (it compares as neither less nor equal).
+        let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));
+        if !within || a.iter().any(|v| !v.is_finite()) {
+            return Err(singular(to_f64(condition)));
+        }
+        Ok(a)
+    }
+
+    /// `a(x)`, evaluating the frame: through the macro's straight-line solve when it
+    /// specialised the frame (`S::FUSED`), else through the general block LU.
+    pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
+        if S::FUSED {
+            self.check_state(t, x)?;
+            let b = self.target - x;
+            // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
+            // the general path is not compiled in beside the emitted one.
+            let solved = self.system.solve_frame(x, &b);
+            let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
+            return self.scale_solution(t, x, solved);
+        }
+        // coefficients_with_frame refuses a non-finite x.
+        self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// `a(x)` through the general block LU, whatever the frame (the reference that the
+    /// emitted solve is tested against).
+    pub fn coefficients_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.coefficients_with_frame(t, x, &self.system.frame(x))
+    }
+
+    /// The condition estimate of `F(x)` that the singular-frame check compares with
+    /// `max_condition` (the ratio of the largest to the smallest LU pivot over the diagonal
+    /// blocks; infinite for a zero or non-finite pivot), from the general block LU and from
+    /// the macro's emitted solve (`None` when the frame is not specialised). Both see the same
+    /// pivots, so they agree to rounding.
+    pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
+        let inf = T::one() / T::zero();
+        let b = self.target - x;
+        let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
+        let fused = self
+            .system
+            .solve_frame(x, &b)
+            .map(|(a, hi, lo)| solved_with_condition(a, hi, lo).map_or(inf, |(_, c)| c));
+        (general, fused)
+    }
+
+    /// `u = h(t, x)`.
+    pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
+        let a = self.coefficients(t, x)?;
+        Ok(self.inputs_from_coefficients(t, &a))
+    }
+}

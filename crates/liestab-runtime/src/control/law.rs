@@ -1,0 +1,72 @@
+//! The oscillating inputs of equations (3) to (5): the base angle reduced modulo the period,
+//! each bracket column's terms, and the inputs for frozen coefficients.
+
+use nalgebra::SVector;
+
+use super::controller::Controller;
+use super::numerics::{cbrt, fraction, harmonic};
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (to an
+    /// angle in `[-pi, pi]`): every oscillation is a harmonic of it.
+    #[inline]
+    pub(crate) fn base_angle(&self, t: T) -> (T, T) {
+        // The remainder t - n eps is exact while n eps_hi is (Cody-Waite); the quotient's
+        // fraction alone would lose the phase's low bits at large t (2e-5 of the inputs at
+        // t = 10 in f32). n is the nearest integer, so the phase is in [-1/2, 1/2].
+        let q = t * self.inv_eps;
+        let n = q - fraction(q);
+        let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) * self.inv_eps;
+        (T::two_pi() * phase).sin_cos()
+    }
+
+    /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
+    /// (equation (4)): `2 sqrt(pi kappa |a| / eps) (sign(a) cos(w t), sin(w t))`.
+    #[inline]
+    pub(crate) fn pair_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+        let two = T::one() + T::one();
+        let c = two * (self.amplitude[j] * aj.abs()).sqrt();
+        let (s, co) = harmonic(base, self.kappa[j][0]);
+        (c * aj.signum() * co, c * s)
+    }
+
+    /// The terms `(u_l1, u_l2, u_l3)` of second-order bracket column `j` with coefficient
+    /// `aj` (equation (5)): `c (cos(w1 t), sin(w2 t), cos(w1 t) sin(w2 t))` with the signed
+    /// cube root `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`.
+    #[inline]
+    pub(crate) fn triple_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
+        let two = T::one() + T::one();
+        let c = two * cbrt(self.amplitude[j] * aj);
+        let c1 = harmonic(base, self.kappa[j][0]).1;
+        let s2 = harmonic(base, self.kappa[j][1]).0;
+        (c * c1, c * s2, c * c1 * s2)
+    }
+
+    /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
+    pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
+        let mut u = SVector::<T, M>::zeros();
+        let base = self.base_angle(t);
+        for (j, column) in S::FRAME.iter().enumerate() {
+            let aj = a[j];
+            match *column.letters() {
+                [i] => u[i] += aj,
+                [j1, j2] => {
+                    let (p, q) = self.pair_terms(j, aj, base);
+                    u[j1] += p;
+                    u[j2] += q;
+                }
+                [l1, l2, l3] => {
+                    let (p, q, r) = self.triple_terms(j, aj, base);
+                    u[l1] += p;
+                    u[l2] += q;
+                    u[l3] += r;
+                }
+                // `build` refuses other degrees.
+                _ => {}
+            }
+        }
+        u
+    }
+}

@@ -1,0 +1,48 @@
+//! The lean closed loop: continuous feedback under classical RK4, only the final state.
+
+use nalgebra::SVector;
+
+use super::controller::Controller;
+use crate::error::ControlError;
+use crate::integrate::{rk4_over, TimeGrid};
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// The closed loop `xdot = g(t, x) + f(x) (u(t, x) + n(t))` (continuous feedback, control
+    /// errors `n`; pass `|_| SVector::zeros()` for none) from `x0` at `t = 0` to `t_end` with
+    /// `steps` classical RK4 steps, returning only the final state: the lean path for sweeps
+    /// and embedded targets (no recording, no allocation, any float type). The steps are those
+    /// of [`crate::Integrator::Rk4`] in a simulation: the same [`TimeGrid`] (`t_k = k h`, the
+    /// last step ending exactly at `t_end`) and the same [`crate::integrate::rk4_step`].
+    ///
+    /// # Errors
+    /// The first failure of the control law (non-finite state, singular frame) in any stage.
+    pub fn rk4_final_state(
+        &self,
+        x0: SVector<T, N>,
+        t_end: T,
+        steps: usize,
+        mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
+        mut input_errors: impl FnMut(T) -> SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let Some(grid) = TimeGrid::with_steps(T::zero(), t_end, steps.max(1)) else {
+            return Ok(x0);
+        };
+        // The oscillators' angle at the last stage time: the two middle stages share it.
+        let mut memo: Option<(T, (T, T))> = None;
+        let rhs = |t: T, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
+            let base = match memo {
+                Some((tm, base)) if tm == t => base,
+                _ => {
+                    let base = self.base_angle(t);
+                    memo = Some((t, base));
+                    base
+                }
+            };
+            let n = input_errors(t);
+            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
+        };
+        rk4_over(&grid, x0, rhs)
+    }
+}

@@ -1,0 +1,25 @@
+//! The control law of Grushkovskaya and Zuyev: `a(x) = -Gamma F(x)^{-1} (x - x*)` with
+//! `Gamma = gamma I` (the paper's) or a gain per column, and the oscillating inputs of
+//! equations (3) to (5), with the corrections listed in the notes.
+//!
+//! - `builder.rs`: the parameters, checked once ([`ControllerBuilder::build`]);
+//! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
+//! - `law.rs`: the oscillating inputs for given coefficients;
+//! - `sample.rs`: the sampled feedback as a control task runs it;
+//! - `rhs.rs`: the closed-loop right-hand side in one (fused) evaluation;
+//! - `lean.rs`: the lean RK4 loop that returns only the final state;
+//! - `numerics.rs`: the float tricks they rely on.
+
+pub(crate) mod builder;
+pub(crate) mod controller;
+pub(crate) mod feedback;
+mod law;
+mod lean;
+pub(crate) mod numerics;
+mod rhs;
+pub(crate) mod sample;
+
+pub use builder::{ControllerBuilder, DEFAULT_MAX_CONDITION};
+pub use controller::{Controller, BRACKET_GAIN_LIMIT};
+pub use feedback::Feedback;
+pub use sample::Sample;

@@ -1,0 +1,66 @@
+//! The sampled feedback as a control task runs it: [`Controller::sample`] at each `t_j`, then
+//! only the oscillators until the next sample.
+
+use nalgebra::SVector;
+
+use super::controller::Controller;
+use crate::error::ControlError;
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// Samples the state at `t` (a sampling time `t_j`) for the pi_eps feedback: computes and
+    /// holds `a(x)` for the period (see [`Sample`]).
+    ///
+    /// # Errors
+    /// As [`Controller::coefficients`]: a non-finite state or a singular frame.
+    pub fn sample(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+    ) -> Result<Sample<'_, S, N, M, T>, ControlError<N>> {
+        Ok(Sample { controller: self, t, a: self.coefficients(t, x)? })
+    }
+}
+
+/// The coefficients `a(x(t_j))` of one sampling period: the theorem's pi_eps feedback as a
+/// control task runs it. At `t_j` the task measures `x` and calls [`Controller::sample`] (the
+/// frame and the solve, the expensive part); until `t_j + eps` it only calls
+/// [`Sample::inputs`] at the actuator rate (one `sin_cos` and the harmonics). Measured for
+/// the underwater vehicle on the 2-core x86 sandbox (`cargo bench --bench float`, f64):
+/// `sample` 44 ns, `inputs` 25 ns, against 89 ns for `Controller::inputs(t, x)` per call.
+///
+/// The inputs depend on `t` only modulo `eps`, so a task that counts periods can call
+/// `sample(0, &x)` at each `t_j = j eps` and `inputs(tau)` with the time `tau` since `t_j`. In
+/// `f32` that is how long runs stay exact: an absolute `f32` time loses the oscillators' phase
+/// after about `2^12` periods (`t = 410 s` at `eps = 0.1`; 0.5% of `u` at `t = 1000 s`).
+#[derive(Clone, Copy, Debug)]
+pub struct Sample<'c, S, const N: usize, const M: usize, T = f64> {
+    controller: &'c Controller<S, N, M, T>,
+    t: T,
+    a: SVector<T, N>,
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_, S, N, M, T> {
+    /// The inputs `u(t)` of equations (3)-(5) with the held coefficients; meant for
+    /// `t` in `[t_j, t_j + eps)`.
+    #[inline]
+    pub fn inputs(&self, t: T) -> SVector<T, M> {
+        self.controller.inputs_from_coefficients(t, &self.a)
+    }
+
+    /// The held coefficients `a(x(t_j))`.
+    pub fn coefficients(&self) -> &SVector<T, N> {
+        &self.a
+    }
+
+    /// The sampling time `t_j`.
+    pub fn time(&self) -> T {
+        self.t
+    }
+
+    /// When the next sample is due: `t_j + eps`.
+    pub fn next_time(&self) -> T {
+        self.t + self.controller.eps
+    }
+}

@@ -1,0 +1,153 @@
+//! The automatic choice of frequencies: the smallest valid integers, around the given ones,
+//! and the nearest valid choice that an error suggests.
+
+use liestab_core::{FrameColumn, MAX_STATES};
+
+use super::column::{ColumnFrequency, MAX_KAPPA};
+use super::error::FrequencyError;
+use super::list::list_frequencies;
+use super::rule::ResonanceRule;
+use super::validate::validate;
+
+/// The smallest valid integers for a frame, chosen column by column in frame order: for a
+/// first-order bracket the least `kappa`, for a second-order bracket the pair with the least
+/// `kappa3 = kappa1 + kappa2` (then the least `kappa1`) that keeps all frequencies so far valid.
+pub fn choose<const N: usize>(
+    frame: &[FrameColumn; N],
+    order: ResonanceRule,
+) -> [ColumnFrequency; N] {
+    complete(frame, &[None; N], &[""; N], order).unwrap_or([ColumnFrequency::None; N])
+}
+
+/// Candidate values for a bracket column, smallest first (see [`choose`]).
+fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
+    let pairs = (column.degree() == 2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Pair));
+    let triples = (column.degree() == 3).then(|| {
+        (3..=MAX_KAPPA)
+            .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
+            .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2))
+    });
+    pairs.into_iter().flatten().chain(triples.into_iter().flatten())
+}
+
+/// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
+/// them: each missing column, in frame order, gets the smallest candidate that is valid with
+/// everything given and chosen so far. Errors for invalid given values end with the nearest
+/// valid choice and the names of the columns that were to be chosen automatically.
+pub fn complete<const N: usize>(
+    frame: &[FrameColumn; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
+    order: ResonanceRule,
+) -> Result<[ColumnFrequency; N], FrequencyError> {
+    let mut freqs = given.map(|g| g.unwrap_or(ColumnFrequency::None));
+    let is_automatic = |j: usize| given[j].is_none() && !frame[j].is_field();
+    if let Err(e) = validate(&freqs, columns, order) {
+        let nearest = nearest_valid(&freqs, given, columns, order);
+        // Columns beyond MAX_STATES = 32 (refused by validate() itself) have no bit.
+        let mask =
+            (0..N.min(MAX_STATES)).filter(|&j| is_automatic(j)).fold(0u32, |m, j| m | 1 << j);
+        return Err(e.with_context(nearest, mask, columns));
+    }
+    for j in (0..N).filter(|&j| is_automatic(j)) {
+        let found = candidates(&frame[j]).find(|&f| {
+            freqs[j] = f;
+            validate(&freqs, columns, order).is_ok()
+        });
+        if found.is_none() {
+            freqs[j] = ColumnFrequency::None;
+        }
+    }
+    Ok(freqs)
+}
+
+/// Like [`complete`] for unchecked frequencies: the given values are kept as they are (they
+/// may break the rules), and each missing column gets the smallest candidate that is valid
+/// with the other automatic ones and coincides with no given frequency.
+pub(crate) fn complete_unchecked<const N: usize>(
+    frame: &[FrameColumn; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
+    order: ResonanceRule,
+) -> [ColumnFrequency; N] {
+    let fixed = list_frequencies(&given.map(|g| g.unwrap_or(ColumnFrequency::None)));
+    let mut auto = [ColumnFrequency::None; N];
+    for j in 0..N {
+        if given[j].is_some() {
+            continue;
+        }
+        let found = candidates(&frame[j]).find(|&f| {
+            auto[j] = f;
+            let clash = list_frequencies(&[f])
+                .iter()
+                .any(|e| fixed.iter().any(|g| g.value.abs() == e.value));
+            !clash && validate(&auto, columns, order).is_ok()
+        });
+        if found.is_none() {
+            auto[j] = ColumnFrequency::None;
+        }
+    }
+    core::array::from_fn(|j| given[j].unwrap_or(auto[j]))
+}
+
+/// The smallest change of one given column that makes the given values valid: the column and
+/// its new value, searching values within distance 30 (sum of absolute changes).
+fn nearest_valid<const N: usize>(
+    freqs: &[ColumnFrequency; N],
+    given: &[Option<ColumnFrequency>; N],
+    columns: &'static [&'static str; N],
+    order: ResonanceRule,
+) -> Option<(usize, ColumnFrequency)> {
+    let mut trial = *freqs;
+    for d in 1..=NEAREST_DISTANCE {
+        // Later columns first: the clash is reported at its later member.
+        for j in (0..N).rev() {
+            let Some(g) = given[j] else { continue };
+            for &f in neighbours(g, d).iter() {
+                trial[j] = f;
+                if validate(&trial, columns, order).is_ok() {
+                    return Some((j, f));
+                }
+            }
+            trial[j] = freqs[j];
+        }
+    }
+    None
+}
+
+/// How far [`nearest_valid`] searches.
+const NEAREST_DISTANCE: i64 = 30;
+
+/// The values at distance `d <= NEAREST_DISTANCE` (sum of absolute changes of the free
+/// integers) from `f`, with positive entries, smallest first.
+pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFrequency, 128> {
+    let pos = |v: i64| (1..=MAX_KAPPA as i64).contains(&v).then_some(v as u32);
+    let mut out = heapless::Vec::new();
+    match f {
+        ColumnFrequency::None => {}
+        ColumnFrequency::Pair(k) => {
+            for v in [k as i64 - d, k as i64 + d] {
+                if let Some(v) = pos(v) {
+                    let _ = out.push(ColumnFrequency::Pair(v));
+                }
+            }
+        }
+        ColumnFrequency::Triple(a, b) => {
+            // At most 2 (2 d + 1) values: 122 for d = 30.
+            for d1 in -d..=d {
+                let r = d - d1.abs();
+                for d2 in [-r, r].into_iter().take(if r == 0 { 1 } else { 2 }) {
+                    if let (Some(x), Some(y)) = (pos(a as i64 + d1), pos(b as i64 + d2)) {
+                        let _ = out.push(ColumnFrequency::Triple(x, y));
+                    }
+                }
+            }
+            // Keys are distinct (the sum and kappa1 fix kappa2), so an unstable sort is exact.
+            out.sort_unstable_by_key(|f| match f {
+                ColumnFrequency::Triple(x, y) => (x + y, *x),
+                _ => (0, 0),
+            });
+        }
+    }
+    out
+}

@@ -1,0 +1,214 @@
+//! Why a choice of frequencies is invalid: the error, the relation it names and its hint.
+
+use core::fmt;
+
+use super::column::ColumnFrequency;
+use super::list::{Freq, NAMES};
+
+/// Why a choice of frequencies is invalid.
+///
+/// The frequencies of a second-order bracket column `(kappa1, kappa2)` are
+/// `kappa1, kappa2, kappa3 = kappa1 + kappa2, kappa4 = kappa2 - kappa1` (times `2 pi / eps`);
+/// a first-order bracket column has one, `kappa`. Messages end with a hint: the nearest valid
+/// choice, and which values were not given (and are chosen automatically).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FrequencyError {
+    /// The number of given frequencies does not match the bracket columns of the frame.
+    #[error("{what}: the frame has {expected} such column(s) but {given} value(s) were given")]
+    WrongCount {
+        /// `first-order brackets` or `second-order brackets`.
+        what: &'static str,
+        /// Columns of that kind in the frame.
+        expected: usize,
+        /// Values given.
+        given: usize,
+    },
+    /// More columns than the fixed-size checks hold.
+    #[error("the frame has {columns} columns; at most {max} are supported")]
+    TooManyColumns {
+        /// Columns given.
+        columns: usize,
+        /// [`MAX_STATES`].
+        max: usize,
+    },
+    /// A frequency is zero or negative (for triples: `kappa4 = kappa2 - kappa1 <= 0`).
+    #[error("{name} = {value} is not positive for column {column}{hint}")]
+    NotPositive {
+        /// The column, e.g. `[[drive, steer], drive]`.
+        column: &'static str,
+        /// `kappa`, `kappa1`, `kappa2` or `kappa4`.
+        name: &'static str,
+        /// The offending value.
+        value: i64,
+        /// How to fix it.
+        hint: Hint,
+    },
+    /// A frequency is larger than [`MAX_KAPPA`].
+    #[error("{name} = {value} of column {column} exceeds the largest accepted value {max}{hint}")]
+    TooLarge {
+        /// The column.
+        column: &'static str,
+        /// `kappa`, `kappa2` or `kappa3`.
+        name: &'static str,
+        /// The offending value.
+        value: i64,
+        /// [`MAX_KAPPA`].
+        max: u32,
+        /// How to fix it.
+        hint: Hint,
+    },
+    /// Two frequencies coincide.
+    #[error("frequencies must be pairwise distinct: {relation}{hint}")]
+    NotDistinct {
+        /// E.g. `kappa of [f1, f3] = kappa1 of [[f1, f3], f2] (= 2)`.
+        relation: Relation,
+        /// How to fix it.
+        hint: Hint,
+    },
+    /// A resonance of low order that the definitions do not impose.
+    #[error("resonance of order {order}: {relation}{hint}")]
+    Resonance {
+        /// Its order `|c_1| + ... + |c_k|`.
+        order: i64,
+        /// E.g. `2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2)`.
+        relation: Relation,
+        /// How to fix it.
+        hint: Hint,
+    },
+}
+
+/// The end of a [`FrequencyError`]'s message: what the names mean and how to fix the choice.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Hint {
+    /// The offending value is `kappa4 = kappa2 - kappa1 <= 0`.
+    pub(super) kappa4_not_positive: bool,
+    /// The message names `kappa3` or `kappa4`, so it defines them.
+    pub(super) defines_kappa34: bool,
+    /// The smallest change of one given column that makes the choice valid.
+    pub(super) nearest_valid: Option<(u8, ColumnFrequency)>,
+    /// Bit `j` set: column `j` was not given (chosen automatically around the given ones).
+    pub(super) automatic: u32,
+    /// The frame's column names.
+    pub(super) columns: &'static [&'static str],
+}
+
+impl Hint {
+    /// The smallest change of one given column that makes the choice valid: the column's name
+    /// and its new value.
+    pub fn nearest_valid(&self) -> Option<(&'static str, ColumnFrequency)> {
+        self.nearest_valid.map(|(j, f)| (self.columns[j as usize], f))
+    }
+
+    /// The columns that were not given, chosen automatically around the given ones.
+    pub fn automatic(&self) -> impl Iterator<Item = &'static str> + '_ {
+        let mask = self.automatic;
+        self.columns.iter().enumerate().filter(move |(j, _)| mask >> j & 1 == 1).map(|(_, n)| *n)
+    }
+}
+
+impl fmt::Display for Hint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.kappa4_not_positive {
+            write!(f, "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1")?;
+        }
+        if self.defines_kappa34 {
+            write!(f, "; here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1")?;
+        }
+        if let Some((column, choice)) = self.nearest_valid() {
+            write!(f, "; nearest valid choice: {choice} for column {column}")?;
+        }
+        if self.automatic != 0 {
+            write!(f, " (all other values were given; ")?;
+            for (k, name) in self.automatic().enumerate() {
+                write!(f, "{}{name}", if k > 0 { ", " } else { "" })?;
+            }
+            write!(f, " not given, chosen automatically around them)")?;
+        }
+        Ok(())
+    }
+}
+
+/// A relation `sum c_i kappa_i = 0` among frequencies, shown as `lhs = rhs` with positive
+/// coefficients on both sides, e.g. `2*kappa1 = kappa4 for column [[drive, steer], drive]
+/// (2*1 = 2)`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Relation {
+    /// `(c_i, index into NAMES, column, value)`: at most four terms (the order is at most 4).
+    terms: heapless::Vec<(i8, u8, u8, i32), 4, u8>,
+    columns: &'static [&'static str],
+}
+
+impl Relation {
+    pub(super) fn new(terms: &[(i64, &Freq)], columns: &'static [&'static str]) -> Self {
+        let mut out = heapless::Vec::new();
+        for &(c, f) in terms {
+            // At most four terms, |c| <= 4, |values| <= 2 MAX_KAPPA.
+            let _ = out.push((c as i8, f.name, f.column, f.value as i32));
+        }
+        Relation { terms: out, columns }
+    }
+
+    pub(super) fn names_kappa34(&self) -> bool {
+        self.terms.iter().any(|t| t.1 >= 3)
+    }
+}
+
+impl fmt::Display for Relation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let terms = &self.terms;
+        let one_column = terms.iter().all(|t| t.2 == terms[0].2);
+        let column = |j: u8| self.columns.get(j as usize).copied().unwrap_or("?");
+        let side = |f: &mut fmt::Formatter<'_>, positive: bool, numbers: bool| {
+            let mut first = true;
+            for &(c, name, j, value) in terms.iter().filter(|t| (t.0 > 0) == positive) {
+                f.write_str(if first { "" } else { " + " })?;
+                first = false;
+                if c.abs() != 1 {
+                    write!(f, "{}*", c.abs())?;
+                }
+                let name = NAMES[name as usize];
+                match (numbers, one_column) {
+                    (true, _) => write!(f, "{value}")?,
+                    (false, true) => f.write_str(name)?,
+                    (false, false) => write!(f, "{name} of {}", column(j))?,
+                }
+            }
+            Ok(())
+        };
+        side(f, true, false)?;
+        f.write_str(" = ")?;
+        side(f, false, false)?;
+        if let (true, Some(t)) = (one_column, terms.first()) {
+            write!(f, " for column {}", column(t.2))?;
+        }
+        f.write_str(" (")?;
+        side(f, true, true)?;
+        f.write_str(" = ")?;
+        side(f, false, true)?;
+        f.write_str(")")
+    }
+}
+
+impl FrequencyError {
+    /// The same error with the nearest valid choice and the automatic columns in its hint.
+    pub(super) fn with_context(
+        mut self,
+        nearest: Option<(usize, ColumnFrequency)>,
+        automatic: u32,
+        columns: &'static [&'static str],
+    ) -> Self {
+        match &mut self {
+            FrequencyError::NotPositive { hint, .. }
+            | FrequencyError::TooLarge { hint, .. }
+            | FrequencyError::NotDistinct { hint, .. }
+            | FrequencyError::Resonance { hint, .. } => {
+                // Columns are fewer than MAX_STATES = 32.
+                hint.nearest_valid = nearest.map(|(j, f)| (j as u8, f));
+                hint.automatic = automatic;
+                hint.columns = columns;
+            }
+            FrequencyError::WrongCount { .. } | FrequencyError::TooManyColumns { .. } => {}
+        }
+        self
+    }
+}

@@ -1,0 +1,26 @@
+//! The frequency rules of the controller (Assumption 3 of the paper, strengthened as in the
+//! notes), in one place:
+//!
+//! - `column.rs`: the frequencies of one column ([`ColumnFrequency`]) and [`MAX_KAPPA`];
+//! - `list.rs`: every frequency of a frame as a linear form in its column's free integers;
+//! - `rule.rs`: which resonances are rejected ([`ResonanceRule`]);
+//! - `validate.rs`: the checks ([`validate`]) and the search for resonances;
+//! - `error.rs`: the error that names the offending relation ([`FrequencyError`]);
+//! - `choose.rs`: the automatic choice of the smallest valid integers ([`choose`],
+//!   [`complete`]) and the nearest valid choice an error suggests.
+
+pub(crate) mod choose;
+pub(crate) mod column;
+pub(crate) mod error;
+pub(crate) mod list;
+pub(crate) mod rule;
+pub(crate) mod validate;
+
+#[cfg(test)]
+mod tests;
+
+pub use choose::{choose, complete};
+pub use column::{ColumnFrequency, MAX_KAPPA};
+pub use error::{FrequencyError, Hint, Relation};
+pub use rule::ResonanceRule;
+pub use validate::validate;

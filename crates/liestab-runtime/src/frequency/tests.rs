@@ -1,0 +1,203 @@
+//! Unit tests of the frequency rules.
+
+use liestab_core::{FrameColumn, MAX_STATES};
+
+use super::choose::{choose, complete, neighbours};
+use super::column::{ColumnFrequency, MAX_KAPPA};
+use super::error::FrequencyError;
+use super::rule::ResonanceRule;
+use super::validate::validate;
+
+const CAR: [FrameColumn; 4] = [
+    FrameColumn::field(0),
+    FrameColumn::field(1),
+    FrameColumn::bracket(0, 1),
+    FrameColumn::word([0, 1, 0]),
+];
+const CAR_NAMES: [&str; 4] = ["drive", "steer", "[drive, steer]", "[[drive, steer], drive]"];
+
+fn car(k: u32, k1: u32, k2: u32) -> Result<(), FrequencyError> {
+    let f = [
+        ColumnFrequency::None,
+        ColumnFrequency::None,
+        ColumnFrequency::Pair(k),
+        ColumnFrequency::Triple(k1, k2),
+    ];
+    validate(&f, &CAR_NAMES, ResonanceRule::Expansion)
+}
+
+#[test]
+fn paper_car_values_are_rejected_for_kappa4() {
+    let e = car(7, 3, 1).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "kappa4 = -2 is not positive for column [[drive, steer], drive]; kappa4 = kappa2 - \
+         kappa1 must be positive, so choose kappa2 > kappa1"
+    );
+}
+
+#[test]
+fn one_three_is_resonant() {
+    let e = car(7, 1, 3).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "resonance of order 3: 2*kappa1 = kappa4 for column [[drive, steer], drive] (2*1 = 2); \
+         here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
+    );
+}
+
+#[test]
+fn one_four_is_accepted() {
+    car(7, 1, 4).unwrap();
+}
+
+#[test]
+fn strict_rules_reject_what_the_expansion_allows() {
+    let f = [
+        ColumnFrequency::None,
+        ColumnFrequency::None,
+        ColumnFrequency::Pair(7),
+        ColumnFrequency::Triple(1, 4),
+    ];
+    // 7 = kappa2 + kappa4 = 4 + 3 adds only an o(eps) term, so only the strict rules object.
+    let e = validate(&f, &CAR_NAMES, ResonanceRule::Order3).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "resonance of order 3: kappa of [drive, steer] = kappa2 of [[drive, steer], drive] + \
+         kappa4 of [[drive, steer], drive] (7 = 4 + 3); here kappa3 = kappa1 + kappa2 and \
+         kappa4 = kappa2 - kappa1"
+    );
+}
+
+#[test]
+fn at_most_max_states_columns() {
+    let names: &[&str] = &["c"; MAX_STATES + 1];
+    let none = [ColumnFrequency::None; MAX_STATES + 1];
+    validate(&none[..MAX_STATES], &names[..MAX_STATES], ResonanceRule::Expansion).unwrap();
+    let e = validate(&none, names, ResonanceRule::Expansion).unwrap_err();
+    assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
+    assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
+    // complete() and choose() report it too (no overflow of the automatic columns' mask).
+    let frame = [FrameColumn::bracket(0, 1); MAX_STATES + 1];
+    let names: &'static [&str; MAX_STATES + 1] = &["c"; MAX_STATES + 1];
+    let e = complete(&frame, &[None; MAX_STATES + 1], names, ResonanceRule::Expansion);
+    assert_eq!(e, Err(FrequencyError::TooManyColumns { columns: 33, max: 32 }));
+    assert_eq!(choose(&frame, ResonanceRule::Expansion), [ColumnFrequency::None; 33]);
+}
+
+#[test]
+fn relations_without_kappa3_or_kappa4_do_not_define_them() {
+    let auv = [
+        ColumnFrequency::None,
+        ColumnFrequency::None,
+        ColumnFrequency::Pair(2),
+        ColumnFrequency::Pair(2),
+    ];
+    let names: &[&str] = &["f1", "f2", "[f1, f3]", "[f1, f4]"];
+    let e = validate(&auv, names, ResonanceRule::Expansion).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "frequencies must be pairwise distinct: kappa of [f1, f3] = kappa of [f1, f4] (2 = 2)"
+    );
+    // A pair and kappa1 under the strict rule: naming no kappa3 or kappa4.
+    let f = [ColumnFrequency::Pair(4), ColumnFrequency::Triple(2, 7)];
+    let e = validate(&f, &["p", "t"], ResonanceRule::Order3).unwrap_err();
+    assert_eq!(e.to_string(), "resonance of order 3: kappa of p = 2*kappa1 of t (4 = 2*2)");
+}
+
+#[test]
+fn cross_column_relations_are_found() {
+    // kappa = 5 equals kappa3 = 1 + 4 of the triple.
+    let e = car(5, 1, 4).unwrap_err();
+    assert!(matches!(e, FrequencyError::NotDistinct { .. }), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "frequencies must be pairwise distinct: kappa of [drive, steer] = kappa3 of [[drive, \
+         steer], drive] (5 = 5); here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
+    );
+    // Two triples: 2*kappa1 of one equals kappa4 of the other.
+    let two = [
+        ColumnFrequency::None,
+        ColumnFrequency::None,
+        ColumnFrequency::Triple(1, 4),
+        ColumnFrequency::Triple(7, 9),
+    ];
+    let names: &[&str] = &["a", "b", "[[a, b], a]", "[[a, b], b]"];
+    let e = validate(&two, names, ResonanceRule::Expansion).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "resonance of order 3: kappa1 of [[a, b], a] + kappa4 of [[a, b], b] = kappa4 of \
+         [[a, b], a] (1 + 2 = 3); here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1"
+    );
+}
+
+#[test]
+fn automatic_choice_is_valid_and_small() {
+    let f = choose(&CAR, ResonanceRule::Expansion);
+    validate(&f, &CAR_NAMES, ResonanceRule::Expansion).unwrap();
+    assert_eq!(f[2], ColumnFrequency::Pair(1));
+    let f4 = choose(&CAR, ResonanceRule::Order4);
+    validate(&f4, &CAR_NAMES, ResonanceRule::Order4).unwrap();
+    let auv = [
+        FrameColumn::field(0),
+        FrameColumn::field(1),
+        FrameColumn::field(2),
+        FrameColumn::field(3),
+        FrameColumn::bracket(0, 2),
+        FrameColumn::bracket(0, 3),
+    ];
+    // The paper's own values for the underwater vehicle.
+    assert_eq!(
+        choose(&auv, ResonanceRule::Expansion)[4..],
+        [ColumnFrequency::Pair(1), ColumnFrequency::Pair(2)]
+    );
+    assert_eq!(
+        choose(&auv, ResonanceRule::Order3)[4..],
+        [ColumnFrequency::Pair(1), ColumnFrequency::Pair(3)]
+    );
+}
+
+#[test]
+fn automatic_choice_is_valid_for_many_columns() {
+    let frame = [
+        FrameColumn::field(0),
+        FrameColumn::field(1),
+        FrameColumn::bracket(0, 1),
+        FrameColumn::bracket(0, 1),
+        FrameColumn::bracket(0, 1),
+        FrameColumn::word([0, 1, 0]),
+        FrameColumn::word([0, 1, 0]),
+        FrameColumn::word([0, 1, 0]),
+    ];
+    let names: &[&str] = &["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7"];
+    for order in [ResonanceRule::Expansion, ResonanceRule::Order3, ResonanceRule::Order4] {
+        let f = choose(&frame, order);
+        assert!(f[2..].iter().all(|c| *c != ColumnFrequency::None));
+        validate(&f, names, order).unwrap();
+    }
+}
+
+#[test]
+fn the_largest_kappa_is_accepted_and_one_more_is_not() {
+    let names: &[&str] = &["c"];
+    validate(&[ColumnFrequency::Pair(MAX_KAPPA)], names, ResonanceRule::Expansion).unwrap();
+    let e = validate(&[ColumnFrequency::Pair(MAX_KAPPA + 1)], names, ResonanceRule::Expansion)
+        .unwrap_err();
+    assert!(matches!(e, FrequencyError::TooLarge { value: 10_001, max: 10_000, .. }), "{e}");
+}
+
+#[test]
+fn neighbours_go_both_ways_smallest_first() {
+    use ColumnFrequency::{Pair, Triple};
+    assert_eq!(neighbours(Pair(5), 1), [Pair(4), Pair(6)]);
+    assert_eq!(neighbours(Pair(5), 2), [Pair(3), Pair(7)]);
+    assert_eq!(neighbours(Pair(1), 1), [Pair(2)]);
+    assert_eq!(
+        neighbours(Triple(5, 7), 1),
+        [Triple(4, 7), Triple(5, 6), Triple(5, 8), Triple(6, 7)]
+    );
+    assert_eq!(
+        neighbours(Triple(1, 10), 2),
+        [Triple(1, 8), Triple(2, 9), Triple(1, 12), Triple(2, 11), Triple(3, 10)]
+    );
+}

@@ -1,0 +1,5 @@
+//! Linear algebra of the control law: the solve of `F(x) a = b` block by block.
+
+mod block_lu;
+
+pub(crate) use block_lu::BlockPlan;

@@ -1,0 +1,175 @@
+//! The state of a run and what every step does with it: the closed-loop right-hand side,
+//! recording, the checks of each new state and the step limit.
+
+use nalgebra::SVector;
+
+use super::domain::Domain;
+use super::drift::Drift;
+use super::error::{RunError, SimError};
+use super::integrator::Integrator;
+use super::simulation::Simulation;
+use super::trajectory::Trajectory;
+use crate::error::ControlError;
+use crate::system::ControlAffine;
+
+/// The largest preallocation of the recording buffers; longer runs grow them.
+const MAX_PREALLOCATED_RECORDS: usize = 1 << 20;
+
+/// The state of a run: everything the step loop touches, preallocated.
+pub(super) struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
+    pub(super) sim: &'s Simulation<'c, S, G, D, N, M>,
+    pub(super) integrator: Integrator,
+    /// Reports progress (the main run, not the finer reference).
+    pub(super) report: bool,
+    pub(super) traj: Trajectory<N, M>,
+    pub(super) record_dt: f64,
+    pub(super) next_record: usize,
+    pub(super) rhs_evals: usize,
+    /// The last stage time with what depends on it only (the oscillators' angle, the input
+    /// errors): RK4's middle stages share their time.
+    pub(super) memo: (f64, (f64, f64), SVector<f64, M>),
+}
+
+impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
+where
+    S: ControlAffine<N, M>,
+    G: Drift<N>,
+    D: Domain<N>,
+{
+    pub(super) fn new(
+        sim: &'s Simulation<'c, S, G, D, N, M>,
+        integrator: Integrator,
+        record_dt: f64,
+        report: bool,
+    ) -> Self {
+        let c = sim.controller;
+        // Bounded by MAX_RECORDS (checked with the settings).
+        let capacity = ((sim.t_end / record_dt).ceil() as usize)
+            .saturating_add(2)
+            .min(MAX_PREALLOCATED_RECORDS);
+        let traj = Trajectory {
+            times: Vec::with_capacity(capacity),
+            states: Vec::with_capacity(capacity),
+            inputs: Vec::with_capacity(if sim.settings.record_inputs { capacity } else { 0 }),
+            target: *c.target(),
+            state_names: S::STATE_NAMES,
+            input_names: S::FIELD_NAMES,
+            steps: 0,
+            rejected_steps: 0,
+            rhs_evals: 0,
+            integrator,
+            error_estimate: None,
+            diagnostics: sim.diagnostics(),
+        };
+        let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
+        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0, memo }
+    }
+
+    pub(super) fn progress(&self, t: f64) {
+        if let (true, Some(report)) = (self.report, self.sim.progress) {
+            report(t);
+        }
+    }
+
+    /// The closed-loop vector field; `held` is the sampled `a(x(t_j))` in sampled mode.
+    #[inline]
+    pub(super) fn rhs(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: Option<&SVector<f64, N>>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        self.rhs_evals += 1;
+        let c = self.sim.controller;
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t, x: *x });
+        }
+        if self.memo.0 != t {
+            let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
+            // Held coefficients take their oscillators from inputs_from_coefficients.
+            let base = if held.is_none() { c.base_angle(t) } else { (0.0, 1.0) };
+            self.memo = (t, base, n);
+        }
+        let (_, base, n) = self.memo;
+        let control = match held {
+            Some(a) => c.system().fields(x) * (n + c.inputs_from_coefficients(t, a)),
+            // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
+            // macro specialised the frame.
+            None => c.control_rhs_at(t, base, x, &n)?,
+        };
+        Ok(self.sim.drift.drift(t, x) + control)
+    }
+
+    pub(super) fn record(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: Option<&SVector<f64, N>>,
+    ) -> Result<(), ControlError<N>> {
+        self.traj.times.push(t);
+        self.traj.states.push(*x);
+        if self.sim.settings.record_inputs {
+            let c = self.sim.controller;
+            let u = match held {
+                Some(a) => c.inputs_from_coefficients(t, a),
+                None => c.inputs(t, x)?,
+            };
+            self.traj.inputs.push(u);
+        }
+        self.next_record += 1;
+        Ok(())
+    }
+
+    pub(super) fn record_time(&self) -> f64 {
+        self.next_record as f64 * self.record_dt
+    }
+
+    /// Checks a new state; errors carry the previous (last accepted) one.
+    pub(super) fn accept(
+        &self,
+        t_prev: f64,
+        x_prev: &SVector<f64, N>,
+        x: &SVector<f64, N>,
+    ) -> Result<(), SimError<N>> {
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite { t: t_prev, x: *x_prev });
+        }
+        if !self.sim.domain.contains(x) {
+            return Err(SimError::LeftDomain { t: t_prev, x: *x_prev });
+        }
+        if let Some(bound) = self.sim.settings.norm_bound {
+            if (x - self.sim.controller.target()).norm() > bound {
+                return Err(SimError::NormBound { bound, t: t_prev, x: *x_prev });
+            }
+        }
+        Ok(())
+    }
+
+    /// The step limit, checked after each step with the last accepted state.
+    pub(super) fn check_steps(
+        &self,
+        steps: usize,
+        t: f64,
+        x: &SVector<f64, N>,
+    ) -> Result<(), SimError<N>> {
+        // The finer reference run needs more steps than the run it checks.
+        let budget =
+            self.sim.settings.max_steps.map(|m| if self.report { m } else { m.saturating_mul(3) });
+        match budget {
+            Some(max) if steps > max => Err(SimError::StepLimit { steps: max, t, x: *x }),
+            _ => Ok(()),
+        }
+    }
+
+    pub(super) fn run(mut self) -> Result<Trajectory<N, M>, RunError<N, M>> {
+        let result = self.run_loop();
+        self.traj.rhs_evals = self.rhs_evals;
+        match result {
+            Ok(()) => Ok(self.traj),
+            Err(error) => Err(RunError::Interrupted {
+                error: Box::new(error),
+                trajectory: Box::new(self.traj),
+            }),
+        }
+    }
+}

@@ -1,0 +1,170 @@
+//! Running a sweep: each run's controller and simulation from the template, in parallel.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use nalgebra::SVector;
+use rayon::prelude::*;
+
+use super::choice::FrequencyChoice;
+use super::grid::Sweep;
+use super::table::{RunOutcome, SweepError, SweepRow, SweepTable};
+use crate::sim::domain::Domain;
+use crate::sim::drift::Drift;
+use crate::sim::trajectory::Trajectory;
+use crate::system::ControlAffine;
+
+/// The sweep's drift, shared by every run.
+struct Shared<'a, G>(&'a G);
+
+impl<G: Drift<N>, const N: usize> Drift<N> for Shared<'_, G> {
+    #[inline]
+    fn drift(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.0.drift(t, x)
+    }
+}
+
+/// The sweep's domain, shared by every run (the whole space without one).
+struct Within<'a, const N: usize>(Option<&'a (dyn Fn(&SVector<f64, N>) -> bool + Sync)>);
+
+impl<const N: usize> Domain<N> for Within<'_, N> {
+    #[inline]
+    fn contains(&self, x: &SVector<f64, N>) -> bool {
+        self.0.is_none_or(|d| d(x))
+    }
+}
+
+impl<S, G, const N: usize, const M: usize> Sweep<'_, S, G, N, M>
+where
+    S: ControlAffine<N, M> + Clone + Sync,
+    G: Drift<N> + Sync,
+{
+    /// The run with this index: `(eps, gamma, frequencies, x0)`; `eps` and `gamma` are the
+    /// template's when they are not swept.
+    fn run_parameters(&self, index: usize) -> (f64, f64, &FrequencyChoice, &SVector<f64, N>) {
+        let grid = &self.grid;
+        let (template_eps, template_gamma) = (grid.template.eps, grid.template.gamma);
+        let eps = grid.eps.as_deref().unwrap_or(core::slice::from_ref(&template_eps));
+        let gamma = grid.gamma.as_deref().unwrap_or(core::slice::from_ref(&template_gamma));
+        let s = grid.initial.len();
+        let f = grid.frequencies.len();
+        let g = gamma.len();
+        let (rest, si) = (index / s, index % s);
+        let (rest, fi) = (rest / f, rest % f);
+        let (ei, gi) = (rest / g, rest % g);
+        (eps[ei], gamma[gi], &grid.frequencies[fi], &grid.initial[si])
+    }
+
+    fn run_one(&self, index: usize) -> SweepRow<N> {
+        let grid = &self.grid;
+        let (eps, gamma, freq, x0) = self.run_parameters(index);
+        let mut b = grid.template.clone().eps(eps);
+        if grid.gamma.is_some() {
+            b = b.gamma(gamma);
+        }
+        if let Some(p) = &freq.pairs {
+            b = b.pair_frequencies(p.iter().copied());
+        }
+        if let Some(t) = &freq.triples {
+            b = b.triple_frequencies(t.iter().copied());
+        }
+        if let Some(factors) = grid.gain_factors {
+            b = b.column_gains(factors.map(|f| gamma * f));
+        }
+        // The label names what the run used: the cell's choice, else the template's values.
+        let label = FrequencyChoice {
+            pairs: freq.pairs.clone().or_else(|| grid.template.given_pairs().map(<[u32]>::to_vec)),
+            triples: freq
+                .triples
+                .clone()
+                .or_else(|| grid.template.given_triples().map(<[(u32, u32)]>::to_vec)),
+        }
+        .label();
+        let mut row = SweepRow {
+            index,
+            eps,
+            gamma,
+            frequencies: label,
+            x0: *x0,
+            initial_error: (x0 - grid.template.target).norm(),
+            final_error: f64::NAN,
+            decay_rate: None,
+            practical_radius: f64::NAN,
+            steps: 0,
+            outcome: RunOutcome::Invalid(String::new()),
+        };
+        let controller = match b.build() {
+            Ok(c) => c,
+            Err(e) => {
+                row.outcome = RunOutcome::Invalid(e.to_string());
+                return row;
+            }
+        };
+        let mut sim = controller
+            .simulate(*x0, grid.t_end)
+            .drift_term(Shared(&self.drift))
+            .domain_set(Within(grid.domain))
+            .settings(grid.settings);
+        if let Some(n) = grid.input_errors {
+            sim = sim.input_errors(n);
+        }
+        let (tr, outcome): (Option<&Trajectory<N, M>>, RunOutcome);
+        let result = sim.run();
+        match &result {
+            Ok(t) => {
+                tr = Some(t);
+                outcome = RunOutcome::Finished(t.verdict());
+            }
+            Err(e) => {
+                tr = e.trajectory();
+                outcome = match e.sim_error() {
+                    Some(_) => RunOutcome::Stopped(e.to_string()),
+                    None => RunOutcome::Invalid(e.to_string()),
+                };
+            }
+        }
+        if let Some(t) = tr {
+            row.final_error = t.final_error();
+            row.decay_rate = t.decay_rate();
+            row.practical_radius = t.practical_radius();
+            row.steps = t.steps;
+        }
+        row.outcome = outcome;
+        row
+    }
+
+    /// Runs the sweep (this shard of it) in parallel; a failing run is a row, never an abort.
+    ///
+    /// # Errors
+    /// [`SweepError::InvalidShard`] unless `0 <= k < n`.
+    pub fn run(&self) -> Result<SweepTable<N>, SweepError> {
+        let (k, n) = self.grid.shard;
+        if n == 0 || k >= n {
+            return Err(SweepError::InvalidShard { k, n });
+        }
+        let indices: Vec<usize> = (k..self.len()).step_by(n).collect();
+        let total = indices.len();
+        let done = AtomicUsize::new(0);
+        let work = || -> Vec<SweepRow<N>> {
+            indices
+                .par_iter()
+                .map(|&i| {
+                    let row = self.run_one(i);
+                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if let Some(report) = self.grid.progress {
+                        report(d, total);
+                    }
+                    row
+                })
+                .collect()
+        };
+        let rows =
+            match self.grid.threads.map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build())
+            {
+                Some(Ok(pool)) => pool.install(work),
+                // No pool (or none requested): rayon's global one.
+                _ => work(),
+            };
+        let state_names = S::STATE_NAMES.iter().map(|s| s.to_string()).collect();
+        Ok(SweepTable { state_names, rows })
+    }
+}

@@ -1,0 +1,213 @@
+//! The results of a sweep: one row per run, shards merged, summaries per cell.
+
+use nalgebra::SVector;
+
+use crate::sim::verdict::Verdict;
+
+/// How one run of a sweep ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunOutcome {
+    /// The run reached `t_end`; its verdict.
+    Finished(Verdict),
+    /// The run stopped early (singular frame, non-finite state, norm bound, ...): the message.
+    Stopped(String),
+    /// The controller could not be built (invalid parameters or frequencies): the message.
+    Invalid(String),
+}
+
+impl RunOutcome {
+    /// `converged`, `settled`, `diverged`, `stopped` or `invalid`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            RunOutcome::Finished(Verdict::Converged { .. }) => "converged",
+            RunOutcome::Finished(Verdict::Settled { .. }) => "settled",
+            RunOutcome::Finished(Verdict::Diverged { .. }) => "diverged",
+            RunOutcome::Stopped(_) => "stopped",
+            RunOutcome::Invalid(_) => "invalid",
+        }
+    }
+}
+
+/// One run of a sweep: its parameters, initial state and figures of merit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepRow<const N: usize> {
+    /// Position in the whole (unsharded) sweep.
+    pub index: usize,
+    /// The period.
+    pub eps: f64,
+    /// The gain.
+    pub gamma: f64,
+    /// The frequencies' label ([`FrequencyChoice::label`]).
+    pub frequencies: String,
+    /// The initial state.
+    pub x0: SVector<f64, N>,
+    /// `|x0 - x*|`.
+    pub initial_error: f64,
+    /// `|x - x*|` at the end (of what was recorded, for a stopped run; NaN if invalid).
+    pub final_error: f64,
+    /// The fitted decay rate, if enough points qualified.
+    pub decay_rate: Option<f64>,
+    /// The largest `|x - x*|` over the last half.
+    pub practical_radius: f64,
+    /// Integrator steps.
+    pub steps: usize,
+    /// How it ended.
+    pub outcome: RunOutcome,
+}
+
+/// Per-cell summary over the initial states of one `(eps, gamma, frequencies)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CellSummary {
+    /// The period.
+    pub eps: f64,
+    /// The gain.
+    pub gamma: f64,
+    /// The frequencies' label.
+    pub frequencies: String,
+    /// Runs in the cell.
+    pub runs: usize,
+    /// Median final error (runs that stopped early or could not be built count as infinite).
+    pub median_final_error: f64,
+    /// Largest final error (infinite if a run stopped early or could not be built).
+    pub worst_final_error: f64,
+    /// Fraction of runs with the verdict "converged".
+    pub fraction_converged: f64,
+    /// Fraction of runs that diverged, stopped early or could not be built.
+    pub fraction_failed: f64,
+    /// Median fitted decay rate over the runs that have one (NaN if none).
+    pub median_decay_rate: f64,
+}
+
+/// The results of a sweep, one row per run, ordered by index.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepTable<const N: usize> {
+    /// State names, for the CSV header.
+    pub state_names: Vec<String>,
+    /// The rows.
+    pub rows: Vec<SweepRow<N>>,
+}
+
+/// Why a sweep could not run or its shards could not be merged.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum SweepError {
+    /// A shard `k` of `n` with `k >= n` or `n = 0`.
+    #[error("shard {k} of {n} does not exist: shards are numbered 0 to n - 1")]
+    InvalidShard {
+        /// The shard asked for.
+        k: usize,
+        /// The number of shards.
+        n: usize,
+    },
+    /// Two shards hold the same run (a shard was run twice, or the sweeps differ).
+    #[error("run {index} appears in more than one shard")]
+    DuplicateRun {
+        /// The run's index.
+        index: usize,
+    },
+    /// The shards name different states (they come from different systems).
+    #[error("the shards name different states: {first:?} and {other:?}")]
+    DifferentStates {
+        /// The first shard's state names.
+        first: Vec<String>,
+        /// Another shard's.
+        other: Vec<String>,
+    },
+}
+
+impl<const N: usize> SweepTable<N> {
+    /// Merges shard tables into the table of the whole sweep (rows ordered by index).
+    ///
+    /// # Errors
+    /// [`SweepError::DuplicateRun`] when two shards hold the same run,
+    /// [`SweepError::DifferentStates`] when they come from different systems.
+    pub fn merge(shards: impl IntoIterator<Item = SweepTable<N>>) -> Result<Self, SweepError> {
+        let mut state_names: Option<Vec<String>> = None;
+        let mut rows = Vec::new();
+        for s in shards {
+            match &state_names {
+                None => state_names = Some(s.state_names),
+                Some(first) if *first != s.state_names => {
+                    let (first, other) = (first.clone(), s.state_names);
+                    return Err(SweepError::DifferentStates { first, other });
+                }
+                Some(_) => {}
+            }
+            rows.extend(s.rows);
+        }
+        rows.sort_by_key(|r| r.index);
+        if let Some(w) = rows.windows(2).find(|w| w[0].index == w[1].index) {
+            return Err(SweepError::DuplicateRun { index: w[0].index });
+        }
+        Ok(SweepTable { state_names: state_names.unwrap_or_default(), rows })
+    }
+
+    /// Summaries per `(eps, gamma, frequencies)` cell, in the sweep's order.
+    pub fn cells(&self) -> Vec<CellSummary> {
+        let mut cells: Vec<(f64, f64, String, Vec<&SweepRow<N>>)> = Vec::new();
+        for r in &self.rows {
+            match cells
+                .iter_mut()
+                .find(|(e, g, f, _)| *e == r.eps && *g == r.gamma && *f == r.frequencies)
+            {
+                Some(cell) => cell.3.push(r),
+                None => cells.push((r.eps, r.gamma, r.frequencies.clone(), vec![r])),
+            }
+        }
+        cells
+            .into_iter()
+            .map(|(eps, gamma, frequencies, rows)| {
+                let finals: Vec<f64> = rows
+                    .iter()
+                    .map(|r| match r.outcome {
+                        RunOutcome::Finished(_) => r.final_error,
+                        _ => f64::INFINITY,
+                    })
+                    .collect();
+                let rates: Vec<f64> = rows.iter().filter_map(|r| r.decay_rate).collect();
+                let converged = rows
+                    .iter()
+                    .filter(|r| {
+                        matches!(r.outcome, RunOutcome::Finished(Verdict::Converged { .. }))
+                    })
+                    .count();
+                let failed = rows
+                    .iter()
+                    .filter(|r| {
+                        !matches!(
+                            r.outcome,
+                            RunOutcome::Finished(
+                                Verdict::Converged { .. } | Verdict::Settled { .. }
+                            )
+                        )
+                    })
+                    .count();
+                CellSummary {
+                    eps,
+                    gamma,
+                    frequencies,
+                    runs: rows.len(),
+                    median_final_error: median(&finals),
+                    worst_final_error: finals.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                    fraction_converged: converged as f64 / rows.len() as f64,
+                    fraction_failed: failed as f64 / rows.len() as f64,
+                    median_decay_rate: median(&rates),
+                }
+            })
+            .collect()
+    }
+}
+
+/// The median (NaN for no values; NaN values sort last).
+fn median(values: &[f64]) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    let mut v = values.to_vec();
+    v.sort_by(|a, b| a.total_cmp(b));
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
