@@ -1,6 +1,6 @@
 //! Evaluation and simulation benchmarks:
 //! 1. `F(x)` for the underwater vehicle and the car: generated code, the hand-written closed
-//!    forms of the notes, runtime AD (num-dual, nested duals for the second-order bracket) and
+//!    forms of the notes, runtime AD (num-dual, nested duals for the degree-3 bracket) and
 //!    central finite differences, all over varying states;
 //! 2. one evaluation of the control law `u(t, x)`;
 //! 3. the closed loop of Fig. 1a over 10 s: RK4 and Dormand-Prince, continuous and sampled.
@@ -63,7 +63,7 @@ fn car_closed_form(x: &SVector<f64, 4>) -> SMatrix<f64, 4, 4> {
     ])
 }
 
-/// `F(x)` by central differences of the generated fields (nested for second-order brackets).
+/// `F(x)` by central differences of the generated fields (nested for degree-3 brackets).
 fn finite_difference_frame<S: ControlAffine<N, M>, const N: usize, const M: usize>(
     s: &S,
     x: &SVector<f64, N>,

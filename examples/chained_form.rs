@@ -1,4 +1,4 @@
-//! A three-input system whose frame needs the second-order bracket `[[f1, f2], f3]` of three
+//! A three-input system whose frame needs the degree-3 bracket `[[f1, f2], f3]` of three
 //! distinct fields. Without drift the closed loop converges exponentially; with a bounded drift
 //! it stays in a small neighbourhood (practical stability, Theorem 1).
 //!

@@ -1,4 +1,4 @@
-//! A four-state system with a parameter whose frame needs the second-order bracket
+//! A four-state system with a parameter whose frame needs the degree-3 bracket
 //! `[[roll, steer], steer]`: a rolling penny, parked at the origin and at a non-zero target
 //! with default settings (sampled feedback), and the same loop with continuous feedback, which
 //! has no guarantee and here runs away.

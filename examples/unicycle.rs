@@ -38,7 +38,7 @@ fn main() {
     let t_end = cli.t_end.unwrap_or(10.0);
     println!(
         "gamma = {}, eps = {}, frequencies {:?}, {feedback:?} feedback",
-        controller.gamma(),
+        controller.max_gain(),
         controller.eps(),
         controller.frequencies()
     );

@@ -67,7 +67,7 @@ pub struct ChainedForm;
 pub struct ThreeInputNilpotent;
 
 /// A rolling penny (a disc rolling upright on the plane): contact point `(x, y)`, rolling
-/// angle `theta`, heading `phi`, radius `r`. Its frame needs the second-order bracket
+/// angle `theta`, heading `phi`, radius `r`. Its frame needs the degree-3 bracket
 /// `[[roll, steer], steer] = (-r cos phi, -r sin phi, 0, 0)`.
 #[liestab::system(
     state = [x, y, theta, phi],

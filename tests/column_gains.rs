@@ -14,8 +14,8 @@ fn run(gains: [f64; 4], triple: (u32, u32)) -> Trajectory<4, 2> {
     Controller::builder(FrontWheelCar)
         .eps(0.5)
         .column_gains(gains)
-        .pair_frequencies([7])
-        .triple_frequencies([triple])
+        .degree2_frequencies([7])
+        .degree3_frequencies([triple])
         .unchecked_frequencies()
         .build()
         .unwrap()
@@ -89,7 +89,7 @@ fn column_gains_scale_the_coefficients_column_by_column() {
     for j in 0..4 {
         assert!((a[j] - gains[j] * a1[j]).abs() < 1e-14, "column {j}: {} vs {}", a[j], a1[j]);
     }
-    assert_eq!(c.gamma(), 3.0);
+    assert_eq!(c.max_gain(), 3.0);
     assert_eq!(c.column_gains(), &gains);
     // Sampled mode judges the theorem's condition by the largest gain.
     let c = Controller::builder(FrontWheelCar).eps(0.5).column_gains(gains).build().unwrap();

@@ -38,8 +38,8 @@ fn car_one_period_displacement_converges_at_the_third_order_rate() {
         .map(|&eps| {
             let c = Controller::builder(FrontWheelCar)
                 .eps(eps)
-                .pair_frequencies([7])
-                .triple_frequencies([(1, 4)])
+                .degree2_frequencies([7])
+                .degree3_frequencies([(1, 4)])
                 .build()
                 .unwrap();
             averaging_error(&c, x0, a, 4000)
@@ -118,8 +118,8 @@ fn theorem_1_sampled_feedback_is_practically_exponentially_stable() {
     let c = Controller::builder(FrontWheelCar)
         .gamma(gamma)
         .eps(eps)
-        .pair_frequencies([1])
-        .triple_frequencies([(2, 5)])
+        .degree2_frequencies([1])
+        .degree3_frequencies([(2, 5)])
         .build()
         .unwrap();
     assert!(!c.violates_sampling_condition());
@@ -211,8 +211,8 @@ fn corollary_1_cubic_drift_goes_to_zero() {
 fn paper_and_corrected_car_frequencies() {
     let build = |k, k1, k2| {
         Controller::builder(FrontWheelCar)
-            .pair_frequencies([k])
-            .triple_frequencies([(k1, k2)])
+            .degree2_frequencies([k])
+            .degree3_frequencies([(k1, k2)])
             .build::<f64>()
     };
     let e = build(7, 3, 1).unwrap_err();
@@ -235,15 +235,15 @@ fn paper_and_corrected_car_frequencies() {
         "{e}"
     );
     let c = build(7, 1, 4).unwrap();
-    assert_eq!(c.frequencies()[3], ColumnFrequency::Triple(1, 4));
+    assert_eq!(c.frequencies()[3], ColumnFrequency::Degree3(1, 4));
     // The unchecked path reproduces the paper's values.
     let paper = Controller::builder(FrontWheelCar)
-        .pair_frequencies([7])
-        .triple_frequencies([(3, 1)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(3, 1)])
         .unchecked_frequencies()
         .build::<f64>()
         .unwrap();
-    assert_eq!(paper.frequencies()[3], ColumnFrequency::Triple(3, 1));
+    assert_eq!(paper.frequencies()[3], ColumnFrequency::Degree3(3, 1));
 }
 
 #[test]
@@ -255,21 +255,21 @@ fn automatic_frequencies_are_valid_for_every_model() {
         let pairs: Vec<u32> = f
             .iter()
             .filter_map(|f| match *f {
-                ColumnFrequency::Pair(k) => Some(k),
+                ColumnFrequency::Degree2(k) => Some(k),
                 _ => None,
             })
             .collect();
         let triples: Vec<(u32, u32)> = f
             .iter()
             .filter_map(|f| match *f {
-                ColumnFrequency::Triple(a, b) => Some((a, b)),
+                ColumnFrequency::Degree3(a, b) => Some((a, b)),
                 _ => None,
             })
             .collect();
         // Giving the same values explicitly passes the checked path.
         Controller::builder(s)
-            .pair_frequencies(pairs)
-            .triple_frequencies(triples)
+            .degree2_frequencies(pairs)
+            .degree3_frequencies(triples)
             .build::<f64>()
             .unwrap();
     }
@@ -291,10 +291,11 @@ fn invalid_parameters_are_build_errors() {
         .build::<f64>()
         .unwrap_err();
     assert!(matches!(e, BuildError::NonFiniteTarget { index: 1, .. }));
-    let e = Controller::builder(FrontWheelCar).pair_frequencies([1, 2]).build::<f64>().unwrap_err();
+    let e =
+        Controller::builder(FrontWheelCar).degree2_frequencies([1, 2]).build::<f64>().unwrap_err();
     assert_eq!(
         e.to_string(),
-        "first-order brackets: the frame has 1 such column(s) but 2 value(s) were given"
+        "degree-2 brackets: the frame has 1 such column(s) but 2 value(s) were given"
     );
     let c = Controller::builder(FrontWheelCar).build().unwrap();
     let e = c
@@ -332,7 +333,7 @@ fn leaving_the_domain_keeps_the_trajectory_and_the_last_good_state() {
     let c = Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .unwrap();
     let x0 = SVector::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI]);

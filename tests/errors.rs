@@ -135,7 +135,7 @@ fn leaving_bounds_and_blowing_up_keep_the_last_accepted_state() {
 #[test]
 fn extreme_settings_are_typed_errors() {
     let e =
-        Controller::builder(Hovercraft).pair_frequencies([u32::MAX]).build::<f64>().unwrap_err();
+        Controller::builder(Hovercraft).degree2_frequencies([u32::MAX]).build::<f64>().unwrap_err();
     assert_eq!(
         e.to_string(),
         format!(
@@ -144,7 +144,7 @@ fn extreme_settings_are_typed_errors() {
         )
     );
     let e = Controller::builder(Hovercraft)
-        .pair_frequencies([u32::MAX])
+        .degree2_frequencies([u32::MAX])
         .unchecked_frequencies()
         .build::<f64>()
         .unwrap_err();

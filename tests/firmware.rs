@@ -62,7 +62,7 @@ fn the_task_loop_is_the_sampled_simulation() {
     let sim = Controller::builder(UnderwaterVehicle)
         .gamma(1.0)
         .eps(EPS)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .unwrap();
     let tr = sim

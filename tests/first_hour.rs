@@ -20,7 +20,7 @@ fn penny_x0() -> SVector<f64, 4> {
 #[test]
 fn the_penny_converges_with_default_settings() {
     let c = Controller::builder(penny()).build().unwrap();
-    assert_eq!(c.frequencies()[2..], [ColumnFrequency::Pair(1), ColumnFrequency::Triple(2, 5)]);
+    assert_eq!(c.frequencies()[2..], [ColumnFrequency::Degree2(1), ColumnFrequency::Degree3(2, 5)]);
     let tr = c.simulate(penny_x0(), 20.0).run().unwrap();
     assert!(tr.final_error() < 1e-8, "final |x| = {}", tr.final_error());
     assert!(tr.verdict().converged(), "{}", tr.verdict());
@@ -77,23 +77,23 @@ fn a_bounded_drift_settles_in_a_neighbourhood() {
 fn half_given_frequencies_are_completed_around_the_given_ones() {
     // Only the triple given: the pair's kappa avoids kappa1 = 1 (the old error: "kappa of
     // [roll, steer] = kappa1 of [[roll, steer], steer] (1 = 1)").
-    let c = Controller::builder(penny()).triple_frequencies([(1, 4)]).build::<f64>().unwrap();
-    assert_eq!(c.frequencies()[2..], [ColumnFrequency::Pair(2), ColumnFrequency::Triple(1, 4)]);
+    let c = Controller::builder(penny()).degree3_frequencies([(1, 4)]).build::<f64>().unwrap();
+    assert_eq!(c.frequencies()[2..], [ColumnFrequency::Degree2(2), ColumnFrequency::Degree3(1, 4)]);
     // Only the pair given: the triple is the smallest valid one beside kappa = 7 (the
     // automatic (2, 5) clashed with the old automatic kappa3 = 7 of the pair ... and (1, 4) is
     // free now that kappa1 = 1 is not taken by the pair).
-    let c = Controller::builder(penny()).pair_frequencies([7]).build::<f64>().unwrap();
-    assert_eq!(c.frequencies()[3], ColumnFrequency::Triple(1, 4));
+    let c = Controller::builder(penny()).degree2_frequencies([7]).build::<f64>().unwrap();
+    assert_eq!(c.frequencies()[3], ColumnFrequency::Degree3(1, 4));
     // kappa = 3 clashes with kappa4 = 5 - 2 of the automatic (2, 5): the next candidate.
-    let c = Controller::builder(penny()).pair_frequencies([3]).build().unwrap();
-    assert_eq!(c.frequencies()[3], ColumnFrequency::Triple(1, 5));
+    let c = Controller::builder(penny()).degree2_frequencies([3]).build().unwrap();
+    assert_eq!(c.frequencies()[3], ColumnFrequency::Degree3(1, 5));
     let tr = c.simulate(penny_x0(), 20.0).run().unwrap();
     assert!(tr.verdict().converged(), "{}", tr.verdict());
 }
 
 #[test]
 fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
-    let e = Controller::builder(penny()).triple_frequencies([(1, 3)]).build::<f64>().unwrap_err();
+    let e = Controller::builder(penny()).degree3_frequencies([(1, 3)]).build::<f64>().unwrap_err();
     assert_eq!(
         e.to_string(),
         "resonance of order 3: 2*kappa1 = kappa4 for column [[roll, steer], steer] (2*1 = 2); \
@@ -101,8 +101,8 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
          other values were given; [roll, steer] not given, chosen automatically around them)"
     );
     let e = Controller::builder(penny())
-        .pair_frequencies([5])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([5])
+        .degree3_frequencies([(1, 4)])
         .build::<f64>()
         .unwrap_err();
     assert_eq!(
@@ -113,7 +113,7 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
          steer]"
     );
     let e = Controller::builder(penny())
-        .triple_frequencies([(1, u32::MAX)])
+        .degree3_frequencies([(1, u32::MAX)])
         .build::<f64>()
         .unwrap_err();
     assert!(
@@ -192,8 +192,8 @@ fn the_readme_example_runs_in_the_safe_mode() {
     let controller = Controller::builder(FrontWheelCar)
         .gamma(1.0)
         .eps(0.05)
-        .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
         .build()
         .unwrap();
     let trajectory = controller
@@ -213,11 +213,11 @@ fn unchecked_frequencies_choose_the_rest_around_the_given_ones() {
     use liestab::models::FrontWheelCar;
     // kappa = 2 given: the automatic triple must not take kappa1 = 2 (the checked (2, 5)).
     let c = Controller::builder(FrontWheelCar)
-        .pair_frequencies([2])
+        .degree2_frequencies([2])
         .unchecked_frequencies()
         .build::<f64>()
         .unwrap();
-    let ColumnFrequency::Triple(k1, k2) = c.frequencies()[3] else { panic!("a triple") };
+    let ColumnFrequency::Degree3(k1, k2) = c.frequencies()[3] else { panic!("a triple") };
     assert!(![k1, k2, k1 + k2, k2 - k1].contains(&2), "{k1}, {k2}");
 }
 

@@ -72,7 +72,7 @@ fn every_model_is_specialised_and_both_paths_agree() {
     let auv = Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .expect("valid");
     // Inside the domain |x5| < pi/2, up to condition estimates of about 1e5.
@@ -80,8 +80,8 @@ fn every_model_is_specialised_and_both_paths_agree() {
     let car = Controller::builder(FrontWheelCar)
         .column_gains([15.0, 15.0, 15.0 / 7.0, 3.0])
         .eps(0.5)
-        .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
         .build()
         .expect("valid");
     assert_eq!(paths_agree(&car, 4.0, None), 500);
@@ -143,7 +143,7 @@ fn the_lean_rk4_is_the_simulation_s_rk4() {
     let c = Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .expect("valid");
     let x0 = SVector::<f64, 6>::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI]);
@@ -167,7 +167,7 @@ fn the_lean_rk4_is_the_simulation_s_rk4() {
     let c32 = Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build::<f32>()
         .expect("valid");
     let lean32 = c32
@@ -189,8 +189,8 @@ fn control_errors_on_the_inputs_are_the_drift_through_the_fields() {
     let c = Controller::builder(FrontWheelCar)
         .column_gains([15.0, 15.0, 15.0 / 7.0, 3.0])
         .eps(0.5)
-        .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
         .build()
         .expect("valid");
     let x0 = SVector::<f64, 4>::from([5.0, 3.0, -PI / 2.0, PI / 4.0]);

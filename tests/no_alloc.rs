@@ -85,7 +85,8 @@ fn building_and_the_control_law_do_not_allocate() {
     let s = c32.sample(0.0, &x32).unwrap();
     let u32 = s.inputs(0.03);
     let u64 = c64.inputs(0.03, &x32.cast::<f64>()).unwrap();
-    let bad = Controller::builder(FrontWheelCar).pair_frequencies([7]).triple_frequencies([(3, 1)]);
+    let bad =
+        Controller::builder(FrontWheelCar).degree2_frequencies([7]).degree3_frequencies([(3, 1)]);
     let e = bad.build::<f32>().unwrap_err();
     let singular = c32.inputs(0.0, &SVector::from([0.0, 0.0, 0.0, 0.0, 1.5707964, 0.0]));
     assert_eq!(allocations(), before, "the control law allocated");

@@ -85,10 +85,10 @@ fn heisenberg_pair_displacement_is_exact_for_every_kappa_and_both_signs() {
             for eps in [0.5, 0.1] {
                 let c = Controller::builder(Heisenberg)
                     .eps(eps)
-                    .pair_frequencies([kappa])
+                    .degree2_frequencies([kappa])
                     .build()
                     .unwrap();
-                assert_eq!(c.frequencies()[2], ColumnFrequency::Pair(kappa));
+                assert_eq!(c.frequencies()[2], ColumnFrequency::Degree2(kappa));
                 let err = relative_error(&c, x0, SVector::from([0.0, 0.0, a3]));
                 // Measured: below 3e-14 for every case.
                 assert!(
@@ -109,7 +109,7 @@ fn three_pair_columns_at_once_move_exactly_by_their_coefficients() {
             for eps in [0.5, 0.1] {
                 let c = Controller::builder(FreeNilpotent3)
                     .eps(eps)
-                    .pair_frequencies(kappas)
+                    .degree2_frequencies(kappas)
                     .build()
                     .unwrap();
                 let (moved, expected) = one_period(&c, x0, a, 10_000);
@@ -143,11 +143,13 @@ fn triple_controller<S: ControlAffine<N, M> + Clone, const N: usize, const M: us
     triple: (u32, u32),
     valid: bool,
 ) -> Controller<S, N, M> {
-    let b =
-        Controller::builder(s.clone()).eps(eps).pair_frequencies([11]).triple_frequencies([triple]);
+    let b = Controller::builder(s.clone())
+        .eps(eps)
+        .degree2_frequencies([11])
+        .degree3_frequencies([triple]);
     assert_eq!(b.clone().build::<f64>().is_ok(), valid, "validity of {triple:?}");
     let c = if valid { b.build() } else { b.unchecked_frequencies().build() }.unwrap();
-    assert_eq!(c.frequencies()[N - 1], ColumnFrequency::Triple(triple.0, triple.1));
+    assert_eq!(c.frequencies()[N - 1], ColumnFrequency::Degree3(triple.0, triple.1));
     c
 }
 
@@ -199,8 +201,8 @@ fn car_pair_column_one_period_error_shrinks_as_sqrt_eps_for_every_kappa_and_sign
                 .map(|&eps| {
                     let c = Controller::builder(FrontWheelCar)
                         .eps(eps)
-                        .pair_frequencies([kappa])
-                        .triple_frequencies([(1, 4)])
+                        .degree2_frequencies([kappa])
+                        .degree3_frequencies([(1, 4)])
                         .build()
                         .unwrap();
                     let (moved, expected) = one_period(&c, x0, a, 4000);
@@ -275,8 +277,8 @@ fn inputs_follow_the_formula_at_many_times() {
             for a in [[0.3, -0.2, 0.8, 1.1], [-0.1, 0.4, -0.6, -0.9], [0.0, 0.0, 0.05, -2.5]] {
                 let c = Controller::builder(FrontWheelCar)
                     .eps(eps)
-                    .pair_frequencies([kappa])
-                    .triple_frequencies([triple])
+                    .degree2_frequencies([kappa])
+                    .degree3_frequencies([triple])
                     .build()
                     .unwrap();
                 for t in times(eps) {
@@ -291,8 +293,8 @@ fn inputs_follow_the_formula_at_many_times() {
             for a in [[0.3, -0.2, 0.1, 0.8, 1.1], [-0.1, 0.4, -0.3, -0.6, -0.9]] {
                 let c = Controller::builder(ThreeInputNilpotent)
                     .eps(eps)
-                    .pair_frequencies([kappa])
-                    .triple_frequencies([triple])
+                    .degree2_frequencies([kappa])
+                    .degree3_frequencies([triple])
                     .build()
                     .unwrap();
                 for t in times(eps) {
@@ -323,8 +325,8 @@ fn recorded_inputs_follow_the_formula_in_both_feedback_modes() {
     let c = Controller::builder(FrontWheelCar)
         .gamma(gamma)
         .eps(eps)
-        .pair_frequencies([kappa])
-        .triple_frequencies([triple])
+        .degree2_frequencies([kappa])
+        .degree3_frequencies([triple])
         .build()
         .unwrap();
     // Signs of the compared bracket coefficients (a3 of the pair, a4 of the triple): both
@@ -390,8 +392,8 @@ fn the_phase_is_reduced_to_one_period_so_late_times_are_exact() {
     // about 1e-6 rad.
     let c = Controller::builder(FrontWheelCar)
         .eps(0.5)
-        .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
         .build()
         .unwrap();
     let a = SVector::from([0.3, -0.2, 0.7, -1.1]);

@@ -74,8 +74,8 @@ fn errors<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
     let builder = |eps| -> ControllerBuilder<S, N, M> {
         Controller::builder(s.clone())
             .eps(eps)
-            .pair_frequencies([kappa])
-            .triple_frequencies([triple])
+            .degree2_frequencies([kappa])
+            .degree3_frequencies([triple])
     };
     if let Some(rejected) = rejected {
         assert_eq!(

@@ -16,7 +16,7 @@ fn hovercraft_sweep() -> Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2> {
         .gamma([0.5, 1.0, 20.0])
         .frequencies([
             FrequencyChoice::automatic(),
-            FrequencyChoice { pairs: Some(vec![0]), triples: None },
+            FrequencyChoice { degree2: Some(vec![0]), degree3: None },
         ])
         .sample_ball(V3::zeros(), 1.0, 3, 11)
         .initial_states([V3::new(0.5, -0.5, 0.2)])
@@ -220,7 +220,7 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
     use liestab::ControllerBuilder;
     type V4 = SVector<f64, 4>;
     let x0 = V4::new(0.5, -0.3, 0.2, 0.1);
-    let paper = FrequencyChoice { pairs: Some(vec![7]), triples: Some(vec![(3, 1)]) };
+    let paper = FrequencyChoice { degree2: Some(vec![7]), degree3: Some(vec![(3, 1)]) };
     let sweep = |template: ControllerBuilder<FrontWheelCar, 4, 2>| {
         Sweep::new(template, 2.0)
             .eps([0.1])
@@ -237,8 +237,8 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
         let direct = Controller::builder(FrontWheelCar)
             .column_gains([g, g, g / 7.0, g / 4.0])
             .eps(0.1)
-            .pair_frequencies([7])
-            .triple_frequencies([(3, 1)])
+            .degree2_frequencies([7])
+            .degree3_frequencies([(3, 1)])
             .unchecked_frequencies()
             .build()
             .unwrap()

@@ -52,7 +52,7 @@ pub fn underwater_controller(
     gamma: f64,
     eps: f64,
 ) -> Result<Controller<UnderwaterVehicle, 6, 4>, BuildError> {
-    Controller::builder(UnderwaterVehicle).gamma(gamma).eps(eps).pair_frequencies([1, 2]).build()
+    Controller::builder(UnderwaterVehicle).gamma(gamma).eps(eps).degree2_frequencies([1, 2]).build()
 }
 
 /// Initial state of Fig. 2: `(5, 3, -pi / 2, pi / 4)`.
@@ -104,22 +104,22 @@ pub fn car_controller_valid_gains(
 fn car_controller(
     gains: [f64; 4],
     eps: f64,
-    triple: (u32, u32),
+    degree3: (u32, u32),
     unchecked: bool,
 ) -> Result<Controller<FrontWheelCar, 4, 2>, BuildError> {
     let b = Controller::builder(FrontWheelCar)
         .column_gains(gains)
         .eps(eps)
-        .pair_frequencies([7])
-        .triple_frequencies([triple]);
+        .degree2_frequencies([7])
+        .degree3_frequencies([degree3]);
     if unchecked { b.unchecked_frequencies() } else { b }.build()
 }
 
 /// Why the paper's car frequencies are rejected by the checked path.
 pub fn car_paper_rejection() -> String {
     match Controller::builder(FrontWheelCar)
-        .pair_frequencies([7])
-        .triple_frequencies([(3, 1)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(3, 1)])
         .build::<f64>()
     {
         Err(e) => e.to_string(),

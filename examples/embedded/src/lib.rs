@@ -73,7 +73,7 @@ pub fn vehicle_controller_with_eps<T: Real>(
     Controller::builder(liestab::models::UnderwaterVehicle)
         .gamma(1.0)
         .eps(eps)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
 }
 

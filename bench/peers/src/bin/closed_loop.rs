@@ -21,7 +21,7 @@ fn main() {
     let c = Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .expect("valid controller");
     let x0 = SVector::<f64, 6>::from([

@@ -47,7 +47,7 @@ fn auv_controller<T: Real>() -> Controller<UnderwaterVehicle, 6, 4, T> {
     Controller::builder(UnderwaterVehicle)
         .gamma(10.0)
         .eps(0.1)
-        .pair_frequencies([1, 2])
+        .degree2_frequencies([1, 2])
         .build()
         .expect("valid controller")
 }
@@ -56,8 +56,8 @@ fn car_controller<T: Real>() -> Controller<FrontWheelCar, 4, 2, T> {
     Controller::builder(FrontWheelCar)
         .column_gains([15.0, 15.0, 15.0 / 7.0, 3.0])
         .eps(0.5)
-        .pair_frequencies([7])
-        .triple_frequencies([(1, 4)])
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
         .build()
         .expect("valid controller")
 }

@@ -38,8 +38,8 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     pub(crate) gains: Option<[f64; N]>,
     pub(crate) eps: f64,
     pub(crate) target: SVector<f64, N>,
-    pub(crate) pairs: Option<Given<u32>>,
-    pub(crate) triples: Option<Given<(u32, u32)>>,
+    pub(crate) degree2: Option<Given<u32>>,
+    pub(crate) degree3: Option<Given<(u32, u32)>>,
     pub(crate) order: ResonanceRule,
     pub(crate) unchecked: bool,
     pub(crate) max_condition: Option<f64>,
@@ -54,9 +54,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             gains: None,
             eps: 0.1,
             target: SVector::zeros(),
-            pairs: None,
-            triples: None,
-            order: ResonanceRule::Expansion,
+            degree2: None,
+            degree3: None,
+            order: ResonanceRule::CoincidencesAndDegree3Order3,
             unchecked: false,
             max_condition: None,
         }
@@ -105,15 +105,15 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         self
     }
 
-    /// `kappa` for each first-order bracket column, in frame order.
-    pub fn pair_frequencies(mut self, kappas: impl IntoIterator<Item = u32>) -> Self {
-        self.pairs = Some(Given::new(kappas));
+    /// `kappa` for each degree-2 column, in frame order.
+    pub fn degree2_frequencies(mut self, kappas: impl IntoIterator<Item = u32>) -> Self {
+        self.degree2 = Some(Given::new(kappas));
         self
     }
 
-    /// `(kappa1, kappa2)` for each second-order bracket column, in frame order.
-    pub fn triple_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
-        self.triples = Some(Given::new(kappas));
+    /// `(kappa1, kappa2)` for each degree-3 column, in frame order.
+    pub fn degree3_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
+        self.degree3 = Some(Given::new(kappas));
         self
     }
 
@@ -184,11 +184,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for j in 0..N {
             match frequencies[j] {
                 ColumnFrequency::None => {}
-                ColumnFrequency::Pair(k) => {
+                ColumnFrequency::Degree2(k) => {
                     kappa[j] = [k, 0];
                     amplitude[j] = PI * k as f64 / self.eps;
                 }
-                ColumnFrequency::Triple(k1, k2) => {
+                ColumnFrequency::Degree3(k1, k2) => {
                     kappa[j] = [k1, k2];
                     let (k1, k2) = (k1 as f64, k2 as f64);
                     amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
@@ -263,24 +263,24 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             _ => Ok(()),
         };
         wrong(
-            "first-order brackets",
+            "degree-2 brackets",
             count(|c| c.degree() == 2),
-            self.pairs.as_ref().map(|p| p.given),
+            self.degree2.as_ref().map(|p| p.given),
         )?;
         wrong(
-            "second-order brackets",
+            "degree-3 brackets",
             count(|c| c.degree() == 3),
-            self.triples.as_ref().map(|p| p.given),
+            self.degree3.as_ref().map(|p| p.given),
         )?;
         let mut given = [None; N];
-        let (mut pairs, mut triples) = (
-            self.pairs.iter().flat_map(|p| p.values.iter()),
-            self.triples.iter().flat_map(|p| p.values.iter()),
+        let (mut degree2, mut degree3) = (
+            self.degree2.iter().flat_map(|p| p.values.iter()),
+            self.degree3.iter().flat_map(|p| p.values.iter()),
         );
         for (j, column) in frame.iter().enumerate() {
             given[j] = match column.degree() {
-                2 => pairs.next().map(|&k| ColumnFrequency::Pair(k)),
-                3 => triples.next().map(|&(a, b)| ColumnFrequency::Triple(a, b)),
+                2 => degree2.next().map(|&k| ColumnFrequency::Degree2(k)),
+                3 => degree3.next().map(|&(a, b)| ColumnFrequency::Degree3(a, b)),
                 _ => None,
             };
         }
@@ -293,8 +293,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         // integrator a bounded kappa.
         let out = complete_unchecked(frame, &given, names, self.order);
         let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
-            ColumnFrequency::Pair(k) => *k == 0,
-            ColumnFrequency::Triple(a, b) => *a == 0 || *b == 0 || a == b,
+            ColumnFrequency::Degree2(k) => *k == 0,
+            ColumnFrequency::Degree3(a, b) => *a == 0 || *b == 0 || a == b,
             ColumnFrequency::None => false,
         });
         if let Some((_, column)) = bad {
@@ -309,13 +309,13 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
 #[allow(dead_code)]
 impl<S, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
     /// The given `kappa` of the degree-2 columns, if any (for a sweep's labels).
-    pub(crate) fn given_pairs(&self) -> Option<&[u32]> {
-        self.pairs.as_ref().map(|g| g.values.as_slice())
+    pub(crate) fn given_degree2(&self) -> Option<&[u32]> {
+        self.degree2.as_ref().map(|g| g.values.as_slice())
     }
 
     /// The given `(kappa1, kappa2)` of the degree-3 columns, if any.
-    pub(crate) fn given_triples(&self) -> Option<&[(u32, u32)]> {
-        self.triples.as_ref().map(|g| g.values.as_slice())
+    pub(crate) fn given_degree3(&self) -> Option<&[(u32, u32)]> {
+        self.degree3.as_ref().map(|g| g.values.as_slice())
     }
 }
 

@@ -52,7 +52,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// The largest gain `max_j gamma_j` (`gamma` itself for a scalar gain).
-    pub fn gamma(&self) -> T {
+    pub fn max_gain(&self) -> T {
         self.gains.iter().copied().fold(T::zero(), T::max)
     }
 
@@ -86,9 +86,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         &self.frequencies
     }
 
-    /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a first-order
+    /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a degree-2
     /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
-    /// kappa1` of a second-order one (`kappa4` as its absolute value, for unchecked choices).
+    /// kappa1` of a degree-3 one (`kappa4` as its absolute value, for unchecked choices).
     pub fn frequency_list(&self) -> impl Iterator<Item = (&'static str, &'static str, u32)> {
         // Values are at most 2 MAX_KAPPA (checked when built), so they fit a u32.
         named_frequencies(&self.frequencies)
@@ -101,8 +101,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             .iter()
             .map(|f| match *f {
                 ColumnFrequency::None => 1,
-                ColumnFrequency::Pair(k) => k,
-                ColumnFrequency::Triple(a, b) => a + b,
+                ColumnFrequency::Degree2(k) => k,
+                ColumnFrequency::Degree3(a, b) => a + b,
             })
             .max()
             .unwrap_or(1)
@@ -111,7 +111,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
     /// the largest `gamma_j`).
     pub fn violates_sampling_condition(&self) -> bool {
-        self.gamma() * self.eps >= T::one()
+        self.max_gain() * self.eps >= T::one()
     }
 
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block

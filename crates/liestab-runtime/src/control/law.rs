@@ -22,21 +22,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         (T::two_pi() * phase).sin_cos()
     }
 
-    /// The terms `(u_j1, u_j2)` of first-order bracket column `j` with coefficient `aj`
+    /// The terms `(u_j1, u_j2)` of degree-2 column `j` with coefficient `aj`
     /// (equation (4)): `2 sqrt(pi kappa |a| / eps) (sign(a) cos(w t), sin(w t))`.
     #[inline]
-    pub(crate) fn pair_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+    pub(crate) fn degree2_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
         let two = T::one() + T::one();
         let c = two * (self.amplitude[j] * aj.abs()).sqrt();
         let (s, co) = harmonic(base, self.kappa[j][0]);
         (c * aj.signum() * co, c * s)
     }
 
-    /// The terms `(u_l1, u_l2, u_l3)` of second-order bracket column `j` with coefficient
+    /// The terms `(u_l1, u_l2, u_l3)` of degree-3 column `j` with coefficient
     /// `aj` (equation (5)): `c (cos(w1 t), sin(w2 t), cos(w1 t) sin(w2 t))` with the signed
     /// cube root `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`.
     #[inline]
-    pub(crate) fn triple_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
+    pub(crate) fn degree3_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
         let two = T::one() + T::one();
         let c = two * cbrt(self.amplitude[j] * aj);
         let c1 = harmonic(base, self.kappa[j][0]).1;
@@ -53,12 +53,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             match *column.letters() {
                 [i] => u[i] += aj,
                 [j1, j2] => {
-                    let (p, q) = self.pair_terms(j, aj, base);
+                    let (p, q) = self.degree2_terms(j, aj, base);
                     u[j1] += p;
                     u[j2] += q;
                 }
                 [l1, l2, l3] => {
-                    let (p, q, r) = self.triple_terms(j, aj, base);
+                    let (p, q, r) = self.degree3_terms(j, aj, base);
                     u[l1] += p;
                     u[l2] += q;
                     u[l3] += r;

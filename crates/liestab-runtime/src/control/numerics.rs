@@ -42,7 +42,7 @@ pub(crate) fn fraction<T: Real>(p: T) -> T {
     }
 }
 
-/// The real cube root of `v` (signed), for the amplitude of a second-order bracket. In `f64`
+/// The real cube root of `v` (signed), for the amplitude of a degree-3 bracket. In `f64`
 /// the libm crate's (musl's) `cbrt`, within an ulp and faster than the correctly rounded one
 /// that Rust links on x86-64 Linux; other types their own (for `f32` on a microcontroller
 /// libm's `cbrtf`, which needs no soft `f64`).

@@ -6,7 +6,7 @@
 //! straight-line code without intermediate matrices. Otherwise it takes the general path
 //! (`fields_and_frame`, the block LU, [`Controller::inputs_from_coefficients`]). Both use the
 //! same law: the gains and the singular-frame check of `Controller::scale_solution`, the
-//! oscillator terms of `Controller::pair_terms` and `Controller::triple_terms`.
+//! oscillator terms of `Controller::degree2_terms` and `Controller::degree3_terms`.
 
 use nalgebra::SVector;
 
@@ -49,12 +49,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
 
     #[inline(always)]
     fn degree2(&self, j: usize, a: T) -> (T, T) {
-        self.controller.pair_terms(j, a, self.base)
+        self.controller.degree2_terms(j, a, self.base)
     }
 
     #[inline(always)]
     fn degree3(&self, j: usize, a: T) -> (T, T, T) {
-        self.controller.triple_terms(j, a, self.base)
+        self.controller.degree3_terms(j, a, self.base)
     }
 
     #[inline(always)]

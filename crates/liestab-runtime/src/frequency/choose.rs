@@ -10,7 +10,7 @@ use super::rule::ResonanceRule;
 use super::validate::validate;
 
 /// The smallest valid integers for a frame, chosen column by column in frame order: for a
-/// first-order bracket the least `kappa`, for a second-order bracket the pair with the least
+/// degree-2 bracket the least `kappa`, for a degree-3 bracket the pair with the least
 /// `kappa3 = kappa1 + kappa2` (then the least `kappa1`) that keeps all frequencies so far valid.
 pub fn choose<const N: usize>(
     frame: &[FrameColumn; N],
@@ -21,13 +21,13 @@ pub fn choose<const N: usize>(
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
-    let pairs = (column.degree() == 2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Pair));
-    let triples = (column.degree() == 3).then(|| {
+    let degree2 = (column.degree() == 2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
+    let degree3 = (column.degree() == 3).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
-            .map(|(k1, k2)| ColumnFrequency::Triple(k1, k2))
+            .map(|(k1, k2)| ColumnFrequency::Degree3(k1, k2))
     });
-    pairs.into_iter().flatten().chain(triples.into_iter().flatten())
+    degree2.into_iter().flatten().chain(degree3.into_iter().flatten())
 }
 
 /// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
@@ -125,26 +125,26 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
     let mut out = heapless::Vec::new();
     match f {
         ColumnFrequency::None => {}
-        ColumnFrequency::Pair(k) => {
+        ColumnFrequency::Degree2(k) => {
             for v in [k as i64 - d, k as i64 + d] {
                 if let Some(v) = pos(v) {
-                    let _ = out.push(ColumnFrequency::Pair(v));
+                    let _ = out.push(ColumnFrequency::Degree2(v));
                 }
             }
         }
-        ColumnFrequency::Triple(a, b) => {
+        ColumnFrequency::Degree3(a, b) => {
             // At most 2 (2 d + 1) values: 122 for d = 30.
             for d1 in -d..=d {
                 let r = d - d1.abs();
                 for d2 in [-r, r].into_iter().take(if r == 0 { 1 } else { 2 }) {
                     if let (Some(x), Some(y)) = (pos(a as i64 + d1), pos(b as i64 + d2)) {
-                        let _ = out.push(ColumnFrequency::Triple(x, y));
+                        let _ = out.push(ColumnFrequency::Degree3(x, y));
                     }
                 }
             }
             // Keys are distinct (the sum and kappa1 fix kappa2), so an unstable sort is exact.
             out.sort_unstable_by_key(|f| match f {
-                ColumnFrequency::Triple(x, y) => (x + y, *x),
+                ColumnFrequency::Degree3(x, y) => (x + y, *x),
                 _ => (0, 0),
             });
         }

@@ -7,16 +7,16 @@ use super::list::{Freq, NAMES};
 
 /// Why a choice of frequencies is invalid.
 ///
-/// The frequencies of a second-order bracket column `(kappa1, kappa2)` are
+/// The frequencies of a degree-3 column `(kappa1, kappa2)` are
 /// `kappa1, kappa2, kappa3 = kappa1 + kappa2, kappa4 = kappa2 - kappa1` (times `2 pi / eps`);
-/// a first-order bracket column has one, `kappa`. Messages end with a hint: the nearest valid
+/// a degree-2 column has one, `kappa`. Messages end with a hint: the nearest valid
 /// choice, and which values were not given (and are chosen automatically).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FrequencyError {
     /// The number of given frequencies does not match the bracket columns of the frame.
     #[error("{what}: the frame has {expected} such column(s) but {given} value(s) were given")]
     WrongCount {
-        /// `first-order brackets` or `second-order brackets`.
+        /// `degree-2 brackets` or `degree-3 brackets`.
         what: &'static str,
         /// Columns of that kind in the frame.
         expected: usize,
@@ -31,7 +31,7 @@ pub enum FrequencyError {
         /// [`MAX_STATES`].
         max: usize,
     },
-    /// A frequency is zero or negative (for triples: `kappa4 = kappa2 - kappa1 <= 0`).
+    /// A frequency is zero or negative (for degree-3 columns: `kappa4 = kappa2 - kappa1 <= 0`).
     #[error("{name} = {value} is not positive for column {column}{hint}")]
     NotPositive {
         /// The column, e.g. `[[drive, steer], drive]`.

@@ -41,8 +41,8 @@ pub(crate) fn list_frequencies(freqs: &[ColumnFrequency]) -> Frequencies {
         let column = column as u8;
         match *f {
             ColumnFrequency::None => {}
-            ColumnFrequency::Pair(k) => add(column, 0, k as i64, [1, 0]),
-            ColumnFrequency::Triple(k1, k2) => {
+            ColumnFrequency::Degree2(k) => add(column, 0, k as i64, [1, 0]),
+            ColumnFrequency::Degree3(k1, k2) => {
                 let (a, b) = (k1 as i64, k2 as i64);
                 add(column, 1, a, [1, 0]);
                 add(column, 2, b, [0, 1]);

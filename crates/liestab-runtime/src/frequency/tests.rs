@@ -20,10 +20,10 @@ fn car(k: u32, k1: u32, k2: u32) -> Result<(), FrequencyError> {
     let f = [
         ColumnFrequency::None,
         ColumnFrequency::None,
-        ColumnFrequency::Pair(k),
-        ColumnFrequency::Triple(k1, k2),
+        ColumnFrequency::Degree2(k),
+        ColumnFrequency::Degree3(k1, k2),
     ];
-    validate(&f, &CAR_NAMES, ResonanceRule::Expansion)
+    validate(&f, &CAR_NAMES, ResonanceRule::CoincidencesAndDegree3Order3)
 }
 
 #[test]
@@ -52,12 +52,12 @@ fn one_four_is_accepted() {
 }
 
 #[test]
-fn strict_rules_reject_what_the_expansion_allows() {
+fn strict_rules_reject_what_the_default_allows() {
     let f = [
         ColumnFrequency::None,
         ColumnFrequency::None,
-        ColumnFrequency::Pair(7),
-        ColumnFrequency::Triple(1, 4),
+        ColumnFrequency::Degree2(7),
+        ColumnFrequency::Degree3(1, 4),
     ];
     // 7 = kappa2 + kappa4 = 4 + 3 adds only an o(eps) term, so only the strict rules object.
     let e = validate(&f, &CAR_NAMES, ResonanceRule::Order3).unwrap_err();
@@ -73,16 +73,29 @@ fn strict_rules_reject_what_the_expansion_allows() {
 fn at_most_max_states_columns() {
     let names: &[&str] = &["c"; MAX_STATES + 1];
     let none = [ColumnFrequency::None; MAX_STATES + 1];
-    validate(&none[..MAX_STATES], &names[..MAX_STATES], ResonanceRule::Expansion).unwrap();
-    let e = validate(&none, names, ResonanceRule::Expansion).unwrap_err();
+    validate(
+        &none[..MAX_STATES],
+        &names[..MAX_STATES],
+        ResonanceRule::CoincidencesAndDegree3Order3,
+    )
+    .unwrap();
+    let e = validate(&none, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
     assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
     assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
     // complete() and choose() report it too (no overflow of the automatic columns' mask).
     let frame = [FrameColumn::bracket(0, 1); MAX_STATES + 1];
     let names: &'static [&str; MAX_STATES + 1] = &["c"; MAX_STATES + 1];
-    let e = complete(&frame, &[None; MAX_STATES + 1], names, ResonanceRule::Expansion);
+    let e = complete(
+        &frame,
+        &[None; MAX_STATES + 1],
+        names,
+        ResonanceRule::CoincidencesAndDegree3Order3,
+    );
     assert_eq!(e, Err(FrequencyError::TooManyColumns { columns: 33, max: 32 }));
-    assert_eq!(choose(&frame, ResonanceRule::Expansion), [ColumnFrequency::None; 33]);
+    assert_eq!(
+        choose(&frame, ResonanceRule::CoincidencesAndDegree3Order3),
+        [ColumnFrequency::None; 33]
+    );
 }
 
 #[test]
@@ -90,17 +103,17 @@ fn relations_without_kappa3_or_kappa4_do_not_define_them() {
     let auv = [
         ColumnFrequency::None,
         ColumnFrequency::None,
-        ColumnFrequency::Pair(2),
-        ColumnFrequency::Pair(2),
+        ColumnFrequency::Degree2(2),
+        ColumnFrequency::Degree2(2),
     ];
     let names: &[&str] = &["f1", "f2", "[f1, f3]", "[f1, f4]"];
-    let e = validate(&auv, names, ResonanceRule::Expansion).unwrap_err();
+    let e = validate(&auv, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
     assert_eq!(
         e.to_string(),
         "frequencies must be pairwise distinct: kappa of [f1, f3] = kappa of [f1, f4] (2 = 2)"
     );
     // A pair and kappa1 under the strict rule: naming no kappa3 or kappa4.
-    let f = [ColumnFrequency::Pair(4), ColumnFrequency::Triple(2, 7)];
+    let f = [ColumnFrequency::Degree2(4), ColumnFrequency::Degree3(2, 7)];
     let e = validate(&f, &["p", "t"], ResonanceRule::Order3).unwrap_err();
     assert_eq!(e.to_string(), "resonance of order 3: kappa of p = 2*kappa1 of t (4 = 2*2)");
 }
@@ -119,11 +132,11 @@ fn cross_column_relations_are_found() {
     let two = [
         ColumnFrequency::None,
         ColumnFrequency::None,
-        ColumnFrequency::Triple(1, 4),
-        ColumnFrequency::Triple(7, 9),
+        ColumnFrequency::Degree3(1, 4),
+        ColumnFrequency::Degree3(7, 9),
     ];
     let names: &[&str] = &["a", "b", "[[a, b], a]", "[[a, b], b]"];
-    let e = validate(&two, names, ResonanceRule::Expansion).unwrap_err();
+    let e = validate(&two, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
     assert_eq!(
         e.to_string(),
         "resonance of order 3: kappa1 of [[a, b], a] + kappa4 of [[a, b], b] = kappa4 of \
@@ -133,9 +146,9 @@ fn cross_column_relations_are_found() {
 
 #[test]
 fn automatic_choice_is_valid_and_small() {
-    let f = choose(&CAR, ResonanceRule::Expansion);
-    validate(&f, &CAR_NAMES, ResonanceRule::Expansion).unwrap();
-    assert_eq!(f[2], ColumnFrequency::Pair(1));
+    let f = choose(&CAR, ResonanceRule::CoincidencesAndDegree3Order3);
+    validate(&f, &CAR_NAMES, ResonanceRule::CoincidencesAndDegree3Order3).unwrap();
+    assert_eq!(f[2], ColumnFrequency::Degree2(1));
     let f4 = choose(&CAR, ResonanceRule::Order4);
     validate(&f4, &CAR_NAMES, ResonanceRule::Order4).unwrap();
     let auv = [
@@ -148,12 +161,12 @@ fn automatic_choice_is_valid_and_small() {
     ];
     // The paper's own values for the underwater vehicle.
     assert_eq!(
-        choose(&auv, ResonanceRule::Expansion)[4..],
-        [ColumnFrequency::Pair(1), ColumnFrequency::Pair(2)]
+        choose(&auv, ResonanceRule::CoincidencesAndDegree3Order3)[4..],
+        [ColumnFrequency::Degree2(1), ColumnFrequency::Degree2(2)]
     );
     assert_eq!(
         choose(&auv, ResonanceRule::Order3)[4..],
-        [ColumnFrequency::Pair(1), ColumnFrequency::Pair(3)]
+        [ColumnFrequency::Degree2(1), ColumnFrequency::Degree2(3)]
     );
 }
 
@@ -170,7 +183,9 @@ fn automatic_choice_is_valid_for_many_columns() {
         FrameColumn::word([0, 1, 0]),
     ];
     let names: &[&str] = &["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7"];
-    for order in [ResonanceRule::Expansion, ResonanceRule::Order3, ResonanceRule::Order4] {
+    for order in
+        [ResonanceRule::CoincidencesAndDegree3Order3, ResonanceRule::Order3, ResonanceRule::Order4]
+    {
         let f = choose(&frame, order);
         assert!(f[2..].iter().all(|c| *c != ColumnFrequency::None));
         validate(&f, names, order).unwrap();
@@ -180,24 +195,33 @@ fn automatic_choice_is_valid_for_many_columns() {
 #[test]
 fn the_largest_kappa_is_accepted_and_one_more_is_not() {
     let names: &[&str] = &["c"];
-    validate(&[ColumnFrequency::Pair(MAX_KAPPA)], names, ResonanceRule::Expansion).unwrap();
-    let e = validate(&[ColumnFrequency::Pair(MAX_KAPPA + 1)], names, ResonanceRule::Expansion)
-        .unwrap_err();
+    validate(
+        &[ColumnFrequency::Degree2(MAX_KAPPA)],
+        names,
+        ResonanceRule::CoincidencesAndDegree3Order3,
+    )
+    .unwrap();
+    let e = validate(
+        &[ColumnFrequency::Degree2(MAX_KAPPA + 1)],
+        names,
+        ResonanceRule::CoincidencesAndDegree3Order3,
+    )
+    .unwrap_err();
     assert!(matches!(e, FrequencyError::TooLarge { value: 10_001, max: 10_000, .. }), "{e}");
 }
 
 #[test]
 fn neighbours_go_both_ways_smallest_first() {
-    use ColumnFrequency::{Pair, Triple};
-    assert_eq!(neighbours(Pair(5), 1), [Pair(4), Pair(6)]);
-    assert_eq!(neighbours(Pair(5), 2), [Pair(3), Pair(7)]);
-    assert_eq!(neighbours(Pair(1), 1), [Pair(2)]);
+    use ColumnFrequency::{Degree2, Degree3};
+    assert_eq!(neighbours(Degree2(5), 1), [Degree2(4), Degree2(6)]);
+    assert_eq!(neighbours(Degree2(5), 2), [Degree2(3), Degree2(7)]);
+    assert_eq!(neighbours(Degree2(1), 1), [Degree2(2)]);
     assert_eq!(
-        neighbours(Triple(5, 7), 1),
-        [Triple(4, 7), Triple(5, 6), Triple(5, 8), Triple(6, 7)]
+        neighbours(Degree3(5, 7), 1),
+        [Degree3(4, 7), Degree3(5, 6), Degree3(5, 8), Degree3(6, 7)]
     );
     assert_eq!(
-        neighbours(Triple(1, 10), 2),
-        [Triple(1, 8), Triple(2, 9), Triple(1, 12), Triple(2, 11), Triple(3, 10)]
+        neighbours(Degree3(1, 10), 2),
+        [Degree3(1, 8), Degree3(2, 9), Degree3(1, 12), Degree3(2, 11), Degree3(3, 10)]
     );
 }

@@ -3,10 +3,10 @@
 /// The frequencies of one sweep cell: `None` for a kind means "chosen automatically".
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct FrequencyChoice {
-    /// `kappa` per first-order bracket column, in frame order.
-    pub pairs: Option<Vec<u32>>,
-    /// `(kappa1, kappa2)` per second-order bracket column, in frame order.
-    pub triples: Option<Vec<(u32, u32)>>,
+    /// `kappa` per degree-2 column, in frame order.
+    pub degree2: Option<Vec<u32>>,
+    /// `(kappa1, kappa2)` per degree-3 column, in frame order.
+    pub degree3: Option<Vec<(u32, u32)>>,
 }
 
 impl FrequencyChoice {
@@ -15,17 +15,17 @@ impl FrequencyChoice {
         Self::default()
     }
 
-    /// A label for tables: `auto`, or e.g. `7; 1-4` (pairs; triples).
+    /// A label for tables: `auto`, or e.g. `7; 1-4` (degree 2; degree 3).
     pub fn label(&self) -> String {
-        if self.pairs.is_none() && self.triples.is_none() {
+        if self.degree2.is_none() && self.degree3.is_none() {
             return "auto".to_string();
         }
-        let pairs = self.pairs.as_ref().map_or("auto".to_string(), |p| {
+        let degree2 = self.degree2.as_ref().map_or("auto".to_string(), |p| {
             p.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
         });
-        let triples = self.triples.as_ref().map_or("auto".to_string(), |t| {
+        let degree3 = self.degree3.as_ref().map_or("auto".to_string(), |t| {
             t.iter().map(|(a, b)| format!("{a}-{b}")).collect::<Vec<_>>().join(" ")
         });
-        format!("{pairs}; {triples}")
+        format!("{degree2}; {degree3}")
     }
 }

@@ -61,22 +61,25 @@ where
         if grid.gamma.is_some() {
             b = b.gamma(gamma);
         }
-        if let Some(p) = &freq.pairs {
-            b = b.pair_frequencies(p.iter().copied());
+        if let Some(p) = &freq.degree2 {
+            b = b.degree2_frequencies(p.iter().copied());
         }
-        if let Some(t) = &freq.triples {
-            b = b.triple_frequencies(t.iter().copied());
+        if let Some(t) = &freq.degree3 {
+            b = b.degree3_frequencies(t.iter().copied());
         }
         if let Some(factors) = grid.gain_factors {
             b = b.column_gains(factors.map(|f| gamma * f));
         }
         // The label names what the run used: the cell's choice, else the template's values.
         let label = FrequencyChoice {
-            pairs: freq.pairs.clone().or_else(|| grid.template.given_pairs().map(<[u32]>::to_vec)),
-            triples: freq
-                .triples
+            degree2: freq
+                .degree2
                 .clone()
-                .or_else(|| grid.template.given_triples().map(<[(u32, u32)]>::to_vec)),
+                .or_else(|| grid.template.given_degree2().map(<[u32]>::to_vec)),
+            degree3: freq
+                .degree3
+                .clone()
+                .or_else(|| grid.template.given_degree3().map(<[(u32, u32)]>::to_vec)),
         }
         .label();
         let mut row = SweepRow {
