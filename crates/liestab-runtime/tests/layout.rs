@@ -91,7 +91,7 @@ fn paths(code: &str, children: &BTreeSet<String>) -> Vec<Vec<String>> {
         }
         let rooted =
             matches!(word.as_str(), "crate" | "super" | "self") || children.contains(&word);
-        if !rooted || !(i + 1 < bytes.len() && bytes[i] == ':' && bytes[i + 1] == ':') {
+        if !(rooted && i + 1 < bytes.len() && bytes[i] == ':' && bytes[i + 1] == ':') {
             continue;
         }
         let mut segs = vec![word];

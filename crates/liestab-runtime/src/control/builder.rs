@@ -77,7 +77,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     ///
     /// A field column moves the state continuously, but a bracket column acts only through
     /// the average over one period, like a sampled loop, so its `gamma_j * eps` should stay
-    /// below about 1 to 2 ([`BRACKET_GAIN_LIMIT`]; a run above it gets a
+    /// below about 1 to 2 ([`crate::BRACKET_GAIN_LIMIT`]; a run above it gets a
     /// [`crate::Diagnostic::BracketGainTooLarge`]). The paper's printed car law is the general
     /// law with gains `(15, 15, 15/7, 15/4)`.
     ///

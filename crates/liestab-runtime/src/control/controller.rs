@@ -14,14 +14,14 @@ use crate::real::Real;
 use crate::system::ControlAffine;
 
 /// `gamma_j * eps` above which a bracket column's gain overshoots: a bracket column acts only
-/// through the average over one period, like a sampled loop (see [`ControllerBuilder::column_gains`]).
+/// through the average over one period, like a sampled loop (see [`crate::ControllerBuilder::column_gains`]).
 pub const BRACKET_GAIN_LIMIT: f64 = 2.0;
 
 /// The controller for one system: gains, target, frequencies and the frame's description.
 ///
 /// `T` is the float type the control law computes in (`f64` by default; `f32` on a
-/// microcontroller). The parameters are given and checked in `f64` by [`ControllerBuilder`]
-/// and converted once; [`ControllerBuilder::build`] infers `T` from how the controller is used.
+/// microcontroller). The parameters are given and checked in `f64` by [`crate::ControllerBuilder`]
+/// and converted once; [`crate::ControllerBuilder::build`] infers `T` from how the controller is used.
 #[derive(Clone, Debug)]
 pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     pub(super) system: S,

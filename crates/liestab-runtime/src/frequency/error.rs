@@ -28,7 +28,7 @@ pub enum FrequencyError {
     TooManyColumns {
         /// Columns given.
         columns: usize,
-        /// [`MAX_STATES`].
+        /// [`crate::MAX_STATES`].
         max: usize,
     },
     /// A frequency is zero or negative (for degree-3 columns: `kappa4 = kappa2 - kappa1 <= 0`).
@@ -43,7 +43,7 @@ pub enum FrequencyError {
         /// How to fix it.
         hint: Hint,
     },
-    /// A frequency is larger than [`MAX_KAPPA`].
+    /// A frequency is larger than [`crate::MAX_KAPPA`].
     #[error("{name} = {value} of column {column} exceeds the largest accepted value {max}{hint}")]
     TooLarge {
         /// The column.
@@ -52,7 +52,7 @@ pub enum FrequencyError {
         name: &'static str,
         /// The offending value.
         value: i64,
-        /// [`MAX_KAPPA`].
+        /// [`crate::MAX_KAPPA`].
         max: u32,
         /// How to fix it.
         hint: Hint,

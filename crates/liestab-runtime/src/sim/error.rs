@@ -104,7 +104,7 @@ impl<const N: usize> SimError<N> {
     }
 }
 
-/// Why [`Simulation::run`] returned no complete trajectory.
+/// Why [`crate::Simulation::run`] returned no complete trajectory.
 #[derive(Clone, Debug, thiserror::Error)]
 pub enum RunError<const N: usize, const M: usize> {
     /// A setting is invalid; nothing ran.

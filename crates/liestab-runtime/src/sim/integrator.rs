@@ -8,7 +8,7 @@
 /// this integrator at rtol 1e-12). The paper's continuous loops are sensitive: Fig. 1b ends
 /// at `|x(10)| = 3e-5` with rtol 1e-8, `9e-7` with 1e-10 and `5.6e-7` with 1e-12. Fixed-step
 /// RK4 is faster and matches what a sampled controller on hardware does, but a coarse step can
-/// change the answer qualitatively; [`Simulation::estimate_error`] compares any run with a finer
+/// change the answer qualitatively; [`crate::Simulation::estimate_error`] compares any run with a finer
 /// one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
@@ -57,7 +57,7 @@ impl Integrator {
         Integrator::Rk4 { steps_per_period: None }
     }
 
-    /// The finer run that [`Simulation::estimate_error`] compares with: RK4 with half the step,
+    /// The finer run that [`crate::Simulation::estimate_error`] compares with: RK4 with half the step,
     /// or Dormand-Prince with tolerances 100 times tighter (but `rtol` at least `1e-13`, where
     /// rounding takes over, and never looser than the run itself).
     pub fn finer(self, max_kappa: u32) -> Self {

@@ -10,6 +10,12 @@ use crate::sim::drift::{Drift, NoDrift};
 use crate::sim::settings::SimSettings;
 use crate::system::ControlAffine;
 
+/// The admissible domain shared by every run of a sweep.
+pub(crate) type SharedDomain<'p, const N: usize> = &'p (dyn Fn(&SVector<f64, N>) -> bool + Sync);
+
+/// Control errors on the inputs shared by every run of a sweep.
+pub(crate) type SharedInputErrors<'p, const M: usize> = &'p (dyn Fn(f64) -> SVector<f64, M> + Sync);
+
 /// A grid of closed-loop runs: `eps`, `gamma` and frequency choices crossed with initial
 /// states, in parallel, each run built from one template.
 ///
@@ -38,8 +44,8 @@ pub(super) struct Grid<'p, S, const N: usize, const M: usize> {
     pub(super) gain_factors: Option<[f64; N]>,
     pub(super) frequencies: Vec<FrequencyChoice>,
     pub(super) initial: Vec<SVector<f64, N>>,
-    pub(super) domain: Option<&'p (dyn Fn(&SVector<f64, N>) -> bool + Sync)>,
-    pub(super) input_errors: Option<&'p (dyn Fn(f64) -> SVector<f64, M> + Sync)>,
+    pub(super) domain: Option<SharedDomain<'p, N>>,
+    pub(super) input_errors: Option<SharedInputErrors<'p, M>>,
     pub(super) threads: Option<usize>,
     pub(super) shard: (usize, usize),
     pub(super) progress: Option<&'p (dyn Fn(usize, usize) + Sync)>,
@@ -180,13 +186,13 @@ where
     }
 
     /// The admissible domain of every run (see [`crate::Simulation::domain`]).
-    pub fn domain(mut self, domain: &'p (dyn Fn(&SVector<f64, N>) -> bool + Sync)) -> Self {
+    pub fn domain(mut self, domain: SharedDomain<'p, N>) -> Self {
         self.grid.domain = Some(domain);
         self
     }
 
     /// Control errors on the inputs of every run (see [`crate::Simulation::input_errors`]).
-    pub fn input_errors(mut self, n: &'p (dyn Fn(f64) -> SVector<f64, M> + Sync)) -> Self {
+    pub fn input_errors(mut self, n: SharedInputErrors<'p, M>) -> Self {
         self.grid.input_errors = Some(n);
         self
     }

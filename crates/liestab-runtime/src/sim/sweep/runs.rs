@@ -6,7 +6,7 @@ use nalgebra::SVector;
 use rayon::prelude::*;
 
 use super::choice::FrequencyChoice;
-use super::grid::Sweep;
+use super::grid::{SharedDomain, Sweep};
 use super::table::{RunOutcome, SweepError, SweepRow, SweepTable};
 use crate::sim::domain::Domain;
 use crate::sim::drift::Drift;
@@ -24,7 +24,7 @@ impl<G: Drift<N>, const N: usize> Drift<N> for Shared<'_, G> {
 }
 
 /// The sweep's domain, shared by every run (the whole space without one).
-struct Within<'a, const N: usize>(Option<&'a (dyn Fn(&SVector<f64, N>) -> bool + Sync)>);
+struct Within<'a, const N: usize>(Option<SharedDomain<'a, N>>);
 
 impl<const N: usize> Domain<N> for Within<'_, N> {
     #[inline]

@@ -37,7 +37,7 @@ pub struct SweepRow<const N: usize> {
     pub eps: f64,
     /// The gain.
     pub gamma: f64,
-    /// The frequencies' label ([`FrequencyChoice::label`]).
+    /// The frequencies' label ([`crate::FrequencyChoice::label`]).
     pub frequencies: String,
     /// The initial state.
     pub x0: SVector<f64, N>,
