@@ -1,0 +1,31 @@
+//! The frequencies of one sweep cell.
+
+/// The frequencies of one sweep cell: `None` for a kind means "chosen automatically".
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct FrequencyChoice {
+    /// `kappa` per degree-2 column, in frame order.
+    pub degree2: Option<Vec<u32>>,
+    /// `(kappa1, kappa2)` per degree-3 column, in frame order.
+    pub degree3: Option<Vec<(u32, u32)>>,
+}
+
+impl FrequencyChoice {
+    /// All frequencies chosen automatically.
+    pub fn automatic() -> Self {
+        Self::default()
+    }
+
+    /// A label for tables: `auto`, or e.g. `7; 1-4` (degree 2; degree 3).
+    pub fn label(&self) -> String {
+        if self.degree2.is_none() && self.degree3.is_none() {
+            return "auto".to_string();
+        }
+        let degree2 = self.degree2.as_ref().map_or("auto".to_string(), |p| {
+            p.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+        });
+        let degree3 = self.degree3.as_ref().map_or("auto".to_string(), |t| {
+            t.iter().map(|(a, b)| format!("{a}-{b}")).collect::<Vec<_>>().join(" ")
+        });
+        format!("{degree2}; {degree3}")
+    }
+}
