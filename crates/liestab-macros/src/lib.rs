@@ -1,6 +1,7 @@
 //! The `#[liestab::system]` attribute. Depend on `liestab`, which re-exports it; this crate
 //! only hands the tokens to `liestab-symbolic`.
 
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 use proc_macro::TokenStream;
@@ -23,14 +24,15 @@ use proc_macro::TokenStream;
 /// - `state = [x1, ..., xn]`: the state variables, in order (`x[k]` is the `k`-th).
 /// - `fields = { name: [e1, ..., en], ... }`: the input fields, one per input, in order; each
 ///   has exactly `n` entries.
-/// - `frame = [...]`: the `n` columns of `F(x)` in order, each a field name (the paper's S1), a
-///   first-order bracket `[a, b]` (S2) or a second-order bracket `[[a, b], c]` (S3), with
-///   `[f, g] = Dg f - Df g`.
+/// - `frame = [...]`: the `n` columns of `F(x)` in order, each a field name (degree 1), a
+///   bracket `[a, b]` (degree 2) or a bracket `[[a, b], c]` (degree 3), with
+///   `[f, g] = Dg f - Df g`. (The degree is the number of fields in the bracket; the paper's
+///   sets S1, S2 and S3 are the columns of degree 1, 2 and 3.)
 /// - `frame = auto`: the macro chooses `n` columns among the fields and their brackets up to
 ///   degree 3 (a Hall basis: no `[b, a]` next to `[a, b]`, no `[[b, c], a]` that the Jacobi
 ///   identity expresses by others) that are independent at `x = 0` and at sample states near
 ///   it (coordinates in `[-0.5, 0.5]`, parameters drawn in `[0.5, 2]`): fields first, then
-///   first-order brackets, then second-order ones, each time the candidate best conditioned
+///   brackets of degree 2, then of degree 3, each time the candidate best conditioned
 ///   against those already chosen, ties to the earlier one in Hall order (fields as declared,
 ///   then `[f_i, f_j]`, `i < j`, then `[[f_i, f_j], f_k]`, `k >= i`, lexicographically). The
 ///   columns are listed in Hall order and are an ordinary frame afterwards; `describe()` and the

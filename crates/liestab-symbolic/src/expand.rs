@@ -1,11 +1,16 @@
 //! The macro's whole job as an ordinary function: tokens in, tokens (or errors) out.
+//!
+//! The pipeline: parse the attribute and the struct ([`front`](crate::front)), build the
+//! [`System`] (validation, lowering, the frame, its brackets and checks), then emit the
+//! implementation ([`emit`](crate::emit)).
 
 use proc_macro2::{Span, TokenStream};
 use quote::quote;
 
 use crate::emit::{emit_impl, EmitStats};
-use crate::parse::parse_attr;
-use crate::system::{struct_info, System};
+use crate::front::attr::parse_attr;
+use crate::front::item::struct_info;
+use crate::system::System;
 
 /// A successful expansion with its measurements.
 pub struct Expansion {

@@ -4,9 +4,9 @@ use std::str::FromStr;
 
 use proc_macro2::TokenStream;
 
-use crate::eval::eval;
+use crate::expr::eval::eval;
+use crate::expr::print::{formula, Names};
 use crate::expr::{Func, Graph};
-use crate::print::{formula, Names};
 use crate::{expand_system, Expansion};
 
 fn expand(attr: &str, item: &str) -> syn::Result<Expansion> {
@@ -77,9 +77,9 @@ fn derivatives_match_central_differences() {
         let mut g = Graph::new();
         let e: syn::Expr = syn::parse_str(src).expect("expression");
         let names = ["x".to_string(), "y".to_string()];
-        let scope = crate::lower::Scope { state: &names, params: &[], other_fields: &[] };
-        let mut errs = crate::errors::Errors::default();
-        let id = crate::lower::lower(&mut g, &e, &scope, &mut errs).expect(src);
+        let scope = crate::front::lower::Scope { state: &names, params: &[], other_fields: &[] };
+        let mut errs = crate::front::errors::Errors::default();
+        let id = crate::front::lower::lower(&mut g, &e, &scope, &mut errs).expect(src);
         let dx = g.diff(id, 0);
         let dy = g.diff(id, 1);
         for &(a, b) in &[(0.3, 0.7), (-0.4, 0.2), (0.9, -0.6)] {
@@ -117,9 +117,11 @@ fn printed_formulas_parse_back_to_the_same_values() {
             let text = formula(&s.graph, id, names);
             let parsed: syn::Expr = syn::parse_str(&text).expect("printed formula parses");
             let mut g = Graph::new();
-            let scope = crate::lower::Scope { state: &s.state, params: &[], other_fields: &[] };
-            let mut errs = crate::errors::Errors::default();
-            let back = crate::lower::lower(&mut g, &parsed, &scope, &mut errs).expect("lowers");
+            let scope =
+                crate::front::lower::Scope { state: &s.state, params: &[], other_fields: &[] };
+            let mut errs = crate::front::errors::Errors::default();
+            let back =
+                crate::front::lower::lower(&mut g, &parsed, &scope, &mut errs).expect("lowers");
             let (a, b) = (eval(&s.graph, &[id], &x, &[])[0], eval(&g, &[back], &x, &[])[0]);
             assert!((a - b).abs() < 1e-14, "{text}: {a} vs {b}");
         }
@@ -211,7 +213,7 @@ fn auto_frame_is_the_written_frame_afterwards() {
 
 #[test]
 fn auto_frame_takes_no_more_brackets_than_needed() {
-    // Three fields in R^5 whose first-order brackets span the rest.
+    // Three fields in R^5 whose brackets of degree 2 span the rest.
     let three = "state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, 0, 0, 0], \
         f2: [0, 1, 0, x1, 0], f3: [0, 0, 1, 0, x2] }, frame = auto";
     assert_eq!(auto_line(three), "frame = [f1, f2, f3, [f1, f2], [f2, f3]]");
@@ -283,12 +285,12 @@ fn frame_value_must_be_auto_or_a_list() {
 
 #[test]
 fn cse_binds_exactly_the_shared_nodes() {
-    use crate::cse::{schedule, Step};
+    use crate::emit::cse::{schedule, Step};
     let mut g = Graph::new();
     let (x0, x1, x2, x3) = (g.var(0), g.var(1), g.var(2), g.var(3));
     let t = g.mul(x0, x1);
     let (a, b) = (g.add(t, x2), g.add(t, x3));
-    let lets = |s: &crate::cse::Schedule, id| {
+    let lets = |s: &crate::emit::cse::Schedule, id| {
         s.steps.iter().filter(|st| matches!(st, Step::Let(i) if *i == id)).count()
     };
     // Used by two outputs: bound once.

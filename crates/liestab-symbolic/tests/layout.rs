@@ -40,7 +40,7 @@ fn collect(dir: &Path, out: &mut Vec<PathBuf>) {
 fn module_of(rel: &Path) -> Vec<String> {
     let mut parts: Vec<String> =
         rel.iter().map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string()).collect();
-    if matches!(parts.last().map(String::as_str), Some("lib" | "mod")) && parts.len() >= 1 {
+    if matches!(parts.last().map(String::as_str), Some("lib" | "mod")) && !parts.is_empty() {
         parts.pop();
     }
     parts
@@ -92,7 +92,8 @@ fn strip(src: &str) -> String {
                 i += 1;
                 continue;
             }
-            let end: String = std::iter::once('"').chain(std::iter::repeat('#').take(hashes)).collect();
+            let end: String =
+                std::iter::once('"').chain(std::iter::repeat_n('#', hashes)).collect();
             let rest: String = c[j + 1..].iter().collect();
             let len = rest.find(&end).map_or(rest.chars().count(), |k| rest[..k].chars().count());
             for &ch in &c[i..(j + 1 + len + end.len()).min(c.len())] {
@@ -180,7 +181,10 @@ fn without_tests(code: &str) -> (String, Vec<String>) {
             (None, None) => after.len(),
         };
         let item = &after[..end];
-        let words: Vec<&str> = item.split(|ch: char| !(ch.is_alphanumeric() || ch == '_')).filter(|w| !w.is_empty()).collect();
+        let words: Vec<&str> = item
+            .split(|ch: char| !(ch.is_alphanumeric() || ch == '_'))
+            .filter(|w| !w.is_empty())
+            .collect();
         if item.trim_end().ends_with(';') {
             if let Some(p) = words.iter().position(|w| *w == "mod") {
                 if let Some(name) = words.get(p + 1) {
@@ -244,9 +248,9 @@ fn paths(code: &str) -> Vec<Vec<String>> {
     let mut rest_code = String::new();
     let mut rest = code;
     loop {
-        let found = rest.match_indices("use ").find(|&(k, _)| {
-            rest[..k].chars().next_back().is_none_or(|ch| !is_word(ch))
-        });
+        let found = rest
+            .match_indices("use ")
+            .find(|&(k, _)| rest[..k].chars().next_back().is_none_or(|ch| !is_word(ch)));
         let Some((k, _)) = found else {
             rest_code.push_str(rest);
             break;

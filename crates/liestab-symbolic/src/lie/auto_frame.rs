@@ -1,9 +1,9 @@
 //! `frame = auto`: choosing `n` frame columns among the fields and their brackets up to
 //! degree 3, regular at the origin and at sample states near it.
 //!
-//! The candidates are the Hall basis ([`crate::hall`]), added one degree at a time: the
-//! fields, then `[f_i, f_j]` only if the fields cannot make a frame, then `[[f_i, f_j], f_k]`
-//! only if the fields and first-order brackets cannot. Each candidate is evaluated at
+//! The candidates are the Hall basis ([`hall`](super::hall)), added one degree at a time: the
+//! fields (degree 1), then `[f_i, f_j]` (degree 2) only if the fields cannot make a frame, then
+//! `[[f_i, f_j], f_k]` (degree 3) only if the fields and the brackets of degree 2 cannot. Each candidate is evaluated at
 //! [`SAMPLES`] parameter draws in `[0.5, 2]`, each at the origin and at a state with
 //! coordinates in `[-SAMPLE_RADIUS, SAMPLE_RADIUS]`. A search picks columns one at a time:
 //! among the candidates independent of those already picked at every point, the lowest degree,
@@ -14,13 +14,13 @@
 
 use liestab_core::FrameColumn;
 
-use crate::bracket::BracketCache;
-use crate::eval::eval;
+use super::bracket::BracketCache;
+use super::column::column_name;
+use super::hall::{hall_basis, MAX_FRAME_DEGREE};
+use super::rank::{rank, Basis};
+use super::sample::Sampler;
+use crate::expr::eval::eval;
 use crate::expr::{Graph, Id};
-use crate::hall::{hall_basis, MAX_DEGREE};
-use crate::independence::{rank, Basis};
-use crate::sample::Sampler;
-use crate::system::column_name;
 
 /// Sample states besides the origin.
 pub const SAMPLES: usize = 8;
@@ -80,7 +80,7 @@ pub fn choose_frame(sys: &Fields) -> Result<Vec<FrameColumn>, String> {
     let mut brackets = BracketCache::default();
     let mut cands: Vec<Candidate> = Vec::new();
     let mut exhausted = false;
-    for d in 1..=MAX_DEGREE {
+    for d in 1..=MAX_FRAME_DEGREE {
         for kind in hall_basis(sys.fields.len(), d) {
             cands.push(candidate(&mut graph, sys.fields, &mut brackets, kind));
         }
@@ -96,12 +96,6 @@ pub fn choose_frame(sys: &Fields) -> Result<Vec<FrameColumn>, String> {
         exhausted |= search.exhausted;
     }
     Err(no_frame_message(sys, &cands, &points, n, exhausted))
-}
-
-/// `frame = [a, b, [a, b]]`, the line that writes `kinds` in the attribute.
-pub fn frame_line(kinds: &[FrameColumn], names: &[String]) -> String {
-    let cols: Vec<String> = kinds.iter().map(|&k| column_name(k, names)).collect();
-    format!("frame = [{}]", cols.join(", "))
 }
 
 /// The origin and the sample states, each with a parameter draw. Samples where a field is not

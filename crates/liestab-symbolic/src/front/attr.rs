@@ -5,7 +5,7 @@ use syn::parse::{ParseStream, Parser};
 use syn::punctuated::Punctuated;
 use syn::{braced, bracketed, Expr, Ident, Token};
 
-use crate::errors::{did_you_mean, Errors};
+use super::errors::{did_you_mean, Errors};
 
 /// The keys of the attribute, in the order the docs present them.
 pub const KEYS: [&str; 3] = ["state", "fields", "frame"];

@@ -1,5 +1,5 @@
-//! Emission of the specialised solve of `F(x) a = b` and of the fused closed-loop right-hand
-//! side (`ControlAffine::solve_frame` and `ControlAffine::fused_rhs`).
+//! Emission of the specialised solve of `F(x) a = b` (the numeric part of
+//! `ControlAffine::solve_frame` and `ControlAffine::fused_rhs`).
 //!
 //! The symbolic part (frame entries that couple blocks, determinants, cofactors, `1 / det` and
 //! the fields) is one CSE schedule with the rest of the frame; the numeric part is straight
@@ -18,10 +18,9 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
-use crate::emit::{constant, lit, Emitter};
+use super::emitter::{constant, lit, sum, times, Emitter};
 use crate::expr::{Graph, Id};
 use crate::solve::SolvePlan;
-use crate::system::System;
 
 /// The outputs the numeric solve refers to, once per reference (a node referred to twice is
 /// bound to a temporary by the schedule).
@@ -68,28 +67,6 @@ fn max(a: TokenStream, b: TokenStream) -> TokenStream {
 /// The smaller of two pivot magnitudes, as [`max`].
 fn min(a: TokenStream, b: TokenStream) -> TokenStream {
     quote!({ let (__p, __q): (T, T) = (#a, #b); if __p < __q { __p } else { __q } })
-}
-
-/// `coef * v`, dropping a unit coefficient; `None` for a zero coefficient.
-fn times(em: &Emitter<'_>, coef: Id, v: TokenStream) -> Option<TokenStream> {
-    match em.g.as_const(coef) {
-        Some(0.0) => None,
-        Some(1.0) => Some(v),
-        Some(-1.0) => Some(quote!((-#v))),
-        _ => {
-            let c = em.expr(coef);
-            Some(quote!((#c * #v)))
-        }
-    }
-}
-
-fn sum(terms: Vec<TokenStream>) -> TokenStream {
-    if terms.is_empty() {
-        return constant(0.0);
-    }
-    let mut it = terms.into_iter();
-    let first = it.next().unwrap_or_default();
-    quote!((#first #(+ #it)*))
 }
 
 /// The numeric solve: binds `__a{c}` for every column `c`, and `__hi`, `__lo` (pivot
@@ -205,62 +182,4 @@ pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]
         });
     }
     code
-}
-
-/// The inputs `__u{i}` from the scaled coefficients `__ga`: the law's `input_offset(i)`, then
-/// each column's terms from the law (`field`, `pair`, `triple`) added to the inputs the
-/// column names in column order, as the runtime's `inputs_from_coefficients` adds them.
-pub(crate) fn route_inputs(sys: &System) -> TokenStream {
-    let m = sys.fields.len();
-    let mut code = TokenStream::new();
-    let mut terms: Vec<Vec<TokenStream>> = vec![Vec::new(); m];
-    for (j, c) in sys.columns.iter().enumerate() {
-        let jl = lit(j);
-        let v = |q: usize| format_ident!("__c{}_{}", j, q);
-        let letters = c.kind.letters();
-        let vs: Vec<proc_macro2::Ident> = (0..letters.len()).map(v).collect();
-        let law_call = match letters.len() {
-            1 => quote!(law.degree1(#jl, __ga[#jl])),
-            2 => quote!(law.degree2(#jl, __ga[#jl])),
-            _ => quote!(law.degree3(#jl, __ga[#jl])),
-        };
-        let ty = vs.iter().map(|_| quote!(T));
-        code.extend(if letters.len() == 1 {
-            quote!(let #(#vs)*: T = #law_call;)
-        } else {
-            quote!(let (#(#vs),*): (#(#ty),*) = #law_call;)
-        });
-        for (&i, v) in letters.iter().zip(&vs) {
-            terms[i].push(quote!(#v));
-        }
-    }
-    for (i, t) in terms.into_iter().enumerate() {
-        let u = format_ident!("__u{}", i);
-        let il = lit(i);
-        let mut t = t;
-        t.insert(0, quote!(law.input_offset(#il)));
-        let e = sum(t);
-        code.extend(quote!(let #u: T = #e;));
-    }
-    code
-}
-
-/// `f(x) u` as the entries of an `SVector` (terms with a zero field entry dropped); the inputs
-/// are `__u{i}`.
-pub(crate) fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize) -> TokenStream {
-    let rows: Vec<TokenStream> = (0..n)
-        .map(|k| {
-            let terms: Vec<TokenStream> = fields
-                .iter()
-                .enumerate()
-                .filter_map(|(i, f)| {
-                    let u = format_ident!("__u{}", i);
-                    times(em, f[k], quote!(#u))
-                })
-                .collect();
-            sum(terms)
-        })
-        .collect();
-    let n = lit(n);
-    quote!(::liestab::nalgebra::SVector::<T, #n>::from([#(#rows),*]))
 }

@@ -1,6 +1,6 @@
 //! Formulas as text in the DSL's own syntax, so a printed bracket can be pasted back.
 
-use crate::expr::{Graph, Id, Node};
+use super::graph::{Graph, Id, Node};
 
 /// Longest formula printed in full; a DAG printed as a tree can grow exponentially.
 pub const MAX_FORMULA_LEN: usize = 4000;

@@ -1,6 +1,6 @@
 //! Numeric evaluation of graph nodes in `f64`, for compile-time checks and tests.
 
-use crate::expr::{Graph, Id, Node};
+use super::graph::{Graph, Id, Node};
 
 /// Evaluates every node up to the largest id in `outputs` at one point and returns the values
 /// of `outputs`.

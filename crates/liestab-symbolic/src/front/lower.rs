@@ -4,7 +4,7 @@ use proc_macro2::Span;
 use syn::spanned::Spanned;
 use syn::{BinOp, Expr, Lit, UnOp};
 
-use crate::errors::{did_you_mean, Errors};
+use super::errors::{did_you_mean, Errors};
 use crate::expr::{Func, Graph, Id, Node};
 
 /// The functions of the DSL: name and number of arguments. The one list that parsing, the

@@ -9,8 +9,9 @@
 
 use liestab_core::FrameColumn;
 
-/// The highest bracket degree the paper's control law supports: `[[f_a, f_b], f_c]`.
-pub const MAX_DEGREE: usize = 3;
+/// The highest degree of a frame column that the paper's control law supports: 3, the bracket
+/// `[[f_a, f_b], f_c]` (a [`FrameColumn`] can hold up to [`liestab_core::MAX_DEGREE`]).
+pub const MAX_FRAME_DEGREE: usize = 3;
 
 /// The Hall basis elements of degree `d` (1 to 3) over `m` fields, in Hall order: `f_i` by
 /// index; `[f_i, f_j]` with `i < j`, lexicographically; `[[f_i, f_j], f_k]` with `i < j` and
@@ -53,7 +54,7 @@ mod tests {
     }
 
     #[test]
-    fn jacobi_keeps_one_of_each_cyclic_triple() {
+    fn jacobi_keeps_one_of_each_cyclic_rotation() {
         let b = hall_basis(3, 3);
         assert!(b.contains(&FrameColumn::word([0, 1, 2])));
         assert!(b.contains(&FrameColumn::word([0, 2, 1])));

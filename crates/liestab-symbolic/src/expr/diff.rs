@@ -1,10 +1,22 @@
-//! Exact derivative rules, one per node kind; memoised by [`Graph::diff`].
+//! Exact derivatives: [`Graph::diff`], memoised in the graph, and the rules, one per node kind.
 
-use crate::expr::{Func, Graph, Id, Node};
+use super::graph::{Func, Graph, Id, Node};
+
+impl Graph {
+    /// The derivative of `id` with respect to state variable `var`, memoised.
+    pub fn diff(&mut self, id: Id, var: u32) -> Id {
+        if let Some(&d) = self.derivatives.get(&(id, var)) {
+            return d;
+        }
+        let d = derivative(self, id, var);
+        self.derivatives.insert((id, var), d);
+        d
+    }
+}
 
 /// The derivative of `id` with respect to state variable `var` (not memoised; use
 /// [`Graph::diff`]).
-pub(crate) fn derivative(g: &mut Graph, id: Id, var: u32) -> Id {
+fn derivative(g: &mut Graph, id: Id, var: u32) -> Id {
     match g.node(id).clone() {
         Node::Const(_) | Node::Pi | Node::Param(_) => g.constant(0.0),
         Node::Var(i) => g.constant(if i == var { 1.0 } else { 0.0 }),

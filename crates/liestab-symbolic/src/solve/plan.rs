@@ -7,23 +7,19 @@
 //! reports are those the runtime's LU with partial pivoting finds.
 //!
 //! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows and its
-//! determinant and cofactors expand into at most [`MAX_TERMS`] terms each; products of sums
+//! determinant and cofactors expand into at most [`MAX_TERMS`](crate::solve::MAX_TERMS) terms each; products of sums
 //! are multiplied out so that the Pythagorean folding of [`Graph::sum`] applies (the underwater
 //! vehicle's rotation block has determinant `-1`, its Euler-rate block `1 / cos x5`). A frame
 //! with a block that is larger or whose expansion blows up is not specialised: the runtime's
 //! general LU solves it.
 
-use std::collections::BTreeMap;
-
 use liestab_core::BlockStructure;
 
-use crate::expr::{Graph, Id, Node};
+use super::inverse::invert;
+use crate::expr::{Graph, Id};
 
 /// Largest diagonal block that is inverted symbolically.
 pub const MAX_SYMBOLIC_BLOCK: usize = 3;
-
-/// Most terms that an expanded determinant or cofactor may have.
-pub const MAX_TERMS: usize = 400;
 
 /// One diagonal block of `F`, inverted symbolically.
 #[derive(Clone, Debug)]
@@ -49,7 +45,8 @@ pub enum Unsupported {
     StructurallySingular,
     /// A diagonal block with this many rows.
     TooLarge(usize),
-    /// The expansion of a block's determinant or cofactors exceeded [`MAX_TERMS`].
+    /// The expansion of a block's determinant or cofactors exceeded
+    /// [`MAX_TERMS`](crate::solve::MAX_TERMS).
     BlowUp(usize),
 }
 
@@ -83,185 +80,6 @@ pub fn plan(g: &mut Graph, columns: &[Vec<Id>]) -> Result<SolvePlan, Unsupported
     Ok(SolvePlan { blocks })
 }
 
-/// Determinant and adjugate (`adj[j][i]` = cofactor of `(i, j)`) of a block of size 1 to 3.
-fn invert(g: &mut Graph, m: &[Vec<Id>]) -> Option<(Id, Vec<Vec<Id>>)> {
-    let s = m.len();
-    let one = g.constant(1.0);
-    match s {
-        1 => Some((m[0][0], vec![vec![one]])),
-        2 => {
-            let det = minor(g, m[0][0], m[1][1], m[0][1], m[1][0])?;
-            let det = poly_to_id(g, &det);
-            let neg = |g: &mut Graph, v: Id| g.neg(v);
-            let (b, c) = (neg(g, m[0][1]), neg(g, m[1][0]));
-            Some((det, vec![vec![m[1][1], b], vec![c, m[0][0]]]))
-        }
-        3 => {
-            // Cofactor (i, j): the signed 2 x 2 minor without row i and column j.
-            let mut cof = vec![vec![None; 3]; 3];
-            let mut cof_poly = vec![vec![Poly::default(); 3]; 3];
-            for i in 0..3 {
-                for j in 0..3 {
-                    let (r0, r1) = others(i);
-                    let (c0, c1) = others(j);
-                    let mut p = minor(g, m[r0][c0], m[r1][c1], m[r0][c1], m[r1][c0])?;
-                    if (i + j) % 2 == 1 {
-                        p.scale(-1.0);
-                    }
-                    cof[i][j] = Some(poly_to_id(g, &p));
-                    cof_poly[i][j] = p;
-                }
-            }
-            // det = sum_j m[0][j] C[0][j], multiplied out.
-            let mut det = Poly::default();
-            for (j, cp) in cof_poly[0].iter().enumerate() {
-                let e = Poly::of(g, m[0][j])?;
-                det.add(&Poly::mul(g, &e, cp)?);
-                if det.terms.len() > MAX_TERMS {
-                    return None;
-                }
-            }
-            let det = poly_to_id(g, &det);
-            let adj = (0..3).map(|j| (0..3).map(|i| cof[i][j].unwrap_or(one)).collect()).collect();
-            Some((det, adj))
-        }
-        _ => None,
-    }
-}
-
-/// The two indices of `0..3` other than `i`, in order.
-fn others(i: usize) -> (usize, usize) {
-    match i {
-        0 => (1, 2),
-        1 => (0, 2),
-        _ => (0, 1),
-    }
-}
-
-/// `a d - b c`, multiplied out.
-fn minor(g: &mut Graph, a: Id, d: Id, b: Id, c: Id) -> Option<Poly> {
-    let (pa, pd, pb, pc) = (Poly::of(g, a)?, Poly::of(g, d)?, Poly::of(g, b)?, Poly::of(g, c)?);
-    let mut out = Poly::mul(g, &pa, &pd)?;
-    let mut bc = Poly::mul(g, &pb, &pc)?;
-    bc.scale(-1.0);
-    out.add(&bc);
-    (out.terms.len() <= MAX_TERMS).then_some(out)
-}
-
-/// A polynomial over monomials (graph nodes that are neither constants nor sums): constant
-/// plus coefficient per monomial.
-#[derive(Clone, Debug, Default)]
-struct Poly {
-    constant: f64,
-    terms: BTreeMap<Id, f64>,
-}
-
-impl Poly {
-    /// `id` with every product of sums (to a positive power) multiplied out.
-    fn of(g: &mut Graph, id: Id) -> Option<Poly> {
-        let node = g.node(id).clone();
-        match node {
-            Node::Const(c) => Some(Poly { constant: c.get(), terms: BTreeMap::new() }),
-            Node::Sum(k, ts) => {
-                let mut p = Poly { constant: k.get(), terms: BTreeMap::new() };
-                for (t, c) in ts {
-                    let mut q = Poly::of(g, t)?;
-                    q.scale(c.get());
-                    p.add(&q);
-                }
-                (p.terms.len() <= MAX_TERMS).then_some(p)
-            }
-            Node::Product(fs) => {
-                let mut p = Poly { constant: 1.0, terms: BTreeMap::new() };
-                let mut atoms = Vec::new();
-                for (b, e) in fs {
-                    if e > 0 && e <= 4 && matches!(g.node(b), Node::Sum(..)) {
-                        let q = Poly::of(g, b)?;
-                        for _ in 0..e {
-                            p = Poly::mul(g, &p, &q)?;
-                        }
-                    } else {
-                        atoms.push((b, e));
-                    }
-                }
-                if atoms.is_empty() {
-                    return Some(p);
-                }
-                let atom = g.product(atoms);
-                let q = Poly::monomial(g, atom, 1.0);
-                Poly::mul(g, &p, &q)
-            }
-            _ => Some(Poly::monomial(g, id, 1.0)),
-        }
-    }
-
-    /// `c * id`, decomposed if `id` is a constant or a scaled monomial.
-    fn monomial(g: &Graph, id: Id, c: f64) -> Poly {
-        let mut p = Poly::default();
-        p.add_term(g, id, c);
-        p
-    }
-
-    fn add_term(&mut self, g: &Graph, id: Id, c: f64) {
-        match g.node(id) {
-            Node::Const(v) => self.constant += c * v.get(),
-            Node::Sum(k, ts) => {
-                self.constant += c * k.get();
-                for &(t, ct) in ts {
-                    *self.terms.entry(t).or_insert(0.0) += c * ct.get();
-                }
-            }
-            _ => *self.terms.entry(id).or_insert(0.0) += c,
-        }
-    }
-
-    fn scale(&mut self, c: f64) {
-        self.constant *= c;
-        for v in self.terms.values_mut() {
-            *v *= c;
-        }
-    }
-
-    fn add(&mut self, q: &Poly) {
-        self.constant += q.constant;
-        for (&t, &c) in &q.terms {
-            *self.terms.entry(t).or_insert(0.0) += c;
-        }
-        self.terms.retain(|_, c| *c != 0.0);
-    }
-
-    fn mul(g: &mut Graph, p: &Poly, q: &Poly) -> Option<Poly> {
-        if (p.terms.len() + 1) * (q.terms.len() + 1) > 4 * MAX_TERMS {
-            return None;
-        }
-        let mut out = Poly { constant: p.constant * q.constant, terms: BTreeMap::new() };
-        for (&t, &c) in &p.terms {
-            if q.constant != 0.0 {
-                *out.terms.entry(t).or_insert(0.0) += c * q.constant;
-            }
-        }
-        for (&t, &c) in &q.terms {
-            if p.constant != 0.0 {
-                *out.terms.entry(t).or_insert(0.0) += c * p.constant;
-            }
-        }
-        for (&a, &ca) in &p.terms {
-            for (&b, &cb) in &q.terms {
-                let m = g.product([(a, 1), (b, 1)]);
-                out.add_term(g, m, ca * cb);
-            }
-        }
-        out.terms.retain(|_, c| *c != 0.0);
-        (out.terms.len() <= MAX_TERMS).then_some(out)
-    }
-}
-
-/// The polynomial as one canonical sum (which folds `sin^2 + cos^2` pairs).
-fn poly_to_id(g: &mut Graph, p: &Poly) -> Id {
-    let terms: Vec<(Id, f64)> = p.terms.iter().map(|(&t, &c)| (t, c)).collect();
-    g.sum(p.constant, terms)
-}
-
 /// The diagonal blocks `(rows, cols)` of a pattern in block-triangular solving order, as the
 /// runtime finds them ([`BlockStructure`]); `None` without a perfect matching or beyond
 /// [`liestab_core::MAX_STATES`] rows.
@@ -273,9 +91,9 @@ pub fn block_structure(pattern: &[Vec<bool>]) -> Option<Vec<(Vec<usize>, Vec<usi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::eval::eval;
     use crate::expand_str;
-    use crate::sample::Sampler;
+    use crate::expr::eval::eval;
+    use crate::lie::sample::Sampler;
     use crate::System;
 
     fn system(attr: &str) -> System {
@@ -327,7 +145,7 @@ mod tests {
 
     #[test]
     fn underwater_blocks_have_the_closed_form_inverses() {
-        let sys = system(include_str!("../tests/data/underwater.txt"));
+        let sys = system(include_str!("../../tests/data/underwater.txt"));
         let (g, p) = planned(&sys);
         let p = p.expect("specialised");
         let sizes: Vec<usize> = p.blocks.iter().map(|b| b.rows.len()).collect();
@@ -362,7 +180,7 @@ mod tests {
 
     #[test]
     fn car_frame_is_triangular_with_unit_determinants() {
-        let sys = system(include_str!("../tests/data/car.txt"));
+        let sys = system(include_str!("../../tests/data/car.txt"));
         let (g, p) = planned(&sys);
         let p = p.expect("specialised");
         // det F = -1 (the notes); the blocks' determinants multiply to it up to the sign of
@@ -374,7 +192,7 @@ mod tests {
 
     #[test]
     fn dense_blocks_and_blow_ups_are_left_to_the_runtime() {
-        let stress = system(include_str!("../tests/data/stress.txt"));
+        let stress = system(include_str!("../../tests/data/stress.txt"));
         assert!(matches!(planned(&stress).1, Err(Unsupported::TooLarge(s)) if s > 3));
         // A 3 x 3 block of sums of many products: the cofactors multiply out past the limit.
         let terms = |v: &str| {

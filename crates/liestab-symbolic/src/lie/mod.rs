@@ -1,0 +1,14 @@
+//! Lie brackets and the frame: the bracket and its cache, the Hall basis, the automatic choice
+//! of a frame, numerical rank and the sample states of the compile-time checks.
+//!
+//! A frame column is a bracket word of the fields ([`FrameColumn`](liestab_core::FrameColumn)),
+//! named by its **degree**, the number of fields in it: the field `f_a` has degree 1,
+//! `[f_a, f_b]` degree 2 and `[[f_a, f_b], f_c]` degree 3, the highest the control law
+//! supports ([`hall::MAX_FRAME_DEGREE`]).
+
+pub mod auto_frame;
+pub mod bracket;
+pub mod column;
+pub mod hall;
+pub mod rank;
+pub mod sample;

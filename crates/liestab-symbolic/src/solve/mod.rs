@@ -1,0 +1,11 @@
+//! The solve of `F(x) a = b`, planned at compile time: [`plan()`] finds the frame's
+//! block-triangular structure and inverts every small diagonal block symbolically (`inverse`,
+//! over the polynomials of `poly`).
+
+pub mod plan;
+
+mod inverse;
+mod poly;
+
+pub use plan::{block_structure, plan, Block, SolvePlan, Unsupported, MAX_SYMBOLIC_BLOCK};
+pub use poly::MAX_TERMS;
