@@ -312,3 +312,16 @@ fn cse_binds_exactly_the_shared_nodes() {
     let s = schedule(&g, &[c]);
     assert!(s.ops.total() <= 2 * 30 + 2, "{}", s.ops);
 }
+
+#[test]
+fn formulas_of_long_non_ascii_names_are_cut_between_characters() {
+    // The printed formula of `h`'s last entry passes MAX_FORMULA_LEN bytes inside the name of
+    // two-byte letters (it starts at byte 5), where a cut at that byte would split a letter.
+    let theta = "θ".repeat(crate::expr::print::MAX_FORMULA_LEN / 2 + 100);
+    let attr = format!(
+        "state = [xx, {theta}, y], fields = {{ f: [1, 0, 0], g: [0, 1, 0], h: [0, 0, xx + {theta} + y] }}, frame = [f, g, h]"
+    );
+    let e = expand(&attr, "struct S;").expect("expands");
+    let tokens = e.tokens.to_string();
+    assert!(tokens.contains(" ...\""), "the formula is cut with an ellipsis");
+}

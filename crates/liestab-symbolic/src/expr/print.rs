@@ -14,12 +14,18 @@ pub struct Names<'a> {
     pub params: &'a [String],
 }
 
-/// The formula of `id`, truncated with an ellipsis past [`MAX_FORMULA_LEN`] characters.
+/// The formula of `id`, truncated with an ellipsis past [`MAX_FORMULA_LEN`] bytes (at a
+/// character boundary).
 pub fn formula(g: &Graph, id: Id, names: Names<'_>) -> String {
     let mut out = String::new();
     let complete = write(g, id, names, Prec::Sum, &mut out);
     if !complete {
-        out.truncate(MAX_FORMULA_LEN);
+        // At a character boundary: names may be non-ASCII (`theta` written `θ`).
+        let mut cut = MAX_FORMULA_LEN.min(out.len());
+        while !out.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        out.truncate(cut);
         out.push_str(" ...");
     }
     out
@@ -158,4 +164,23 @@ fn call(g: &Graph, name: &str, args: &[Id], names: Names<'_>, out: &mut String) 
     }
     out.push(')');
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_formulas_of_non_ascii_names_are_cut_between_characters() {
+        // `a` then two-byte letters: byte MAX_FORMULA_LEN falls inside a letter.
+        let long = format!("a{}", "θ".repeat(MAX_FORMULA_LEN));
+        let state = [long, "φ".to_string()];
+        let mut g = Graph::new();
+        let (x, y) = (g.var(0), g.var(1));
+        let sum = g.add(x, y);
+        let f = formula(&g, sum, Names { state: &state, params: &[] });
+        assert!(f.ends_with(" ..."), "truncated");
+        assert!(f.len() <= MAX_FORMULA_LEN + " ...".len());
+        assert!(f.starts_with("aθθ"));
+    }
 }
