@@ -418,7 +418,8 @@ fn recorded_inputs_follow_the_control_law() {
     assert_eq!(tr.inputs.len(), tr.times.len());
     // The law written out for the frame (f1, f2, [f1, f2], [[f1, f2], f1]), with `a` from
     // nalgebra's inverse: independent of how the controller computes and records them.
-    let [_, _, ColumnFrequency::Pair(kappa), ColumnFrequency::Triple(k1, k2)] = *c.frequencies()
+    let [_, _, ColumnFrequency::Degree2(kappa), ColumnFrequency::Degree3(k1, k2)] =
+        *c.frequencies()
     else {
         panic!("frequencies {:?}", c.frequencies())
     };
