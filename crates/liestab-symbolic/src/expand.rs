@@ -41,7 +41,7 @@ pub fn expand_system(attr: TokenStream, item: TokenStream) -> syn::Result<Expans
         (Err(e), _) | (_, Err(e)) => return Err(e),
     };
     let system = System::build(attr, &info, Span::call_site())?;
-    let (imp, stats) = emit_impl(&system, &strukt);
+    let (imp, stats) = emit_impl(&system, &strukt)?;
     let mut strukt = strukt;
     if system.frame_chosen {
         // The choice shows in the struct's documentation, ready to paste into the attribute.

@@ -325,3 +325,15 @@ fn formulas_of_long_non_ascii_names_are_cut_between_characters() {
     let tokens = e.tokens.to_string();
     assert!(tokens.contains(" ...\""), "the formula is cut with an ellipsis");
 }
+
+#[test]
+fn the_emitter_refuses_non_finite_constants() {
+    // `System::build` rejects them at their tokens; a system changed afterwards meets the
+    // emitter's own check instead of a silent NaN.
+    let mut e = expand(CAR, "struct Car;").expect("car");
+    let inf = e.system.graph.constant(f64::INFINITY);
+    e.system.fields[1][3] = inf;
+    let item: syn::ItemStruct = syn::parse_str("struct Car;").expect("item");
+    let err = crate::emit::emit_impl(&e.system, &item).err().expect("an error");
+    assert!(err.to_string().contains("not a finite `f64`"), "{err}");
+}

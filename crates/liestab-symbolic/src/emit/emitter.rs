@@ -218,7 +218,9 @@ fn temp(id: Id) -> proc_macro2::Ident {
     format_ident!("__t{}", id.index())
 }
 
-/// `c::<T>(v)` with `v` as an `f64` literal; negative values are negated outside.
+/// `c::<T>(v)` with `v` as an `f64` literal; negative values are negated outside. A value that
+/// is not finite cannot reach here ([`emit_impl`](super::emit_impl) and the solve's plan refuse
+/// them); it would be emitted as NaN rather than panic.
 pub(crate) fn constant(v: f64) -> TokenStream {
     let v = if v.is_finite() { v } else { f64::NAN };
     if v.is_nan() {

@@ -29,7 +29,11 @@ pub struct EmitStats {
 }
 
 /// The `impl ::liestab::ControlAffine<N, M>` block for `item`.
-pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStats) {
+///
+/// Fails when an emitted entry would hold a number that is not a finite `f64` (`System::build`
+/// rejects such columns at their tokens first, so this is the last guard against emitting a
+/// silent NaN).
+pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStream, EmitStats)> {
     let origin_suggestion = match sys.origin_suggestion() {
         Some(line) => quote!(::core::option::Option::Some(#line)),
         None => quote!(::core::option::Option::None),
@@ -96,6 +100,12 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
     let joint_frame = jo.fill(&quote!(__frame), &frame_out);
 
     let na = quote!(::liestab::nalgebra);
+    if g.has_non_finite(&ids(&field_out)) || g.has_non_finite(&ids(&frame_out)) {
+        return Err(syn::Error::new(
+            proc_macro2::Span::call_site(),
+            "the fields or the frame have a coefficient that is not a finite `f64`; scale the fields or the state variables so that their coefficients are smaller",
+        ));
+    }
     let (fused, fused_ops) = match &solve_plan {
         Ok(p) => {
             let (tokens, ops) = emit_fused(g, sys, p, &columns, &field_out);
@@ -158,7 +168,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> (TokenStream, EmitStat
         fused: fused_ops,
         solve: solve_plan.err(),
     };
-    (tokens, stats)
+    Ok((tokens, stats))
 }
 
 fn ids(out: &[(Id, usize, usize)]) -> Vec<Id> {

@@ -212,6 +212,30 @@ impl Graph {
         self.as_const(id) == Some(0.0)
     }
 
+    /// True if a node that `outputs` reach holds a number that is not finite (a constant, or
+    /// a sum's constant or coefficient): code for it could not be emitted faithfully.
+    pub fn has_non_finite(&self, outputs: &[Id]) -> bool {
+        let mut seen = vec![false; self.len()];
+        let mut stack: Vec<Id> = outputs.to_vec();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut seen[id.index()], true) {
+                continue;
+            }
+            let bad = match self.node(id) {
+                Node::Const(c) => !c.get().is_finite(),
+                Node::Sum(k, ts) => {
+                    !k.get().is_finite() || ts.iter().any(|(_, c)| !c.get().is_finite())
+                }
+                _ => false,
+            };
+            if bad {
+                return true;
+            }
+            stack.extend(self.children(id));
+        }
+        false
+    }
+
     /// True if `id` depends on no state variable (it may depend on parameters).
     pub fn is_state_free(&self, id: Id) -> bool {
         let mut memo = vec![None; id.index() + 1];

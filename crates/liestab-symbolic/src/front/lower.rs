@@ -113,6 +113,19 @@ fn lower_inner(g: &mut Graph, e: &Expr, scope: &Scope<'_>, errors: &mut Errors) 
                 None
             }
         },
+        // `x ** 2` is `x * (*2)` in Rust.
+        Expr::Binary(b) if matches!(b.op, BinOp::Mul(_)) && is_deref(&b.right) => {
+            errors.push(
+                b.op.span(),
+                "`**` is not a power in Rust (it reads as `*` and a dereference); write \
+                 `powi(x, 2)` for an integer power or `powf(x, 1.5)` for a real one",
+            );
+            let _ = lower(g, &b.left, scope, errors);
+            if let Expr::Unary(u) = &*b.right {
+                let _ = lower(g, &u.expr, scope, errors);
+            }
+            None
+        }
         Expr::Binary(b) => {
             let op = match b.op {
                 BinOp::Add(_) | BinOp::Sub(_) | BinOp::Mul(_) | BinOp::Div(_) => Some(b.op),
@@ -313,6 +326,11 @@ fn call(
         // `pow` and `powf`: an integer constant exponent becomes an integer power.
         _ => g.powf(a, ids[1]),
     })
+}
+
+/// True for `*e`, a dereference.
+fn is_deref(e: &Expr) -> bool {
+    matches!(e, Expr::Unary(u) if matches!(u.op, UnOp::Deref(_)))
 }
 
 /// The value of an integer literal, possibly negated and parenthesised.

@@ -47,7 +47,10 @@ pub fn required_keys(attr: SystemAttr, call_site: Span, errors: &mut Errors) -> 
         errors.push_error(missing("fields", "{ name: [...], ... }"));
     }
     if attr.frame.is_none() {
-        errors.push_error(missing("frame", "[field, [field, field], ...]"));
+        errors.push_error(syn::Error::new(
+            call_site,
+            "missing `frame = auto` (liestab chooses the columns) or `frame = [field, [field, field], ...]` in `#[liestab::system(...)]`",
+        ));
     }
     let (Some((state_key, state)), Some((_, fields)), Some((frame_key, frame, frame_span))) =
         (attr.state, attr.fields, attr.frame)

@@ -48,6 +48,10 @@ pub enum Unsupported {
     /// The expansion of a block's determinant or cofactors exceeded
     /// [`MAX_TERMS`](crate::solve::MAX_TERMS).
     BlowUp(usize),
+    /// A block of this many rows whose determinant or cofactors have a coefficient that is not
+    /// a finite `f64` (a product of large entries overflowed); the runtime's LU, which forms no
+    /// determinant, solves it.
+    NotFinite(usize),
 }
 
 /// The solve of `F a = b`: diagonal blocks in solving order (each block only needs unknowns
@@ -75,6 +79,11 @@ pub fn plan(g: &mut Graph, columns: &[Vec<Id>]) -> Result<SolvePlan, Unsupported
             rows.iter().map(|&r| cols.iter().map(|&c| columns[c][r]).collect()).collect();
         let (det, adj) = invert(g, &entries).ok_or(Unsupported::BlowUp(s))?;
         let inv_det = g.powi(det, -1);
+        let formed: Vec<Id> =
+            [det, inv_det].into_iter().chain(adj.iter().flatten().copied()).collect();
+        if g.has_non_finite(&formed) {
+            return Err(Unsupported::NotFinite(s));
+        }
         blocks.push(Block { rows, cols, entries, det, inv_det, adj });
     }
     Ok(SolvePlan { blocks })
@@ -208,6 +217,15 @@ mod tests {
         );
         let sys = system(&attr);
         assert_eq!(planned(&sys).1.err(), Some(Unsupported::BlowUp(3)));
+    }
+
+    #[test]
+    fn blocks_whose_inverse_overflows_are_left_to_the_runtime() {
+        // det = 1e400 (cos^2 + sin^2) overflows: a specialised solve would divide by infinity.
+        let sys = system(
+            "state = [x1, x2], fields = { a: [1e200 * cos(x2), 1e200 * sin(x2)], b: [-1e200 * sin(x2), 1e200 * cos(x2)] }, frame = [a, b]",
+        );
+        assert_eq!(planned(&sys).1.err(), Some(Unsupported::NotFinite(2)));
     }
 
     #[test]

@@ -29,6 +29,8 @@ use crate::lie::sample::Sampler;
 
 /// States at which the frame is sampled for the rank check.
 const RANK_SAMPLES: usize = 8;
+/// Every coordinate of a state sampled for the rank check lies in `[-RANK_RADIUS, RANK_RADIUS]`.
+const RANK_RADIUS: f64 = 1.0;
 
 /// A frame column as a word, with the span its errors point at.
 type Word = Option<(FrameColumn, Span)>;
@@ -62,8 +64,8 @@ impl System {
         Ok(system)
     }
 
-    /// Rejects a frame that is rank-deficient at every sampled state, saying which column and
-    /// naming the frame `frame = auto` would choose.
+    /// Rejects a frame that is rank-deficient or not finite at every sampled state, saying
+    /// which column and naming the frame `frame = auto` would choose.
     fn check_rank(&self, frame_span: Span) -> syn::Result<()> {
         let Some(msg) = self.singular_everywhere() else {
             return Ok(());
@@ -75,16 +77,18 @@ impl System {
         Err(syn::Error::new(frame_span, format!("{msg}{hint}")))
     }
 
-    /// Why the frame is singular at every sampled state, if it is.
+    /// Why the frame is singular (or not finite) at every sampled state, if it is.
     fn singular_everywhere(&self) -> Option<String> {
         let n = self.state.len();
         let mut rng = Sampler::default();
         let mut first_dependent: Option<usize> = None;
+        let mut first_non_finite: Option<usize> = None;
         for _ in 0..RANK_SAMPLES {
-            let x = rng.state(n, 1.0);
+            let x = rng.state(n, RANK_RADIUS);
             let p = rng.params(self.params.len());
             let f = self.eval_frame(&x, &p);
-            if f.iter().any(|v| !v.is_finite()) {
+            if let Some(bad) = f.iter().position(|v| !v.is_finite()) {
+                first_non_finite.get_or_insert(bad);
                 continue;
             }
             match dependent_column(&f, n) {
@@ -94,7 +98,17 @@ impl System {
                 }
             }
         }
-        let j = first_dependent?;
+        let j = match (first_dependent, first_non_finite) {
+            (Some(j), _) => j,
+            (None, None) => return None,
+            (None, Some(bad)) => {
+                return Some(format!(
+                    "the frame is not finite at any sampled state (|x_k| <= {RANK_RADIUS}): column `{}` has a non-finite entry for `{}` at the first one; a function is used outside its domain there, such as `sqrt` or `ln` of a negative number",
+                    self.columns[bad / n.max(1)].name,
+                    self.state[bad % n.max(1)],
+                ))
+            }
+        };
         let before: Vec<String> =
             self.columns[..j].iter().map(|c| format!("`{}`", c.name)).collect();
         Some(if before.is_empty() {
@@ -177,6 +191,11 @@ fn evaluate_columns(
             errors.push(
                 span,
                 format!("the bracket `{name}` is identically zero, so it cannot be a column of the frame"),
+            );
+        } else if graph.has_non_finite(&entries) {
+            errors.push(
+                span,
+                format!("column `{name}` has a coefficient that is not a finite `f64` (it overflowed as the fields were differentiated); scale the fields or the state variables so that their coefficients are smaller"),
             );
         }
         columns.push(Some(Column { kind, name, entries }));
