@@ -334,6 +334,6 @@ fn the_emitter_refuses_non_finite_constants() {
     let inf = e.system.graph.constant(f64::INFINITY);
     e.system.fields[1][3] = inf;
     let item: syn::ItemStruct = syn::parse_str("struct Car;").expect("item");
-    let err = crate::emit::emit_impl(&e.system, &item).err().expect("an error");
+    let err = crate::emit::emit_impl(&e.system, &item).expect_err("an error");
     assert!(err.to_string().contains("not a finite `f64`"), "{err}");
 }
