@@ -39,7 +39,7 @@ fn bench_system<S: ControlAffine<N, M> + Copy, const N: usize, const M: usize>(
         label: String,
         system: S,
     ) {
-        let controller = Controller::builder(system).gamma(1.0).eps(0.1).build::<T>().unwrap();
+        let controller = Controller::builder(system).gamma(1.0).eps(0.1).build_in::<T>().unwrap();
         let xs = states::<T, N>(1024);
         let dt: T = nalgebra_convert(0.0137);
         c.bench_function(&format!("{label}/inputs"), |b| {

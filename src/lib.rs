@@ -73,6 +73,7 @@
 //! default `std` feature. `examples/embedded` runs a closed loop on a Cortex-M4 in QEMU.
 
 #![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).
@@ -83,3 +84,13 @@ pub use liestab_runtime::*;
 pub use nalgebra;
 
 pub mod models;
+
+/// The names a program needs to declare a system, build a controller and simulate it:
+/// `use liestab::prelude::*;` brings the attribute [`system`], [`ControlAffine`] (for
+/// `describe()`, `fields`, `frame`), [`Controller`], [`Feedback`], `SVector` and, with `std`,
+/// [`SimSettings`], [`Integrator`], [`Sweep`] and [`Trajectory`].
+pub mod prelude {
+    pub use liestab_macros::system;
+    pub use liestab_runtime::prelude::*;
+    pub use nalgebra::{SMatrix, SVector};
+}

@@ -103,7 +103,7 @@ fn invalid_column_gains_are_build_errors() {
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let e = Controller::builder(FrontWheelCar)
             .column_gains([1.0, bad, 1.0, 1.0])
-            .build::<f64>()
+            .build()
             .unwrap_err();
         assert!(
             matches!(e, BuildError::InvalidParameter { name: "column_gains", value } if value.to_bits() == bad.to_bits()),
@@ -112,7 +112,7 @@ fn invalid_column_gains_are_build_errors() {
     }
     // gamma() after column_gains() goes back to a scalar gain.
     let c = Controller::builder(FrontWheelCar).column_gains([1.0, 2.0, 3.0, 4.0]).gamma(0.5);
-    assert_eq!(c.build::<f64>().unwrap().column_gains(), &[0.5; 4]);
+    assert_eq!(c.build().unwrap().column_gains(), &[0.5; 4]);
 }
 
 #[test]

@@ -213,7 +213,7 @@ fn paper_and_corrected_car_frequencies() {
         Controller::builder(FrontWheelCar)
             .degree2_frequencies([k])
             .degree3_frequencies([(k1, k2)])
-            .build::<f64>()
+            .build()
     };
     let e = build(7, 3, 1).unwrap_err();
     assert!(
@@ -241,7 +241,7 @@ fn paper_and_corrected_car_frequencies() {
         .degree2_frequencies([7])
         .degree3_frequencies([(3, 1)])
         .unchecked_frequencies()
-        .build::<f64>()
+        .build()
         .unwrap();
     assert_eq!(paper.frequencies()[3], ColumnFrequency::Degree3(3, 1));
 }
@@ -249,7 +249,7 @@ fn paper_and_corrected_car_frequencies() {
 #[test]
 fn automatic_frequencies_are_valid_for_every_model() {
     fn check<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(s: S) {
-        let c = Controller::builder(s.clone()).build::<f64>().expect("automatic choice is valid");
+        let c = Controller::builder(s.clone()).build().expect("automatic choice is valid");
         let f = *c.frequencies();
         let f: Vec<ColumnFrequency> = f.to_vec();
         let pairs: Vec<u32> = f
@@ -270,7 +270,7 @@ fn automatic_frequencies_are_valid_for_every_model() {
         Controller::builder(s)
             .degree2_frequencies(pairs)
             .degree3_frequencies(triples)
-            .build::<f64>()
+            .build()
             .unwrap();
     }
     check(FrontWheelCar);
@@ -282,17 +282,16 @@ fn automatic_frequencies_are_valid_for_every_model() {
 
 #[test]
 fn invalid_parameters_are_build_errors() {
-    let e = Controller::builder(FrontWheelCar).eps(0.0).build::<f64>().unwrap_err();
+    let e = Controller::builder(FrontWheelCar).eps(0.0).build().unwrap_err();
     assert_eq!(e.to_string(), "invalid parameter eps = 0: it must be positive and finite");
-    let e = Controller::builder(FrontWheelCar).gamma(-1.0).build::<f64>().unwrap_err();
+    let e = Controller::builder(FrontWheelCar).gamma(-1.0).build().unwrap_err();
     assert_eq!(e, BuildError::InvalidParameter { name: "gamma", value: -1.0 });
     let e = Controller::builder(FrontWheelCar)
         .target(SVector::from([0.0, f64::NAN, 0.0, 0.0]))
-        .build::<f64>()
+        .build()
         .unwrap_err();
     assert!(matches!(e, BuildError::NonFiniteTarget { index: 1, .. }));
-    let e =
-        Controller::builder(FrontWheelCar).degree2_frequencies([1, 2]).build::<f64>().unwrap_err();
+    let e = Controller::builder(FrontWheelCar).degree2_frequencies([1, 2]).build().unwrap_err();
     assert_eq!(
         e.to_string(),
         "degree-2 brackets: the frame has 1 such column(s) but 2 value(s) were given"

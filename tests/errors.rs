@@ -134,8 +134,7 @@ fn leaving_bounds_and_blowing_up_keep_the_last_accepted_state() {
 
 #[test]
 fn extreme_settings_are_typed_errors() {
-    let e =
-        Controller::builder(Hovercraft).degree2_frequencies([u32::MAX]).build::<f64>().unwrap_err();
+    let e = Controller::builder(Hovercraft).degree2_frequencies([u32::MAX]).build().unwrap_err();
     assert_eq!(
         e.to_string(),
         format!(
@@ -146,7 +145,7 @@ fn extreme_settings_are_typed_errors() {
     let e = Controller::builder(Hovercraft)
         .degree2_frequencies([u32::MAX])
         .unchecked_frequencies()
-        .build::<f64>()
+        .build()
         .unwrap_err();
     assert!(e.to_string().contains("exceeds the largest accepted value"), "{e}");
     let c = Controller::builder(Hovercraft).build().unwrap();
@@ -227,7 +226,7 @@ fn review_findings_stay_fixed() {
     let e = c.simulate(V3::zeros(), 1e11).record_every(1e9).run().unwrap_err();
     assert!(e.to_string().contains("more than 1e11 steps"), "{e}");
     // max_condition must exceed 1; an infinite one still refuses a zero pivot at the target.
-    let e = Controller::builder(Hovercraft).max_condition(0.5).build::<f64>().unwrap_err();
+    let e = Controller::builder(Hovercraft).max_condition(0.5).build().unwrap_err();
     assert_eq!(e.to_string(), "invalid setting max_condition = 0.5: it must be greater than 1");
 }
 
@@ -278,14 +277,14 @@ fn parameters_must_survive_the_conversion_to_the_float_type() {
         }
         other => panic!("expected InvalidSetting, got {other:?}"),
     };
-    assert_eq!(name(b().eps(1e-46).build()), "eps");
-    assert_eq!(name(b().eps(1e-39).build()), "1 / eps");
-    assert_eq!(name(b().gamma(1e-50).build()), "gamma");
-    assert_eq!(name(b().column_gains([1.0, 1.0, 1.0, 1.0, 1e39, 1.0]).build()), "column_gains");
+    assert_eq!(name(b().eps(1e-46).build_in()), "eps");
+    assert_eq!(name(b().eps(1e-39).build_in()), "1 / eps");
+    assert_eq!(name(b().gamma(1e-50).build_in()), "gamma");
+    assert_eq!(name(b().column_gains([1.0, 1.0, 1.0, 1.0, 1e39, 1.0]).build_in()), "column_gains");
     let far = SVector::from([1e39, 0.0, 0.0, 0.0, 0.0, 0.0]);
-    assert_eq!(name(b().target(far).build()), "target");
-    assert_eq!(name(b().eps(1e-38).build()), "the oscillation amplitude pi kappa / eps");
+    assert_eq!(name(b().target(far).build_in()), "target");
+    assert_eq!(name(b().eps(1e-38).build_in()), "the oscillation amplitude pi kappa / eps");
     // The same settings are fine in f64.
-    assert!(b().eps(1e-39).build::<f64>().is_ok());
-    assert!(b().target(far).max_condition(f64::INFINITY).build::<f64>().is_ok());
+    assert!(b().eps(1e-39).build().is_ok());
+    assert!(b().target(far).max_condition(f64::INFINITY).build().is_ok());
 }

@@ -77,12 +77,12 @@ fn a_bounded_drift_settles_in_a_neighbourhood() {
 fn half_given_frequencies_are_completed_around_the_given_ones() {
     // Only the triple given: the pair's kappa avoids kappa1 = 1 (the old error: "kappa of
     // [roll, steer] = kappa1 of [[roll, steer], steer] (1 = 1)").
-    let c = Controller::builder(penny()).degree3_frequencies([(1, 4)]).build::<f64>().unwrap();
+    let c = Controller::builder(penny()).degree3_frequencies([(1, 4)]).build().unwrap();
     assert_eq!(c.frequencies()[2..], [ColumnFrequency::Degree2(2), ColumnFrequency::Degree3(1, 4)]);
     // Only the pair given: the triple is the smallest valid one beside kappa = 7 (the
     // automatic (2, 5) clashed with the old automatic kappa3 = 7 of the pair ... and (1, 4) is
     // free now that kappa1 = 1 is not taken by the pair).
-    let c = Controller::builder(penny()).degree2_frequencies([7]).build::<f64>().unwrap();
+    let c = Controller::builder(penny()).degree2_frequencies([7]).build().unwrap();
     assert_eq!(c.frequencies()[3], ColumnFrequency::Degree3(1, 4));
     // kappa = 3 clashes with kappa4 = 5 - 2 of the automatic (2, 5): the next candidate.
     let c = Controller::builder(penny()).degree2_frequencies([3]).build().unwrap();
@@ -93,7 +93,7 @@ fn half_given_frequencies_are_completed_around_the_given_ones() {
 
 #[test]
 fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
-    let e = Controller::builder(penny()).degree3_frequencies([(1, 3)]).build::<f64>().unwrap_err();
+    let e = Controller::builder(penny()).degree3_frequencies([(1, 3)]).build().unwrap_err();
     assert_eq!(
         e.to_string(),
         "resonance of order 3: 2*kappa1 = kappa4 for column [[roll, steer], steer] (2*1 = 2); \
@@ -103,7 +103,7 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
     let e = Controller::builder(penny())
         .degree2_frequencies([5])
         .degree3_frequencies([(1, 4)])
-        .build::<f64>()
+        .build()
         .unwrap_err();
     assert_eq!(
         e.to_string(),
@@ -112,10 +112,7 @@ fn frequency_errors_name_the_nearest_valid_choice_and_the_automatic_columns() {
          nearest valid choice: kappa = 6 for column [roll, \
          steer]"
     );
-    let e = Controller::builder(penny())
-        .degree3_frequencies([(1, u32::MAX)])
-        .build::<f64>()
-        .unwrap_err();
+    let e = Controller::builder(penny()).degree3_frequencies([(1, u32::MAX)]).build().unwrap_err();
     assert!(
         matches!(
             &e,
@@ -136,7 +133,7 @@ struct VanishingAtOrigin;
 
 #[test]
 fn a_frame_singular_at_the_target_is_refused() {
-    let e = Controller::builder(VanishingAtOrigin).build::<f64>().unwrap_err();
+    let e = Controller::builder(VanishingAtOrigin).build().unwrap_err();
     assert!(matches!(&e, BuildError::SingularAtTarget { condition, .. } if *condition > 1e10));
     assert!(
         e.to_string()
@@ -152,9 +149,7 @@ fn a_frame_singular_at_the_target_is_refused() {
         "{e}"
     );
     // Elsewhere the frame is regular, so another target is accepted.
-    let c = Controller::builder(VanishingAtOrigin)
-        .target(SVector::from([1.0, 0.0, 0.0]))
-        .build::<f64>();
+    let c = Controller::builder(VanishingAtOrigin).target(SVector::from([1.0, 0.0, 0.0])).build();
     assert!(c.is_ok());
 }
 
@@ -215,7 +210,7 @@ fn unchecked_frequencies_choose_the_rest_around_the_given_ones() {
     let c = Controller::builder(FrontWheelCar)
         .degree2_frequencies([2])
         .unchecked_frequencies()
-        .build::<f64>()
+        .build()
         .unwrap();
     let ColumnFrequency::Degree3(k1, k2) = c.frequencies()[3] else { panic!("a triple") };
     assert!(![k1, k2, k1 + k2, k2 - k1].contains(&2), "{k1}, {k2}");

@@ -168,7 +168,7 @@ fn the_lean_rk4_is_the_simulation_s_rk4() {
         .gamma(10.0)
         .eps(0.1)
         .degree2_frequencies([1, 2])
-        .build::<f32>()
+        .build_in::<f32>()
         .expect("valid");
     let lean32 = c32
         .rk4_final_state(

@@ -79,15 +79,15 @@ fn building_and_the_control_law_do_not_allocate() {
     use liestab::{BuildError, ControlError, FrequencyError};
 
     let before = allocations();
-    let c32 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build::<f32>().unwrap();
-    let c64 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build::<f64>().unwrap();
+    let c32 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build_in::<f32>().unwrap();
+    let c64 = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build().unwrap();
     let x32 = SVector::<f32, 6>::from([1.0, -0.5, 0.3, 0.2, -0.1, 0.4]);
     let s = c32.sample(0.0, &x32).unwrap();
     let u32 = s.inputs(0.03);
     let u64 = c64.inputs(0.03, &x32.cast::<f64>()).unwrap();
     let bad =
         Controller::builder(FrontWheelCar).degree2_frequencies([7]).degree3_frequencies([(3, 1)]);
-    let e = bad.build::<f32>().unwrap_err();
+    let e = bad.build_in::<f32>().unwrap_err();
     let singular = c32.inputs(0.0, &SVector::from([0.0, 0.0, 0.0, 0.0, 1.5707964, 0.0]));
     assert_eq!(allocations(), before, "the control law allocated");
 

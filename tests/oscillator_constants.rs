@@ -147,7 +147,7 @@ fn triple_controller<S: ControlAffine<N, M> + Clone, const N: usize, const M: us
         .eps(eps)
         .degree2_frequencies([11])
         .degree3_frequencies([triple]);
-    assert_eq!(b.clone().build::<f64>().is_ok(), valid, "validity of {triple:?}");
+    assert_eq!(b.clone().build().is_ok(), valid, "validity of {triple:?}");
     let c = if valid { b.build() } else { b.unchecked_frequencies().build() }.unwrap();
     assert_eq!(c.frequencies()[N - 1], ColumnFrequency::Degree3(triple.0, triple.1));
     c

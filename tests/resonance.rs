@@ -78,11 +78,7 @@ fn errors<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
             .degree3_frequencies([triple])
     };
     if let Some(rejected) = rejected {
-        assert_eq!(
-            builder(0.1).build::<f64>().is_err(),
-            rejected,
-            "rules on ({kappa}; {triple:?})"
-        );
+        assert_eq!(builder(0.1).build().is_err(), rejected, "rules on ({kappa}; {triple:?})");
     }
     eps.iter()
         .map(|&e| averaging_error(&builder(e).unchecked_frequencies().build().unwrap(), x0, a))

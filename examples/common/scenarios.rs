@@ -120,7 +120,7 @@ pub fn car_paper_rejection() -> String {
     match Controller::builder(FrontWheelCar)
         .degree2_frequencies([7])
         .degree3_frequencies([(3, 1)])
-        .build::<f64>()
+        .build()
     {
         Err(e) => e.to_string(),
         Ok(_) => "accepted".into(),

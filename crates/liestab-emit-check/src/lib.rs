@@ -422,7 +422,7 @@ fn check_paths<S, const N: usize, const M: usize>(
     let mut built = None;
     for _ in 0..8 {
         let target = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
-        if let Ok(c) = Controller::builder(sys.clone()).target(target).build::<f64>() {
+        if let Ok(c) = Controller::builder(sys.clone()).target(target).build() {
             built = Some(c);
             break;
         }

@@ -144,4 +144,37 @@ pub enum ControlError<const N: usize> {
         /// State.
         x: SVector<f64, N>,
     },
+    /// The time is not finite, or so large that the oscillators' phase `t / eps` (modulo 1)
+    /// is lost in the controller's float type.
+    #[error(
+        "the time t = {t} is not finite or too large for the period eps = {eps}: the phase \
+         t / eps is lost; pass the time since the last sample (the law is eps-periodic in t)"
+    )]
+    InvalidTime {
+        /// The time.
+        t: f64,
+        /// The controller's period.
+        eps: f64,
+    },
+    /// An oscillation's amplitude or an input overflows the controller's float type, though
+    /// the coefficients `a(x)` are finite.
+    #[error(
+        "the control law overflows at t = {t}, x = {}: an oscillation's amplitude or an input \
+         is not finite in the controller's float type; lower the gains or rescale the states",
+        StateFmt(.x.as_slice())
+    )]
+    Overflow {
+        /// Time.
+        t: f64,
+        /// State.
+        x: SVector<f64, N>,
+    },
+    /// A fixed-step loop was asked for no step or for more than [`crate::MAX_STEPS`].
+    #[error("{steps} RK4 steps: at least one and at most {max:e} are allowed")]
+    InvalidSteps {
+        /// The steps asked for.
+        steps: usize,
+        /// [`crate::MAX_STEPS`].
+        max: f64,
+    },
 }

@@ -13,6 +13,7 @@
 
 // Unit tests use std even without the feature.
 #![cfg_attr(not(any(feature = "std", test)), no_std)]
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 mod control;
@@ -34,8 +35,20 @@ pub use control::{
 };
 pub use error::{BuildError, ControlError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
+pub use integrate::MAX_STEPS;
 pub use real::Real;
 pub use system::{ColumnLaw, ControlAffine, FrameColumn, MAX_STATES};
+
+/// The names a program that declares a system and runs a controller needs:
+/// `use liestab::prelude::*;`.
+pub mod prelude {
+    #[cfg(feature = "std")]
+    pub use crate::sim::{FrequencyChoice, Integrator, SimSettings, Sweep, Trajectory};
+    pub use crate::{
+        ColumnFrequency, ControlAffine, Controller, ControllerBuilder, Feedback, Real,
+        ResonanceRule,
+    };
+}
 
 /// Items the generated code refers to; not part of the public API.
 #[doc(hidden)]

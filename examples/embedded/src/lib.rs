@@ -58,7 +58,7 @@ pub fn car_controller<T: Real>() -> Result<Controller<Car, 4, 2, T>, liestab::Bu
 pub fn car_controller_with_eps<T: Real>(
     eps: f64,
 ) -> Result<Controller<Car, 4, 2, T>, liestab::BuildError> {
-    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(eps).build()
+    Controller::builder(Car { l: 1.0 }).gamma(1.0).eps(eps).build_in()
 }
 
 /// The underwater vehicle's controller: `gamma = 1`, `eps = 0.1`, the paper's frequencies.
@@ -74,7 +74,7 @@ pub fn vehicle_controller_with_eps<T: Real>(
         .gamma(1.0)
         .eps(eps)
         .degree2_frequencies([1, 2])
-        .build()
+        .build_in()
 }
 
 /// The sampling task: `Controller::sample`, once per period.

@@ -48,7 +48,7 @@ fn auv_controller<T: Real>() -> Controller<UnderwaterVehicle, 6, 4, T> {
         .gamma(10.0)
         .eps(0.1)
         .degree2_frequencies([1, 2])
-        .build()
+        .build_in()
         .expect("valid controller")
 }
 
@@ -58,7 +58,7 @@ fn car_controller<T: Real>() -> Controller<FrontWheelCar, 4, 2, T> {
         .eps(0.5)
         .degree2_frequencies([7])
         .degree3_frequencies([(1, 4)])
-        .build()
+        .build_in()
         .expect("valid controller")
 }
 

@@ -138,16 +138,24 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         self
     }
 
-    /// Validates the parameters and builds the controller, computing in `T` (`f64` or `f32`,
-    /// inferred from use: `c.inputs(t, &x)` with `x: SVector<f32, N>` makes it `f32`, a
-    /// simulation `f64`; write `build::<f64>()` where nothing fixes it).
+    /// Validates the parameters and builds the controller, computing in `f64` (simulations and
+    /// sweeps need it); [`ControllerBuilder::build_in`] builds one in another float type.
     ///
     /// # Errors
     /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
     /// frequencies that break the rules (the message names the nearest valid choice), and for
-    /// a frame that is singular at the target in `T` (condition estimate above
-    /// `max_condition`).
-    pub fn build<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
+    /// a frame that is singular at the target (condition estimate above `max_condition`).
+    pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
+        self.build_in::<f64>()
+    }
+
+    /// Validates the parameters and builds the controller computing in `T`, e.g.
+    /// `build_in::<f32>()` on a microcontroller. The parameters are checked in `f64` and
+    /// converted once; each must survive the conversion (not become zero or infinite).
+    ///
+    /// # Errors
+    /// As [`ControllerBuilder::build`], the frame's condition checked in `T`.
+    pub fn build_in<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
         if N > MAX_STATES {
             return Err(BuildError::TooManyStates { states: N, max: MAX_STATES });
         }

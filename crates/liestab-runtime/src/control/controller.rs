@@ -130,6 +130,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// Refuses a non-finite state.
     #[inline]
     pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
+        // The oscillators' phase is t / eps modulo 1: lost entirely once the period count
+        // reaches 1 / epsilon (every float is an integer there), undefined for a non-finite t.
+        let periods = (t * self.inv_eps).abs();
+        if !(periods < T::one() / T::default_epsilon()) {
+            return Err(ControlError::InvalidTime { t: to_f64(t), eps: to_f64(self.eps) });
+        }
         if x.iter().any(|v| !v.is_finite()) {
             return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
         }
@@ -163,6 +169,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));
         if !within || a.iter().any(|v| !v.is_finite()) {
             return Err(singular(to_f64(condition)));
+        }
+        // The oscillators' amplitudes grow with |a| (as sqrt or cbrt of `amplitude * a`): a
+        // product that overflows would make infinite or NaN inputs from a finite `a`.
+        if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
+            return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
         }
         Ok(a)
     }
@@ -210,8 +221,28 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// `u = h(t, x)`.
+    ///
+    /// # Errors
+    /// As [`Controller::coefficients`], and [`ControlError::Overflow`] when an input is not
+    /// finite.
     pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
-        Ok(self.inputs_from_coefficients(t, &a))
+        self.finite_output(t, x, self.inputs_from_coefficients(t, &a))
+    }
+
+    /// `v` if every entry is finite, else [`ControlError::Overflow`]: what the control law
+    /// returns is checked, not only what goes in.
+    #[inline]
+    pub(crate) fn finite_output<const K: usize>(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        v: SVector<T, K>,
+    ) -> Result<SVector<T, K>, ControlError<N>> {
+        if v.iter().all(|e| e.is_finite()) {
+            Ok(v)
+        } else {
+            Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) })
+        }
     }
 }

@@ -3,8 +3,9 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
+use super::numerics::{state_f64, to_f64};
 use crate::error::ControlError;
-use crate::integrate::{rk4_over, TimeGrid};
+use crate::integrate::{rk4_over, TimeGrid, MAX_STEPS};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -17,7 +18,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// last step ending exactly at `t_end`) and the same [`crate::integrate::rk4_step`].
     ///
     /// # Errors
-    /// The first failure of the control law (non-finite state, singular frame) in any stage.
+    /// [`ControlError::InvalidSteps`] for no step or more than [`crate::MAX_STEPS`] (as a
+    /// simulation refuses them); the first failure of the control law (non-finite state,
+    /// singular frame, invalid time) in any stage; [`ControlError::NonFiniteState`] for a
+    /// final state that is not finite.
     pub fn rk4_final_state(
         &self,
         x0: SVector<T, N>,
@@ -26,8 +30,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         mut drift: impl FnMut(T, &SVector<T, N>) -> SVector<T, N>,
         mut input_errors: impl FnMut(T) -> SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        let Some(grid) = TimeGrid::with_steps(T::zero(), t_end, steps.max(1)) else {
-            return Ok(x0);
+        let grid =
+            TimeGrid::with_steps(T::zero(), t_end, steps).filter(|_| steps as f64 <= MAX_STEPS);
+        let Some(grid) = grid else {
+            return Err(ControlError::InvalidSteps { steps, max: MAX_STEPS });
         };
         // The oscillators' angle at the last stage time: the two middle stages share it.
         let mut memo: Option<(T, (T, T))> = None;
@@ -43,6 +49,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             let n = input_errors(t);
             Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
         };
-        rk4_over(&grid, x0, rhs)
+        let x = rk4_over(&grid, x0, rhs)?;
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(ControlError::NonFiniteState { t: to_f64(t_end), x: state_f64(&x) });
+        }
+        Ok(x)
     }
 }

@@ -87,7 +87,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         n: &SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        self.control_rhs_at(t, self.base_angle(t), x, n)
+        let rhs = self.control_rhs_at(t, self.base_angle(t), x, n)?;
+        self.finite_output(t, x, rhs)
     }
 
     /// [`Controller::control_rhs_with_input_errors`] with the base angle's `(sin, cos)` at
@@ -111,7 +112,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                 None => self.scale_solution(t, x, None),
             };
         }
-        self.control_rhs_general(t, x, n)
+        self.general_rhs(t, x, n)
     }
 
     /// [`Controller::control_rhs_with_input_errors`] through the general path whatever the
@@ -120,6 +121,18 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// # Errors
     /// As [`Controller::control_rhs`].
     pub fn control_rhs_general(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let rhs = self.general_rhs(t, x, n)?;
+        self.finite_output(t, x, rhs)
+    }
+
+    /// The general path without the check of its result (the integrators check the states).
+    #[inline]
+    fn general_rhs(
         &self,
         t: T,
         x: &SVector<T, N>,

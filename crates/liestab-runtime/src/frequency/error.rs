@@ -23,6 +23,17 @@ pub enum FrequencyError {
         /// Values given.
         given: usize,
     },
+    /// The frequencies and the column names differ in number.
+    #[error(
+        "{frequencies} column frequencies but {names} column names were given: give one name \
+         per frame column"
+    )]
+    MismatchedNames {
+        /// Entries of the frequencies.
+        frequencies: usize,
+        /// Entries of the names.
+        names: usize,
+    },
     /// More columns than the fixed-size checks hold.
     #[error("the frame has {columns} columns; at most {max} are supported")]
     TooManyColumns {
@@ -207,7 +218,9 @@ impl FrequencyError {
                 hint.automatic = automatic;
                 hint.columns = columns;
             }
-            FrequencyError::WrongCount { .. } | FrequencyError::TooManyColumns { .. } => {}
+            FrequencyError::WrongCount { .. }
+            | FrequencyError::TooManyColumns { .. }
+            | FrequencyError::MismatchedNames { .. } => {}
         }
         self
     }

@@ -47,6 +47,12 @@ pub(crate) fn check_ranges(
     freqs: &[ColumnFrequency],
     columns: &'static [&'static str],
 ) -> Result<(), FrequencyError> {
+    if freqs.len() != columns.len() {
+        return Err(FrequencyError::MismatchedNames {
+            frequencies: freqs.len(),
+            names: columns.len(),
+        });
+    }
     if freqs.len() > MAX_STATES {
         return Err(FrequencyError::TooManyColumns { columns: freqs.len(), max: MAX_STATES });
     }

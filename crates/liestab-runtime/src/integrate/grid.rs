@@ -2,6 +2,10 @@
 
 use crate::real::Real;
 
+/// The most fixed steps a run may take (a simulation, [`crate::Controller::rk4_final_state`]);
+/// more is refused as an error.
+pub const MAX_STEPS: f64 = 1e11;
+
 /// A fixed-step grid over `[t0, t_end]`: step `k` starts at `t_k = t0 + k h` and is `h` long,
 /// except the last, which ends exactly at `t_end`.
 ///

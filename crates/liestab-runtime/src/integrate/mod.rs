@@ -11,7 +11,7 @@
 mod grid;
 mod rk4;
 
-pub use grid::TimeGrid;
+pub use grid::{TimeGrid, MAX_STEPS};
 pub use rk4::{rk4, rk4_over, rk4_step};
 
 #[cfg(feature = "std")]

@@ -3,6 +3,7 @@
 use super::diagnostic::Diagnostic;
 use super::estimate::ErrorEstimate;
 use super::integrator::Integrator;
+use super::norm::norm;
 use super::trajectory::Trajectory;
 
 /// Compares a run with its finer reference at the common recording times.
@@ -24,7 +25,7 @@ pub(crate) fn compare<const N: usize, const M: usize>(
     while i < run.times.len() && k < r.times.len() {
         let (t, tr) = (run.times[i], r.times[k]);
         if (t - tr).abs() <= 1e-9 * t.abs().max(1.0) {
-            max = max.max((run.states[i] - r.states[k]).norm());
+            max = max.max(norm(&(run.states[i] - r.states[k])));
             i += 1;
             k += 1;
         } else if t < tr {
@@ -34,7 +35,7 @@ pub(crate) fn compare<const N: usize, const M: usize>(
         }
     }
     if let (Some(x), Some(xr)) = (run.states.last(), r.states.last()) {
-        est.final_deviation = (x - xr).norm();
+        est.final_deviation = norm(&(x - xr));
         est.max_deviation = max.max(est.final_deviation);
         est.reference_final_error = r.final_error();
     }

@@ -20,6 +20,7 @@ mod error;
 mod estimate;
 pub(crate) mod integrator;
 mod loops;
+mod norm;
 mod run;
 mod runner;
 pub(crate) mod settings;
@@ -36,7 +37,7 @@ pub use drift::{Drift, NoDrift};
 pub use error::{RunError, SimError};
 pub use estimate::ErrorEstimate;
 pub use integrator::{Integrator, DEFAULT_ATOL, DEFAULT_RTOL, RK4_STEPS_PER_OSCILLATION};
-pub use settings::{SimSettings, MAX_RECORDS, MAX_STEPS, RECORDS_PER_OSCILLATION};
+pub use settings::{SimSettings, MAX_RECORDS, RECORDS_PER_OSCILLATION};
 pub use simulation::Simulation;
 pub use sweep::{
     CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepError, SweepRow,

@@ -7,6 +7,7 @@ use super::domain::Domain;
 use super::drift::Drift;
 use super::error::{RunError, SimError};
 use super::integrator::Integrator;
+use super::norm::norm;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
 use crate::error::ControlError;
@@ -138,7 +139,7 @@ where
             return Err(SimError::LeftDomain { t: t_prev, x: *x_prev });
         }
         if let Some(bound) = self.sim.settings.norm_bound {
-            if (x - self.sim.controller.target()).norm() > bound {
+            if norm(&(x - self.sim.controller.target())) > bound {
                 return Err(SimError::NormBound { bound, t: t_prev, x: *x_prev });
             }
         }

@@ -3,15 +3,13 @@
 use super::integrator::{rk4_steps, Integrator};
 use crate::control::feedback::Feedback;
 use crate::error::BuildError;
+use crate::integrate::MAX_STEPS;
 
 /// Recordings per oscillation of the highest frequency, by default.
 pub const RECORDS_PER_OSCILLATION: f64 = 8.0;
 
 /// The most states a run records (`t_end / record_every`); more is refused as a setting error.
 pub const MAX_RECORDS: f64 = 1e8;
-
-/// The most fixed steps a run may take; more is refused as a setting error.
-pub const MAX_STEPS: f64 = 1e11;
 
 /// The settings of a closed-loop run that are plain values: the feedback, the integrator, what
 /// is recorded, the stop conditions and the error estimate. A [`crate::Simulation`] holds one

@@ -7,6 +7,7 @@ use nalgebra::SVector;
 use super::diagnostic::Diagnostic;
 use super::estimate::ErrorEstimate;
 use super::integrator::Integrator;
+use super::norm::norm;
 use super::verdict::Verdict;
 
 /// Times, states and optionally inputs of a closed-loop run.
@@ -42,7 +43,7 @@ pub struct Trajectory<const N: usize, const M: usize> {
 impl<const N: usize, const M: usize> Trajectory<N, M> {
     /// `|x(t_k) - x*|` for every recorded time.
     pub fn errors(&self) -> Vec<f64> {
-        self.states.iter().map(|x| (x - self.target).norm()).collect()
+        self.states.iter().map(|x| norm(&(x - self.target))).collect()
     }
 
     /// The last recorded time and state.
@@ -52,7 +53,7 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
 
     /// `|x - x*|` at the last recorded time.
     pub fn final_error(&self) -> f64 {
-        self.states.last().map_or(f64::NAN, |x| (x - self.target).norm())
+        self.states.last().map_or(f64::NAN, |x| norm(&(x - self.target)))
     }
 
     /// The largest `|x - x*|` at recorded times `t >= after`.
@@ -61,7 +62,7 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
             .iter()
             .zip(&self.states)
             .filter(|(t, _)| **t >= after)
-            .map(|(_, x)| (x - self.target).norm())
+            .map(|(_, x)| norm(&(x - self.target)))
             .fold(f64::NAN, f64::max)
     }
 
@@ -73,7 +74,7 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
             .iter()
             .zip(&self.states)
             .filter(|(t, _)| **t >= after)
-            .fold((0.0, 0usize), |(s, n), (_, x)| (s + (x - self.target).norm(), n + 1));
+            .fold((0.0, 0usize), |(s, n), (_, x)| (s + norm(&(x - self.target)), n + 1));
         if n == 0 {
             f64::NAN
         } else {
@@ -158,7 +159,7 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
             for v in x.iter() {
                 write!(w, ",{v}")?;
             }
-            write!(w, ",{}", (x - self.target).norm())?;
+            write!(w, ",{}", norm(&(x - self.target)))?;
             if let Some(u) = self.inputs.get(k) {
                 for v in u.iter() {
                     write!(w, ",{v}")?;

@@ -10,6 +10,7 @@ use super::grid::{SharedDomain, Sweep};
 use super::table::{RunOutcome, SweepError, SweepRow, SweepTable};
 use crate::sim::domain::Domain;
 use crate::sim::drift::Drift;
+use crate::sim::norm::norm;
 use crate::sim::trajectory::Trajectory;
 use crate::system::ControlAffine;
 
@@ -88,7 +89,7 @@ where
             gamma,
             frequencies: label,
             x0: *x0,
-            initial_error: (x0 - grid.template.target).norm(),
+            initial_error: norm(&(x0 - grid.template.target)),
             final_error: f64::NAN,
             decay_rate: None,
             practical_radius: f64::NAN,
