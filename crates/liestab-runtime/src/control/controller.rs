@@ -133,7 +133,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         // The oscillators' phase is t / eps modulo 1: lost entirely once the period count
         // reaches 1 / epsilon (every float is an integer there), undefined for a non-finite t.
         let periods = (t * self.inv_eps).abs();
-        if !(periods < T::one() / T::default_epsilon()) {
+        // NaN compares as neither less nor greater: refused too.
+        let phase_kept = periods < T::one() / T::default_epsilon();
+        if !phase_kept {
             return Err(ControlError::InvalidTime { t: to_f64(t), eps: to_f64(self.eps) });
         }
         if x.iter().any(|v| !v.is_finite()) {
