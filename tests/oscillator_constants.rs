@@ -3,10 +3,10 @@
 //!
 //! The control law (NOTES.md, equations (3) to (5) of the paper): over one period `[0, eps]`
 //! with the coefficients `a` frozen,
-//! - a pair column `(j1, j2)` with `w = 2 pi kappa / eps` adds
+//! - a degree-2 column `(j1, j2)` with `w = 2 pi kappa / eps` adds
 //!   `2 sqrt(pi kappa |a| / eps) sign(a) cos(w t)` to `u_j1` and
 //!   `2 sqrt(pi kappa |a| / eps) sin(w t)` to `u_j2`;
-//! - a triple column `(l1, l2, l3)` with `w_i = 2 pi kappa_i / eps` and
+//! - a degree-3 column `(l1, l2, l3)` with `w_i = 2 pi kappa_i / eps` and
 //!   `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`, `kappa3 = kappa1 + kappa2`,
 //!   `kappa4 = kappa2 - kappa1`, adds `c cos(w1 t)` to `u_l1`, `c sin(w2 t)` to `u_l2` and
 //!   `c cos(w1 t) sin(w2 t)` to `u_l3`;
@@ -37,7 +37,7 @@ use liestab::{ColumnFrequency, ControlAffine, Controller, Feedback, Integrator};
 #[derive(Clone, Copy, Debug, Default)]
 struct Heisenberg;
 
-/// The free nilpotent system of step 2 on three generators: `[fi, fj] = e_(ij)`. Three pair
+/// The free nilpotent system of step 2 on three generators: `[fi, fj] = e_(ij)`. Three degree-2
 /// columns at once, each with its own `kappa`; the cross terms of distinct harmonics vanish
 /// over a period, so the displacement is exactly `eps (0, 0, 0, a12, a13, a23)`.
 #[liestab::system(

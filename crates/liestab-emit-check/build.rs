@@ -107,14 +107,14 @@ fn main() {
     };
     let _ = writeln!(
         out,
-        "/// Frame columns of the generated systems: fields, first- and second-order brackets."
+        "/// Frame columns of the generated systems: fields, brackets of degree 2 and 3."
     );
     let _ = writeln!(
         out,
         "pub const COLUMN_KINDS: [usize; 3] = [{}, {}, {}];",
         kinds(&|c| matches!(c, Col::Field(_))),
-        kinds(&|c| matches!(c, Col::Bracket(..))),
-        kinds(&|c| matches!(c, Col::Bracket2(..)))
+        kinds(&|c| matches!(c, Col::Degree2(..))),
+        kinds(&|c| matches!(c, Col::Degree3(..)))
     );
 
     let dest = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR")).join("generated.rs");
@@ -382,24 +382,24 @@ struct Names {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Col {
     Field(usize),
-    Bracket(usize, usize),
-    Bracket2(usize, usize, usize),
+    Degree2(usize, usize),
+    Degree3(usize, usize, usize),
 }
 
 impl Col {
     fn rust(self) -> String {
         match self {
             Col::Field(i) => format!("::liestab::FrameColumn::field({i})"),
-            Col::Bracket(a, b) => format!("::liestab::FrameColumn::bracket({a}, {b})"),
-            Col::Bracket2(a, b, c) => format!("::liestab::FrameColumn::word([{a}, {b}, {c}])"),
+            Col::Degree2(a, b) => format!("::liestab::FrameColumn::bracket({a}, {b})"),
+            Col::Degree3(a, b, c) => format!("::liestab::FrameColumn::word([{a}, {b}, {c}])"),
         }
     }
 
     fn dsl(self, f: &[String]) -> String {
         match self {
             Col::Field(i) => f[i].clone(),
-            Col::Bracket(a, b) => format!("[{}, {}]", f[a], f[b]),
-            Col::Bracket2(a, b, c) => format!("[[{}, {}], {}]", f[a], f[b], f[c]),
+            Col::Degree2(a, b) => format!("[{}, {}]", f[a], f[b]),
+            Col::Degree3(a, b, c) => format!("[[{}, {}], {}]", f[a], f[b], f[c]),
         }
     }
 }
@@ -562,13 +562,13 @@ fn structure(rng: &mut Rng, n: usize, m: usize) -> Structure {
         if triples.len() < k2 {
             continue;
         }
-        columns.extend(pairs[..k1].iter().map(|&(a, b)| Col::Bracket(a, b)));
-        columns.extend(triples[..k2].iter().map(|&(a, b, c)| Col::Bracket2(a, b, c)));
+        columns.extend(pairs[..k1].iter().map(|&(a, b)| Col::Degree2(a, b)));
+        columns.extend(triples[..k2].iter().map(|&(a, b, c)| Col::Degree3(a, b, c)));
         let involved = |i: usize| {
             columns.iter().any(|c| match *c {
                 Col::Field(f) => f == i,
-                Col::Bracket(a, b) => a == i || b == i,
-                Col::Bracket2(a, b, c) => a == i || b == i || c == i,
+                Col::Degree2(a, b) => a == i || b == i,
+                Col::Degree3(a, b, c) => a == i || b == i || c == i,
             })
         };
         if (0..m).all(involved) {
@@ -833,7 +833,7 @@ fn generate(rng: &mut Rng, index: usize) -> Sys {
     for (s, col) in columns.iter().enumerate() {
         match *col {
             Col::Field(i) => base[i][s].push(num(nonzero(rng))),
-            Col::Bracket(a, b) => {
+            Col::Degree2(a, b) => {
                 let (target, from) = match (coord[a], coord[b]) {
                     (Some(ca), Some(cb)) => {
                         if rng.chance(0.5) {
@@ -848,10 +848,10 @@ fn generate(rng: &mut Rng, index: usize) -> Sys {
                 };
                 base[target][s].push(mul(num(nonzero(rng)), var(from)));
             }
-            Col::Bracket2(a, b, c) => {
+            Col::Degree3(a, b, c) => {
                 let inner = columns
                     .iter()
-                    .position(|k| *k == Col::Bracket(a, b) || *k == Col::Bracket(b, a))
+                    .position(|k| *k == Col::Degree2(a, b) || *k == Col::Degree2(b, a))
                     .expect("the inner bracket is a column");
                 base[c][s].push(mul(num(nonzero(rng)), var(inner)));
             }
@@ -859,11 +859,11 @@ fn generate(rng: &mut Rng, index: usize) -> Sys {
     }
 
     let params = rng.below(3);
-    // Second-order brackets differentiate everything twice: keep those systems leaner.
-    let second = columns.iter().filter(|c| matches!(c, Col::Bracket2(..))).count();
-    let lean = if second >= 2 { 0.5 } else { 1.0 };
+    // Degree-3 brackets differentiate everything twice: keep those systems leaner.
+    let degree3 = columns.iter().filter(|c| matches!(c, Col::Degree3(..))).count();
+    let lean = if degree3 >= 2 { 0.5 } else { 1.0 };
     let per_entry = lean * (3.0 / (n * m) as f64).clamp(0.15, 0.5);
-    let nested = if second >= 1 { 0.2 } else { 0.35 };
+    let nested = if degree3 >= 1 { 0.2 } else { 0.35 };
     let mut g = Gen { rng, n, params, next_function: index % FUNCTIONS.len() };
     let mut fields: Vec<Vec<Ex>> = Vec::with_capacity(m);
     for base_i in base {
@@ -1184,9 +1184,9 @@ fn parse_system(name: &str, attr: &str, origin: &str, rng: &mut Rng) -> Sys {
         .map(|it| match it {
             Item::Field(a) => Col::Field(index(a)),
             Item::Bracket(l, r) => match (&**l, &**r) {
-                (Item::Field(a), Item::Field(b)) => Col::Bracket(index(a), index(b)),
+                (Item::Field(a), Item::Field(b)) => Col::Degree2(index(a), index(b)),
                 (Item::Bracket(a, b), Item::Field(c)) => match (&**a, &**b) {
-                    (Item::Field(a), Item::Field(b)) => Col::Bracket2(index(a), index(b), index(c)),
+                    (Item::Field(a), Item::Field(b)) => Col::Degree3(index(a), index(b), index(c)),
                     _ => panic!("bracket too deep"),
                 },
                 _ => panic!("unsupported bracket"),

@@ -34,7 +34,7 @@ where
 }
 
 /// `[f_a, f_b](x) = Df_b f_a - Df_a f_b`.
-pub fn bracket1<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize>(
+pub fn degree2<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize>(
     s: &S,
     a: usize,
     b: usize,
@@ -48,16 +48,16 @@ pub fn bracket1<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize
 
 /// `[[f_a, f_b], f_c](x) = Df_c g - Dg f_c` with `g = [f_a, f_b]`, differentiating `g` with
 /// nested duals.
-pub fn bracket2<S: Fields<N>, const N: usize>(
+pub fn degree3<S: Fields<N>, const N: usize>(
     s: &S,
     a: usize,
     b: usize,
     c: usize,
     x: &[f64; N],
 ) -> [f64; N] {
-    let g = bracket1(s, a, b, x);
+    let g = degree2(s, a, b, x);
     let fc = s.field(c, x);
-    let dg_fc = along(|y| bracket1(s, a, b, y), x, &fc);
+    let dg_fc = along(|y| degree2(s, a, b, y), x, &fc);
     let dfc_g = along(|y| s.field(c, y), x, &g);
     std::array::from_fn(|i| dfc_g[i] - dg_fc[i])
 }
@@ -71,8 +71,8 @@ pub fn oracle_frame<S: Fields<N>, const N: usize>(
         .iter()
         .map(|c| match *c.letters() {
             [i] => s.field(i, x),
-            [a, b] => bracket1(s, a, b, x),
-            [a, b, c] => bracket2(s, a, b, c, x),
+            [a, b] => degree2(s, a, b, x),
+            [a, b, c] => degree3(s, a, b, c, x),
             _ => panic!("no oracle for {c:?}"),
         })
         .collect();

@@ -5,8 +5,8 @@
 //! expansion is compiled like any user's, and once as plain Rust over num-dual's [`DualNum`],
 //! the [`Oracle`]. [`check_system`] then evaluates the compiled `fields`, `frame` and
 //! `fields_and_frame` at random states and compares every entry with what num-dual derives
-//! from the oracle: the fields themselves, first-order brackets from forward-mode Jacobians and
-//! second-order brackets from the Hessians that nested duals (`Dual<Dual<f64>>`) give. Nothing
+//! from the oracle: the fields themselves, degree-2 brackets from forward-mode Jacobians and
+//! degree-3 brackets from the Hessians that nested duals (`Dual<Dual<f64>>`) give. Nothing
 //! here uses `liestab-symbolic`, so a mistake in the symbolic engine or in its code emission
 //! shows up as a disagreement.
 //!
@@ -110,14 +110,14 @@ fn apply<const N: usize>(j: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
 
 impl<const N: usize, const M: usize> Derivatives<N, M> {
     /// `[f_a, f_b] = Jac(f_b) f_a - Jac(f_a) f_b`.
-    pub fn bracket1(&self, a: usize, b: usize) -> [f64; N] {
+    pub fn degree2(&self, a: usize, b: usize) -> [f64; N] {
         let (jb_fa, ja_fb) = (apply(&self.jac[b], &self.f[a]), apply(&self.jac[a], &self.f[b]));
         std::array::from_fn(|r| jb_fa[r] - ja_fb[r])
     }
 
     /// The Jacobian of `[f_a, f_b]`, differentiating the product rule by hand:
     /// `d_l [f_a, f_b]_r = sum_k (d_l Jb_rk) fa_k + Jb_rk Ja_kl - (d_l Ja_rk) fb_k - Ja_rk Jb_kl`.
-    pub fn bracket1_jacobian(&self, a: usize, b: usize) -> [[f64; N]; N] {
+    pub fn degree2_jacobian(&self, a: usize, b: usize) -> [[f64; N]; N] {
         let (fa, fb, ja, jb) = (&self.f[a], &self.f[b], &self.jac[a], &self.jac[b]);
         let (ha, hb) = (&self.hess[a], &self.hess[b]);
         std::array::from_fn(|r| {
@@ -134,9 +134,9 @@ impl<const N: usize, const M: usize> Derivatives<N, M> {
     }
 
     /// `[[f_a, f_b], f_c] = Jac(f_c) g - Jac(g) f_c` with `g = [f_a, f_b]`.
-    pub fn bracket2(&self, a: usize, b: usize, c: usize) -> [f64; N] {
-        let g = self.bracket1(a, b);
-        let jg = self.bracket1_jacobian(a, b);
+    pub fn degree3(&self, a: usize, b: usize, c: usize) -> [f64; N] {
+        let g = self.degree2(a, b);
+        let jg = self.degree2_jacobian(a, b);
         let (jc_g, jg_fc) = (apply(&self.jac[c], &g), apply(&jg, &self.f[c]));
         std::array::from_fn(|r| jc_g[r] - jg_fc[r])
     }
@@ -145,8 +145,8 @@ impl<const N: usize, const M: usize> Derivatives<N, M> {
     pub fn frame(&self, columns: &[FrameColumn; N]) -> [[f64; N]; N] {
         columns.map(|c| match *c.letters() {
             [i] => self.f[i],
-            [a, b] => self.bracket1(a, b),
-            [a, b, c] => self.bracket2(a, b, c),
+            [a, b] => self.degree2(a, b),
+            [a, b, c] => self.degree3(a, b, c),
             _ => panic!("no oracle for {c:?}"),
         })
     }

@@ -56,14 +56,14 @@ fn generated_systems_cover_the_whole_dsl() {
     for (f, uses) in generated::FUNCTION_USES {
         assert!(uses >= 20, "`{f}` occurs only {uses} times");
     }
-    let [fields, first, second] = generated::COLUMN_KINDS;
+    let [fields, degree2, degree3] = generated::COLUMN_KINDS;
     let minimums = [
         ("calls in method syntax", generated::METHOD_CALLS, 100),
         ("uses of pi", generated::PI_USES, 20),
         ("uses of parameters", generated::PARAM_USES, 50),
         ("fields as frame columns", fields, 200),
-        ("first-order brackets", first, 100),
-        ("second-order brackets", second, 50),
+        ("degree-2 brackets", degree2, 100),
+        ("degree-3 brackets", degree3, 50),
     ];
     for (what, count, min) in minimums {
         assert!(count >= min, "only {count} {what}");
