@@ -238,6 +238,12 @@ fn auto_frame_skips_brackets_that_vanish_at_the_origin() {
         "state = [x1, x2, x3], fields = { f1: [1, 0, 0], f2: [0, 1, x1 * x1 / 2] }, frame = auto",
     );
     assert_eq!(line, "frame = [f1, f2, [[f1, f2], f1]]");
+    // With x1^3, the brackets of degree 2 and 3 vanish at x = 0 and the one of degree 4 is
+    // 6 e3 (its prefix is not a column: the only candidate).
+    let line = auto_line(
+        "state = [x1, x2, x3], fields = { f1: [1, 0, 0], f2: [0, 1, powi(x1, 3)] }, frame = auto",
+    );
+    assert_eq!(line, "frame = [f1, f2, [[[f1, f2], f1], f1]]");
 }
 
 #[test]
@@ -246,17 +252,29 @@ fn auto_frame_explains_why_there_is_none() {
         Ok(_) => panic!("{attr} expanded"),
         Err(e) => e.to_string(),
     };
-    let chained5 = err("state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, x2, x3, x4], \
-        f2: [0, 1, 0, 0, 0] }, frame = auto");
-    assert!(chained5.contains("span 4 of 5 directions at x = 0"), "{chained5}");
-    assert!(chained5.contains("tried `f1`, `f2`, `[f1, f2]`, `[[f1, f2], f1]`"), "{chained5}");
-    assert!(chained5.contains("`[[f1, f2], f2]` is identically zero"), "{chained5}");
-    assert!(chained5.contains("degree 4 or more"), "{chained5}");
+    let chained6 = err("state = [x1, x2, x3, x4, x5, x6], fields = { \
+        f1: [1, 0, x2, x3, x4, x5], f2: [0, 1, 0, 0, 0, 0] }, frame = auto");
+    assert!(chained6.contains("up to degree 4 span 5 of 6 directions at x = 0"), "{chained6}");
+    assert!(
+        chained6.contains("tried `f1`, `f2`, `[f1, f2]`, `[[f1, f2], f1]`, `[[[f1, f2], f1], f1]`"),
+        "{chained6}"
+    );
+    assert!(
+        chained6.contains(
+            "`[[f1, f2], f2]`, `[[[f1, f2], f1], f2]` and `[[[f1, f2], f2], f2]` are identically zero"
+        ),
+        "{chained6}"
+    );
+    assert!(chained6.contains("of degree 5 or more (as the chained form of order 6"), "{chained6}");
     let flat = err("state = [x, y, z], fields = { a: [1, 0, 0], b: [0, 1, 0] }, frame = auto");
     assert!(flat.contains("span 2 of 3 directions"), "{flat}");
     let vanishing = err("state = [x1, x2, x3], fields = { f1: [1, 0, 0], \
-        f2: [0, 1, powi(x1, 3)] }, frame = auto");
-    assert!(vanishing.contains("`[f1, f2]` and `[[f1, f2], f1]` vanish at x = 0"), "{vanishing}");
+        f2: [0, 1, powi(x1, 4)] }, frame = auto");
+    assert!(
+        vanishing
+            .contains("`[f1, f2]`, `[[f1, f2], f1]` and `[[[f1, f2], f1], f1]` vanish at x = 0"),
+        "{vanishing}"
+    );
     let pole = err("state = [x, y], fields = { a: [1 / x, 0], b: [0, 1] }, frame = auto");
     assert!(pole.contains("field `a` is not finite there (its entry for `x`)"), "{pole}");
 }

@@ -88,9 +88,11 @@ pub(crate) fn emit_fused(
 }
 
 /// The inputs `__u{i}` from the scaled coefficients `__ga`: the law's `input_offset(i)`, then
-/// each column's terms from the law (`degree1`, `degree2`, `degree3`, by the column's degree)
-/// added to the inputs the column names in column order, as the runtime's
-/// `inputs_from_coefficients` adds them.
+/// each column's terms from the law (`degree1`, `degree2`, `degree3`, `degree4`, by the
+/// column's degree) added to the inputs the column names in column order, as the runtime's
+/// `inputs_from_coefficients` adds them: one term per letter up to degree 3, and for a bracket
+/// of degree 4 (of two fields) one term for each of its two fields, `letters[0]` and
+/// `letters[1]`.
 fn route_inputs(sys: &System) -> TokenStream {
     let m = sys.fields.len();
     let mut code = TokenStream::new();
@@ -98,13 +100,13 @@ fn route_inputs(sys: &System) -> TokenStream {
     for (j, c) in sys.columns.iter().enumerate() {
         let jl = lit(j);
         let v = |q: usize| format_ident!("__c{}_{}", j, q);
-        let letters = c.kind.letters();
-        let vs: Vec<proc_macro2::Ident> = (0..letters.len()).map(v).collect();
-        let law_call = match letters.len() {
-            1 => quote!(law.degree1(#jl, __ga[#jl])),
-            2 => quote!(law.degree2(#jl, __ga[#jl])),
-            _ => quote!(law.degree3(#jl, __ga[#jl])),
+        let (law_call, letters) = match c.kind.letters() {
+            l @ [_] => (quote!(law.degree1(#jl, __ga[#jl])), l),
+            l @ [_, _] => (quote!(law.degree2(#jl, __ga[#jl])), l),
+            l @ [_, _, _] => (quote!(law.degree3(#jl, __ga[#jl])), l),
+            l => (quote!(law.degree4(#jl, __ga[#jl])), &l[..2]),
         };
+        let vs: Vec<proc_macro2::Ident> = (0..letters.len()).map(v).collect();
         let ty = vs.iter().map(|_| quote!(T));
         code.extend(if letters.len() == 1 {
             quote!(let #(#vs)*: T = #law_call;)

@@ -1,22 +1,33 @@
 //! `frame = auto`: choosing `n` frame columns among the fields and their brackets up to
-//! degree 3, regular at the origin and at sample states near it.
+//! degree 4, regular at the origin and at sample states near it.
 //!
-//! The candidates are the Hall basis ([`hall`](super::hall)), added one degree at a time: the
+//! The candidates are the Hall basis elements that the control law covers
+//! ([`frame_candidates`](super::hall::frame_candidates)), added one degree at a time: the
 //! fields (degree 1), then `[f_i, f_j]` (degree 2) only if the fields cannot make a frame, then
-//! `[[f_i, f_j], f_k]` (degree 3) only if the fields and the brackets of degree 2 cannot. Each candidate is evaluated at
-//! [`SAMPLES`] parameter draws in `[0.5, 2]`, each at the origin and at a state with
-//! coordinates in `[-SAMPLE_RADIUS, SAMPLE_RADIUS]`. A search picks columns one at a time:
-//! among the candidates independent of those already picked at every point, the lowest degree,
-//! then the best conditioning (the largest smallest sine, over the points, of the angle between
-//! the candidate and the span of those picked), then the earliest in Hall order. Scores that
-//! agree to [`SCORE_QUANTUM`] tie. When that greedy choice cannot be completed to `n` columns
-//! the search backtracks to the next choice. The result is listed in Hall order.
+//! `[[f_i, f_j], f_k]` (degree 3) only if the fields and the brackets of degree 2 cannot, then
+//! the brackets of degree 4 of two fields (`[[[f_i, f_j], f_i], f_i]`, `[[[f_i, f_j], f_i],
+//! f_j]`, `[[[f_i, f_j], f_j], f_j]`) only if those of degree 3 and lower cannot. Each
+//! candidate is evaluated at [`SAMPLES`] parameter draws in `[0.5, 2]`, each at the origin and
+//! at a state with coordinates in `[-SAMPLE_RADIUS, SAMPLE_RADIUS]`. A search picks columns
+//! one at a time: among the candidates independent of those already picked at every point,
+//! the lowest degree, then (in degree 4) a bracket whose prefix is picked (`[[[a, b], c], d]`
+//! extending a column `[[a, b], c]`), then the best conditioning (the largest smallest sine,
+//! over the points, of the angle between the candidate and the span of those picked), then the
+//! earliest in Hall order. Scores that agree to [`SCORE_QUANTUM`] tie. When that greedy choice
+//! cannot be completed to `n` columns the search backtracks to the next choice. The result is
+//! listed in Hall order.
+//!
+//! The prefix rule keeps brackets nested as the paper's frames are. For the robot with two
+//! off-hooked trailers it picks `[[[f1, f2], f1], f1]` (with it, `det F(0) = (d0 + l1)(d0 +
+//! l2)(d1 + l2) / (l1^4 l2^4)`) over `[[[f1, f2], f2], f2]`, whose prefix `[[f1, f2], f2]` is
+//! `-f1` at x = 0: better conditioned at the sampled parameters, but `det F(0)` is then
+//! proportional to `d0^2`, singular for a trailer hitched at the axle.
 
 use liestab_core::FrameColumn;
 
 use super::bracket::BracketCache;
 use super::column::column_name;
-use super::hall::{hall_basis, MAX_FRAME_DEGREE};
+use super::hall::{frame_candidates, MAX_FRAME_DEGREE};
 use super::rank::{rank, Basis};
 use super::sample::Sampler;
 use crate::expr::eval::eval;
@@ -81,7 +92,7 @@ pub fn choose_frame(sys: &Fields) -> Result<Vec<FrameColumn>, String> {
     let mut cands: Vec<Candidate> = Vec::new();
     let mut exhausted = false;
     for d in 1..=MAX_FRAME_DEGREE {
-        for kind in hall_basis(sys.fields.len(), d) {
+        for kind in frame_candidates(sys.fields.len(), d) {
             cands.push(candidate(&mut graph, sys.fields, &mut brackets, kind));
         }
         evaluate(&graph, &mut cands, &points, n);
@@ -184,6 +195,9 @@ struct Search<'a> {
 struct Choice {
     cand: usize,
     degree: usize,
+    /// A bracket of degree 4 whose prefix (the bracket of degree 3 it extends) is not among
+    /// the columns picked: tried after those whose prefix is.
+    unprefixed: bool,
     /// Smallest sine over the points, quantized.
     score: i64,
     /// Its part orthogonal to the partial frame, and that part's norm, per point.
@@ -206,7 +220,7 @@ impl Search<'_> {
         if !self.completable(&choices, bases.len(), self.n - chosen.len()) {
             return false;
         }
-        choices.sort_by_key(|c| (c.degree, std::cmp::Reverse(c.score), c.cand));
+        choices.sort_by_key(|c| (c.degree, c.unprefixed, std::cmp::Reverse(c.score), c.cand));
         let mut newly_excluded = Vec::new();
         for choice in choices {
             let next: Vec<Basis> =
@@ -247,7 +261,10 @@ impl Search<'_> {
                 residuals.push((v, sine));
             }
             let score = (worst / SCORE_QUANTUM).round() as i64;
-            out.push(Choice { cand: c, degree: cand.kind.degree(), score, residuals });
+            let degree = cand.kind.degree();
+            let unprefixed = degree == 4
+                && !chosen.iter().any(|&k| Some(self.cands[k].kind) == cand.kind.prefix());
+            out.push(Choice { cand: c, degree, unprefixed, score, residuals });
         }
         out
     }
@@ -309,8 +326,10 @@ fn no_frame_message(
     let tried = if tried.is_empty() { "none".to_string() } else { tried.join(", ") };
     let notes = if notes.is_empty() { String::new() } else { format!("; {}", notes.join("; ")) };
     if spanned < n {
+        let three =
+            if sys.fields.len() >= 3 { ", or of degree 4 of three or more fields" } else { "" };
         format!(
-            "`frame = auto` found no frame: the fields and their brackets up to degree 3 span {spanned} of {n} directions at x = 0 (tried {tried}{notes}). Either the system is not controllable near x = 0, or it needs brackets of degree 4 or more (as the chained form of order 5 or a car with a trailer do), which are outside the paper's control law: its frame columns are fields, `[a, b]` and `[[a, b], c]`"
+            "`frame = auto` found no frame: the fields and their brackets up to degree 4 span {spanned} of {n} directions at x = 0 (tried {tried}{notes}). Either the system is not controllable near x = 0, or it needs brackets that liestab's control law does not cover: of degree 5 or more (as the chained form of order 6 or a car with three trailers do){three}. The law's frame columns are fields, `[a, b]`, `[[a, b], c]` and the brackets of degree 4 of two fields, `[[[a, b], a], a]`, `[[[a, b], a], b]` and `[[[a, b], b], b]`"
         )
     } else {
         let gave_up = if exhausted {
@@ -319,7 +338,7 @@ fn no_frame_message(
             String::new()
         };
         format!(
-            "`frame = auto` found no frame: the fields and their brackets up to degree 3 span all {n} directions at x = 0, but no {n} of them are independent at every sampled state near it (|x_k| <= {SAMPLE_RADIUS}){gave_up}; tried {tried}{notes}. Write the frame by hand"
+            "`frame = auto` found no frame: the fields and their brackets up to degree 4 span all {n} directions at x = 0, but no {n} of them are independent at every sampled state near it (|x_k| <= {SAMPLE_RADIUS}){gave_up}; tried {tried}{notes}. Write the frame by hand"
         )
     }
 }
