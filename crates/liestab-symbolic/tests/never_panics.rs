@@ -15,6 +15,10 @@ const CAR: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta) * c
 const CAR_AUTO: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta) * cos(phi), \
     sin(theta) * cos(phi), sin(phi), 0], steer: [0, 0, 0, 1] }, frame = auto";
 
+/// A frame with a bracket of degree 4, so that mutations reach its checks.
+const CHAINED5: &str = "state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, x2, x3, x4], \
+    f2: [0, 1, 0, 0, 0] }, frame = [f1, f2, [f1, f2], [[f1, f2], f1], [[[f1, f2], f1], f1]]";
+
 const UNICYCLE_ITEM: &str = "pub struct Unicycle { pub r: f64, k: u8 }";
 
 /// Tokens that the DSL uses, and some that it does not.
@@ -88,9 +92,9 @@ proptest! {
     #[test]
     fn mutated_systems_never_panic(
         edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6),
-        auto in any::<bool>(),
+        base in 0usize..3,
     ) {
-        let mut tokens: Vec<String> = TokenStream::from_str(if auto { CAR_AUTO } else { CAR })
+        let mut tokens: Vec<String> = TokenStream::from_str([CAR, CAR_AUTO, CHAINED5][base])
             .unwrap()
             .to_string()
             .split_whitespace()
