@@ -27,6 +27,9 @@ pub trait ColumnLaw<T: Real, const N: usize> {
     fn degree2(&self, j: usize, a: T) -> (T, T);
     /// The terms of `(u_a, u_b, u_c)` of column `j` of degree 3, `[[f_a, f_b], f_c]`.
     fn degree3(&self, j: usize, a: T) -> (T, T, T);
+    /// The terms of `(u_a, u_b)` of column `j` of degree 4, a word in the two fields `f_a`
+    /// and `f_b` named in this order (`[[[f_a, f_b], ..], ..]`).
+    fn degree4(&self, j: usize, a: T) -> (T, T);
     /// What input `i` starts from before the columns' terms are added: a control error
     /// `n_i(t)` that enters through the field `f_i` like the input (zero by default).
     #[inline(always)]

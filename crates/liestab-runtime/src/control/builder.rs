@@ -40,6 +40,7 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     pub(crate) target: SVector<f64, N>,
     pub(crate) degree2: Option<Given<u32>>,
     pub(crate) degree3: Option<Given<(u32, u32)>>,
+    pub(crate) degree4: Option<Given<ColumnFrequency>>,
     pub(crate) order: ResonanceRule,
     pub(crate) unchecked: bool,
     pub(crate) max_condition: Option<f64>,
@@ -56,7 +57,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             target: SVector::zeros(),
             degree2: None,
             degree3: None,
-            order: ResonanceRule::CoincidencesAndDegree3Order3,
+            degree4: None,
+            order: ResonanceRule::SpoilsDisplacement,
             unchecked: false,
             max_condition: None,
         }
@@ -114,6 +116,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// `(kappa1, kappa2)` for each degree-3 column, in frame order.
     pub fn degree3_frequencies(mut self, kappas: impl IntoIterator<Item = (u32, u32)>) -> Self {
         self.degree3 = Some(Given::new(kappas));
+        self
+    }
+
+    /// The frequencies of each degree-4 column, in frame order:
+    /// [`ColumnFrequency::Degree4Thrice`] for a word with a field thrice (`[[[a, b], a], a]`),
+    /// [`ColumnFrequency::Degree4Twice`] for one with both fields twice (`[[[a, b], a], b]`).
+    pub fn degree4_frequencies(mut self, freqs: impl IntoIterator<Item = ColumnFrequency>) -> Self {
+        self.degree4 = Some(Given::new(freqs));
         self
     }
 
@@ -182,24 +192,38 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         let frame = S::FRAME;
         for (j, c) in frame.iter().enumerate() {
-            if !c.fields_below(M) || c.degree() > 3 {
+            // A degree-4 word of three or four fields has no law.
+            let no_law = !c.is_field() && ColumnFrequency::kind_of(c) == ColumnFrequency::None;
+            if !c.fields_below(M) || no_law {
                 return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
             }
         }
         let frequencies = self.frequencies(&frame)?;
-        let mut kappa = [[0u32; 2]; N];
+        let mut kappa = [[0u32; 3]; N];
         let mut amplitude = [0.0; N];
         for j in 0..N {
             match frequencies[j] {
                 ColumnFrequency::None => {}
                 ColumnFrequency::Degree2(k) => {
-                    kappa[j] = [k, 0];
+                    kappa[j] = [k, 0, 0];
                     amplitude[j] = PI * k as f64 / self.eps;
                 }
                 ColumnFrequency::Degree3(k1, k2) => {
-                    kappa[j] = [k1, k2];
+                    kappa[j] = [k1, k2, 0];
                     let (k1, k2) = (k1 as f64, k2 as f64);
                     amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
+                }
+                ColumnFrequency::Degree4Thrice(k) => {
+                    // Checked by the ranges: 3 k <= MAX_KAPPA.
+                    kappa[j] = [k, 3 * k, 0];
+                    amplitude[j] = (2.0 * PI * k as f64 / self.eps).powi(3);
+                }
+                ColumnFrequency::Degree4Twice(k1, k2) => {
+                    // Checked: 0 < kappa' = 2 kappa1 - kappa2 <= MAX_KAPPA.
+                    let prime = 2 * k1 - k2;
+                    kappa[j] = [k1, k2, prime];
+                    let product = k1 as f64 * k2 as f64 * prime as f64;
+                    amplitude[j] = 8.0 * product * (2.0 * PI / self.eps).powi(3);
                 }
             }
         }
@@ -232,7 +256,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         let mut amplitude_t = [T::zero(); N];
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
-            *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
+            *at = representable("the oscillation amplitude (as pi kappa / eps)", a, false)?;
         }
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
@@ -280,17 +304,33 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             count(|c| c.degree() == 3),
             self.degree3.as_ref().map(|p| p.given),
         )?;
+        wrong(
+            "degree-4 brackets",
+            count(|c| c.degree() == 4),
+            self.degree4.as_ref().map(|p| p.given),
+        )?;
         let mut given = [None; N];
-        let (mut degree2, mut degree3) = (
+        let (mut degree2, mut degree3, mut degree4) = (
             self.degree2.iter().flat_map(|p| p.values.iter()),
             self.degree3.iter().flat_map(|p| p.values.iter()),
+            self.degree4.iter().flat_map(|p| p.values.iter()),
         );
         for (j, column) in frame.iter().enumerate() {
             given[j] = match column.degree() {
                 2 => degree2.next().map(|&k| ColumnFrequency::Degree2(k)),
                 3 => degree3.next().map(|&(a, b)| ColumnFrequency::Degree3(a, b)),
+                4 => degree4.next().copied(),
                 _ => None,
             };
+            let kind = ColumnFrequency::kind_of(column);
+            if let Some(g) = given[j].filter(|g| !g.same_kind(&kind)) {
+                return Err(FrequencyError::WrongKind {
+                    column: S::COLUMN_NAMES[j],
+                    expected: kind.kind_name(),
+                    given: g,
+                }
+                .into());
+            }
         }
         let names = const { &S::COLUMN_NAMES };
         if !self.unchecked {
@@ -303,6 +343,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
             ColumnFrequency::Degree2(k) => *k == 0,
             ColumnFrequency::Degree3(a, b) => *a == 0 || *b == 0 || a == b,
+            ColumnFrequency::Degree4Thrice(k) => *k == 0,
+            ColumnFrequency::Degree4Twice(a, b) => *a == 0 || *b == 0 || a == b || *b >= 2 * *a,
             ColumnFrequency::None => false,
         });
         if let Some((_, column)) = bad {

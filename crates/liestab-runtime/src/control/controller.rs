@@ -35,10 +35,11 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     pub(super) inv_eps: T,
     pub(super) target: SVector<T, N>,
     pub(super) frequencies: [ColumnFrequency; N],
-    /// Harmonic numbers per column: `[kappa or kappa1, kappa2]` (the angular frequencies are
-    /// `2 pi kappa / eps`).
-    pub(super) kappa: [[u32; 2]; N],
-    /// The constant of the amplitude per column: `pi kappa / eps` or `2 pi^2 kappa3 kappa4 / eps^2`.
+    /// Harmonic numbers per column (the angular frequencies are `2 pi kappa / eps`): `[kappa]`,
+    /// `[kappa1, kappa2]`, `[kappa, 3 kappa]` or `[kappa1, kappa2, 2 kappa1 - kappa2]`.
+    pub(super) kappa: [[u32; 3]; N],
+    /// The constant of the amplitude per column: `pi kappa / eps`, `2 pi^2 kappa3 kappa4 /
+    /// eps^2`, `(kappa w)^3` or `8 kappa1 kappa2 kappa' w^3` with `w = 2 pi / eps`.
     pub(super) amplitude: [T; N],
     pub(super) max_condition: T,
     /// How `F(x) a = b` splits into blocks.
@@ -88,7 +89,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// Every frequency of the inputs as `(column, name, kappa)`: `kappa` of a degree-2
     /// bracket column; `kappa1`, `kappa2`, `kappa3 = kappa1 + kappa2` and `kappa4 = kappa2 -
-    /// kappa1` of a degree-3 one (`kappa4` as its absolute value, for unchecked choices).
+    /// kappa1` of a degree-3 one (`kappa4` as its absolute value, for unchecked choices);
+    /// `kappa` and `kappa' = 3 kappa`, or `kappa1`, `kappa2` and `kappa' = 2 kappa1 - kappa2`,
+    /// of a degree-4 one.
     pub fn frequency_list(&self) -> impl Iterator<Item = (&'static str, &'static str, u32)> {
         // Values are at most 2 MAX_KAPPA (checked when built), so they fit a u32.
         named_frequencies(&self.frequencies)
@@ -103,6 +106,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                 ColumnFrequency::None => 1,
                 ColumnFrequency::Degree2(k) => k,
                 ColumnFrequency::Degree3(a, b) => a + b,
+                ColumnFrequency::Degree4Thrice(k) => 3 * k,
+                ColumnFrequency::Degree4Twice(a, b) => a.max(b).max((2 * a).saturating_sub(b)),
             })
             .max()
             .unwrap_or(1)

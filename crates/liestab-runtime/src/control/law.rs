@@ -1,5 +1,5 @@
 //! The oscillating inputs of equations (3) to (5): the base angle reduced modulo the period,
-//! each bracket column's terms, and the inputs for frozen coefficients.
+//! each bracket column's terms (degrees 2 to 4), and the inputs for frozen coefficients.
 
 use nalgebra::SVector;
 
@@ -44,6 +44,39 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         (c * c1, c * s2, c * c1 * s2)
     }
 
+    /// The terms `(u_a, u_b)` of degree-4 column `j` with coefficient `aj`, for its two fields
+    /// in the order the word names them (`a = letters[0]`, `b = letters[1]`); `w = 2 pi / eps`,
+    /// `s = sign(aj)`, each moving the state by `eps aj` times the bracket over one period:
+    /// - `[[[a, b], a], a]`: `(2 T cos(kappa w t), -6 s T sin(3 kappa w t))` with
+    ///   `T = (kappa w)^(3/4) |aj|^(1/4)` (Zuyev and Grushkovskaya, arXiv:2403.03341);
+    /// - `[[[a, b], b], b]`: the same with the fields' parts exchanged and `s` reversed,
+    ///   `(6 s T sin(3 kappa w t), 2 T cos(kappa w t))`;
+    /// - `[[[a, b], a], b]` and `[[[a, b], b], a]` (equal by the Jacobi identity):
+    ///   `(A cos(kappa1 w t), A cos(kappa2 w t) + s A sin(kappa' w t))` with
+    ///   `kappa' = 2 kappa1 - kappa2` and `A = (8 kappa1 kappa2 kappa' w^3 |aj|)^(1/4)`.
+    #[inline]
+    pub(crate) fn degree4_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+        let two = T::one() + T::one();
+        let amplitude = (self.amplitude[j] * aj.abs()).sqrt().sqrt();
+        let s = aj.signum();
+        let [k1, k2, k3] = self.kappa[j];
+        match *S::FRAME[j].letters() {
+            [a, _, c, d] if c == d => {
+                let cos = two * amplitude * harmonic(base, k1).1;
+                let sin = (two + two + two) * amplitude * harmonic(base, k2).0;
+                if c == a {
+                    (cos, -s * sin)
+                } else {
+                    (s * sin, cos)
+                }
+            }
+            _ => {
+                let ub = harmonic(base, k2).1 + s * harmonic(base, k3).0;
+                (amplitude * harmonic(base, k1).1, amplitude * ub)
+            }
+        }
+    }
+
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
@@ -62,6 +95,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                     u[l1] += p;
                     u[l2] += q;
                     u[l3] += r;
+                }
+                [a, b, _, _] => {
+                    let (p, q) = self.degree4_terms(j, aj, base);
+                    u[a] += p;
+                    u[b] += q;
                 }
                 // `build` refuses other degrees.
                 _ => {}

@@ -58,6 +58,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
     }
 
     #[inline(always)]
+    fn degree4(&self, j: usize, a: T) -> (T, T) {
+        self.controller.degree4_terms(j, a, self.base)
+    }
+
+    #[inline(always)]
     fn input_offset(&self, i: usize) -> T {
         self.offset[i]
     }

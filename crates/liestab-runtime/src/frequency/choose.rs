@@ -11,7 +11,10 @@ use super::validate::validate;
 
 /// The smallest valid integers for a frame, chosen column by column in frame order: for a
 /// degree-2 bracket the least `kappa`, for a degree-3 bracket the pair with the least
-/// `kappa3 = kappa1 + kappa2` (then the least `kappa1`) that keeps all frequencies so far valid.
+/// `kappa3 = kappa1 + kappa2` (then the least `kappa1`), for a degree-4 bracket with a field
+/// thrice the least `kappa`, and with both fields twice the pair `kappa2 < kappa1` with the
+/// least `kappa' = 2 kappa1 - kappa2` (then the least `kappa1`), that keeps all frequencies so
+/// far valid.
 pub fn choose<const N: usize>(
     frame: &[FrameColumn; N],
     order: ResonanceRule,
@@ -21,13 +24,30 @@ pub fn choose<const N: usize>(
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
-    let degree2 = (column.degree() == 2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
-    let degree3 = (column.degree() == 3).then(|| {
+    let kind = ColumnFrequency::kind_of(column);
+    let degree2 = matches!(kind, ColumnFrequency::Degree2(_))
+        .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
+    let degree3 = matches!(kind, ColumnFrequency::Degree3(..)).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
             .map(|(k1, k2)| ColumnFrequency::Degree3(k1, k2))
     });
-    degree2.into_iter().flatten().chain(degree3.into_iter().flatten())
+    let thrice = matches!(kind, ColumnFrequency::Degree4Thrice(_))
+        .then(|| (1..=MAX_KAPPA / 3).map(ColumnFrequency::Degree4Thrice));
+    // kappa2 and kappa' = 2 kappa1 - kappa2 play the same part, so kappa2 < kappa1 < kappa':
+    // by the largest, kappa', then kappa1.
+    let twice = matches!(kind, ColumnFrequency::Degree4Twice(..)).then(|| {
+        (3..=MAX_KAPPA)
+            .flat_map(|top| ((top + 2) / 2..top).map(move |k1| (k1, 2 * k1 - top)))
+            .filter(|&(k1, k2)| 0 < k2 && k2 < k1)
+            .map(|(k1, k2)| ColumnFrequency::Degree4Twice(k1, k2))
+    });
+    degree2
+        .into_iter()
+        .flatten()
+        .chain(degree3.into_iter().flatten())
+        .chain(thrice.into_iter().flatten())
+        .chain(twice.into_iter().flatten())
 }
 
 /// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
@@ -125,26 +145,28 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
     let mut out = heapless::Vec::new();
     match f {
         ColumnFrequency::None => {}
-        ColumnFrequency::Degree2(k) => {
+        ColumnFrequency::Degree2(k) | ColumnFrequency::Degree4Thrice(k) => {
             for v in [k as i64 - d, k as i64 + d] {
                 if let Some(v) = pos(v) {
-                    let _ = out.push(ColumnFrequency::Degree2(v));
+                    let _ = out.push(f.with_values(v, 0));
                 }
             }
         }
-        ColumnFrequency::Degree3(a, b) => {
+        ColumnFrequency::Degree3(a, b) | ColumnFrequency::Degree4Twice(a, b) => {
             // At most 2 (2 d + 1) values: 122 for d = 30.
             for d1 in -d..=d {
                 let r = d - d1.abs();
                 for d2 in [-r, r].into_iter().take(if r == 0 { 1 } else { 2 }) {
                     if let (Some(x), Some(y)) = (pos(a as i64 + d1), pos(b as i64 + d2)) {
-                        let _ = out.push(ColumnFrequency::Degree3(x, y));
+                        let _ = out.push(f.with_values(x, y));
                     }
                 }
             }
-            // Keys are distinct (the sum and kappa1 fix kappa2), so an unstable sort is exact.
-            out.sort_unstable_by_key(|f| match f {
-                ColumnFrequency::Degree3(x, y) => (x + y, *x),
+            // Keys are distinct (the largest frequency and kappa1 fix kappa2), so an unstable
+            // sort is exact.
+            out.sort_unstable_by_key(|f| match *f {
+                ColumnFrequency::Degree3(x, y) => (x + y, x),
+                ColumnFrequency::Degree4Twice(x, y) => ((2 * x).saturating_sub(y).max(x).max(y), x),
                 _ => (0, 0),
             });
         }

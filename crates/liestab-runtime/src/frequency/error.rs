@@ -3,25 +3,36 @@
 use core::fmt;
 
 use super::column::ColumnFrequency;
-use super::list::{Freq, NAMES};
+use super::list::{Freq, NAMES, THRICE_PRIME, TWICE_PRIME};
 
 /// Why a choice of frequencies is invalid.
 ///
 /// The frequencies of a degree-3 column `(kappa1, kappa2)` are
 /// `kappa1, kappa2, kappa3 = kappa1 + kappa2, kappa4 = kappa2 - kappa1` (times `2 pi / eps`);
-/// a degree-2 column has one, `kappa`. Messages end with a hint: the nearest valid
+/// a degree-2 column has one, `kappa`; a degree-4 column `kappa` and `kappa' = 3 kappa` (one
+/// field thrice) or `kappa1`, `kappa2` and `kappa' = 2 kappa1 - kappa2` (both fields twice). Messages end with a hint: the nearest valid
 /// choice, and which values were not given (and are chosen automatically).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FrequencyError {
     /// The number of given frequencies does not match the bracket columns of the frame.
     #[error("{what}: the frame has {expected} such column(s) but {given} value(s) were given")]
     WrongCount {
-        /// `degree-2 brackets` or `degree-3 brackets`.
+        /// `degree-2 brackets`, `degree-3 brackets` or `degree-4 brackets`.
         what: &'static str,
         /// Columns of that kind in the frame.
         expected: usize,
         /// Values given.
         given: usize,
+    },
+    /// A given frequency does not fit its column's word.
+    #[error("column {column} takes {expected}, but {given:?} was given")]
+    WrongKind {
+        /// The column.
+        column: &'static str,
+        /// What the column takes.
+        expected: &'static str,
+        /// What was given.
+        given: ColumnFrequency,
     },
     /// The frequencies and the column names differ in number.
     #[error(
@@ -42,12 +53,13 @@ pub enum FrequencyError {
         /// [`crate::MAX_STATES`].
         max: usize,
     },
-    /// A frequency is zero or negative (for degree-3 columns: `kappa4 = kappa2 - kappa1 <= 0`).
+    /// A frequency is zero or negative (for degree-3 columns: `kappa4 = kappa2 - kappa1 <= 0`;
+    /// for degree-4 ones `kappa' = 2 kappa1 - kappa2 <= 0`).
     #[error("{name} = {value} is not positive for column {column}{hint}")]
     NotPositive {
         /// The column, e.g. `[[drive, steer], drive]`.
         column: &'static str,
-        /// `kappa`, `kappa1`, `kappa2` or `kappa4`.
+        /// `kappa`, `kappa1`, `kappa2`, `kappa4` or `kappa'`.
         name: &'static str,
         /// The offending value.
         value: i64,
@@ -93,8 +105,14 @@ pub enum FrequencyError {
 pub struct Hint {
     /// The offending value is `kappa4 = kappa2 - kappa1 <= 0`.
     pub(super) kappa4_not_positive: bool,
+    /// The offending value is `kappa' = 2 kappa1 - kappa2 <= 0`.
+    pub(super) prime_not_positive: bool,
     /// The message names `kappa3` or `kappa4`, so it defines them.
     pub(super) defines_kappa34: bool,
+    /// The message names `kappa' = 3 kappa`, so it defines it.
+    pub(super) defines_thrice_prime: bool,
+    /// The message names `kappa' = 2 kappa1 - kappa2`, so it defines it.
+    pub(super) defines_twice_prime: bool,
     /// The smallest change of one given column that makes the choice valid.
     pub(super) nearest_valid: Option<(u8, ColumnFrequency)>,
     /// Bit `j` set: column `j` was not given (chosen automatically around the given ones).
@@ -122,8 +140,23 @@ impl fmt::Display for Hint {
         if self.kappa4_not_positive {
             write!(f, "; kappa4 = kappa2 - kappa1 must be positive, so choose kappa2 > kappa1")?;
         }
+        if self.prime_not_positive {
+            write!(
+                f,
+                "; kappa' = 2 kappa1 - kappa2 must be positive, so choose kappa2 < 2 kappa1"
+            )?;
+        }
         if self.defines_kappa34 {
             write!(f, "; here kappa3 = kappa1 + kappa2 and kappa4 = kappa2 - kappa1")?;
+        }
+        if self.defines_thrice_prime {
+            write!(f, "; here kappa' = 3 kappa of a degree-4 column with a field thrice")?;
+        }
+        if self.defines_twice_prime {
+            write!(
+                f,
+                "; here kappa' = 2 kappa1 - kappa2 of a degree-4 column with both fields twice"
+            )?;
         }
         if let Some((column, choice)) = self.nearest_valid() {
             write!(f, "; nearest valid choice: {choice} for column {column}")?;
@@ -159,8 +192,15 @@ impl Relation {
         Relation { terms: out, columns }
     }
 
-    pub(super) fn names_kappa34(&self) -> bool {
-        self.terms.iter().any(|t| t.1 >= 3)
+    /// A hint that defines the derived frequencies the relation names.
+    pub(super) fn definitions(&self) -> Hint {
+        let names = |pred: fn(u8) -> bool| self.terms.iter().any(|t| pred(t.1));
+        Hint {
+            defines_kappa34: names(|n| n == 3 || n == 4),
+            defines_thrice_prime: names(|n| n == THRICE_PRIME),
+            defines_twice_prime: names(|n| n == TWICE_PRIME),
+            ..Hint::default()
+        }
     }
 }
 
@@ -219,6 +259,7 @@ impl FrequencyError {
                 hint.columns = columns;
             }
             FrequencyError::WrongCount { .. }
+            | FrequencyError::WrongKind { .. }
             | FrequencyError::TooManyColumns { .. }
             | FrequencyError::MismatchedNames { .. } => {}
         }

@@ -6,47 +6,58 @@ use super::list::Freq;
 ///
 /// The order of a relation is `|c_1| + ... + |c_k|`: a relation of order 2 is a coincidence
 /// of two frequencies (`kappa_a = kappa_b`), one of order 3 is `2 kappa_a = kappa_b` or
-/// `kappa_a + kappa_b = kappa_c`. Over one period, a relation of order `r` among input
-/// frequencies leaves a non-zero mean in an iterated integral of `r` inputs, of size `eps^p`
-/// with `p = r - (1/2 per frequency of a degree-2 column) - (2/3 per frequency of a degree-3
-/// column)`: the inputs of a degree-2 column scale as `eps^{-1/2}`, those of a degree-3 column
-/// as `eps^{-2/3}`. The designed displacement `eps F(x) a` is of order `eps`, so a relation
-/// spoils it when `p <= 1`.
+/// `kappa_a + kappa_b = kappa_c`. Over one period, a relation among input frequencies leaves a
+/// non-zero mean in an iterated integral of the inputs, of size `eps^p` with
+/// `p = sum |c_i| / d_i`, where `d_i` is the degree of the bracket column that frequency `i`
+/// belongs to: the inputs of a degree-`d` column scale as `eps^(1/d - 1)`. The designed
+/// displacement `eps F(x) a` is of order `eps`, so a relation spoils it when `p <= 1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ResonanceRule {
-    /// The default: reject exactly the relations with `p <= 1`, which are every coincidence
-    /// of two frequencies (order 2, across all columns) and every order-3 relation among the
-    /// frequencies of degree-3 columns (within one column, like `2 kappa1 = kappa4`, or across
-    /// columns). Order-3 relations that involve a frequency of a degree-2 column only add
-    /// `o(eps)` terms and are accepted.
+    /// The default: reject exactly the relations with `p <= 1`: every coincidence of two
+    /// frequencies (order 2, across all columns); every order-3 relation among the frequencies
+    /// of degree-3 and degree-4 columns, and those with one frequency of a degree-2 column and
+    /// two of degree-4 columns; every order-4 relation among frequencies of degree-4 columns.
+    /// Relations that the definitions impose (such as `kappa3 = kappa1 + kappa2`) are the
+    /// designed ones and never count. The rest only add `o(eps)` terms and are accepted.
     #[default]
-    CoincidencesAndDegree3Order3,
-    /// Reject every resonance of order 3 or less among all frequencies (stricter).
+    SpoilsDisplacement,
+    /// Reject every resonance of order 3 or less among all frequencies, and those that
+    /// [`ResonanceRule::SpoilsDisplacement`] rejects (stricter).
     Order3,
     /// Reject every resonance of order 4 or less among all frequencies (strictest).
     Order4,
 }
 
+/// Twelve times the exponent `1 / d` of one unit of a coefficient on a frequency of a
+/// degree-`d` column (`12 p` is an integer for degrees 2 to 4).
+fn twelve_over_degree(degree: u8) -> i64 {
+    match degree {
+        2 => 6,
+        3 => 4,
+        _ => 3,
+    }
+}
+
 impl ResonanceRule {
-    pub(super) fn max_order(self) -> i64 {
+    /// The largest order of a relation the rule can reject among `all`: relations with
+    /// `p <= 1` have order at most `max d_i`.
+    pub(super) fn max_order(self, all: &[Freq]) -> i64 {
+        let spoiling = all.iter().map(|f| f.degree as i64).max().unwrap_or(2).max(3);
         match self {
-            ResonanceRule::CoincidencesAndDegree3Order3 | ResonanceRule::Order3 => 3,
+            ResonanceRule::SpoilsDisplacement | ResonanceRule::Order3 => spoiling,
             ResonanceRule::Order4 => 4,
         }
     }
 
     /// True if a relation with these coefficients over these frequencies is rejected.
     pub(super) fn rejects(self, terms: &[(i64, &Freq)]) -> bool {
+        let order: i64 = terms.iter().map(|(c, _)| c.abs()).sum();
+        let twelve_p: i64 = terms.iter().map(|(c, f)| c.abs() * twelve_over_degree(f.degree)).sum();
+        let spoils = twelve_p <= 12;
         match self {
-            ResonanceRule::Order3 | ResonanceRule::Order4 => true,
-            ResonanceRule::CoincidencesAndDegree3Order3 => {
-                // 6 p = 6 order - 3 (per degree-2 frequency) - 4 (per degree-3 one) <= 6.
-                let six_p: i64 = terms
-                    .iter()
-                    .map(|(c, f)| c.abs() * if f.name() == "kappa" { 3 } else { 2 })
-                    .sum();
-                six_p <= 6
-            }
+            ResonanceRule::SpoilsDisplacement => spoils,
+            ResonanceRule::Order3 => spoils || order <= 3,
+            ResonanceRule::Order4 => true,
         }
     }
 }

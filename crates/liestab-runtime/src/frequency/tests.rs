@@ -23,7 +23,7 @@ fn car(k: u32, k1: u32, k2: u32) -> Result<(), FrequencyError> {
         ColumnFrequency::Degree2(k),
         ColumnFrequency::Degree3(k1, k2),
     ];
-    validate(&f, &CAR_NAMES, ResonanceRule::CoincidencesAndDegree3Order3)
+    validate(&f, &CAR_NAMES, ResonanceRule::SpoilsDisplacement)
 }
 
 #[test]
@@ -73,29 +73,16 @@ fn strict_rules_reject_what_the_default_allows() {
 fn at_most_max_states_columns() {
     let names: &[&str] = &["c"; MAX_STATES + 1];
     let none = [ColumnFrequency::None; MAX_STATES + 1];
-    validate(
-        &none[..MAX_STATES],
-        &names[..MAX_STATES],
-        ResonanceRule::CoincidencesAndDegree3Order3,
-    )
-    .unwrap();
-    let e = validate(&none, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
+    validate(&none[..MAX_STATES], &names[..MAX_STATES], ResonanceRule::SpoilsDisplacement).unwrap();
+    let e = validate(&none, names, ResonanceRule::SpoilsDisplacement).unwrap_err();
     assert_eq!(e, FrequencyError::TooManyColumns { columns: 33, max: 32 });
     assert_eq!(e.to_string(), "the frame has 33 columns; at most 32 are supported");
     // complete() and choose() report it too (no overflow of the automatic columns' mask).
     let frame = [FrameColumn::bracket(0, 1); MAX_STATES + 1];
     let names: &'static [&str; MAX_STATES + 1] = &["c"; MAX_STATES + 1];
-    let e = complete(
-        &frame,
-        &[None; MAX_STATES + 1],
-        names,
-        ResonanceRule::CoincidencesAndDegree3Order3,
-    );
+    let e = complete(&frame, &[None; MAX_STATES + 1], names, ResonanceRule::SpoilsDisplacement);
     assert_eq!(e, Err(FrequencyError::TooManyColumns { columns: 33, max: 32 }));
-    assert_eq!(
-        choose(&frame, ResonanceRule::CoincidencesAndDegree3Order3),
-        [ColumnFrequency::None; 33]
-    );
+    assert_eq!(choose(&frame, ResonanceRule::SpoilsDisplacement), [ColumnFrequency::None; 33]);
 }
 
 #[test]
@@ -107,7 +94,7 @@ fn relations_without_kappa3_or_kappa4_do_not_define_them() {
         ColumnFrequency::Degree2(2),
     ];
     let names: &[&str] = &["f1", "f2", "[f1, f3]", "[f1, f4]"];
-    let e = validate(&auv, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
+    let e = validate(&auv, names, ResonanceRule::SpoilsDisplacement).unwrap_err();
     assert_eq!(
         e.to_string(),
         "frequencies must be pairwise distinct: kappa of [f1, f3] = kappa of [f1, f4] (2 = 2)"
@@ -136,7 +123,7 @@ fn cross_column_relations_are_found() {
         ColumnFrequency::Degree3(7, 9),
     ];
     let names: &[&str] = &["a", "b", "[[a, b], a]", "[[a, b], b]"];
-    let e = validate(&two, names, ResonanceRule::CoincidencesAndDegree3Order3).unwrap_err();
+    let e = validate(&two, names, ResonanceRule::SpoilsDisplacement).unwrap_err();
     assert_eq!(
         e.to_string(),
         "resonance of order 3: kappa1 of [[a, b], a] + kappa4 of [[a, b], b] = kappa4 of \
@@ -146,8 +133,8 @@ fn cross_column_relations_are_found() {
 
 #[test]
 fn automatic_choice_is_valid_and_small() {
-    let f = choose(&CAR, ResonanceRule::CoincidencesAndDegree3Order3);
-    validate(&f, &CAR_NAMES, ResonanceRule::CoincidencesAndDegree3Order3).unwrap();
+    let f = choose(&CAR, ResonanceRule::SpoilsDisplacement);
+    validate(&f, &CAR_NAMES, ResonanceRule::SpoilsDisplacement).unwrap();
     assert_eq!(f[2], ColumnFrequency::Degree2(1));
     let f4 = choose(&CAR, ResonanceRule::Order4);
     validate(&f4, &CAR_NAMES, ResonanceRule::Order4).unwrap();
@@ -161,7 +148,7 @@ fn automatic_choice_is_valid_and_small() {
     ];
     // The paper's own values for the underwater vehicle.
     assert_eq!(
-        choose(&auv, ResonanceRule::CoincidencesAndDegree3Order3)[4..],
+        choose(&auv, ResonanceRule::SpoilsDisplacement)[4..],
         [ColumnFrequency::Degree2(1), ColumnFrequency::Degree2(2)]
     );
     assert_eq!(
@@ -183,9 +170,7 @@ fn automatic_choice_is_valid_for_many_columns() {
         FrameColumn::word([0, 1, 0]),
     ];
     let names: &[&str] = &["c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7"];
-    for order in
-        [ResonanceRule::CoincidencesAndDegree3Order3, ResonanceRule::Order3, ResonanceRule::Order4]
-    {
+    for order in [ResonanceRule::SpoilsDisplacement, ResonanceRule::Order3, ResonanceRule::Order4] {
         let f = choose(&frame, order);
         assert!(f[2..].iter().all(|c| *c != ColumnFrequency::None));
         validate(&f, names, order).unwrap();
@@ -195,16 +180,12 @@ fn automatic_choice_is_valid_for_many_columns() {
 #[test]
 fn the_largest_kappa_is_accepted_and_one_more_is_not() {
     let names: &[&str] = &["c"];
-    validate(
-        &[ColumnFrequency::Degree2(MAX_KAPPA)],
-        names,
-        ResonanceRule::CoincidencesAndDegree3Order3,
-    )
-    .unwrap();
+    validate(&[ColumnFrequency::Degree2(MAX_KAPPA)], names, ResonanceRule::SpoilsDisplacement)
+        .unwrap();
     let e = validate(
         &[ColumnFrequency::Degree2(MAX_KAPPA + 1)],
         names,
-        ResonanceRule::CoincidencesAndDegree3Order3,
+        ResonanceRule::SpoilsDisplacement,
     )
     .unwrap_err();
     assert!(matches!(e, FrequencyError::TooLarge { value: 10_001, max: 10_000, .. }), "{e}");

@@ -5,7 +5,7 @@ use liestab_core::MAX_STATES;
 
 use super::column::{ColumnFrequency, MAX_KAPPA};
 use super::error::{FrequencyError, Hint, Relation};
-use super::list::{list_frequencies, Freq};
+use super::list::{list_frequencies, Freq, TWICE_PRIME};
 use super::rule::ResonanceRule;
 
 /// Checks the frequencies of a frame (one entry per column, `None` for field columns;
@@ -22,19 +22,23 @@ pub fn validate(
             column: columns[f.column as usize],
             name: f.name(),
             value: f.value,
-            hint: Hint { kappa4_not_positive: f.name() == "kappa4", ..Hint::default() },
+            hint: Hint {
+                kappa4_not_positive: f.name == 4,
+                prime_not_positive: f.name == TWICE_PRIME,
+                ..Hint::default()
+            },
         });
     }
     for (i, a) in all.iter().enumerate() {
         if let Some(b) = all[..i].iter().find(|b| b.value == a.value) {
             let relation = Relation::new(&[(1, b), (-1, a)], columns);
-            let hint = Hint { defines_kappa34: relation.names_kappa34(), ..Hint::default() };
+            let hint = relation.definitions();
             return Err(FrequencyError::NotDistinct { relation, hint });
         }
     }
-    for k in 3..=order.max_order() {
+    for k in 3..=order.max_order(&all) {
         if let Some(relation) = find_resonance(&all, k, columns, order) {
-            let hint = Hint { defines_kappa34: relation.names_kappa34(), ..Hint::default() };
+            let hint = relation.definitions();
             return Err(FrequencyError::Resonance { order: k, relation, hint });
         }
     }
