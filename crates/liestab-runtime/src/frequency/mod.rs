@@ -24,3 +24,6 @@ pub use column::{ColumnFrequency, MAX_KAPPA};
 pub use error::{FrequencyError, Hint, Relation};
 pub use rule::ResonanceRule;
 pub use validate::validate;
+
+#[cfg(test)]
+mod degree4_tests;

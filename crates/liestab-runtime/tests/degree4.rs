@@ -1,0 +1,290 @@
+//! The degree-4 law (issue 21), checked by its one-period displacement on the free nilpotent
+//! system of rank 2 and step 4, where every Hall bracket up to degree 4 is a coordinate
+//! direction at 0 and the brackets of degree 5 vanish (written by hand: the runtime has no
+//! macro; the frame is SymPy's, see `bench/reference/degree4.py`):
+//! `f1 = e1`, `f2 = e2 + x1 e3 + x1^2/2 e4 + x1 x2 e5 + x1^3/6 e6 + x1^2 x2/2 e7 + x1 x2^2/2 e8`.
+//!
+//! A single degree-4 column moves the state from 0 by exactly `eps a` times its bracket over
+//! one period (up to the integrator's error); all columns together by `eps F(0) a` plus
+//! terms of relative size `eps^(1/4)`; a resonant choice of frequencies grows instead.
+
+use liestab_runtime::frequency::{ColumnFrequency, FrequencyError, ResonanceRule};
+use liestab_runtime::integrate::rk4;
+use liestab_runtime::{BuildError, ControlAffine, Controller, FrameColumn, Real};
+use nalgebra::{SMatrix, SVector};
+
+/// `FRAME` columns 6 and 7 as words (equal brackets up to the sign `$s7` of column 7).
+macro_rules! nilpotent {
+    ($name:ident, $w6:expr, $w7:expr, $s7:expr) => {
+        #[derive(Clone, Copy, Debug)]
+        struct $name;
+
+        impl ControlAffine<8, 2> for $name {
+            const STATE_NAMES: [&'static str; 8] = ["x1", "x2", "x3", "x4", "x5", "x6", "x7", "x8"];
+            const PARAM_NAMES: &'static [&'static str] = &[];
+            const FIELD_NAMES: [&'static str; 2] = ["f1", "f2"];
+            const FRAME: [FrameColumn; 8] = [
+                FrameColumn::field(0),
+                FrameColumn::field(1),
+                FrameColumn::bracket(0, 1),
+                FrameColumn::word([0, 1, 0]),
+                FrameColumn::word([0, 1, 1]),
+                FrameColumn::word([0, 1, 0, 0]),
+                FrameColumn::word($w6),
+                FrameColumn::word($w7),
+            ];
+            const COLUMN_NAMES: [&'static str; 8] =
+                ["f1", "f2", "[f1, f2]", "c3", "c4", "c5", "c6", "c7"];
+            const FIELD_FORMULAS: [[&'static str; 8]; 2] = [[""; 8]; 2];
+            const FRAME_FORMULAS: [[&'static str; 8]; 8] = [[""; 8]; 8];
+
+            fn fields<T: Real>(&self, x: &SVector<T, 8>) -> SMatrix<T, 8, 2> {
+                let f = |v: f64| -> T { nalgebra::convert(v) };
+                let (x1, x2) = (x[0], x[1]);
+                let mut m = SMatrix::<T, 8, 2>::zeros();
+                m[(0, 0)] = T::one();
+                let col = [
+                    T::zero(),
+                    T::one(),
+                    x1,
+                    x1 * x1 * f(0.5),
+                    x1 * x2,
+                    x1 * x1 * x1 / f(6.0),
+                    x1 * x1 * x2 * f(0.5),
+                    x1 * x2 * x2 * f(0.5),
+                ];
+                for (k, v) in col.into_iter().enumerate() {
+                    m[(k, 1)] = v;
+                }
+                m
+            }
+
+            fn frame<T: Real>(&self, x: &SVector<T, 8>) -> SMatrix<T, 8, 8> {
+                let s7: T = nalgebra::convert($s7);
+                let fields = self.fields(x);
+                let (x1, x2) = (x[0], x[1]);
+                let (o, z) = (T::one(), T::zero());
+                let h = |v: T| v * nalgebra::convert::<f64, T>(0.5);
+                let cols: [[T; 8]; 6] = [
+                    [z, z, o, x1, x2, h(x1 * x1), x1 * x2, h(x2 * x2)],
+                    [z, z, z, -o, z, -x1, -x2, z],
+                    [z, z, z, z, -o, z, -x1, -x2],
+                    [z, z, z, z, z, o, z, z],
+                    [z, z, z, z, z, z, o, z],
+                    [z, z, z, z, z, z, z, s7],
+                ];
+                let mut m = SMatrix::<T, 8, 8>::zeros();
+                for k in 0..8 {
+                    m[(k, 0)] = fields[(k, 0)];
+                    m[(k, 1)] = fields[(k, 1)];
+                    for (j, c) in cols.iter().enumerate() {
+                        m[(k, j + 2)] = c[k];
+                    }
+                }
+                m
+            }
+        }
+    };
+}
+
+// [[[f1,f2],f1],f2], [[[f1,f2],f2],f2] as the Hall basis writes them.
+nilpotent!(Nil, [0, 1, 0, 1], [0, 1, 1, 1], 1.0);
+// The same brackets as [[[f1,f2],f2],f1] (equal by Jacobi) and [[[f2,f1],f2],f2] (negated).
+nilpotent!(NilSwapped, [0, 1, 1, 0], [1, 0, 1, 1], -1.0);
+
+const THRICE: ColumnFrequency = ColumnFrequency::Degree4Thrice(1);
+
+/// `x(eps) - eps F(0) a` from `x(0) = 0` under the inputs for frozen `a`, over one period.
+fn one_period_error<S: ControlAffine<8, 2> + Copy>(
+    system: S,
+    eps: f64,
+    a: SVector<f64, 8>,
+    degree4: Option<[ColumnFrequency; 3]>,
+    unchecked: bool,
+) -> SVector<f64, 8> {
+    let mut b = Controller::builder(system).eps(eps);
+    if let Some(f) = degree4 {
+        b = b.degree4_frequencies(f);
+    }
+    if unchecked {
+        b = b.unchecked_frequencies();
+    }
+    let c = b.build().unwrap();
+    let rhs = |t: f64, x: &SVector<f64, 8>| -> Result<SVector<f64, 8>, ()> {
+        Ok(system.fields(x) * c.inputs_from_coefficients(t, &a))
+    };
+    // 200 RK4 steps per period of the highest harmonic: errors near 1e-10 of the displacement.
+    let steps = 200 * c.max_kappa() as usize;
+    let x = rk4(rhs, 0.0, eps, SVector::zeros(), steps).unwrap();
+    x - system.frame(&SVector::zeros()) * a * eps
+}
+
+fn e(k: usize, v: f64) -> SVector<f64, 8> {
+    let mut a = SVector::zeros();
+    a[k] = v;
+    a
+}
+
+/// The fitted exponent `q` of `r ~ eps^q` by least squares on the logarithms.
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let (lx, ly): (Vec<f64>, Vec<f64>) = points.iter().map(|(x, y)| (x.ln(), y.ln())).unzip();
+    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
+    let sxy: f64 = lx.iter().zip(&ly).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = lx.iter().map(|x| (x - mx) * (x - mx)).sum();
+    sxy / sxx
+}
+
+#[test]
+fn each_degree4_word_alone_moves_by_exactly_eps_a_times_its_bracket() {
+    let choices = [
+        [THRICE, ColumnFrequency::Degree4Twice(5, 2), ColumnFrequency::Degree4Thrice(4)],
+        [ColumnFrequency::Degree4Thrice(2), ColumnFrequency::Degree4Twice(7, 3), THRICE],
+        [ColumnFrequency::Degree4Thrice(3), ColumnFrequency::Degree4Twice(4, 1), THRICE],
+    ];
+    for eps in [0.1, 0.02] {
+        for column in 5..8 {
+            for alpha in [0.7, -0.45] {
+                for f in choices {
+                    // Each column alone: the other columns' coefficients are zero, so any
+                    // frequencies do (they are checked all the same).
+                    for (name, err) in [
+                        ("Nil", one_period_error(Nil, eps, e(column, alpha), Some(f), true)),
+                        (
+                            "Swapped",
+                            one_period_error(NilSwapped, eps, e(column, alpha), Some(f), true),
+                        ),
+                    ] {
+                        let rel = err.norm() / (eps * alpha.abs());
+                        assert!(
+                            rel < 1e-8,
+                            "{name} column {column} a = {alpha} eps {eps} {f:?}: {rel:e} {err:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `|x(eps) - eps F(0) a| / eps` at each `eps`, for the automatic frequencies of `rule`.
+fn relative_errors<S: ControlAffine<N, 2> + Copy, const N: usize>(
+    system: S,
+    a: SVector<f64, N>,
+    epss: &[f64],
+    rule: ResonanceRule,
+) -> Vec<(f64, f64)> {
+    epss.iter()
+        .map(|&eps| {
+            let c = Controller::builder(system).eps(eps).resonance_rule(rule).build().unwrap();
+            let rhs = |t: f64, x: &SVector<f64, N>| -> Result<SVector<f64, N>, ()> {
+                Ok(system.fields(x) * c.inputs_from_coefficients(t, &a))
+            };
+            let steps = 200 * c.max_kappa() as usize;
+            let x = rk4(rhs, 0.0, eps, SVector::zeros(), steps).unwrap();
+            (eps, (x - system.frame(&SVector::zeros()) * a * eps).norm() / eps)
+        })
+        .collect()
+}
+
+const DECADES: [f64; 3] = [0.1, 0.01, 0.001];
+
+#[test]
+fn the_chained_form_of_order_5_errs_like_eps_to_a_quarter() {
+    // All five columns active. The relations the default rule accepts have p >= 7/6 here, so
+    // the error relative to the displacement shrinks like eps^(1/6) or faster (0.22 measured
+    // over 0.1 to 1e-5, SpoilsDisplacement: 0.16 at eps = 0.1, 0.027 at 1e-5).
+    let a = SVector::from([0.3, -0.2, 0.7, -0.4, 0.9]);
+    let r = relative_errors(Chained5, a, &DECADES, ResonanceRule::SpoilsDisplacement);
+    let q = slope(&r);
+    assert!((0.15..0.5).contains(&q) && r[0].1 < 0.25, "fitted exponent {q}: {r:?}");
+}
+
+#[test]
+fn all_eight_columns_together_converge_and_a_resonance_grows() {
+    let a = SVector::from([0.3, -0.2, 0.5, 0.7, -0.4, 0.9, -0.6, 0.35]);
+    // Three degree-4 columns: the default rule leaves relations of p = 13/12 (a degree-3
+    // and three degree-4 frequencies), whose terms shrink only like eps^(1/12) relative
+    // (0.09 measured); the strictest rule leaves p >= 5/4, eps^(1/4) (0.24 measured).
+    let r = relative_errors(Nil, a, &DECADES, ResonanceRule::SpoilsDisplacement);
+    let q = slope(&r);
+    assert!((0.05..0.5).contains(&q), "default rule: fitted exponent {q}: {r:?}");
+    // kappa' = 3 of column 5 (a sine on f2) coincides with kappa1 = 3 of column 6 (a cosine
+    // on f1): a relation of order 2 among degree-4 frequencies (p = 1/2, eps^(-1/2) relative
+    // along [f1, f2]), which the rule rejects.
+    let resonant = [THRICE, ColumnFrequency::Degree4Twice(3, 2), ColumnFrequency::Degree4Thrice(5)];
+    let grows: Vec<(f64, f64)> = DECADES
+        .iter()
+        .map(|&eps| (eps, one_period_error(Nil, eps, a, Some(resonant), true).norm() / eps))
+        .collect();
+    let q = slope(&grows);
+    assert!(q < -0.3, "fitted exponent {q}: {grows:?}");
+    let err = Controller::builder(Nil).degree4_frequencies(resonant).build().unwrap_err();
+    assert!(matches!(err, BuildError::Frequency(FrequencyError::NotDistinct { .. })), "{err}");
+}
+
+/// The strictest rule on the same eight columns (frequencies up to 1185: about 20 s in a
+/// debug build, so run with `--ignored`).
+#[test]
+#[ignore]
+fn all_eight_columns_under_the_strictest_rule_err_like_eps_to_a_quarter() {
+    let a = SVector::from([0.3, -0.2, 0.5, 0.7, -0.4, 0.9, -0.6, 0.35]);
+    let r = relative_errors(Nil, a, &DECADES, ResonanceRule::Order4);
+    let q = slope(&r);
+    assert!((0.15..0.5).contains(&q) && r[0].1 < 0.4, "Order4: fitted exponent {q}: {r:?}");
+}
+
+#[test]
+fn degree4_frequencies_must_fit_the_word() {
+    let err = Controller::builder(Nil)
+        .degree4_frequencies([THRICE, THRICE, ColumnFrequency::Degree4Thrice(4)])
+        .build()
+        .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "column c6 takes Degree4Twice(kappa1, kappa2) (a degree-4 word with both fields twice), \
+         but Degree4Thrice(1) was given"
+    );
+    let err = Controller::builder(Nil).degree4_frequencies([THRICE]).build().unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "degree-4 brackets: the frame has 3 such column(s) but 1 value(s) were given"
+    );
+}
+
+/// The chained form of order 5: `f1 = (1, 0, x2, x3, x4)`, `f2 = e2`; the frame
+/// `(f1, f2, [f1, f2], [[f1, f2], f1], [[[f1, f2], f1], f1]) = (f1, e2, -e3, -e4, -e5)`.
+#[derive(Clone, Copy, Debug)]
+struct Chained5;
+
+impl ControlAffine<5, 2> for Chained5 {
+    const STATE_NAMES: [&'static str; 5] = ["x1", "x2", "x3", "x4", "x5"];
+    const PARAM_NAMES: &'static [&'static str] = &[];
+    const FIELD_NAMES: [&'static str; 2] = ["f1", "f2"];
+    const FRAME: [FrameColumn; 5] = [
+        FrameColumn::field(0),
+        FrameColumn::field(1),
+        FrameColumn::bracket(0, 1),
+        FrameColumn::word([0, 1, 0]),
+        FrameColumn::word([0, 1, 0, 0]),
+    ];
+    const COLUMN_NAMES: [&'static str; 5] = ["f1", "f2", "c2", "c3", "c4"];
+    const FIELD_FORMULAS: [[&'static str; 5]; 2] = [[""; 5]; 2];
+    const FRAME_FORMULAS: [[&'static str; 5]; 5] = [[""; 5]; 5];
+
+    fn fields<T: Real>(&self, x: &SVector<T, 5>) -> SMatrix<T, 5, 2> {
+        let (o, z) = (T::one(), T::zero());
+        SMatrix::<T, 5, 2>::from_columns(&[
+            SVector::from([o, z, x[1], x[2], x[3]]),
+            SVector::from([z, o, z, z, z]),
+        ])
+    }
+
+    fn frame<T: Real>(&self, x: &SVector<T, 5>) -> SMatrix<T, 5, 5> {
+        let f = self.fields(x);
+        let mut m = -SMatrix::<T, 5, 5>::identity();
+        m.set_column(0, &f.column(0));
+        m.set_column(1, &f.column(1));
+        m
+    }
+}
