@@ -149,17 +149,15 @@ fn compile_error(attr: &str) -> String {
 }
 
 #[test]
-fn systems_beyond_degree_three_are_explained() {
-    // A kinematic car (rear-wheel drive, wheelbase 1) towing a trailer hitched at its rear
-    // axle (hitch length 1): steering angle phi, trailer heading theta1. Like the chained
-    // form of order 5 it needs a bracket of degree 4.
-    let trailer = compile_error(
-        "state = [x, y, theta, phi, theta1], fields = { \
-         drive: [cos(theta), sin(theta), tan(phi), 0, sin(theta - theta1)], \
-         steer: [0, 0, 0, 1, 0] }, frame = auto",
+fn systems_beyond_degree_four_are_explained() {
+    // The chained form of order 6 needs a bracket of degree 5 (a car towing a trailer, which
+    // needs one of degree 4, is in `tests/degree4_frames.rs`).
+    let chained6 = compile_error(
+        "state = [x1, x2, x3, x4, x5, x6], fields = { f1: [1, 0, x2, x3, x4, x5], \
+         f2: [0, 1, 0, 0, 0, 0] }, frame = auto",
     );
-    assert!(trailer.contains("span 4 of 5 directions at x = 0"), "{trailer}");
-    assert!(trailer.contains("degree 4 or more"), "{trailer}");
+    assert!(chained6.contains("span 5 of 6 directions at x = 0"), "{chained6}");
+    assert!(chained6.contains("of degree 5 or more"), "{chained6}");
     let uncontrollable = compile_error(
         "state = [x, y, theta], fields = { roll: [cos(theta), sin(theta), 0], \
          slide: [-sin(theta), cos(theta), 0] }, frame = auto",

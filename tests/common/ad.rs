@@ -1,6 +1,7 @@
 //! Hand-written fields of the models and their Lie brackets by runtime automatic
-//! differentiation (num-dual, nested duals for second-order brackets): an oracle independent of
-//! the symbolic code, shared by `tests/oracle.rs` and the benchmarks.
+//! differentiation (num-dual, nested duals for brackets of degree 3 and 4): an oracle
+//! independent of the symbolic code, shared by `tests/oracle.rs`, `tests/degree4_frames.rs` and
+//! the benchmarks.
 
 #![allow(dead_code)]
 
@@ -48,18 +49,32 @@ pub fn degree2<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize>
 
 /// `[[f_a, f_b], f_c](x) = Df_c g - Dg f_c` with `g = [f_a, f_b]`, differentiating `g` with
 /// nested duals.
-pub fn degree3<S: Fields<N>, const N: usize>(
+pub fn degree3<S: Fields<N>, D: DualNum<Primitive = f64> + Copy, const N: usize>(
     s: &S,
     a: usize,
     b: usize,
     c: usize,
-    x: &[f64; N],
-) -> [f64; N] {
+    x: &[D; N],
+) -> [D; N] {
     let g = degree2(s, a, b, x);
     let fc = s.field(c, x);
     let dg_fc = along(|y| degree2(s, a, b, y), x, &fc);
     let dfc_g = along(|y| s.field(c, y), x, &g);
     std::array::from_fn(|i| dfc_g[i] - dg_fc[i])
+}
+
+/// `[[[f_a, f_b], f_c], f_d](x) = Df_d g - Dg f_d` with `g = [[f_a, f_b], f_c]`, differentiating
+/// `g` with one more level of nested duals (the fields on `Dual<Dual<Dual<f64>>>`).
+pub fn degree4<S: Fields<N>, const N: usize>(
+    s: &S,
+    [a, b, c, d]: [usize; 4],
+    x: &[f64; N],
+) -> [f64; N] {
+    let g = degree3(s, a, b, c, x);
+    let fd = s.field(d, x);
+    let dg_fd = along(|y| degree3(s, a, b, c, y), x, &fd);
+    let dfd_g = along(|y| s.field(d, y), x, &g);
+    std::array::from_fn(|i| dfd_g[i] - dg_fd[i])
 }
 
 pub fn oracle_frame<S: Fields<N>, const N: usize>(
@@ -73,6 +88,7 @@ pub fn oracle_frame<S: Fields<N>, const N: usize>(
             [i] => s.field(i, x),
             [a, b] => degree2(s, a, b, x),
             [a, b, c] => degree3(s, a, b, c, x),
+            [a, b, c, d] => degree4(s, [a, b, c, d], x),
             _ => panic!("no oracle for {c:?}"),
         })
         .collect();
