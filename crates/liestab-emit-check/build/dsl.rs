@@ -69,6 +69,23 @@ pub(crate) enum Item {
     Bracket(Box<Item>, Box<Item>),
 }
 
+impl Item {
+    /// The field names of a left-normed bracket, innermost first: `[[a, b], c]` is `[a, b, c]`.
+    fn left_normed(&self) -> Vec<&str> {
+        match self {
+            Item::Field(a) => vec![a],
+            Item::Bracket(l, r) => match &**r {
+                Item::Field(c) => {
+                    let mut w = l.left_normed();
+                    w.push(c);
+                    w
+                }
+                Item::Bracket(..) => panic!("a column is a left-normed bracket"),
+            },
+        }
+    }
+}
+
 impl Parser {
     pub(crate) fn peek(&self) -> Option<&Tok> {
         self.toks.get(self.pos)
@@ -250,16 +267,9 @@ pub(crate) fn parse_system(name: &str, attr: &str, origin: &str, rng: &mut Rng) 
     let index = |n: &str| field_names.iter().position(|f| f == n).expect("a field name");
     let frame = items
         .iter()
-        .map(|it| match it {
-            Item::Field(a) => Col::Field(index(a)),
-            Item::Bracket(l, r) => match (&**l, &**r) {
-                (Item::Field(a), Item::Field(b)) => Col::Degree2(index(a), index(b)),
-                (Item::Bracket(a, b), Item::Field(c)) => match (&**a, &**b) {
-                    (Item::Field(a), Item::Field(b)) => Col::Degree3(index(a), index(b), index(c)),
-                    _ => panic!("bracket too deep"),
-                },
-                _ => panic!("unsupported bracket"),
-            },
+        .map(|it| {
+            let letters: Vec<usize> = it.left_normed().iter().map(|n| index(n)).collect();
+            Col::of(&letters).expect("a column of degree 1 to 4")
         })
         .collect();
     let param_values = params.iter().map(|_| rng.param_value()).collect();

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use crate::expr::{mul, num, var, Ex, Names, FUNCTIONS};
 use crate::formulas::{join, Gen};
 use crate::rng::Rng;
-use crate::structure::{structure, Structure};
+use crate::structure::{structure, structure_degree4, Structure};
 use crate::system::{Col, Sys};
 
 pub(crate) const STATE_NAMES: [[&str; 5]; 5] = [
@@ -21,10 +21,26 @@ pub(crate) const PARAM_NAMES: [[&str; 2]; 4] =
 pub(crate) const FIELD_NAMES: [[&str; 3]; 4] =
     [["f1", "f2", "f3"], ["drive", "steer", "lift"], ["g0", "g1", "g2"], ["u", "v", "w"]];
 
+/// A random system with brackets of degree 1 to 3.
 pub(crate) fn generate(rng: &mut Rng, index: usize) -> Sys {
     let n = rng.pick(&[2, 2, 2, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5]);
     let m = if n == 2 || rng.chance(0.55) { 2 } else { 3 };
-    let Structure { coord, columns } = structure(rng, n, m);
+    let structure = structure(rng, n, m);
+    build(rng, index, n, m, structure)
+}
+
+/// A random system with a bracket of degree 4 ([`structure_degree4`]).
+pub(crate) fn generate_degree4(rng: &mut Rng, index: usize) -> Sys {
+    let n = rng.pick(&[4, 5]);
+    let m = if n == 5 && rng.chance(0.3) { 3 } else { 2 };
+    let structure = structure_degree4(rng, n, m);
+    build(rng, index, n, m, structure)
+}
+
+/// The system of a frame structure: base fields, random formulas added to them, shuffled and
+/// named.
+fn build(rng: &mut Rng, index: usize, n: usize, m: usize, structure: Structure) -> Sys {
+    let Structure { coord, columns } = structure;
 
     // Base fields: visible field i is (a multiple of) e_coord(i); bracket column s gets an
     // `x_r e_s` term in one of its fields so that the bracket has a component along e_s.
@@ -62,15 +78,30 @@ pub(crate) fn generate(rng: &mut Rng, index: usize) -> Sys {
                     .expect("the inner bracket is a column");
                 base[c][s].push(mul(num(nonzero(rng)), var(inner)));
             }
+            Col::Degree4(a, b, c, d) => {
+                let inner = columns
+                    .iter()
+                    .position(|k| *k == Col::Degree3(a, b, c) || *k == Col::Degree3(b, a, c))
+                    .expect("the inner bracket is a column");
+                base[d][s].push(mul(num(nonzero(rng)), var(inner)));
+            }
         }
     }
 
     let params = rng.below(3);
     // Degree-3 brackets differentiate everything twice: keep those systems leaner.
     let degree3 = columns.iter().filter(|c| matches!(c, Col::Degree3(..))).count();
-    let lean = if degree3 >= 2 { 0.5 } else { 1.0 };
+    // Degree 4 differentiates everything three times: leaner still, and no nested terms.
+    let degree4 = columns.iter().any(|c| matches!(c, Col::Degree4(..)));
+    let lean = if degree3 >= 2 || degree4 { 0.5 } else { 1.0 };
     let per_entry = lean * (3.0 / (n * m) as f64).clamp(0.15, 0.5);
-    let nested = if degree3 >= 1 { 0.2 } else { 0.35 };
+    let nested = if degree4 {
+        0.0
+    } else if degree3 >= 1 {
+        0.2
+    } else {
+        0.35
+    };
     let mut g = Gen { rng, n, params, next_function: index % FUNCTIONS.len() };
     let mut fields: Vec<Vec<Ex>> = Vec::with_capacity(m);
     for base_i in base {
@@ -80,7 +111,7 @@ pub(crate) fn generate(rng: &mut Rng, index: usize) -> Sys {
             let mut parts: Vec<((Ex, f64), bool)> =
                 terms.into_iter().map(|t| ((t, 1.0), false)).collect();
             if r == forced || g.rng.chance(per_entry) {
-                let k = g.rng.range(3, 6);
+                let k = if degree4 { g.rng.range(2, 3) } else { g.rng.range(3, 6) };
                 for _ in 0..k {
                     let depth = usize::from(g.rng.chance(nested));
                     let t = g.term(depth);

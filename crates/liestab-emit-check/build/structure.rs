@@ -1,4 +1,5 @@
-//! The frame of a random system: which fields are columns and which brackets.
+//! The frame of a random system: which fields are columns and which brackets, of degree 1 to
+//! 3 ([`structure`]) or with one of degree 4 ([`structure_degree4`]).
 
 use crate::rng::Rng;
 use crate::system::Col;
@@ -54,10 +55,47 @@ pub(crate) fn structure(rng: &mut Rng, n: usize, m: usize) -> Structure {
                 Col::Field(f) => f == i,
                 Col::Degree2(a, b) => a == i || b == i,
                 Col::Degree3(a, b, c) => a == i || b == i || c == i,
+                Col::Degree4(..) => unreachable!("no degree 4 here"),
             })
         };
         if (0..m).all(involved) {
             return Structure { coord, columns };
         }
     }
+}
+
+/// The frame of a random system with one bracket of degree 4, `[[[a, b], c], d]` with `c` and
+/// `d` among `a` and `b` (the words that the control law covers), and its prefixes
+/// `[[a, b], c]` and `[a, b]` (the base fields need them): with one of `a`, `b` visible
+/// (`n = 4`), and for `n = 5` the other one visible too, a second bracket of degree 3, or
+/// (`m = 3`) the third field visible.
+pub(crate) fn structure_degree4(rng: &mut Rng, n: usize, m: usize) -> Structure {
+    let mut order: Vec<usize> = (0..m).collect();
+    rng.shuffle(&mut order);
+    let (a, b) = (order[0], order[1]);
+    let (c, d) = (rng.pick(&[a, b]), rng.pick(&[a, b]));
+    let shown = rng.pick(&[a, b]);
+    let other = if shown == a { b } else { a };
+    let mut visible = vec![shown];
+    let mut second_degree3 = None;
+    if n == 5 {
+        if m == 3 {
+            visible.push(order[2]);
+        } else if rng.chance(0.5) {
+            visible.push(other);
+        } else {
+            second_degree3 = Some(if c == a { b } else { a });
+        }
+    }
+    let mut coord = vec![None; m];
+    let mut columns = Vec::with_capacity(n);
+    for (k, &i) in visible.iter().enumerate() {
+        coord[i] = Some(k);
+        columns.push(Col::Field(i));
+    }
+    columns.push(Col::Degree2(a, b));
+    columns.push(Col::Degree3(a, b, c));
+    columns.extend(second_degree3.map(|e| Col::Degree3(a, b, e)));
+    columns.push(Col::Degree4(a, b, c, d));
+    Structure { coord, columns }
 }

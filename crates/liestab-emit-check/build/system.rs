@@ -11,6 +11,7 @@ pub(crate) enum Col {
     Field(usize),
     Degree2(usize, usize),
     Degree3(usize, usize, usize),
+    Degree4(usize, usize, usize, usize),
 }
 
 impl Col {
@@ -19,6 +20,9 @@ impl Col {
             Col::Field(i) => format!("::liestab::FrameColumn::field({i})"),
             Col::Degree2(a, b) => format!("::liestab::FrameColumn::bracket({a}, {b})"),
             Col::Degree3(a, b, c) => format!("::liestab::FrameColumn::word([{a}, {b}, {c}])"),
+            Col::Degree4(a, b, c, d) => {
+                format!("::liestab::FrameColumn::word([{a}, {b}, {c}, {d}])")
+            }
         }
     }
 
@@ -27,7 +31,19 @@ impl Col {
             Col::Field(i) => f[i].clone(),
             Col::Degree2(a, b) => format!("[{}, {}]", f[a], f[b]),
             Col::Degree3(a, b, c) => format!("[[{}, {}], {}]", f[a], f[b], f[c]),
+            Col::Degree4(a, b, c, d) => format!("[[[{}, {}], {}], {}]", f[a], f[b], f[c], f[d]),
         }
+    }
+
+    /// The word of `letters` (1 to 4 fields).
+    pub(crate) fn of(letters: &[usize]) -> Option<Col> {
+        Some(match *letters {
+            [i] => Col::Field(i),
+            [a, b] => Col::Degree2(a, b),
+            [a, b, c] => Col::Degree3(a, b, c),
+            [a, b, c, d] => Col::Degree4(a, b, c, d),
+            _ => return None,
+        })
     }
 }
 
@@ -129,9 +145,12 @@ pub(crate) fn write_checker(
             s.name.clone()
         };
         let value = if init.is_empty() { ty } else { format!("{ty} {{ {} }}", init.join(", ")) };
+        // Brackets of degree 4 need the oracle's third derivatives.
+        let degree4 = s.frame.iter().any(|c| matches!(c, Col::Degree4(..)));
+        let check = if degree4 { "check_system_degree4" } else { "check_system" };
         let _ = writeln!(
             out,
-            "    ::liestab_emit_check::check_system(&{value}, {:?}, {}, {STATES_PER_SYSTEM}, report);",
+            "    ::liestab_emit_check::{check}(&{value}, {:?}, {}, {STATES_PER_SYSTEM}, report);",
             s.name,
             seed_base + i as u64
         );

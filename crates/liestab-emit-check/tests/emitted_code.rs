@@ -36,13 +36,14 @@ fn emitted_code_agrees_with_num_dual_on_the_data_files() {
     generated::check_data_files(&mut report);
     println!("{report}");
     assert_eq!(report.failures, 0, "{report}");
-    assert_eq!(report.systems, 4);
+    assert_eq!(report.systems, 6);
     assert_eq!(report.comparisons, generated::DATA_FILES_COMPARISONS);
     assert!(report.comparisons >= 2_000, "{report}");
-    // The car, the underwater vehicle and the syntax variants; the stress system's frame has
-    // a dense 8 x 8 block.
-    assert_eq!(report.solve_systems, 3, "{report}");
-    assert!(report.solve_comparisons >= 3 * 16 * 3, "{report}");
+    // The car, the underwater vehicle, the syntax variants and the chained form of order 5;
+    // the stress system's frame has a dense 8 x 8 block, and the two-trailer robot's a 2 x 2
+    // block whose determinant multiplies out past the limit.
+    assert_eq!(report.solve_systems, 4, "{report}");
+    assert!(report.solve_comparisons >= 4 * 16 * 3, "{report}");
 }
 
 #[test]
@@ -56,7 +57,7 @@ fn generated_systems_cover_the_whole_dsl() {
     for (f, uses) in generated::FUNCTION_USES {
         assert!(uses >= 20, "`{f}` occurs only {uses} times");
     }
-    let [fields, degree2, degree3] = generated::COLUMN_KINDS;
+    let [fields, degree2, degree3, degree4] = generated::COLUMN_KINDS;
     let minimums = [
         ("calls in method syntax", generated::METHOD_CALLS, 100),
         ("uses of pi", generated::PI_USES, 20),
@@ -64,6 +65,7 @@ fn generated_systems_cover_the_whole_dsl() {
         ("fields as frame columns", fields, 200),
         ("degree-2 brackets", degree2, 100),
         ("degree-3 brackets", degree3, 50),
+        ("degree-4 brackets", degree4, 8),
     ];
     for (what, count, min) in minimums {
         assert!(count >= min, "only {count} {what}");

@@ -2,7 +2,7 @@
 //! degree 4, regular at the origin and at sample states near it.
 //!
 //! The candidates are the Hall basis elements that the control law covers
-//! ([`frame_candidates`](super::hall::frame_candidates)), added one degree at a time: the
+//! ([`frame_candidates`]), added one degree at a time: the
 //! fields (degree 1), then `[f_i, f_j]` (degree 2) only if the fields cannot make a frame, then
 //! `[[f_i, f_j], f_k]` (degree 3) only if the fields and the brackets of degree 2 cannot, then
 //! the brackets of degree 4 of two fields (`[[[f_i, f_j], f_i], f_i]`, `[[[f_i, f_j], f_i],
