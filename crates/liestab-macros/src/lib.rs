@@ -25,20 +25,28 @@ use proc_macro::TokenStream;
 /// - `fields = { name: [e1, ..., en], ... }`: the input fields, one per input, in order; each
 ///   has exactly `n` entries.
 /// - `frame = [...]`: the `n` columns of `F(x)` in order, each a field name (degree 1), a
-///   bracket `[a, b]` (degree 2) or a bracket `[[a, b], c]` (degree 3), with
-///   `[f, g] = Dg f - Df g`. (The degree is the number of fields in the bracket; the paper's
-///   sets S1, S2 and S3 are the columns of degree 1, 2 and 3.)
+///   bracket `[a, b]` (degree 2), a bracket `[[a, b], c]` (degree 3) or a bracket
+///   `[[[a, b], c], d]` (degree 4) of two fields (`c` and `d` each `a` or `b`: the control
+///   law's words `[[[a, b], a], a]`, `[[[a, b], a], b]`, `[[[a, b], b], a]`,
+///   `[[[a, b], b], b]`), with `[f, g] = Dg f - Df g`. Brackets are written left-normed: the
+///   paper's `[f1, [f1, [f1, f2]]]` is `[[[f1, f2], f1], f1]` (the error for the first says so).
+///   (The degree is the number of fields in the bracket; the paper's sets S1, S2 and S3 are the
+///   columns of degree 1, 2 and 3; degree 4 is beyond the paper.)
 /// - `frame = auto`: the macro chooses `n` columns among the fields and their brackets up to
-///   degree 3 (a Hall basis: no `[b, a]` next to `[a, b]`, no `[[b, c], a]` that the Jacobi
-///   identity expresses by others) that are independent at `x = 0` and at sample states near
-///   it (coordinates in `[-0.5, 0.5]`, parameters drawn in `[0.5, 2]`): fields first, then
-///   brackets of degree 2, then of degree 3, each time the candidate best conditioned
-///   against those already chosen, ties to the earlier one in Hall order (fields as declared,
-///   then `[f_i, f_j]`, `i < j`, then `[[f_i, f_j], f_k]`, `k >= i`, lexicographically). The
-///   columns are listed in Hall order and are an ordinary frame afterwards; `describe()` and the
-///   struct's documentation show the `frame = [...]` line to paste instead. When no such frame
-///   exists the error says how many directions the candidates span at `x = 0`. `frame` is
-///   required: omitting it is an error, so that a frame never changes unannounced.
+///   degree 4 (a Hall basis: no `[b, a]` next to `[a, b]`, no `[[b, c], a]` or
+///   `[[[a, b], b], a]` that the Jacobi identity expresses by others; in degree 4 only the
+///   words of two fields) that are independent at `x = 0` and at sample states near it
+///   (coordinates in `[-0.5, 0.5]`, parameters drawn in `[0.5, 2]`): fields first, then
+///   brackets of degree 2, then of degree 3, then of degree 4, each time the candidate best
+///   conditioned against those already chosen (in degree 4, one extending a chosen bracket of
+///   degree 3 first), ties to the earlier one in Hall order (fields as declared, then
+///   `[f_i, f_j]`, `i < j`, then `[[f_i, f_j], f_k]`, `k >= i`, then `[[[f_i, f_j], f_k], f_l]`,
+///   `i <= k <= l`, lexicographically). The columns are listed in Hall order and are an
+///   ordinary frame afterwards; `describe()` and the struct's documentation show the
+///   `frame = [...]` line to paste instead. When no such frame exists the error says how many
+///   directions the candidates span at `x = 0` (a system that needs a bracket of degree 5, as
+///   the chained form of order 6 does, is refused). `frame` is required: omitting it is an
+///   error, so that a frame never changes unannounced.
 ///
 /// Named `f64` fields of the struct are parameters and may be used by name in expressions.
 ///
