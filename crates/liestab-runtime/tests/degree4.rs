@@ -288,3 +288,20 @@ impl ControlAffine<5, 2> for Chained5 {
         m
     }
 }
+
+#[test]
+fn the_chained_form_of_order_5_parks_with_the_default_sampled_controller() {
+    // Bounds fixed before the run: the sampled loop contracts about like exp(-gamma t), so
+    // from |x0| <= 1 the error at t = 20 is below 1e-6 |x0| (e^-20 = 2e-9 leaves room for the
+    // o(eps) remainder), and the verdict is "converged".
+    let c = Controller::builder(Chained5).build().unwrap();
+    for x0 in
+        [[0.1, -0.1, 0.1, 0.05, -0.05], [0.5, 0.3, -0.4, 0.2, 0.6], [-0.3, 0.0, 0.0, 0.0, 0.8]]
+    {
+        let x0 = SVector::from(x0);
+        let tr = c.simulate(x0, 20.0).run().unwrap();
+        let (start, end) = (x0.norm(), tr.final_error());
+        assert!(end < 1e-6 * start, "{x0:?}: |x(20)| = {end:e}");
+        assert!(tr.verdict().to_string().starts_with("converged"), "{}", tr.verdict());
+    }
+}

@@ -44,6 +44,7 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     pub(crate) order: ResonanceRule,
     pub(crate) unchecked: bool,
     pub(crate) max_condition: Option<f64>,
+    pub(crate) limits: Option<[f64; M]>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -61,6 +62,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             order: ResonanceRule::SpoilsDisplacement,
             unchecked: false,
             max_condition: None,
+            limits: None,
         }
     }
 }
@@ -92,6 +94,22 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// differ; that part is only checked numerically (the tests and the car example).
     pub fn column_gains(mut self, gains: [f64; N]) -> Self {
         self.gains = Some(gains);
+        self
+    }
+
+    /// Input limits `u_max_i > 0` (`f64::INFINITY` for none), in field order: the controller
+    /// never commands `|u_i(t)| > u_max_i`, at any instant and any state.
+    ///
+    /// The peak of each input over a period is bounded by the sum of its terms' amplitudes,
+    /// an increasing closed form of the coefficients (see [`Controller::input_peaks`]).
+    /// Where the bound exceeds a limit, `a(x)` is scaled by the largest `s` in `(0, 1]` that
+    /// keeps every bound within its limit: the one-period displacement keeps its direction
+    /// `-(x - x*)` and is only shorter, so far from the target the inputs run at their limits
+    /// and near it the law is the unlimited one (the same bits), and the local exponential
+    /// stability of Theorem 1 is untouched. Far from the target the rate is lower (only
+    /// checked numerically: `tests/input_limits.rs`, `examples/turtlebot.rs`).
+    pub fn input_limits(mut self, limits: [f64; M]) -> Self {
+        self.limits = Some(limits);
         self
     }
 
@@ -258,6 +276,31 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude (as pi kappa / eps)", a, false)?;
         }
+        let limits = match self.limits {
+            None => None,
+            Some(l) => {
+                if let Some(&v) = l.iter().find(|v| v.is_nan() || **v <= 0.0) {
+                    return Err(BuildError::InvalidSetting {
+                        name: "input_limits",
+                        value: v,
+                        reason: "each limit must be positive (f64::INFINITY for none)",
+                    });
+                }
+                let mut out = [T::zero(); M];
+                for (o, v) in out.iter_mut().zip(l) {
+                    // An f32 limit above its range is no limit (infinite), not an error.
+                    *o = nalgebra::convert(v);
+                    if *o == T::zero() {
+                        return Err(BuildError::InvalidSetting {
+                            name: "input_limits",
+                            value: v,
+                            reason: "it is zero in the controller's float type",
+                        });
+                    }
+                }
+                Some(out)
+            }
+        };
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
@@ -282,6 +325,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             kappa,
             amplitude: amplitude_t,
             max_condition: nalgebra::convert(max_condition),
+            limits,
             plan,
         })
     }

@@ -42,6 +42,8 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// eps^2`, `(kappa w)^3` or `8 kappa1 kappa2 kappa' w^3` with `w = 2 pi / eps`.
     pub(super) amplitude: [T; N],
     pub(super) max_condition: T,
+    /// The largest `|u_i|` the law may command (see [`crate::ControllerBuilder::input_limits`]).
+    pub(super) limits: Option<[T; M]>,
     /// How `F(x) a = b` splits into blocks.
     pub(super) plan: BlockPlan<N>,
 }
@@ -152,7 +154,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// The control law's half of the coefficients, shared by the general and the emitted
     /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
     /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
-    /// above `max_condition` (or NaN) and non-finite coefficients.
+    /// above `max_condition` (or NaN) and non-finite coefficients, then scaled down to the
+    /// input limits if there are any.
     #[inline]
     pub(crate) fn scale_solution(
         &self,
@@ -182,7 +185,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
             return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
         }
-        Ok(a)
+        Ok(self.limit_coefficients(a))
     }
 
     /// `a(x)`, evaluating the frame: through the macro's straight-line solve when it

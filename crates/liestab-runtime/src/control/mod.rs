@@ -5,6 +5,7 @@
 //! - `builder.rs`: the parameters, checked once ([`ControllerBuilder::build`]);
 //! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
 //! - `law.rs`: the oscillating inputs for given coefficients;
+//! - `limits.rs`: the peak of each input and the scaling of `a(x)` to the input limits;
 //! - `sample.rs`: the sampled feedback as a control task runs it;
 //! - `rhs.rs`: the closed-loop right-hand side in one (fused) evaluation;
 //! - `lean.rs`: the lean RK4 loop that returns only the final state;
@@ -15,6 +16,7 @@ pub(crate) mod controller;
 pub(crate) mod feedback;
 mod law;
 mod lean;
+mod limits;
 pub(crate) mod numerics;
 mod rhs;
 pub(crate) mod sample;

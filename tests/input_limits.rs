@@ -1,0 +1,181 @@
+//! Input limits (issue 22): the controller never commands `|u_i| > u_max_i`, sampled or
+//! continuous, through the general and the fused path, in `f64` and `f32`; near the target
+//! the limited law is the unlimited one; a limited robot still parks.
+
+use liestab::models::{FrontWheelCar, UnderwaterVehicle, Unicycle};
+use liestab::nalgebra::{SMatrix, SVector};
+use liestab::{BuildError, ControlAffine, Controller, ControllerBuilder};
+
+/// A small deterministic generator (splitmix64), uniform in `[lo, hi)`.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The inputs behind a control part `f(x) u` (the fields have full column rank here).
+fn inputs_behind<S: ControlAffine<N, M>, const N: usize, const M: usize>(
+    s: &S,
+    x: &SVector<f64, N>,
+    rhs: &SVector<f64, N>,
+) -> SVector<f64, M> {
+    let f: SMatrix<f64, N, M> = s.fields(x);
+    (f.transpose() * f).try_inverse().unwrap() * f.transpose() * rhs
+}
+
+/// The largest `|u_i| / u_max_i` over random states and a densely sampled period, for the
+/// sampled inputs, `Controller::inputs` and the fused `control_rhs`.
+fn worst_ratio<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
+    builder: ControllerBuilder<S, N, M>,
+    limits: [f64; M],
+    rng: &mut Rng,
+    scale: f64,
+) -> f64 {
+    let c = builder.input_limits(limits).build().unwrap();
+    let eps = c.eps();
+    let mut worst: f64 = 0.0;
+    for _ in 0..20 {
+        let x = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-scale, scale));
+        let t0 = eps * rng.uniform(0.0, 50.0).floor();
+        let s = c.sample(t0, &x).unwrap();
+        for k in 0..400 {
+            let t = t0 + eps * k as f64 / 400.0;
+            let sampled = s.inputs(t);
+            let continuous = c.inputs(t, &x).unwrap();
+            let fused = inputs_behind(c.system(), &x, &c.control_rhs(t, &x).unwrap());
+            for u in [sampled, continuous, fused] {
+                for i in 0..M {
+                    // The fused path's inputs are recovered through a least-squares solve.
+                    worst = worst.max(u[i].abs() / limits[i]);
+                }
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn no_input_exceeds_its_limit_at_any_instant() {
+    let mut rng = Rng(7);
+    for _ in 0..4 {
+        let gamma = rng.uniform(0.3, 3.0);
+        let eps = rng.uniform(0.02, 0.5);
+        let car = Controller::builder(FrontWheelCar).gamma(gamma).eps(eps);
+        let w = worst_ratio(car, [0.5, 1.5], &mut rng, 1.0);
+        // The bound is reached by the peak to within the sampling of the period.
+        assert!(w <= 1.0 + 1e-9 && w > 0.8, "car: {w}");
+        let car = Controller::builder(FrontWheelCar)
+            .eps(eps)
+            .degree2_frequencies([9])
+            .degree3_frequencies([(2, 5)]);
+        let w = worst_ratio(car, [0.3, 2.0], &mut rng, 2.0);
+        assert!(w <= 1.0 + 1e-9, "car, explicit frequencies: {w}");
+        let auv = Controller::builder(UnderwaterVehicle).gamma(gamma).eps(eps);
+        let w = worst_ratio(auv, [1.0, 0.5, 2.0, 0.7], &mut rng, 0.8);
+        assert!(w <= 1.0 + 1e-9 && w > 0.5, "vehicle: {w}");
+        let uni = Controller::builder(Unicycle { r: 1.0 }).gamma(gamma).eps(eps);
+        let w = worst_ratio(uni, [0.22, 2.84], &mut rng, 0.7);
+        assert!(w <= 1.0 + 1e-9 && w > 0.8, "unicycle: {w}");
+    }
+}
+
+#[test]
+fn f32_inputs_stay_within_their_limits() {
+    let limits = [0.5f32, 1.5];
+    let c = Controller::builder(FrontWheelCar).input_limits([0.5, 1.5]).build_in::<f32>().unwrap();
+    let mut rng = Rng(11);
+    let mut worst: f32 = 0.0;
+    for _ in 0..50 {
+        let x = SVector::<f32, 4>::from_fn(|_, _| rng.uniform(-1.0, 1.0) as f32);
+        let s = c.sample(0.0, &x).unwrap();
+        for k in 0..200 {
+            let t = 0.1 * k as f32 / 200.0;
+            for u in [s.inputs(t), c.inputs(t, &x).unwrap()] {
+                for i in 0..2 {
+                    worst = worst.max(u[i].abs() / limits[i]);
+                }
+            }
+        }
+    }
+    assert!(worst <= 1.0 + 4.0 * f32::EPSILON && worst > 0.8, "{worst}");
+}
+
+#[test]
+fn near_the_target_the_limited_law_is_the_unlimited_one() {
+    let free = Controller::builder(FrontWheelCar).build().unwrap();
+    let limits = [2.0, 1.5];
+    let limited = Controller::builder(FrontWheelCar).input_limits(limits).build().unwrap();
+    // The degree-3 amplitude grows like |x|^(1/3): 1.8 at |x| = 1e-6.
+    let x = SVector::from([1e-7, -2e-7, 1e-7, 5e-8]);
+    let a = free.coefficients(0.0, &x).unwrap();
+    let peaks = free.input_peaks(&a);
+    assert!(peaks[0] < limits[0] && peaks[1] < limits[1], "{peaks:?}");
+    for k in 0..50 {
+        let t = 0.1 * k as f64 / 50.0;
+        assert_eq!(free.inputs(t, &x).unwrap(), limited.inputs(t, &x).unwrap());
+        assert_eq!(free.control_rhs(t, &x).unwrap(), limited.control_rhs(t, &x).unwrap());
+    }
+    // Far from it the coefficients are scaled down, in the same direction.
+    let far = SVector::from([1.0, -0.8, 0.5, 0.3]);
+    let (a, b) = (free.coefficients(0.0, &far).unwrap(), limited.coefficients(0.0, &far).unwrap());
+    let s = b.norm() / a.norm();
+    assert!(s < 0.5 && (b - a * s).norm() < 1e-12 * a.norm(), "{a:?} {b:?}");
+    let peaks = limited.input_peaks(&b);
+    // The binding limit is met to rounding.
+    let binding = (peaks[0] / limits[0]).max(peaks[1] / limits[1]);
+    assert!((1.0 - 1e-12..=1.0).contains(&binding), "{peaks:?}");
+}
+
+#[test]
+fn input_peaks_are_the_closed_forms() {
+    // The unicycle's frame [roll, turn, [roll, turn]] with r = 1: roll carries a1 and the
+    // bracket's 2 sqrt(pi kappa |a3| / eps) cos, turn a2 and the same amplitude in sin.
+    let c =
+        Controller::builder(Unicycle { r: 1.0 }).eps(0.1).degree2_frequencies([3]).build().unwrap();
+    let a = SVector::from([0.2, -0.1, 0.05]);
+    let amp = 2.0 * (std::f64::consts::PI * 3.0 * 0.05 / 0.1).sqrt();
+    let p = c.input_peaks(&a);
+    assert!((p[0] - (0.2 + amp)).abs() < 1e-14 && (p[1] - (0.1 + amp)).abs() < 1e-14, "{p:?}");
+}
+
+#[test]
+fn invalid_limits_are_refused() {
+    for v in [0.0, -1.0, f64::NAN] {
+        let e = Controller::builder(FrontWheelCar).input_limits([1.0, v]).build().unwrap_err();
+        assert!(matches!(e, BuildError::InvalidSetting { name: "input_limits", .. }), "{e}");
+        let shown = e.to_string();
+        assert!(shown.ends_with("each limit must be positive (f64::INFINITY for none)"), "{shown}");
+    }
+    // No limit on one input.
+    Controller::builder(FrontWheelCar).input_limits([1.0, f64::INFINITY]).build().unwrap();
+}
+
+#[test]
+fn a_limited_unicycle_parks_from_half_a_metre() {
+    // A TurtleBot3 Burger's limits (0.22 m/s, 2.84 rad/s), eps = 1 s, sampled at the period.
+    // Bounds fixed before the run: the lateral part moves through the bracket alone, at most
+    // u_max^2 eps / (4 pi kappa) = 3.9 mm per period at kappa = 1, so 0.5 m takes about 130 s;
+    // within 300 s the robot is within 1 cm, and no recorded input exceeds its limit.
+    let limits = [0.22, 2.84];
+    let c = Controller::builder(Unicycle { r: 1.0 })
+        .gamma(0.5)
+        .eps(1.0)
+        .input_limits(limits)
+        .build()
+        .unwrap();
+    for x0 in [[-0.5, -0.5, 0.0], [0.5, 0.0, 1.5], [0.0, 0.5, -0.5]] {
+        let x0 = SVector::from(x0);
+        let tr = c.simulate(x0, 300.0).record_inputs(true).record_every(0.01).run().unwrap();
+        assert!(tr.final_error() < 1e-2, "{x0:?}: {}", tr.final_error());
+        for u in &tr.inputs {
+            assert!(u[0].abs() <= limits[0] && u[1].abs() <= limits[1], "{u:?}");
+        }
+    }
+}
