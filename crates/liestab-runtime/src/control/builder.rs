@@ -234,14 +234,16 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 ColumnFrequency::Degree4Thrice(k) => {
                     // Checked by the ranges: 3 k <= MAX_KAPPA.
                     kappa[j] = [k, 3 * k, 0];
-                    amplitude[j] = (2.0 * PI * k as f64 / self.eps).powi(3);
+                    let w = 2.0 * PI * k as f64 / self.eps;
+                    amplitude[j] = w * w * w;
                 }
                 ColumnFrequency::Degree4Twice(k1, k2) => {
                     // Checked: 0 < kappa' = 2 kappa1 - kappa2 <= MAX_KAPPA.
                     let prime = 2 * k1 - k2;
                     kappa[j] = [k1, k2, prime];
                     let product = k1 as f64 * k2 as f64 * prime as f64;
-                    amplitude[j] = 8.0 * product * (2.0 * PI / self.eps).powi(3);
+                    let w = 2.0 * PI / self.eps;
+                    amplitude[j] = 8.0 * product * w * w * w;
                 }
             }
         }
