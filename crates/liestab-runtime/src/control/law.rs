@@ -4,7 +4,7 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{cbrt, fraction, harmonic};
+use super::numerics::{cbrt, fraction, harmonic, sin_cos_turns};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -19,7 +19,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let q = t * self.inv_eps;
         let n = q - fraction(q);
         let phase = (t - n * self.eps_split[0] - n * self.eps_split[1]) * self.inv_eps;
-        (T::two_pi() * phase).sin_cos()
+        sin_cos_turns(phase)
     }
 
     /// The terms `(u_j1, u_j2)` of degree-2 column `j` with coefficient `aj`

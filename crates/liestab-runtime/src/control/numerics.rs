@@ -54,6 +54,42 @@ pub(crate) fn cbrt<T: Real>(v: T) -> T {
     }
 }
 
+/// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns). In `f32` its own
+/// kernel: the quadrant `q = round(4 p)` is split off exactly, and on `|x| <= pi / 4` the
+/// minimax polynomials of FreeBSD's `__kernel_sindf` and `__kernel_cosdf` are evaluated in
+/// `f32` (within 1.2e-7 of the exact values over the whole range, tested), so that a
+/// single-precision FPU needs no software `f64` (libm's `sinf` computes in `f64`). Other types
+/// their own `sin_cos`, bit for bit.
+#[inline]
+pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
+    if core::mem::size_of::<T>() != 4 {
+        return (T::two_pi() * p).sin_cos();
+    }
+    let c = |v: f64| -> T { nalgebra::convert(v) };
+    let four = c(4.0);
+    let q = four * p - fraction(four * p);
+    // Exact: q / 4 is a multiple of 1/4 next to p.
+    let x = T::two_pi() * (p - q / four);
+    let z = x * x;
+    let sin = x + x
+        * z
+        * (c(-0.166_666_666_416_265_24)
+            + z * (c(0.008_333_329_385_889_463)
+                + z * (c(-0.000_198_393_348_360_966_3) + z * c(2.718_311_493_989_822e-6))));
+    let cos = T::one()
+        + z * (c(-0.499_999_997_251_031)
+            + z * (c(0.041_666_623_323_739_06)
+                + z * (c(-0.001_388_676_377_460_993) + z * c(2.439_044_879_627_741e-5))));
+    // q is one of -2, -1, 0, 1, 2.
+    let quadrant = to_f64(q) as i32;
+    match quadrant.rem_euclid(4) {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
 /// `v = hi + lo` exactly, `hi` with half of `T`'s significand (Veltkamp's splitting).
 pub(crate) fn split<T: Real>(v: T) -> [T; 2] {
     // Significand bits p from the machine epsilon 2^(1 - p): 24 for f32, 53 for f64.
@@ -93,7 +129,30 @@ pub(crate) fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
 
 #[cfg(test)]
 mod tests {
-    use super::{cbrt, fraction, harmonic, split};
+    use super::{cbrt, fraction, harmonic, sin_cos_turns, split};
+
+    #[test]
+    fn f32_sines_are_within_1_2e_7_of_the_exact_ones() {
+        let mut worst = 0.0f64;
+        let n = 2_000_000;
+        for i in 0..=n {
+            let p = (i as f64 / n as f64 - 0.5) as f32;
+            let (s, c) = sin_cos_turns(p);
+            let x = std::f64::consts::TAU * p as f64;
+            worst = worst.max((s as f64 - x.sin()).abs()).max((c as f64 - x.cos()).abs());
+        }
+        assert!(worst <= 1.2e-7, "{worst:e}");
+        // The quadrants' signs and the ends of the range.
+        assert_eq!(sin_cos_turns(0.25f32), (1.0, sin_cos_turns(0.25f32).1));
+        assert!(sin_cos_turns(0.25f32).1.abs() < 1e-7);
+        assert_eq!(sin_cos_turns(-0.5f32).1, -1.0);
+        assert_eq!(sin_cos_turns(0.0f32), (0.0, 1.0));
+        let (s, c) = sin_cos_turns(-0.3f32);
+        let x = std::f64::consts::TAU * -0.3f32 as f64;
+        assert!((s as f64 - x.sin()).abs() < 1.2e-7 && (c as f64 - x.cos()).abs() < 1.2e-7);
+        // f64 is std's, bit for bit.
+        assert_eq!(sin_cos_turns(0.123f64), (std::f64::consts::TAU * 0.123).sin_cos());
+    }
 
     #[test]
     fn cube_roots_match_std_within_three_ulp() {
