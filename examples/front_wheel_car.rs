@@ -4,7 +4,8 @@
 //! since they break Assumption 3), with valid frequencies and bracket gains below `2 / eps`,
 //! and with the scalar gain of the paper's text, which overshoots.
 //!
-//! `cargo run --release --example front_wheel_car -- --help`
+//! `cargo run --release --example front_wheel_car -- --help`; `-- --gif` also writes the
+//! animation of the published law (README's).
 
 mod common;
 
@@ -14,8 +15,18 @@ use common::*;
 use liestab::models::FrontWheelCar;
 use liestab::{ControlAffine, Feedback};
 
+/// The common options and the animation.
+#[derive(Parser, Debug)]
+struct Args {
+    #[command(flatten)]
+    cli: Cli,
+    /// Also write fig2_parking.gif: the car parking under the published law (a few seconds).
+    #[arg(long)]
+    gif: bool,
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let Args { cli, gif } = Args::parse();
     let out = cli.out_dir("front_wheel_car");
     let gamma = cli.gamma.unwrap_or(15.0);
     let eps = cli.eps.unwrap_or(0.5);
@@ -93,16 +104,38 @@ fn main() {
          by kappa = 7\nand kappa3 = 4: a bracket column acts only through the average over a \
          period, so gamma_j * eps above ~2\novershoots (the scalar gain has 15 * 0.5 = 7.5).\n"
     );
-    let files =
-        ["fig2_published.csv", "fig2_valid.csv", "fig2_scalar.csv", "fig2_scalar_valid.csv"];
+    let files = ["published", "valid", "scalar", "scalar_valid"];
     for ((_, tr), file) in trajectories.iter().zip(files) {
-        write_csv(&out, file, tr);
+        write_csv(&out, &format!("fig2_{file}.csv"), tr);
     }
+    let shown: Vec<Run<'_, 4, 2>> =
+        trajectories.iter().take(3).map(|(l, t)| Run::new(l, t)).collect();
     save_plot(
         &out,
         "fig2.png",
         "Fig. 2: front-wheel drive car, published (bracket gains 15/7, 15/4) vs valid vs scalar",
-        &trajectories[..trajectories.len().min(3)],
+        &shown,
     );
+    // One top view per run, at the same scale.
+    let names: Vec<(String, String)> = trajectories
+        .iter()
+        .zip(files)
+        .map(|((l, _), f)| (format!("fig2_top_{f}.png"), format!("Fig. 2 from above: {l}")))
+        .collect();
+    let tops: Vec<(&str, &str, &liestab::Trajectory<4, 2>)> = names
+        .iter()
+        .zip(&trajectories)
+        .map(|((f, t), (_, tr))| (f.as_str(), t.as_str(), *tr))
+        .collect();
+    let car = pictures::Car { wheelbase: 1.0 };
+    save_top_views(&out, &car, &tops);
+    if let (true, Some((_, tr))) = (gif, trajectories.first()) {
+        let path = out.join("fig2_parking.gif");
+        let extent = Extent::of(&car, &[*tr]);
+        report(
+            &path,
+            pictures::animation(&path, "Fig. 2, published law", &car, tr, extent, 61, 100, 6),
+        );
+    }
     println!("CSV and PNG files are in {}", out.display());
 }

@@ -1,7 +1,8 @@
-//! What the examples share: the command line, the summary table, CSV files and plots.
+//! What the examples share: the command line, the summary table, CSV files and pictures.
 
 #![allow(dead_code)]
 
+pub mod pictures;
 pub mod scenarios;
 
 use std::fs;
@@ -11,8 +12,9 @@ use std::time::{Duration, Instant};
 use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use liestab::{Diagnostic, Feedback, Integrator, RunError, Trajectory};
-use plotters::prelude::*;
-use plotters::style::FontStyle;
+// Not every example uses every name.
+#[allow(unused_imports)]
+pub use pictures::{Extent, Planar, Reference, Run};
 
 /// Command-line options common to every example.
 #[derive(Parser, Debug, Clone)]
@@ -257,109 +259,35 @@ pub fn write_csv<const N: usize, const M: usize>(dir: &Path, file: &str, tr: &Tr
     }
 }
 
-const COLORS: [RGBColor; 4] =
-    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
-
-/// Registers the embedded font (once).
-pub fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // An embedded font: no system font library is needed.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            include_bytes!("../assets/DejaVuSans.ttf"),
-        );
-    });
-}
-
-/// Plots every state component and `|x - x*|` against time, one panel each, overlaying the
-/// given runs, like the paper's figures.
-pub fn plot<const N: usize, const M: usize>(
-    path: &Path,
-    title: &str,
-    runs: &[(&str, &Trajectory<N, M>)],
-) -> Result<(), Box<dyn std::error::Error>> {
-    register_font();
-    let panels = N + 1;
-    let height = 170 * panels as u32 + 60;
-    let root = BitMapBackend::new(path, (900, height)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (top, body) = root.split_vertically(50);
-    top.titled(title, ("sans-serif", 22))?;
-    let areas = body.split_evenly((panels, 1));
-    let names: Vec<String> = runs
-        .first()
-        .map(|(_, t)| {
-            t.state_names.iter().map(|s| s.to_string()).chain(["|x - x*|".to_string()]).collect()
-        })
-        .unwrap_or_default();
-    for (p, area) in areas.iter().enumerate() {
-        let series: Vec<Vec<(f64, f64)>> = runs
-            .iter()
-            .map(|(_, tr)| {
-                tr.times
-                    .iter()
-                    .zip(&tr.states)
-                    .map(|(t, x)| (*t, if p < N { x[p] } else { (x - tr.target).norm() }))
-                    .filter(|(_, v)| v.is_finite())
-                    .collect()
-            })
-            .collect();
-        let t_max = series.iter().flatten().map(|(t, _)| *t).fold(0.0, f64::max).max(1e-9);
-        let (mut lo, mut hi) = series
-            .iter()
-            .flatten()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, v)| (lo.min(*v), hi.max(*v)));
-        if !lo.is_finite() {
-            (lo, hi) = (-1.0, 1.0);
-        }
-        let pad = ((hi - lo) * 0.08).max(1e-6);
-        let mut chart = ChartBuilder::on(area)
-            .margin(6)
-            .margin_right(24)
-            .x_label_area_size(28)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_max, (lo - pad)..(hi + pad))?;
-        chart
-            .configure_mesh()
-            .x_desc(if p + 1 == panels { "t" } else { "" })
-            .y_desc(names.get(p).map(String::as_str).unwrap_or(""))
-            .label_style(("sans-serif", 13))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()?;
-        for (k, s) in series.into_iter().enumerate() {
-            let color = COLORS[k % COLORS.len()];
-            let line = chart.draw_series(LineSeries::new(s, color.stroke_width(2)))?;
-            if runs.len() > 1 {
-                line.label(runs[k].0).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                });
-            }
-        }
-        if runs.len() > 1 && p == 0 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.3))
-                .label_font(("sans-serif", 13))
-                .draw()?;
-        }
-    }
-    root.present()?;
-    Ok(())
-}
-
-/// Plots and reports where the picture went.
+/// Draws a closed-loop figure (states, and the error on a log axis) and reports where it went.
 pub fn save_plot<const N: usize, const M: usize>(
     dir: &Path,
     file: &str,
     title: &str,
-    runs: &[(&str, &Trajectory<N, M>)],
+    runs: &[Run<'_, N, M>],
 ) {
     let path = dir.join(file);
-    match plot(&path, title, runs) {
+    report(&path, pictures::closed_loop(&path, title, runs));
+}
+
+/// Draws one top view per run, all at the same scale (`FILE_top_NAME.png` for the names
+/// given), and reports where they went.
+pub fn save_top_views<B: Planar<N>, const N: usize, const M: usize>(
+    dir: &Path,
+    body: &B,
+    runs: &[(&str, &str, &Trajectory<N, M>)],
+) {
+    let extent = Extent::of(body, &runs.iter().map(|r| r.2).collect::<Vec<_>>());
+    for (k, (file, title, tr)) in runs.iter().enumerate() {
+        let path = dir.join(file);
+        report(&path, pictures::top_view(&path, title, body, tr, k, extent));
+    }
+}
+
+/// Says where a picture went, or why it is missing.
+pub fn report(path: &Path, drawn: pictures::Drawn) {
+    match drawn {
         Ok(()) => println!("wrote {}", path.display()),
-        Err(e) => eprintln!("cannot plot {}: {e}", path.display()),
+        Err(e) => eprintln!("cannot draw {}: {e}", path.display()),
     }
 }
