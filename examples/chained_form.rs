@@ -54,13 +54,22 @@ fn main() {
         Row::new("drift (0, 0, 0.2 cos t, 0, 0.1)", &drifting, wall_drift),
     ]);
     println!();
-    let runs: Vec<(&str, &liestab::Trajectory<5, 3>)> =
-        [("no drift", &free), ("with drift", &drifting)]
-            .into_iter()
-            .filter_map(|(l, r)| r.as_ref().ok().map(|t| (l, t)))
-            .collect();
-    for ((_, tr), file) in runs.iter().zip(["no_drift.csv", "drift.csv"]) {
-        write_csv(&out, file, tr);
+    let runs: Vec<Run<'_, 5, 3>> = [("no drift", &free), ("with drift", &drifting)]
+        .into_iter()
+        .filter_map(|(l, r)| r.as_ref().ok().map(|t| Run::new(l, t)))
+        // The theorem's rate applies without drift, sampled, with gamma * eps < 1.
+        .map(|r| {
+            let applies =
+                r.label == "no drift" && feedback == Feedback::Sampled && gamma * eps < 1.0;
+            if applies {
+                r.with_reference(Reference { gamma, eps })
+            } else {
+                r
+            }
+        })
+        .collect();
+    for (run, file) in runs.iter().zip(["no_drift.csv", "drift.csv"]) {
+        write_csv(&out, file, run.trajectory);
     }
     save_plot(&out, "chained_form.png", "Three-input system with [[f1, f2], f3]", &runs);
     println!("CSV and PNG files are in {}", out.display());

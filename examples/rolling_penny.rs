@@ -75,18 +75,31 @@ fn main() {
          sampled feedback, the theorem's mode, converges."
     );
     let files = ["origin", "target", "continuous"];
+    let mut tops = Vec::new();
     for ((label, run), file) in runs.iter().zip(files) {
         if let Some(tr) =
             run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
         {
             write_csv(&out, &format!("{file}.csv"), tr);
-            save_plot(
-                &out,
-                &format!("{file}.png"),
-                &format!("Rolling penny: {label}"),
-                &[("", tr)],
-            );
+            // The theorem's rate applies to sampled feedback with gamma * eps < 1.
+            let sampled = label.starts_with("Sampled") && gamma * eps < 1.0;
+            let run = Run::new("", tr);
+            let run = if sampled { run.with_reference(Reference { gamma, eps }) } else { run };
+            save_plot(&out, &format!("{file}.png"), &format!("Rolling penny: {label}"), &[run]);
+            tops.push((
+                format!("{file}_top.png"),
+                format!("Rolling penny from above: {label}"),
+                tr,
+            ));
         }
+    }
+    // The two sampled runs at one scale; the continuous run, which runs off, at its own.
+    let disc = pictures::Disc { r: 0.5 };
+    let (near, far) = tops.split_at(tops.len().min(2));
+    for group in [near, far] {
+        let group: Vec<(&str, &str, &liestab::Trajectory<4, 2>)> =
+            group.iter().map(|(f, t, tr)| (f.as_str(), t.as_str(), *tr)).collect();
+        save_top_views(&out, &disc, &group);
     }
     println!("CSV and PNG files are in {}", out.display());
 }

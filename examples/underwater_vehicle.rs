@@ -86,22 +86,29 @@ fn main() {
         ("fig1a", "Fig. 1a: underwater vehicle, drift g = (0, 2, 5 sin t, 0, 0, 0)"),
         ("fig1b", "Fig. 1b: underwater vehicle, drift g = (0, x1^3, x2^3 sin t, 0, 0, 0)"),
     ];
+    let recorded = |run: &Result<_, liestab::RunError<6, 4>>| {
+        run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory())).cloned()
+    };
+    let mut tops: Vec<(String, String, liestab::Trajectory<6, 4>)> = Vec::new();
     for (run, (name, title)) in runs.iter().zip(files) {
-        if let Some(tr) =
-            run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
-        {
-            write_csv(&out, &format!("{name}.csv"), tr);
-            save_plot(&out, &format!("{name}.png"), title, &[("", tr)]);
+        if let Some(tr) = recorded(run) {
+            write_csv(&out, &format!("{name}.csv"), &tr);
+            save_plot(&out, &format!("{name}.png"), title, &[Run::new("", &tr)]);
+            tops.push((format!("{name}_top.png"), format!("{} from above", &title[..7]), tr));
         }
     }
     if let Ok((run, _)) = &sampled {
-        if let Some(tr) =
-            run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
-        {
-            write_csv(&out, "fig1a_sampled.csv", tr);
+        if let Some(tr) = recorded(run) {
+            write_csv(&out, "fig1a_sampled.csv", &tr);
             let title = format!("Fig. 1a with sampled feedback, eps = {eps_sampled} < 1/gamma");
-            save_plot(&out, "fig1a_sampled.png", &title, &[("", tr)]);
+            save_plot(&out, "fig1a_sampled.png", &title, &[Run::new("", &tr)]);
+            let top = format!("Fig. 1a, sampled (eps = {eps_sampled}) from above");
+            tops.push(("fig1a_sampled_top.png".into(), top, tr));
         }
     }
+    // The three runs start alike: one scale for all three.
+    let tops: Vec<(&str, &str, &liestab::Trajectory<6, 4>)> =
+        tops.iter().map(|(f, t, tr)| (f.as_str(), t.as_str(), tr)).collect();
+    save_top_views(&out, &pictures::Submarine { length: 2.0 }, &tops);
     println!("CSV and PNG files are in {}", out.display());
 }

@@ -60,7 +60,21 @@ fn main() {
     if let Some(tr) = run.as_ref().ok().or_else(|| run.as_ref().err().and_then(|e| e.trajectory()))
     {
         write_csv(&out, "parking.csv", tr);
-        save_plot(&out, "parking.png", "Unicycle parking sideways", &[("", tr)]);
+        let run = Run::new("", tr);
+        // The theorem's rate applies to sampled feedback with gamma * eps < 1.
+        let (gamma, eps) = (controller.max_gain(), controller.eps());
+        let run = if feedback == Feedback::Sampled && gamma * eps < 1.0 {
+            run.with_reference(Reference { gamma, eps })
+        } else {
+            run
+        };
+        save_plot(&out, "parking.png", "Unicycle parking sideways", &[run]);
+        let rover = pictures::Rover { length: 0.3 };
+        save_top_views(
+            &out,
+            &rover,
+            &[("parking_top.png", "Unicycle parking sideways, from above", tr)],
+        );
     }
     println!("CSV and PNG files are in {}", out.display());
 }

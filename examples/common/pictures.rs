@@ -11,6 +11,7 @@ use std::path::Path;
 
 use liestab::nalgebra::SVector;
 use liestab::Trajectory;
+use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -64,7 +65,10 @@ fn text(size: u32, color: RGBColor, h: HPos, v: VPos) -> TextStyle<'static> {
 /// A swept value as it was written: 2 to 3 significant digits, no trailing zeros
 /// (`0.02`, `0.0381`, `5.47`, `20`).
 pub fn short(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
+    if v.abs() < 1e-12 {
+        return "0".into(); // -0, and a tick at 0 that summing steps missed by 1e-17
+    }
+    if !v.is_finite() {
         return format!("{v}");
     }
     let decimals = (2 - v.abs().log10().floor() as i32).max(0) as usize;
@@ -296,9 +300,12 @@ pub fn closed_loop<const N: usize, const M: usize>(
         chart
             .configure_mesh()
             .y_desc(names.get(p).map(String::as_str).unwrap_or(""))
+            .x_label_formatter(&|v| short(*v))
+            .y_label_formatter(&|v| short(*v))
             .label_style(("sans-serif", 13))
             .light_line_style(WHITE.mix(0.0))
             .draw()?;
+        let all: Vec<(f64, f64)> = series.iter().flatten().copied().collect();
         for (k, s) in series.into_iter().enumerate() {
             let c = color(k);
             let line = chart.draw_series(LineSeries::new(s, c.stroke_width(2)))?;
@@ -309,8 +316,11 @@ pub fn closed_loop<const N: usize, const M: usize>(
             }
         }
         if runs.len() > 1 && p == 0 {
+            let labels: Vec<String> = runs.iter().map(|r| r.label.to_string()).collect();
+            let corner = quiet_corner(&chart, &all, &labels);
             chart
                 .configure_series_labels()
+                .position(corner)
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK.mix(0.3))
                 .label_font(("sans-serif", 13))
@@ -320,6 +330,37 @@ pub fn closed_loop<const N: usize, const M: usize>(
     error_panel(&error, runs, t_max)?;
     root.present()?;
     Ok(())
+}
+
+/// The corner of a chart where a legend with these labels covers the fewest of `points`.
+fn quiet_corner<X, Y>(
+    chart: &ChartContext<'_, BitMapBackend<'_>, Cartesian2d<X, Y>>,
+    points: &[(f64, f64)],
+    labels: &[String],
+) -> SeriesLabelPosition
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    // About 7 pixels a character at 13 px, the sample line, and 20 pixels a row.
+    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as i32;
+    let (w, h) = (7 * longest + 50, 20 * labels.len() as i32 + 12);
+    let (x0, y0) = chart.plotting_area().get_base_pixel();
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    let (x1, y1) = (x0 + pw as i32, y0 + ph as i32);
+    let px: Vec<(i32, i32)> = points.iter().map(|p| chart.backend_coord(p)).collect();
+    let covered = |xa: i32, ya: i32| {
+        px.iter().filter(|(x, y)| (xa..xa + w).contains(x) && (ya..ya + h).contains(y)).count()
+    };
+    [
+        (SeriesLabelPosition::UpperRight, covered(x1 - w, y0)),
+        (SeriesLabelPosition::LowerLeft, covered(x0, y1 - h)),
+        (SeriesLabelPosition::UpperLeft, covered(x0, y0)),
+        (SeriesLabelPosition::LowerRight, covered(x1 - w, y1 - h)),
+    ]
+    .into_iter()
+    .min_by_key(|(_, n)| *n)
+    .map_or(SeriesLabelPosition::UpperRight, |(p, _)| p)
 }
 
 /// `|x - x*|` on a log axis with the fitted rates and references.
@@ -359,15 +400,19 @@ fn error_panel<const N: usize, const M: usize>(
         .configure_mesh()
         .x_desc("t")
         .y_desc("|x - x*| (log scale)")
+        .x_label_formatter(&|v| short(*v))
         .y_label_formatter(&|v| power_label(*v))
         .label_style(("sans-serif", 13))
         .light_line_style(WHITE.mix(0.0))
         .bold_line_style(BLACK.mix(0.08))
         .draw()?;
     let single = runs.len() == 1;
+    let all: Vec<(f64, f64)> = series.iter().flatten().copied().collect();
+    let mut labels = Vec::new();
     for (k, (run, s)) in runs.iter().zip(series).enumerate() {
         let c = color(k);
         let name = if single { "|x - x*|".to_string() } else { run.label.to_string() };
+        labels.push(name.clone());
         chart
             .draw_series(LineSeries::new(s, c.stroke_width(2)))?
             .label(name)
@@ -379,9 +424,11 @@ fn error_panel<const N: usize, const M: usize>(
             if !single {
                 chart.draw_series([PathElement::new(ends.to_vec(), WHITE.stroke_width(6))])?;
             }
+            let name = format!("fitted: rate {rate:.2}/s");
+            labels.push(name.clone());
             chart
                 .draw_series(DashedLineSeries::new(ends, 9, 5, ink.stroke_width(3)))?
-                .label(format!("fitted: rate {rate:.2}/s"))
+                .label(name)
                 .legend(move |(x, y)| {
                     DashedPathElement::new(vec![(x, y), (x + 22, y)], 6, 3, ink.stroke_width(3))
                 });
@@ -395,22 +442,27 @@ fn error_panel<const N: usize, const M: usize>(
                 .map(|t| (t, e0.log10() - rf.rate() * (t - t0) / std::f64::consts::LN_10))
                 .take_while(|(_, v)| *v >= lo)
                 .collect();
+            // Vermillion beside one run (blue), else the run's own colour.
+            let ink = if single { color(1) } else { c };
+            let name = format!(
+                "averaged law: |x0 - x*| (1 - γε)^(t/ε), rate {:.2}/s (γ = {}, ε = {})",
+                rf.rate(),
+                rf.gamma,
+                rf.eps
+            );
+            labels.push(name.clone());
             chart
-                .draw_series(DashedLineSeries::new(pts, 2, 4, c.mix(0.9).stroke_width(2)))?
-                .label(format!(
-                    "theorem's rate: |x0 - x*| (1 - γε)^(t/ε), γ = {}, ε = {}: {:.2}/s",
-                    rf.gamma,
-                    rf.eps,
-                    rf.rate()
-                ))
+                .draw_series(DashedLineSeries::new(pts, 3, 4, ink.stroke_width(2)))?
+                .label(name)
                 .legend(move |(x, y)| {
-                    DashedPathElement::new(vec![(x, y), (x + 22, y)], 2, 3, c.stroke_width(2))
+                    DashedPathElement::new(vec![(x, y), (x + 22, y)], 3, 3, ink.stroke_width(2))
                 });
         }
     }
+    let corner = quiet_corner(&chart, &all, &labels);
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(corner)
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK.mix(0.3))
         .label_font(("sans-serif", 13))
@@ -728,54 +780,42 @@ fn body_size<B: Planar<N>, const N: usize>(body: &B, x: &SVector<f64, N>) -> f64
         .fold(0.0, f64::max)
 }
 
-/// Recording indices at which a top view draws the body: the start, the first times the
-/// upper envelope of `|x - x*|` has fallen by equal factors towards its final level (the body
-/// is drawn where the error makes progress, not bunched at the target as at equal time
-/// steps; equal time steps for a run whose error does not fall), each at least half a body
-/// away from the one before, and the end.
+/// Recording indices at which a top view draws the body: the start, then each time the body
+/// is three quarters of its size (but between an eighth and a third of the path's extent) away
+/// from where it was last drawn, and the end (replacing a snapshot too close to it); at most
+/// 12. Equal time steps would bunch the bodies where the robot creeps towards the target.
 pub fn snapshots<B: Planar<N>, const N: usize, const M: usize>(
     body: &B,
     tr: &Trajectory<N, M>,
-    count: usize,
 ) -> Vec<usize> {
     let n = tr.states.len();
     if n == 0 {
         return vec![];
     }
-    let mut env = tr.errors();
-    for k in (0..n - 1).rev() {
-        env[k] = env[k].max(env[k + 1]);
-    }
-    let (e0, e1) = (env[0], env[n - 1]);
-    let count = count.max(2);
-    let candidates: Vec<usize> = if e0.is_finite() && e1 > 0.0 && e0 > 1.5 * e1 {
-        (0..count)
-            .map(|k| {
-                let level = e0 * (e1 / e0).powf(k as f64 / (count - 1) as f64);
-                env.iter().position(|e| *e <= level * (1.0 + 1e-12)).unwrap_or(n - 1)
-            })
-            .collect()
-    } else {
-        (0..count).map(|k| k * (n - 1) / (count - 1)).collect()
+    let at: Vec<(f64, f64)> = tr.states.iter().map(|s| body.position(s)).collect();
+    let span = |f: fn(&(f64, f64)) -> f64| {
+        let v = at.iter().map(f).filter(|v| v.is_finite());
+        v.clone().fold(f64::NEG_INFINITY, f64::max) - v.fold(f64::INFINITY, f64::min)
     };
-    let gap = 0.5 * body_size(body, &tr.states[0]);
-    let at = |i: usize| body.position(&tr.states[i]);
-    let apart = |i: usize, j: usize| {
-        let (a, b) = (at(i), at(j));
-        (a.0 - b.0).hypot(a.1 - b.1) >= gap
-    };
+    let extent = span(|p| p.0).max(span(|p| p.1));
+    let gap = (0.75 * body_size(body, &tr.states[0])).clamp(extent / 8.0, extent / 3.0);
+    let dist = |i: usize, j: usize| (at[i].0 - at[j].0).hypot(at[i].1 - at[j].1);
     let mut idx = vec![0];
-    for i in candidates {
-        if i > idx[idx.len() - 1] && apart(i, idx[idx.len() - 1]) {
+    for i in 1..n {
+        if dist(i, idx[idx.len() - 1]) >= gap {
             idx.push(i);
         }
     }
-    // The end replaces a snapshot too close to it (but never the start).
-    if idx.len() > 1 && !apart(n - 1, idx[idx.len() - 1]) {
+    if idx.len() > 1 && dist(n - 1, idx[idx.len() - 1]) < 0.5 * gap {
         idx.pop();
     }
     if idx[idx.len() - 1] != n - 1 {
         idx.push(n - 1);
+    }
+    // A run that wanders back and forth: at most 12, evenly chosen.
+    const MOST: usize = 12;
+    if idx.len() > MOST {
+        idx = (0..MOST).map(|k| idx[k * (idx.len() - 1) / (MOST - 1)]).collect();
     }
     idx
 }
@@ -852,6 +892,8 @@ fn draw_top<B: Planar<N>, const N: usize, const M: usize>(
         .configure_mesh()
         .x_desc(ax)
         .y_desc(ay)
+        .x_label_formatter(&|v| short(*v))
+        .y_label_formatter(&|v| short(*v))
         .label_style(("sans-serif", 13))
         .light_line_style(WHITE.mix(0.0))
         .bold_line_style(BLACK.mix(0.07))
@@ -933,7 +975,7 @@ pub fn top_view<B: Planar<N>, const N: usize, const M: usize>(
     let layout = TopLayout::new(extent, 760, 300, 760);
     let root = BitMapBackend::new(path, (layout.width, layout.height)).into_drawing_area();
     root.fill(&WHITE)?;
-    let shots = snapshots(body, tr, 8);
+    let shots = snapshots(body, tr);
     let last = tr.states.len().saturating_sub(1);
     draw_top(&root, title, body, tr, k, layout.extent, &shots, last)?;
     root.present()?;
@@ -972,7 +1014,7 @@ pub fn animation<B: Planar<N>, const N: usize, const M: usize>(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (_, v)| (a.min(*v), b.max(*v)));
     let (lo, hi) =
         if lo.is_finite() { (lo.floor(), hi.ceil().max(lo.floor() + 1.0)) } else { (-1.0, 0.0) };
-    let shots = snapshots(body, tr, 8);
+    let shots = snapshots(body, tr);
     let frames = frames.max(2);
     for f in 0..frames + hold {
         // Cubic in the frame number: slow motion while the body moves, faster once the error
@@ -994,6 +1036,7 @@ pub fn animation<B: Planar<N>, const N: usize, const M: usize>(
             .configure_mesh()
             .x_labels(6)
             .x_desc("t")
+            .x_label_formatter(&|v| short(*v))
             .y_desc("|x - x*|")
             .y_label_formatter(&|v| power_label(*v))
             .label_style(("sans-serif", 12))
