@@ -11,8 +11,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Parser;
-use common::or_exit;
 use common::scenarios::*;
+use common::{or_exit, pictures};
 use indicatif::{ProgressBar, ProgressStyle};
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
@@ -20,7 +20,6 @@ use liestab::{
     CellSummary, ControlAffine, Controller, Feedback, FrequencyChoice, Integrator, SimSettings,
     Sweep, SweepTable,
 };
-use plotters::prelude::*;
 
 /// Command line of the tuning example.
 #[derive(Parser, Debug)]
@@ -222,88 +221,53 @@ fn report_table<const N: usize>(
              the theorem's gamma*eps = 1"
         );
     }
-    let rate = |c: &CellSummary| c.median_decay_rate;
-    let error = |c: &CellSummary| c.median_final_error.max(1e-12).log10();
-    for (what, f, file, higher_is_better) in [
-        ("median decay rate", &rate as &dyn Fn(&CellSummary) -> f64, "rate", true),
-        ("log10 median final error", &error, "error", false),
-    ] {
+    let mut es: Vec<f64> = cells.iter().map(|c| c.eps).collect();
+    let mut gs: Vec<f64> = cells.iter().map(|c| c.gamma).collect();
+    for v in [&mut es, &mut gs] {
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+    }
+    let theorem = |eps: f64| 1.0 / eps;
+    let maps = [
+        (
+            "median decay rate",
+            "rate",
+            "median fitted decay rate of |x - x*| (1/s)",
+            false,
+            true,
+            "grey: no run of the cell has a fitted rate",
+            cells.iter().map(|c| (c.eps, c.gamma, c.median_decay_rate)).collect::<Vec<_>>(),
+        ),
+        (
+            "median final error",
+            "error",
+            "median final |x - x*| at t_end (the state's units, log scale)",
+            true,
+            false,
+            "grey: the median run failed (stopped early, or the controller could not be built)",
+            cells.iter().map(|c| (c.eps, c.gamma, c.median_final_error)).collect(),
+        ),
+    ];
+    for (what, file, quantity, log, bright_is_large, grey, values) in &maps {
         let png = out.join(format!("{name}_{file}.png"));
-        match heatmap(&png, &format!("{label}: {what}"), &cells, f, higher_is_better) {
+        let title = format!("{label}: {what}");
+        let note = format!("bright = better; {grey}");
+        let map = pictures::Heatmap {
+            title: &title,
+            note: &note,
+            x: ("eps", &es),
+            y: ("gamma", &gs),
+            cells: values,
+            quantity,
+            log: *log,
+            bright_is_large: *bright_is_large,
+            curve: Some(("gamma * eps = 1 (Theorem 1 needs eps < 1 / gamma)", &theorem)),
+        };
+        match pictures::heatmap(&png, &map) {
             Ok(()) => println!("    wrote {}", png.display()),
             Err(e) => eprintln!("cannot plot {}: {e}", png.display()),
         }
     }
-}
-
-/// A heatmap over log eps and log gamma with the line gamma * eps = 1.
-fn heatmap(
-    path: &Path,
-    title: &str,
-    cells: &[CellSummary],
-    value: &dyn Fn(&CellSummary) -> f64,
-    higher_is_better: bool,
-) -> Result<(), Box<dyn std::error::Error>> {
-    common::register_font();
-    let root = BitMapBackend::new(path, (760, 660)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut es: Vec<f64> = cells.iter().map(|c| c.eps).collect();
-    let mut gs: Vec<f64> = cells.iter().map(|c| c.gamma).collect();
-    es.sort_by(f64::total_cmp);
-    es.dedup();
-    gs.sort_by(f64::total_cmp);
-    gs.dedup();
-    let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] / v[0]).ln() } else { 0.5 };
-    let (he, hg) = (half(&es), half(&gs));
-    let (e0, e1) = (es[0].ln() - he, es[es.len() - 1].ln() + he);
-    let (g0, g1) = (gs[0].ln() - hg, gs[gs.len() - 1].ln() + hg);
-    let vals: Vec<f64> = cells.iter().map(value).filter(|v| v.is_finite()).collect();
-    let (lo, hi) =
-        vals.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let (top, body) = root.split_vertically(56);
-    top.draw(&Text::new(title.to_string(), (12, 8), ("sans-serif", 20)))?;
-    top.draw(&Text::new(
-        "green = better; black line: gamma * eps = 1; grey: most runs failed",
-        (12, 34),
-        ("sans-serif", 13),
-    ))?;
-    let mut chart = ChartBuilder::on(&body)
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(56)
-        .build_cartesian_2d(e0..e1, g0..g1)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("eps (log scale)")
-        .y_desc("gamma (log scale)")
-        .x_label_formatter(&|v| format!("{:.3}", v.exp()))
-        .y_label_formatter(&|v| format!("{:.2}", v.exp()))
-        .label_style(("sans-serif", 13))
-        .draw()?;
-    chart.draw_series(cells.iter().map(|c| {
-        let v = value(c);
-        let color = if v.is_finite() && hi > lo {
-            let s = (v - lo) / (hi - lo);
-            let good = if higher_is_better { s } else { 1.0 - s };
-            HSLColor(0.33 * good, 0.75, 0.5).to_rgba()
-        } else if v.is_finite() {
-            HSLColor(0.33, 0.75, 0.5).to_rgba()
-        } else {
-            RGBAColor(200, 200, 200, 1.0)
-        };
-        let (x, y) = (c.eps.ln(), c.gamma.ln());
-        Rectangle::new([(x - he, y - hg), (x + he, y + hg)], color.filled())
-    }))?;
-    chart.draw_series(cells.iter().map(|c| {
-        let v = value(c);
-        let text = if v.is_finite() { format!("{v:.1}") } else { "-".to_string() };
-        Text::new(text, (c.eps.ln() - 0.4 * he, c.gamma.ln()), ("sans-serif", 12))
-    }))?;
-    // gamma * eps = 1: ln gamma = -ln eps.
-    chart.draw_series(LineSeries::new([(e0, -e0), (e1, -e1)], BLACK.stroke_width(3)))?;
-    root.present()?;
-    Ok(())
 }
 
 /// The fraction of 24 initial states in balls of growing radius that converge, for the car
@@ -327,32 +291,8 @@ fn basin(out: &Path) {
         series.push((name, fractions));
     }
     let png = out.join("basin.png");
-    let draw = || -> Result<(), Box<dyn std::error::Error>> {
-        common::register_font();
-        let root = BitMapBackend::new(&png, (760, 420)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Fraction of starts in the ball |x0| <= r that converge", ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d((0.4f64..10.0).log_scale(), 0.0f64..1.05)?;
-        chart.configure_mesh().x_desc("r").y_desc("fraction").draw()?;
-        for (k, (name, fr)) in series.iter().enumerate() {
-            let color = Palette99::pick(k).to_rgba();
-            chart
-                .draw_series(LineSeries::new(
-                    radii.iter().copied().zip(fr.iter().copied()),
-                    color.stroke_width(3),
-                ))?
-                .label(*name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
-        }
-        chart.configure_series_labels().background_style(WHITE.mix(0.85)).draw()?;
-        root.present()?;
-        Ok(())
-    };
-    match draw() {
+    let title = "Fraction of 24 starts with |x0| <= r that converge (sampled, γ = 1, ε = 0.05)";
+    match pictures::basin_plot(&png, title, &radii, &series) {
         Ok(()) => println!("    wrote {}", png.display()),
         Err(e) => eprintln!("cannot plot {}: {e}", png.display()),
     }

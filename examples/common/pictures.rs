@@ -1166,7 +1166,7 @@ pub fn heatmap(path: &Path, map: &Heatmap<'_>) -> Drawn {
             let s = if !scale(v).is_finite() {
                 "-".to_string()
             } else if map.log {
-                format!("{v:.0e}")
+                format!("{v:.1e}")
             } else {
                 format!("{v:.2}")
             };
@@ -1201,17 +1201,20 @@ pub fn heatmap(path: &Path, map: &Heatmap<'_>) -> Drawn {
         .margin(12)
         .margin_left(76)
         .margin_right(40)
-        .x_label_area_size(50)
+        .x_label_area_size(44)
         .build_cartesian_2d(
             Ticked::new(lo, hi, if map.log { log_ticks(lo, hi) } else { nice_ticks(lo, hi) }),
             0.0..1.0,
         )?;
-    let mut mesh = cb.configure_mesh();
-    mesh.disable_mesh().disable_y_axis().x_desc(map.quantity).label_style(("sans-serif", 13));
-    if map.log {
-        mesh.x_label_formatter(&|v| power_label(*v));
-    }
-    mesh.draw()?;
+    let log = map.log;
+    let format = move |v: &f64| if log { power_label(*v) } else { short(*v) };
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_y_axis()
+        .x_desc(map.quantity)
+        .x_label_formatter(&format)
+        .label_style(("sans-serif", 13))
+        .draw()?;
     let steps = 200;
     cb.draw_series((0..steps).map(|k| {
         let (a, b) = (
@@ -1221,6 +1224,61 @@ pub fn heatmap(path: &Path, map: &Heatmap<'_>) -> Drawn {
         let v = if map.log { 10f64.powf(0.5 * (a + b)) } else { 0.5 * (a + b) };
         Rectangle::new([(a, 0.0), (b, 1.0)], shade(v).filled())
     }))?;
+    root.present()?;
+    Ok(())
+}
+
+/// The fraction of starts that converge against the radius of the ball they are drawn from,
+/// one line per system, on a log axis with ticks at the radii.
+pub fn basin_plot(path: &Path, title: &str, radii: &[f64], series: &[(&str, Vec<f64>)]) -> Drawn {
+    register_font();
+    let root = BitMapBackend::new(path, (760, 440)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (r0, r1) = (radii[0].log10(), radii[radii.len() - 1].log10());
+    let pad = 0.06 * (r1 - r0).max(0.1);
+    let ticks: Vec<f64> = radii.iter().map(|r| r.log10()).collect();
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .margin_right(24)
+        .x_label_area_size(44)
+        .y_label_area_size(56)
+        .build_cartesian_2d(Ticked::new(r0 - pad, r1 + pad, ticks), 0.0f64..1.05)?;
+    chart
+        .configure_mesh()
+        .x_desc("radius r of the ball of starts (log scale)")
+        .y_desc("fraction converged")
+        .x_label_formatter(&|v| short(10f64.powf(*v)))
+        .y_label_formatter(&|v| format!("{:.0}%", 100.0 * v))
+        .label_style(("sans-serif", 13))
+        .light_line_style(WHITE.mix(0.0))
+        .bold_line_style(BLACK.mix(0.08))
+        .draw()?;
+    for (k, (name, fr)) in series.iter().enumerate() {
+        let c = color(k);
+        let pts: Vec<(f64, f64)> =
+            radii.iter().map(|r| r.log10()).zip(fr.iter().copied()).collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(3)))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(3)));
+        // Markers: a circle and a square tell the lines apart without colour.
+        if k % 2 == 0 {
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 5, c.filled())))?;
+        } else {
+            chart
+                .draw_series(pts.iter().map(|p| {
+                    EmptyElement::at(*p) + Rectangle::new([(-5, -5), (5, 5)], c.filled())
+                }))?;
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 13))
+        .draw()?;
     root.present()?;
     Ok(())
 }
