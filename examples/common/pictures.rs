@@ -80,6 +80,20 @@ pub fn short(v: f64) -> String {
     }
 }
 
+/// A value with two significant digits: plain from 0.01 to 1000, else `4.2e-3`.
+pub fn two_digits(v: f64) -> String {
+    if !(0.01..1000.0).contains(&v.abs()) {
+        return format!("{v:.1e}");
+    }
+    let decimals = (1 - v.abs().log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// The label of `10^p` on a log axis: plain numbers from 0.01 to 1000, else `1e-5`.
 pub fn power_label(p: f64) -> String {
     let v = 10f64.powf(p);
@@ -1166,7 +1180,7 @@ pub fn heatmap(path: &Path, map: &Heatmap<'_>) -> Drawn {
             let s = if !scale(v).is_finite() {
                 "-".to_string()
             } else if map.log {
-                format!("{v:.1e}")
+                two_digits(v)
             } else {
                 format!("{v:.2}")
             };
@@ -1176,7 +1190,9 @@ pub fn heatmap(path: &Path, map: &Heatmap<'_>) -> Drawn {
     }
     if let Some((name, f)) = map.curve {
         // Sampled finely in x, kept inside the map.
-        let (x0, x1) = (xs[0].ln() - 0.6, xs[xs.len() - 1].ln() + 0.6);
+        // One step of the sweep beyond each end: the map reaches half a step out.
+        let step = if xs.len() > 1 { (xs[1] / xs[0]).ln() } else { 1.0 };
+        let (x0, x1) = (xs[0].ln() - step, xs[xs.len() - 1].ln() + step);
         let pts: Vec<(f64, f64)> = (0..=400)
             .map(|k| (x0 + (x1 - x0) * k as f64 / 400.0).exp())
             .map(|x| (cell_position(xs, x), cell_position(ys, f(x))))
