@@ -134,7 +134,7 @@ fn main() {
         let extent = Extent::of(&car, &[*tr]);
         report(
             &path,
-            pictures::animation(&path, "Fig. 2, published law", &car, tr, extent, 61, 100, 6),
+            pictures::animation(&path, "Fig. 2, published law", &car, tr, extent, 49, 100, 5),
         );
     }
     println!("CSV and PNG files are in {}", out.display());

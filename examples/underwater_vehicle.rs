@@ -94,6 +94,13 @@ fn main() {
         if let Some(tr) = recorded(run) {
             write_csv(&out, &format!("{name}.csv"), &tr);
             save_plot(&out, &format!("{name}.png"), title, &[Run::new("", &tr)]);
+            // The decay alone, for README.
+            let path = out.join(format!("{name}_error.png"));
+            let short_title = format!(
+                "{}: |x - x*| on a log axis (gamma = {gamma}, eps = {eps}, {feedback:?} feedback)",
+                &title[..7]
+            );
+            report(&path, pictures::error_figure(&path, &short_title, &[Run::new("", &tr)]));
             tops.push((format!("{name}_top.png"), format!("{} from above", &title[..7]), tr));
         }
     }

@@ -948,7 +948,8 @@ fn draw_top<B: Planar<N>, const N: usize, const M: usize>(
             chart.draw_series([DashedPathElement::new(closed(pts), 4, 3, BLACK.mix(0.6))])?;
         }
     }
-    // Time labels where they do not cover one another (the start has its own).
+    // Time labels where they do not cover one another, the latest first (the start has its
+    // own).
     let label = |s: String, at: (f64, f64), dx: i32, dy: i32| {
         let style = text(12, BLACK, HPos::Left, VPos::Top);
         let (w, h) = plot.estimate_text_size(&s, &style).unwrap_or((40, 12));
@@ -959,7 +960,7 @@ fn draw_top<B: Planar<N>, const N: usize, const M: usize>(
     };
     let start = body.position(&tr.states[0]);
     let mut labelled = vec![chart.backend_coord(&start)];
-    for &i in &shots {
+    for &i in shots.iter().rev() {
         let at = body.position(&tr.states[i]);
         let px = chart.backend_coord(&at);
         if labelled.iter().all(|q| (q.0 - px.0).pow(2) + (q.1 - px.1).pow(2) > 50 * 50) {
@@ -992,6 +993,28 @@ pub fn top_view<B: Planar<N>, const N: usize, const M: usize>(
     let shots = snapshots(body, tr);
     let last = tr.states.len().saturating_sub(1);
     draw_top(&root, title, body, tr, k, layout.extent, &shots, last)?;
+    root.present()?;
+    Ok(())
+}
+
+/// `|x - x*|` alone on a log axis, with the fitted rates and references (a small picture of
+/// the decay for README).
+pub fn error_figure<const N: usize, const M: usize>(
+    path: &Path,
+    title: &str,
+    runs: &[Run<'_, N, M>],
+) -> Drawn {
+    register_font();
+    let root = BitMapBackend::new(path, (760, 400)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(40);
+    top.draw(&Text::new(title.to_string(), (12, 10), ("sans-serif", 19)))?;
+    let t_max = runs
+        .iter()
+        .filter_map(|r| r.trajectory.times.last().copied())
+        .fold(0.0, f64::max)
+        .max(1e-9);
+    error_panel(&body, runs, t_max)?;
     root.present()?;
     Ok(())
 }
