@@ -166,7 +166,7 @@ fn the_frames_are_solved_symbolically() {
     assert_eq!(Chained5::BLOCK_DETERMINANTS, ["1", "1", "-1", "-1", "-1"]);
     // The trailers' frame has a 2 x 2 block (rows x4, x5) whose determinant multiplies out
     // past the symbolic solve's limit: the runtime's LU solves it.
-    assert!(!TwoTrailers::FUSED);
+    const { assert!(!TwoTrailers::FUSED) };
     let zero = SVector::<f64, 5>::zeros();
     assert!(TwoTrailers::PAPER.solve_frame(&zero, &zero).is_none());
 }
