@@ -276,7 +276,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         }
         let mut amplitude_t = [T::zero(); N];
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
-            *at = representable("the oscillation amplitude (as pi kappa / eps)", a, false)?;
+            *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
         let limits = match self.limits {
             None => None,
