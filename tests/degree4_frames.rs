@@ -130,7 +130,7 @@ fn frame_auto_chooses_the_papers_frames() {
     assert_eq!(degree4::TwoTrailersAuto::FRAME, PAPER);
     assert_eq!(degree4::TwoTrailersAuto::FRAME_FORMULAS, TwoTrailers::FRAME_FORMULAS);
     let x = SVector::from([0.1, -0.1, 0.1, 0.05, -0.05]);
-    assert_eq!(p.auto().frame(&x), p.frame(&x));
+    assert_eq!(degree4::auto(p).frame(&x), p.frame(&x));
     assert_eq!(
         CarWithTrailer::COLUMN_NAMES,
         [
