@@ -5,6 +5,7 @@
 
 #![allow(dead_code)]
 
+#[allow(unused_imports)]
 pub use liestab::models::{two_trailers_det_at_origin, Chained5, OneTrailer, TwoTrailers};
 
 /// [`Chained5`] with `frame = auto`.
