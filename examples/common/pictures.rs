@@ -699,6 +699,80 @@ impl Planar<3> for Rover {
     }
 }
 
+/// A differential-drive robot pulling off-hooked trailers: state `(x, y, theta, theta1, ...)`
+/// with the robot's axle at `(x, y)`, its heading `theta` and each trailer's heading. Trailer
+/// `k` is hitched `hitches[k].0` behind the axle in front of it and has its own axle
+/// `hitches[k].1` behind the hitch (the models' `d` and `l`).
+#[derive(Clone, Debug)]
+pub struct Train {
+    /// Length of the drawn robot.
+    pub length: f64,
+    /// `(hitch offset, trailer length)` per trailer, front to back.
+    pub hitches: Vec<(f64, f64)>,
+}
+
+impl Train {
+    fn parts_at(&self, x: &[f64]) -> Vec<Part> {
+        let l = self.length;
+        let robot = Pose::new(x[0], x[1], x[2]);
+        let mut parts = Rover { length: l }.parts(&SVector::from([x[0], x[1], x[2]]));
+        let mut front = robot;
+        for (k, &(d, len)) in self.hitches.iter().enumerate() {
+            let heading = x[3 + k];
+            // The hitch, d behind the axle in front, on that body's axis.
+            let hitch = front.apply((-d, 0.0));
+            let (s, c) = heading.sin_cos();
+            let axle = Pose::new(hitch.0 - len * c, hitch.1 - len * s, heading);
+            parts.push(Part {
+                pose: front,
+                outlines: vec![Outline::polygon(vec![(0.0, 0.0), (-d, 0.0)], Paint::Line)],
+            });
+            let w = 0.6 * l;
+            parts.push(Part {
+                pose: axle,
+                outlines: vec![
+                    Outline::rect(-0.3 * len.min(l), 0.3 * len.min(l), -0.5 * w, 0.5 * w, Paint::Body),
+                    Outline::centred(0.0, 0.55 * w, 0.3 * l, 0.1 * l, Paint::Dark),
+                    Outline::centred(0.0, -0.55 * w, 0.3 * l, 0.1 * l, Paint::Dark),
+                    // The drawbar, from the trailer's axle to its hitch.
+                    Outline::polygon(vec![(0.0, 0.0), (len, 0.0)], Paint::Line),
+                ],
+            });
+            front = axle;
+        }
+        parts
+    }
+}
+
+impl Planar<4> for Train {
+    fn position(&self, x: &SVector<f64, 4>) -> (f64, f64) {
+        (x[0], x[1])
+    }
+
+    fn parts(&self, x: &SVector<f64, 4>) -> Vec<Part> {
+        self.parts_at(x.as_slice())
+    }
+
+    fn note(&self) -> String {
+        "(x, y): the robot's axle; the trailer on its drawbar, hitched behind the axle".into()
+    }
+}
+
+impl Planar<5> for Train {
+    fn position(&self, x: &SVector<f64, 5>) -> (f64, f64) {
+        (x[0], x[1])
+    }
+
+    fn parts(&self, x: &SVector<f64, 5>) -> Vec<Part> {
+        self.parts_at(x.as_slice())
+    }
+
+    fn note(&self) -> String {
+        "(x, y): the robot's axle; each trailer on its drawbar, hitched behind the axle in front"
+            .into()
+    }
+}
+
 /// The underwater vehicle from above: position `(x1, x2)`, yaw `x6`; the hull is foreshortened
 /// by the pitch `x5` (its length times `cos x5`), and the depth `x3` is not shown.
 #[derive(Clone, Copy, Debug)]
