@@ -1,36 +1,13 @@
 //! Bad inputs are typed errors, never `Ok(NaN)`, a panic or a hang (issue 20): times, step
-//! counts, overflowing amplitudes, huge scales, mismatched slices. The system is a unicycle
-//! written by hand (the runtime has no macro), frame `[roll, turn, [roll, turn]]`.
+//! counts, overflowing amplitudes, huge scales, mismatched slices. The system is the unicycle
+//! of `common/mod.rs`.
 
 use liestab_runtime::frequency::{validate, ColumnFrequency, FrequencyError, ResonanceRule};
-use liestab_runtime::{ControlAffine, ControlError, Controller, FrameColumn, Integrator, Real};
-use nalgebra::{SMatrix, SVector};
+use liestab_runtime::{ControlError, Controller, Integrator};
+use nalgebra::SVector;
 
-#[derive(Clone, Copy, Debug)]
-struct Unicycle;
-
-impl ControlAffine<3, 2> for Unicycle {
-    const STATE_NAMES: [&'static str; 3] = ["x", "y", "theta"];
-    const PARAM_NAMES: &'static [&'static str] = &[];
-    const FIELD_NAMES: [&'static str; 2] = ["roll", "turn"];
-    const FRAME: [FrameColumn; 3] =
-        [FrameColumn::field(0), FrameColumn::field(1), FrameColumn::bracket(0, 1)];
-    const COLUMN_NAMES: [&'static str; 3] = ["roll", "turn", "[roll, turn]"];
-    const FIELD_FORMULAS: [[&'static str; 3]; 2] =
-        [["cos(theta)", "sin(theta)", "0"], ["0", "0", "1"]];
-    const FRAME_FORMULAS: [[&'static str; 3]; 3] =
-        [["cos(theta)", "sin(theta)", "0"], ["0", "0", "1"], ["sin(theta)", "-cos(theta)", "0"]];
-
-    fn fields<T: Real>(&self, x: &SVector<T, 3>) -> SMatrix<T, 3, 2> {
-        let (s, c) = x[2].sin_cos();
-        SMatrix::<T, 3, 2>::new(c, T::zero(), s, T::zero(), T::zero(), T::one())
-    }
-
-    fn frame<T: Real>(&self, x: &SVector<T, 3>) -> SMatrix<T, 3, 3> {
-        let (s, c) = x[2].sin_cos();
-        SMatrix::<T, 3, 3>::new(c, T::zero(), s, s, T::zero(), -c, T::zero(), T::one(), T::zero())
-    }
-}
+mod common;
+use common::Unicycle;
 
 fn x0() -> SVector<f64, 3> {
     SVector::from([1.0, -0.5, 0.3])

@@ -40,7 +40,7 @@ pub use integrator::{Integrator, DEFAULT_ATOL, DEFAULT_RTOL, RK4_STEPS_PER_OSCIL
 pub use settings::{SimSettings, MAX_RECORDS, RECORDS_PER_OSCILLATION};
 pub use simulation::Simulation;
 pub use sweep::{
-    CellSummary, FrequencyChoice, RunOutcome, Sweep, SweepCsvError, SweepError, SweepRow,
+    CellSummary, FrequencyChoice, RunOutcome, Shard, Sweep, SweepCsvError, SweepError, SweepRow,
     SweepTable,
 };
 pub use trajectory::Trajectory;

@@ -4,8 +4,23 @@ use std::io::{Read, Write};
 
 use nalgebra::SVector;
 
+use super::shard::Shard;
 use super::table::{RunOutcome, SweepRow, SweepTable};
 use crate::sim::verdict::Verdict;
+
+/// The columns before the initial state.
+const LEADING: [&str; 7] = ["index", "shard", "shards", "runs", "eps", "gamma", "frequencies"];
+
+/// The columns after the initial state.
+const TRAILING: [&str; 7] = [
+    "initial_error",
+    "final_error",
+    "decay_rate",
+    "practical_radius",
+    "steps",
+    "outcome",
+    "message",
+];
 
 /// Why a sweep CSV could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -23,7 +38,7 @@ pub enum SweepCsvError {
         /// The text found.
         value: String,
     },
-    /// The header does not match the expected columns.
+    /// The header has the wrong number of columns.
     #[error("the header has {found} columns, expected {expected}")]
     Header {
         /// Columns found.
@@ -31,38 +46,63 @@ pub enum SweepCsvError {
         /// Columns expected.
         expected: usize,
     },
+    /// A column of the header is not the one expected there (swapped or renamed).
+    #[error("column {position} of the header is {found:?}, expected {expected:?}")]
+    Column {
+        /// The column's position, from 1.
+        position: usize,
+        /// The name expected (`<state>_0` for an initial state's column).
+        expected: String,
+        /// The name found.
+        found: String,
+    },
+    /// A row comes from another shard or sweep than the first row.
+    #[error("line {line} is from {found}, line 2 from {first}")]
+    MixedShards {
+        /// Line number (1 = header).
+        line: usize,
+        /// The first row's shard.
+        first: Shard,
+        /// This row's.
+        found: Shard,
+    },
+    /// A row's run does not belong to the shard that the row names.
+    #[error("line {line}: run {index} does not belong to {shard}")]
+    ForeignRun {
+        /// Line number (1 = header).
+        line: usize,
+        /// The run's index.
+        index: usize,
+        /// The shard that the row names.
+        shard: Shard,
+    },
 }
 
 impl<const N: usize> SweepTable<N> {
     /// The CSV header.
     fn header(&self) -> Vec<String> {
-        let mut h: Vec<String> =
-            ["index", "eps", "gamma", "frequencies"].iter().map(|s| s.to_string()).collect();
+        let mut h: Vec<String> = LEADING.iter().map(|s| s.to_string()).collect();
         h.extend(self.state_names.iter().map(|s| format!("{s}_0")));
-        h.extend(
-            [
-                "initial_error",
-                "final_error",
-                "decay_rate",
-                "practical_radius",
-                "steps",
-                "outcome",
-                "message",
-            ]
-            .iter()
-            .map(|s| s.to_string()),
-        );
+        h.extend(TRAILING.iter().map(|s| s.to_string()));
         h
     }
 
     /// Writes one row per run as CSV (shortest round-trip numbers, so that reading it back and
-    /// writing it again gives the same text).
+    /// writing it again gives the same text). Every row names its [`Shard`] (columns `shard`,
+    /// `shards` and `runs`; a table of unknown shard writes them empty).
     pub fn write_csv(&self, w: impl Write) -> Result<(), csv::Error> {
         let mut out = csv::Writer::from_writer(w);
         out.write_record(self.header())?;
+        let shard = |f: fn(&Shard) -> usize| {
+            self.shard.as_ref().map_or(String::new(), |s| f(s).to_string())
+        };
+        let (k, n, runs) = (shard(|s| s.index), shard(|s| s.count), shard(|s| s.runs));
         for r in &self.rows {
             let mut rec = vec![
                 r.index.to_string(),
+                k.clone(),
+                n.clone(),
+                runs.clone(),
                 r.eps.to_string(),
                 r.gamma.to_string(),
                 r.frequencies.clone(),
@@ -87,19 +127,23 @@ impl<const N: usize> SweepTable<N> {
         Ok(())
     }
 
-    /// Reads a table written by [`SweepTable::write_csv`].
+    /// Reads a table written by [`SweepTable::write_csv`]: the header must name the columns
+    /// in their order, and every row the same shard. The shard is `None` for a file without
+    /// rows.
+    ///
+    /// # Errors
+    /// [`SweepCsvError::Header`] for a wrong number of columns, [`SweepCsvError::Column`] for
+    /// a column that is not the expected one (e.g. `eps` and `gamma` swapped),
+    /// [`SweepCsvError::Field`] for a field that does not parse, and
+    /// [`SweepCsvError::MixedShards`] or [`SweepCsvError::ForeignRun`] for rows of different
+    /// shards or of runs that their shard does not hold.
     pub fn read_csv(r: impl Read) -> Result<Self, SweepCsvError> {
         let mut reader = csv::Reader::from_reader(r);
         let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
-        let expected = 4 + N + 7;
-        if header.len() != expected {
-            return Err(SweepCsvError::Header { found: header.len(), expected });
-        }
-        let state_names = header[4..4 + N]
-            .iter()
-            .map(|h| h.strip_suffix("_0").unwrap_or(h).to_string())
-            .collect();
+        let state_names = check_header(&header, N)?;
+        let (l, c) = (LEADING.len(), LEADING.len() + N);
         let mut rows = Vec::new();
+        let mut shard: Option<Shard> = None;
         for (k, rec) in reader.records().enumerate() {
             let rec = rec?;
             let line = k + 2;
@@ -111,17 +155,28 @@ impl<const N: usize> SweepTable<N> {
             };
             let num = |c: usize| field(c).parse::<f64>().map_err(|_| bad(c));
             let int = |c: usize| field(c).parse::<usize>().map_err(|_| bad(c));
+            let index = int(0)?;
+            let this = Shard { index: int(1)?, count: int(2)?, runs: int(3)? };
+            match shard {
+                None => shard = Some(this),
+                Some(first) if first != this => {
+                    return Err(SweepCsvError::MixedShards { line, first, found: this });
+                }
+                Some(_) => {}
+            }
+            if !this.holds(index) {
+                return Err(SweepCsvError::ForeignRun { line, index, shard: this });
+            }
             let mut x0 = SVector::<f64, N>::zeros();
             for i in 0..N {
-                x0[i] = num(4 + i)?;
+                x0[i] = num(l + i)?;
             }
-            let c = 5 + N;
-            let initial_error = num(c - 1)?;
-            let decay_rate = if field(c + 1).is_empty() { None } else { Some(num(c + 1)?) };
-            let final_error = num(c)?;
-            let practical_radius = num(c + 2)?;
-            let message = field(c + 5).to_string();
-            let outcome = match field(c + 4) {
+            let initial_error = num(c)?;
+            let final_error = num(c + 1)?;
+            let decay_rate = if field(c + 2).is_empty() { None } else { Some(num(c + 2)?) };
+            let practical_radius = num(c + 3)?;
+            let message = field(c + 6).to_string();
+            let outcome = match field(c + 5) {
                 "converged" => {
                     RunOutcome::Finished(Verdict::Converged { initial_error, final_error })
                 }
@@ -134,22 +189,54 @@ impl<const N: usize> SweepTable<N> {
                 }
                 "stopped" => RunOutcome::Stopped(message),
                 "invalid" => RunOutcome::Invalid(message),
-                _ => return Err(bad(c + 4)),
+                _ => return Err(bad(c + 5)),
             };
             rows.push(SweepRow {
-                index: int(0)?,
-                eps: num(1)?,
-                gamma: num(2)?,
-                frequencies: field(3).to_string(),
+                index,
+                eps: num(4)?,
+                gamma: num(5)?,
+                frequencies: field(6).to_string(),
                 x0,
                 initial_error,
                 final_error,
                 decay_rate,
                 practical_radius,
-                steps: int(c + 3)?,
+                steps: int(c + 4)?,
                 outcome,
             });
         }
-        Ok(SweepTable { state_names, rows })
+        Ok(SweepTable { state_names, rows, shard })
     }
+}
+
+/// Checks every column's name and returns the state names (the initial state's columns
+/// without their `_0`).
+fn check_header(header: &[String], n: usize) -> Result<Vec<String>, SweepCsvError> {
+    let expected = LEADING.len() + n + TRAILING.len();
+    if header.len() != expected {
+        return Err(SweepCsvError::Header { found: header.len(), expected });
+    }
+    let wrong = |k: usize, expected: &str| SweepCsvError::Column {
+        position: k + 1,
+        expected: expected.to_string(),
+        found: header[k].clone(),
+    };
+    let fixed = LEADING
+        .iter()
+        .enumerate()
+        .chain(TRAILING.iter().enumerate().map(|(k, name)| (LEADING.len() + n + k, name)));
+    for (k, name) in fixed {
+        if header[k] != *name {
+            return Err(wrong(k, name));
+        }
+    }
+    let states = &header[LEADING.len()..LEADING.len() + n];
+    states
+        .iter()
+        .enumerate()
+        .map(|(i, h)| match h.strip_suffix("_0") {
+            Some(name) if !name.is_empty() => Ok(name.to_string()),
+            _ => Err(wrong(LEADING.len() + i, "<state>_0")),
+        })
+        .collect()
 }

@@ -57,7 +57,7 @@ where
 {
     /// A sweep over `[0, t_end]` of the controller that `template` builds: by default one cell
     /// with the template's `eps`, gain and frequencies, the default [`SimSettings`], no drift
-    /// and no initial states.
+    /// and no initial states (add some: [`Sweep::run`] refuses a sweep without runs).
     pub fn new(template: ControllerBuilder<S, N, M>, t_end: f64) -> Self {
         let grid = Grid {
             template,
@@ -205,7 +205,8 @@ where
 
     /// Runs only shard `k` of `n` (`0 <= k < n`, checked by [`Sweep::run`]): the runs whose
     /// index is `k` modulo `n`. The shards' tables (or CSV files) merge into the whole sweep's
-    /// with [`crate::SweepTable::merge`].
+    /// with [`crate::SweepTable::merge`], which refuses a missing shard or shards of
+    /// different splits.
     pub fn shard(mut self, k: usize, n: usize) -> Self {
         self.grid.shard = (k, n);
         self

@@ -6,18 +6,25 @@
 //! - `grid.rs`: [`Sweep`], its template and what varies;
 //! - `choice.rs`: the frequencies of one cell;
 //! - `runs.rs`: each run from the template, in parallel;
-//! - `table.rs`: rows, shards merged, per-cell summaries;
-//! - `csv.rs`: the table as CSV and back.
+//! - `table.rs`: rows and per-cell summaries;
+//! - `shard.rs`, `merge.rs`: which runs a table holds, and shards merged into the whole;
+//! - `csv.rs`: the table as CSV and back;
+//! - `error.rs`: why a sweep could not run or its shards could not be merged.
 //!
 //! The crate documentation of `liestab` has a complete example.
 
 mod choice;
 mod csv;
+mod error;
 mod grid;
+mod merge;
 mod runs;
+mod shard;
 mod table;
 
 pub use self::csv::SweepCsvError;
 pub use choice::FrequencyChoice;
+pub use error::SweepError;
 pub use grid::Sweep;
-pub use table::{CellSummary, RunOutcome, SweepError, SweepRow, SweepTable};
+pub use shard::Shard;
+pub use table::{CellSummary, RunOutcome, SweepRow, SweepTable};

@@ -6,8 +6,10 @@ use nalgebra::SVector;
 use rayon::prelude::*;
 
 use super::choice::FrequencyChoice;
+use super::error::SweepError;
 use super::grid::{SharedDomain, Sweep};
-use super::table::{RunOutcome, SweepError, SweepRow, SweepTable};
+use super::shard::Shard;
+use super::table::{RunOutcome, SweepRow, SweepTable};
 use crate::sim::domain::Domain;
 use crate::sim::drift::Drift;
 use crate::sim::norm::norm;
@@ -136,15 +138,47 @@ where
         row
     }
 
+    /// Refuses a sweep without runs, or with a NaN `eps` or `gamma` (see [`Sweep::run`]).
+    fn check(&self) -> Result<(), SweepError> {
+        let grid = &self.grid;
+        let empty = [
+            (grid.initial.is_empty(), "no initial states (add them with initial_states, sample_box, sample_ball or sample_sphere)"),
+            (grid.eps.as_ref().is_some_and(Vec::is_empty), "the list of eps values is empty"),
+            (grid.gamma.as_ref().is_some_and(Vec::is_empty), "the list of gamma values is empty"),
+            (grid.frequencies.is_empty(), "the list of frequency choices is empty"),
+        ];
+        if let Some((_, list)) = empty.iter().find(|(e, _)| *e) {
+            return Err(SweepError::NoRuns { list });
+        }
+        for (parameter, swept, template) in
+            [("eps", &grid.eps, grid.template.eps), ("gamma", &grid.gamma, grid.template.gamma)]
+        {
+            let position = match swept {
+                Some(values) => match values.iter().position(|v| v.is_nan()) {
+                    Some(k) => Some(k),
+                    None => continue,
+                },
+                None if template.is_nan() => None,
+                None => continue,
+            };
+            return Err(SweepError::NotANumber { parameter, position });
+        }
+        Ok(())
+    }
+
     /// Runs the sweep (this shard of it) in parallel; a failing run is a row, never an abort.
     ///
     /// # Errors
-    /// [`SweepError::InvalidShard`] unless `0 <= k < n`.
+    /// [`SweepError::InvalidShard`] unless `0 <= k < n`; [`SweepError::NoRuns`] when a list
+    /// the sweep crosses is empty (no initial states, say); [`SweepError::NotANumber`] for a
+    /// NaN `eps` or `gamma`. Other invalid values (a negative `eps`, say) are rows whose
+    /// outcome is [`RunOutcome::Invalid`].
     pub fn run(&self) -> Result<SweepTable<N>, SweepError> {
         let (k, n) = self.grid.shard;
         if n == 0 || k >= n {
             return Err(SweepError::InvalidShard { k, n });
         }
+        self.check()?;
         let indices: Vec<usize> = (k..self.len()).step_by(n).collect();
         let total = indices.len();
         let done = AtomicUsize::new(0);
@@ -169,6 +203,7 @@ where
                 _ => work(),
             };
         let state_names = S::STATE_NAMES.iter().map(|s| s.to_string()).collect();
-        Ok(SweepTable { state_names, rows })
+        let shard = Some(Shard { index: k, count: n, runs: self.len() });
+        Ok(SweepTable { state_names, rows, shard })
     }
 }

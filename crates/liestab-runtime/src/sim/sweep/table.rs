@@ -2,6 +2,7 @@
 
 use nalgebra::SVector;
 
+use super::shard::Shard;
 use crate::sim::verdict::Verdict;
 
 /// How one run of a sweep ended.
@@ -85,69 +86,22 @@ pub struct SweepTable<const N: usize> {
     pub state_names: Vec<String>,
     /// The rows.
     pub rows: Vec<SweepRow<N>>,
-}
-
-/// Why a sweep could not run or its shards could not be merged.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-pub enum SweepError {
-    /// A shard `k` of `n` with `k >= n` or `n = 0`.
-    #[error("shard {k} of {n} does not exist: shards are numbered 0 to n - 1")]
-    InvalidShard {
-        /// The shard asked for.
-        k: usize,
-        /// The number of shards.
-        n: usize,
-    },
-    /// Two shards hold the same run (a shard was run twice, or the sweeps differ).
-    #[error("run {index} appears in more than one shard")]
-    DuplicateRun {
-        /// The run's index.
-        index: usize,
-    },
-    /// The shards name different states (they come from different systems).
-    #[error("the shards name different states: {first:?} and {other:?}")]
-    DifferentStates {
-        /// The first shard's state names.
-        first: Vec<String>,
-        /// Another shard's.
-        other: Vec<String>,
-    },
+    /// Which runs of the sweep the table holds ([`Shard`] 0 of 1 for a whole sweep); `None`
+    /// when unknown (a CSV file without rows says not).
+    pub shard: Option<Shard>,
 }
 
 impl<const N: usize> SweepTable<N> {
-    /// Merges shard tables into the table of the whole sweep (rows ordered by index).
-    ///
-    /// # Errors
-    /// [`SweepError::DuplicateRun`] when two shards hold the same run,
-    /// [`SweepError::DifferentStates`] when they come from different systems.
-    pub fn merge(shards: impl IntoIterator<Item = SweepTable<N>>) -> Result<Self, SweepError> {
-        let mut state_names: Option<Vec<String>> = None;
-        let mut rows = Vec::new();
-        for s in shards {
-            match &state_names {
-                None => state_names = Some(s.state_names),
-                Some(first) if *first != s.state_names => {
-                    let (first, other) = (first.clone(), s.state_names);
-                    return Err(SweepError::DifferentStates { first, other });
-                }
-                Some(_) => {}
-            }
-            rows.extend(s.rows);
-        }
-        rows.sort_by_key(|r| r.index);
-        if let Some(w) = rows.windows(2).find(|w| w[0].index == w[1].index) {
-            return Err(SweepError::DuplicateRun { index: w[0].index });
-        }
-        Ok(SweepTable { state_names: state_names.unwrap_or_default(), rows })
-    }
-
-    /// Summaries per `(eps, gamma, frequencies)` cell, in the sweep's order.
+    /// Summaries per `(eps, gamma, frequencies)` cell, in the sweep's order. A sweep refuses a
+    /// NaN `eps` or `gamma`, but a table read from a CSV file may have them: the NaN rows of a
+    /// cell form one cell (NaN equals NaN here), and `0` equals `-0`.
     pub fn cells(&self) -> Vec<CellSummary> {
+        let same = |a: f64, b: f64| a == b || (a.is_nan() && b.is_nan());
         let mut cells: Vec<(f64, f64, String, Vec<&SweepRow<N>>)> = Vec::new();
         for r in &self.rows {
             match cells
                 .iter_mut()
-                .find(|(e, g, f, _)| *e == r.eps && *g == r.gamma && *f == r.frequencies)
+                .find(|(e, g, f, _)| same(*e, r.eps) && same(*g, r.gamma) && *f == r.frequencies)
             {
                 Some(cell) => cell.3.push(r),
                 None => cells.push((r.eps, r.gamma, r.frequencies.clone(), vec![r])),
