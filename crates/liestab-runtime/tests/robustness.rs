@@ -104,3 +104,29 @@ fn validate_refuses_mismatched_slices() {
     assert_eq!(e, FrequencyError::MismatchedNames { frequencies: 3, names: 2 });
     assert!(validate(&f, &["roll", "turn", "[roll, turn]"], ResonanceRule::default()).is_ok());
 }
+
+/// `?` in `main` prints a `RunError` with `Debug`: the error and a summary of the trajectory,
+/// not every recorded sample.
+#[test]
+fn a_run_error_debugs_as_the_error_and_a_summary() {
+    let c = Controller::builder(Unicycle).build().unwrap();
+    let away = |t: f64, _x: &SVector<f64, 3>| SVector::from([t * t, 0.0, 0.0]);
+    let e = c.simulate(x0(), 20.0).drift(away).norm_bound(8.0).run().unwrap_err();
+    let tr = e.trajectory().unwrap();
+    let (n, (last, _)) = (tr.times.len(), tr.last().unwrap());
+    assert!(n > 100 && tr.steps > 100, "{n} samples, {} steps", tr.steps);
+    let debug = format!("{e:?}");
+    assert!(debug.starts_with("Interrupted { error: NormBound { bound: 8.0, t: "), "{debug}");
+    let message = format!("message: {e}, ");
+    assert!(debug.contains(&message), "{debug}");
+    let summary = format!(
+        "trajectory: {n} samples, t = 0 to {last}, {} steps (read them with \
+         RunError::trajectory) }}",
+        tr.steps
+    );
+    assert!(debug.ends_with(&summary), "{debug}");
+    assert!(debug.len() < 600, "{} bytes: {debug}", debug.len());
+    // A setting error has no trajectory.
+    let e = c.simulate(x0(), f64::NAN).run().unwrap_err();
+    assert!(format!("{e:?}").starts_with("Invalid(InvalidSetting {"), "{e:?}");
+}

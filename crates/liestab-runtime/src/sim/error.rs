@@ -105,7 +105,11 @@ impl<const N: usize> SimError<N> {
 }
 
 /// Why [`crate::Simulation::run`] returned no complete trajectory.
-#[derive(Clone, Debug, thiserror::Error)]
+///
+/// Its `Debug` (what `?` in `main` prints) shows the error and a summary of the trajectory
+/// so far (samples, time span, steps), not every sample: read those with
+/// [`RunError::trajectory`].
+#[derive(Clone, thiserror::Error)]
 pub enum RunError<const N: usize, const M: usize> {
     /// A setting is invalid; nothing ran.
     #[error(transparent)]
@@ -118,6 +122,34 @@ pub enum RunError<const N: usize, const M: usize> {
         /// Everything recorded before.
         trajectory: Box<Trajectory<N, M>>,
     },
+}
+
+impl<const N: usize, const M: usize> std::fmt::Debug for RunError<N, M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Invalid(e) => f.debug_tuple("Invalid").field(e).finish(),
+            RunError::Interrupted { error, trajectory } => f
+                .debug_struct("Interrupted")
+                .field("error", error)
+                .field("message", &format_args!("{error}"))
+                .field("trajectory", &Summary(trajectory))
+                .finish(),
+        }
+    }
+}
+
+/// A trajectory in a few words: `41 samples, t = 0 to 0.2, 80 steps`.
+struct Summary<'a, const N: usize, const M: usize>(&'a Trajectory<N, M>);
+
+impl<const N: usize, const M: usize> std::fmt::Debug for Summary<'_, N, M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let t = &self.0.times;
+        write!(f, "{} samples", t.len())?;
+        if let (Some(first), Some(last)) = (t.first(), t.last()) {
+            write!(f, ", t = {first} to {last}")?;
+        }
+        write!(f, ", {} steps (read them with RunError::trajectory)", self.0.steps)
+    }
 }
 
 impl<const N: usize, const M: usize> RunError<N, M> {

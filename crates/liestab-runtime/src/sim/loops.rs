@@ -110,6 +110,9 @@ where
                                 }
                                 t = t1;
                                 x = x1;
+                                // Kept up to date for a run that stops early.
+                                self.traj.steps = dp.accepted;
+                                self.traj.rejected_steps = dp.rejected;
                             }
                             Step::Failed(e) => return Err(SimError::control(e, t, &x)),
                             Step::Underflow(h) => {
