@@ -241,6 +241,7 @@ fn a_steadily_growing_error_is_a_divergence() {
             states,
             inputs: vec![],
             target: V3::zeros(),
+            eps: 0.1,
             state_names: ["x", "y", "theta"],
             input_names: ["thrust", "turn"],
             steps: 0,

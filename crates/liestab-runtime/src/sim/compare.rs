@@ -68,6 +68,7 @@ mod tests {
             states: times.iter().map(|&t| SVector::<f64, 1>::new(value(t))).collect(),
             inputs: vec![],
             target: SVector::zeros(),
+            eps: 0.1,
             state_names: ["x"],
             input_names: ["u"],
             steps: 0,

@@ -53,6 +53,7 @@ where
             states: Vec::with_capacity(capacity),
             inputs: Vec::with_capacity(if sim.settings.record_inputs { capacity } else { 0 }),
             target: *c.target(),
+            eps: c.eps(),
             state_names: S::STATE_NAMES,
             input_names: S::FIELD_NAMES,
             steps: 0,

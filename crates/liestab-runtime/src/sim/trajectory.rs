@@ -21,6 +21,8 @@ pub struct Trajectory<const N: usize, const M: usize> {
     pub inputs: Vec<SVector<f64, M>>,
     /// The controller's target.
     pub target: SVector<f64, N>,
+    /// The controller's period `eps` ([`Trajectory::decay_rate`] fits at its multiples).
+    pub eps: f64,
     /// State names for CSV headers.
     pub state_names: [&'static str; N],
     /// Input names for CSV headers.
@@ -88,24 +90,42 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
         self.max_error_after(0.5 * t_end)
     }
 
-    /// The fitted exponential decay rate `lambda` of `|x - x*| ~ C e^{-lambda t}`.
+    /// The exponential decay rate `lambda` of `|x - x*| ~ C e^{-lambda t}`, fitted at the
+    /// period boundaries `t = k eps`.
     ///
-    /// Fits a line to the logarithm of the upper envelope `max_{s >= t} |x(s) - x*|` (which
-    /// smooths out the oscillations) while the envelope is above twice the practical radius, so
-    /// that the plateau of practical stability does not flatten the fit. `None` when fewer than
-    /// three points qualify.
+    /// Within a period the error swings with the oscillations, whose excursions shrink only like
+    /// a root of the error (the amplitude of a degree-2 column is `sqrt(eps |a|)`); at the
+    /// period boundaries it falls by the factor of the one-period map, the rate a control
+    /// engineer means. The rate is the least-squares slope of `-ln |x(k eps) - x*|` against
+    /// `k eps` over the recorded boundaries (times within `1e-6` periods of a multiple of
+    /// `eps`: the default recording has every one, a `record_every` that does not divide `eps`
+    /// fewer) whose error is above twice the largest boundary error over the last half of the
+    /// run, so that the plateau of practical stability does not flatten the fit. An error
+    /// `C e^{-r t} p(t / eps)` with `p` periodic gives `r` exactly; the averaged map of a scalar
+    /// gain, `x - gamma eps (x - x*)` per period, gives `-ln(1 - gamma eps) / eps`. `None` when
+    /// fewer than three boundaries qualify (or `eps` is not positive and finite).
     pub fn decay_rate(&self) -> Option<f64> {
-        let errs = self.errors();
-        let mut env = errs.clone();
-        for k in (0..env.len().saturating_sub(1)).rev() {
-            env[k] = env[k].max(env[k + 1]);
+        if !(self.eps > 0.0 && self.eps.is_finite()) {
+            return None;
         }
-        let floor = 2.0 * self.practical_radius();
-        let pts: Vec<(f64, f64)> = self
-            .times
+        let mut boundaries: Vec<(f64, f64)> = Vec::new();
+        for (t, x) in self.times.iter().zip(&self.states) {
+            let phase = t / self.eps;
+            let k = phase.round();
+            let new = boundaries.last().is_none_or(|(s, _)| (s / self.eps).round() < k);
+            if (phase - k).abs() <= 1e-6 && new {
+                boundaries.push((*t, norm(&(x - self.target))));
+            }
+        }
+        let t_end = self.times.last().copied().unwrap_or(0.0);
+        let plateau = boundaries
             .iter()
-            .zip(&env)
-            .filter(|(_, e)| **e > floor && **e > 0.0)
+            .filter(|(t, _)| *t >= 0.5 * t_end)
+            .map(|(_, e)| *e)
+            .fold(0.0, f64::max);
+        let pts: Vec<(f64, f64)> = boundaries
+            .iter()
+            .filter(|(_, e)| *e > 2.0 * plateau && e.is_finite())
             .map(|(t, e)| (*t, e.ln()))
             .collect();
         fit_slope(&pts).map(|s| -s)
@@ -195,6 +215,7 @@ mod tests {
             states: times.iter().map(|&t| SVector::<f64, 1>::new(value(t))).collect(),
             inputs: vec![],
             target: SVector::zeros(),
+            eps: 0.1,
             state_names: ["x"],
             input_names: ["u"],
             steps: 0,
@@ -218,5 +239,47 @@ mod tests {
         let text = String::from_utf8(csv).unwrap();
         assert_eq!(text.lines().next(), Some("t,x,error"));
         assert_eq!(text.lines().count(), 102);
+    }
+
+    /// `x(t) = value(t)` recorded every `eps / 8` over 10 s, period `eps = 0.1`.
+    fn every_eighth(value: impl Fn(f64) -> f64) -> Trajectory<1, 1> {
+        let times: Vec<f64> = (0..=800).map(|k| k as f64 * 0.0125).collect();
+        recorded(&times, value)
+    }
+
+    #[test]
+    fn decay_rate_of_an_exponential_times_a_periodic_factor() {
+        let p = |t: f64| 1.5 + (2.0 * std::f64::consts::PI * t / 0.1 + 0.3).sin();
+        let tr = every_eighth(|t| 3.0 * (-0.7 * t).exp() * p(t));
+        let rate = tr.decay_rate().unwrap();
+        assert!((rate - 0.7).abs() < 1e-9, "{rate}");
+    }
+
+    /// The closed loop's shape: at the period boundaries the error is `a(t) = e^{-r t}`, in
+    /// between the oscillations add an excursion like `sqrt(a)`. The maxima per period fall at
+    /// about `r / 2`; the boundaries give `r`.
+    #[test]
+    fn decay_rate_is_the_rate_at_the_period_boundaries_not_of_the_swings() {
+        let r = -(1.0 - 0.1f64).ln() / 0.1; // gamma = 1, eps = 0.1: 1.0536 per second
+        let a = |t: f64| (-r * t).exp();
+        let swing = |t: f64| (std::f64::consts::PI * t / 0.1).sin().abs();
+        let tr = every_eighth(|t| a(t) + 0.5 * a(t).sqrt() * swing(t));
+        let rate = tr.decay_rate().unwrap();
+        assert!((rate - r).abs() < 1e-9, "{rate} against {r}");
+        // The maxima over each period fall at little more than half the rate (0.566 from 4 s
+        // to 9 s).
+        let peak = |k: usize| tr.errors()[8 * k..8 * (k + 1)].iter().copied().fold(0.0, f64::max);
+        let slow = (peak(40).ln() - peak(90).ln()) / 5.0;
+        assert!((slow - 0.566).abs() < 1e-3, "maxima fall at {slow}");
+        // Recorded every 0.03 s, the boundaries are every third period (0.3 s): the same rate.
+        let times: Vec<f64> = (0..=333).map(|k| k as f64 * 0.03).collect();
+        let rate = recorded(&times, |t| a(t) + 0.5 * a(t).sqrt() * swing(t)).decay_rate();
+        assert!((rate.unwrap() - r).abs() < 1e-9, "{rate:?}");
+        // No recorded boundary after t = 0, or no period: no rate.
+        let off: Vec<f64> = (0..100).map(|k| 0.0123 + k as f64 * 0.1).collect();
+        assert_eq!(recorded(&off, a).decay_rate(), None);
+        let mut no_period = every_eighth(a);
+        no_period.eps = f64::NAN;
+        assert_eq!(no_period.decay_rate(), None);
     }
 }

@@ -46,7 +46,8 @@ pub struct SweepRow<const N: usize> {
     pub initial_error: f64,
     /// `|x - x*|` at the end (of what was recorded, for a stopped run; NaN if invalid).
     pub final_error: f64,
-    /// The fitted decay rate, if enough points qualified.
+    /// The decay rate fitted at the period boundaries ([`crate::Trajectory::decay_rate`]), if
+    /// enough boundaries qualified.
     pub decay_rate: Option<f64>,
     /// The largest `|x - x*|` over the last half.
     pub practical_radius: f64,
@@ -75,7 +76,8 @@ pub struct CellSummary {
     pub fraction_converged: f64,
     /// Fraction of runs that diverged, stopped early or could not be built.
     pub fraction_failed: f64,
-    /// Median fitted decay rate over the runs that have one (NaN if none).
+    /// Median decay rate (fitted at the period boundaries) over the runs that have one (NaN if
+    /// none).
     pub median_decay_rate: f64,
 }
 
