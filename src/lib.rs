@@ -24,25 +24,27 @@
 //!     .feedback(Feedback::Sampled)
 //!     .run()?;
 //! assert!(trajectory.final_error() < 0.05);
-//! assert!(trajectory.decay_rate().unwrap() > 0.3);
+//! // Fitted at the period boundaries: the averaged map's -ln(1 - gamma eps) / eps = 1.05.
+//! assert!(trajectory.decay_rate().unwrap() > 1.0);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! Which `eps` and `gamma` work, and from how far? A [`Sweep`] runs a grid of parameters
 //! crossed with initial states in parallel, each run built from a template (a
 //! [`ControllerBuilder`] and [`SimSettings`]), one row per run (a failing run is a row with its
-//! error), with per-cell summaries, CSV export and shards for batch schedulers (the system
-//! must be `Clone`):
+//! error), with per-cell summaries, CSV export and shards for batch schedulers. Every run
+//! gets its own copy of the system, so it must be `Clone` (and `Sync`, to run on threads):
 //!
 //! ```
 //! # use liestab::nalgebra::SVector;
-//! # #[liestab::system(
-//! #     state = [x, y, theta],
-//! #     fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
-//! #     frame = [roll, turn, [roll, turn]],
-//! # )]
-//! # #[derive(Clone)]
-//! # struct Unicycle { r: f64 }
+//! #[liestab::system(
+//!     state = [x, y, theta],
+//!     fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
+//!     frame = [roll, turn, [roll, turn]],
+//! )]
+//! #[derive(Clone)] // Sweep clones the system for every run
+//! struct Unicycle { r: f64 }
+//!
 //! use liestab::{Controller, SimSettings, Sweep};
 //!
 //! // The template: every builder and simulation setting applies to every run.
