@@ -2,7 +2,7 @@
 //! `f64`, against liestab's own simulation, and (ignored by default; `.ci/run` runs it) on a
 //! Cortex-M4 in QEMU, whose printed result must match the host's.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
@@ -220,14 +220,26 @@ fn numbers(output: &str, prefix: &str) -> Vec<f64> {
     line[prefix.len()..].split_whitespace().filter_map(|w| w.parse().ok()).collect()
 }
 
+/// Where the firmware is built: `embedded` in the workspace's target directory (which
+/// follows `CARGO_TARGET_DIR`), never in the source tree's `examples/embedded/target`.
+fn firmware_target_dir() -> PathBuf {
+    // CARGO_TARGET_TMPDIR is `<target dir>/tmp`.
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    tmp.parent().unwrap_or(tmp).join("embedded")
+}
+
 #[test]
 #[ignore = "needs `rustup target add thumbv7em-none-eabihf` and qemu-system-arm; .ci/run runs it"]
 fn firmware_in_qemu_matches_the_host() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let target = firmware_target_dir();
+    let existed = dir.join("target").exists();
     let out = Command::new(env!("CARGO"))
-        .args(["run", "--release", "--quiet"])
+        .args(["run", "--release", "--quiet", "--target-dir"])
+        .arg(&target)
         .current_dir(&dir)
         .env_remove("CARGO_TARGET_DIR")
+        .env_remove("CARGO_BUILD_TARGET_DIR")
         .env_remove("RUSTFLAGS")
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .output()
@@ -267,8 +279,11 @@ fn firmware_in_qemu_matches_the_host() {
     assert!(stack > 0.0 && stack < 4096.0, "the closed loops used {stack} bytes of stack");
 
     // The control law's code: what the sampling and actuator steps reach.
-    let elf = std::fs::read(dir.join("target/thumbv7em-none-eabihf/release/liestab-embedded"))
+    let elf = std::fs::read(target.join("thumbv7em-none-eabihf/release/liestab-embedded"))
         .expect("the firmware's ELF");
+    // Nothing is built in the source tree.
+    let source_target = dir.join("target");
+    assert!(existed || !source_target.exists(), "{} was created", source_target.display());
     for (name, roots) in [
         ("car", ["liestab_embedded::car_sample", "liestab_embedded::car_inputs"]),
         ("vehicle", ["liestab_embedded::vehicle_sample", "liestab_embedded::vehicle_inputs"]),
