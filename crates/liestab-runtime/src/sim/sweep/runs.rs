@@ -16,6 +16,10 @@ use crate::sim::norm::norm;
 use crate::sim::trajectory::Trajectory;
 use crate::system::ControlAffine;
 
+/// Why a sweep without initial states has no runs, and what adds them.
+const NO_INITIAL_STATES: &str =
+    "no initial states (add them with initial_states, sample_box, sample_ball or sample_sphere)";
+
 /// The sweep's drift, shared by every run.
 struct Shared<'a, G>(&'a G);
 
@@ -142,7 +146,7 @@ where
     fn check(&self) -> Result<(), SweepError> {
         let grid = &self.grid;
         let empty = [
-            (grid.initial.is_empty(), "no initial states (add them with initial_states, sample_box, sample_ball or sample_sphere)"),
+            (grid.initial.is_empty(), NO_INITIAL_STATES),
             (grid.eps.as_ref().is_some_and(Vec::is_empty), "the list of eps values is empty"),
             (grid.gamma.as_ref().is_some_and(Vec::is_empty), "the list of gamma values is empty"),
             (grid.frequencies.is_empty(), "the list of frequency choices is empty"),
