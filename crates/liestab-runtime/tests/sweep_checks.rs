@@ -78,6 +78,16 @@ fn every_row_of_a_file_is_from_the_shard_it_names() {
         "line 3 is from shard 1 of 4 (of a sweep of 8 runs), line 2 from shard 1 of 2 (of a \
          sweep of 8 runs)"
     );
+    // A table of unknown shard writes the shard columns empty and reads back as written.
+    let mut unknown = sweep().shard(1, 2).run().unwrap();
+    unknown.shard = None;
+    let written = csv(&unknown);
+    assert!(written.lines().nth(1).unwrap().starts_with("1,,,,0.1,"), "{written}");
+    assert_eq!(SweepTable::<3>::read_csv(written.as_bytes()).unwrap(), unknown);
+    // But not mixed with rows that name one.
+    let half = written.replacen("3,,,,", "3,1,2,8,", 1);
+    let e = SweepTable::<3>::read_csv(half.as_bytes()).unwrap_err();
+    assert_eq!(e.to_string(), "line 3: cannot read column shard: \"1\"");
     // Run 2 is in shard 0 of 2, not 1.
     let foreign = text.replacen("3,1,2,8,", "2,1,2,8,", 1);
     let e = SweepTable::<3>::read_csv(foreign.as_bytes()).unwrap_err();

@@ -129,7 +129,7 @@ impl<const N: usize> SweepTable<N> {
 
     /// Reads a table written by [`SweepTable::write_csv`]: the header must name the columns
     /// in their order, and every row the same shard. The shard is `None` for a file without
-    /// rows.
+    /// rows or with empty shard columns.
     ///
     /// # Errors
     /// [`SweepCsvError::Header`] for a wrong number of columns, [`SweepCsvError::Column`] for
@@ -143,7 +143,8 @@ impl<const N: usize> SweepTable<N> {
         let state_names = check_header(&header, N)?;
         let (l, c) = (LEADING.len(), LEADING.len() + N);
         let mut rows = Vec::new();
-        let mut shard: Option<Shard> = None;
+        // The first row's shard (`Some(None)`: unknown).
+        let mut first: Option<Option<Shard>> = None;
         for (k, rec) in reader.records().enumerate() {
             let rec = rec?;
             let line = k + 2;
@@ -156,16 +157,22 @@ impl<const N: usize> SweepTable<N> {
             let num = |c: usize| field(c).parse::<f64>().map_err(|_| bad(c));
             let int = |c: usize| field(c).parse::<usize>().map_err(|_| bad(c));
             let index = int(0)?;
-            let this = Shard { index: int(1)?, count: int(2)?, runs: int(3)? };
-            match shard {
-                None => shard = Some(this),
-                Some(first) if first != this => {
-                    return Err(SweepCsvError::MixedShards { line, first, found: this });
+            // Empty shard columns: a table of unknown shard (written so).
+            let this = if (1..4).all(|c| field(c).is_empty()) {
+                None
+            } else {
+                Some(Shard { index: int(1)?, count: int(2)?, runs: int(3)? })
+            };
+            match (first, this) {
+                (None, _) => first = Some(this),
+                (Some(Some(first)), Some(found)) if first != found => {
+                    return Err(SweepCsvError::MixedShards { line, first, found });
                 }
-                Some(_) => {}
+                (Some(known), _) if known.is_some() != this.is_some() => return Err(bad(1)),
+                _ => {}
             }
-            if !this.holds(index) {
-                return Err(SweepCsvError::ForeignRun { line, index, shard: this });
+            if let Some(shard) = this.filter(|s| !s.holds(index)) {
+                return Err(SweepCsvError::ForeignRun { line, index, shard });
             }
             let mut x0 = SVector::<f64, N>::zeros();
             for i in 0..N {
@@ -205,7 +212,7 @@ impl<const N: usize> SweepTable<N> {
                 outcome,
             });
         }
-        Ok(SweepTable { state_names, rows, shard })
+        Ok(SweepTable { state_names, rows, shard: first.flatten() })
     }
 }
 
