@@ -66,7 +66,9 @@ fn main() {
     cli.print_integrator();
     let (mut rows, one_runs) = park(&cli, "one trailer", one);
     let mut two_runs: Vec<(&str, Vec<Run5>)> = Vec::new();
-    for (name, p) in [("two, d = 0.1, l = 1", TwoTrailers::PAPER), ("two, all 1", TwoTrailers::UNIT)] {
+    for (name, p) in
+        [("two, d = 0.1, l = 1", TwoTrailers::PAPER), ("two, all 1", TwoTrailers::UNIT)]
+    {
         let (r, runs) = park(&cli, name, p);
         rows.extend(r);
         two_runs.push((name, runs));
@@ -83,11 +85,8 @@ fn main() {
             done1.iter().zip(labels).map(|(tr, l)| Run::new(l, tr)).collect();
         save_plot(&out, "one_trailer.png", "Robot with one off-hooked trailer (degree 3)", &runs);
         let files = ["one_trailer_top_1.png", "one_trailer_top_2.png", "one_trailer_top_3.png"];
-        let views: Vec<(&str, &str, &Trajectory<4, 2>)> = done1
-            .iter()
-            .zip(files)
-            .map(|(tr, f)| (f, "One trailer, from above", *tr))
-            .collect();
+        let views: Vec<(&str, &str, &Trajectory<4, 2>)> =
+            done1.iter().zip(files).map(|(tr, f)| (f, "One trailer, from above", *tr)).collect();
         save_top_views(&out, &train1, &views);
     }
     for ((name, runs), (hitch, length, stem)) in

@@ -9,7 +9,7 @@ mod scenarios;
 
 use std::path::{Path, PathBuf};
 
-use liestab::models::RollingPenny;
+use liestab::models::{OneTrailer, RollingPenny, TwoTrailers};
 use liestab::nalgebra::SVector;
 use liestab::{Controller, Feedback};
 use pictures::*;
@@ -104,6 +104,31 @@ fn vehicle_penny_and_unicycle_figures_and_top_views() {
     let body = Rover { length: 0.3 };
     let f = dir.join("unicycle_top.png");
     top_view(&f, "unicycle", &body, &rover, 0, Extent::of(&body, &[&rover])).unwrap();
+    written(&f);
+}
+
+#[test]
+fn trailer_top_views() {
+    let dir = folder("trailers");
+    let one = Controller::builder(OneTrailer { d0: 0.1, l1: 1.0 })
+        .build()
+        .unwrap()
+        .simulate(SVector::from([0.2, 0.3, 0.4, 0.2]), 2.0)
+        .run()
+        .unwrap();
+    let two = Controller::builder(TwoTrailers::PAPER)
+        .build()
+        .unwrap()
+        .simulate(SVector::from([0.2, 0.3, 0.4, 0.2, -0.3]), 1.0)
+        .run()
+        .unwrap();
+    let body = Train { length: 0.3, hitches: vec![(0.1, 1.0)] };
+    let f = dir.join("one_top.png");
+    top_view(&f, "one trailer", &body, &one, 0, Extent::of(&body, &[&one])).unwrap();
+    written(&f);
+    let body = Train { length: 0.3, hitches: vec![(0.1, 1.0), (0.1, 1.0)] };
+    let f = dir.join("two_top.png");
+    top_view(&f, "two trailers", &body, &two, 0, Extent::of(&body, &[&two])).unwrap();
     written(&f);
 }
 

@@ -731,7 +731,13 @@ impl Train {
             parts.push(Part {
                 pose: axle,
                 outlines: vec![
-                    Outline::rect(-0.3 * len.min(l), 0.3 * len.min(l), -0.5 * w, 0.5 * w, Paint::Body),
+                    Outline::rect(
+                        -0.3 * len.min(l),
+                        0.3 * len.min(l),
+                        -0.5 * w,
+                        0.5 * w,
+                        Paint::Body,
+                    ),
                     Outline::centred(0.0, 0.55 * w, 0.3 * l, 0.1 * l, Paint::Dark),
                     Outline::centred(0.0, -0.55 * w, 0.3 * l, 0.1 * l, Paint::Dark),
                     // The drawbar, from the trailer's axle to its hitch.
