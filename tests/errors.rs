@@ -249,6 +249,7 @@ fn a_steadily_growing_error_is_a_divergence() {
             rhs_evals: 0,
             integrator: Integrator::default(),
             error_estimate: None,
+            peak_inputs: Default::default(),
             diagnostics: vec![],
         }
     };

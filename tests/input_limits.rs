@@ -4,7 +4,7 @@
 
 use liestab::models::{FrontWheelCar, UnderwaterVehicle, Unicycle};
 use liestab::nalgebra::{SMatrix, SVector};
-use liestab::{BuildError, ControlAffine, Controller, ControllerBuilder};
+use liestab::{BuildError, ControlAffine, Controller, ControllerBuilder, Diagnostic};
 
 /// A small deterministic generator (splitmix64), uniform in `[lo, hi)`.
 struct Rng(u64);
@@ -178,4 +178,60 @@ fn a_limited_unicycle_parks_from_half_a_metre() {
             assert!(u[0].abs() <= limits[0] && u[1].abs() <= limits[1], "{u:?}");
         }
     }
+}
+
+#[test]
+fn the_peak_input_of_a_sampled_period_is_the_closed_form() {
+    // One period of the unicycle (r = 1) with frozen a: turn = a2 + c sin(w t) with
+    // c = 2 sqrt(pi kappa |a3| / eps) peaks at |a2| + c, at t = eps / 4 or 3 eps / 4, both RK4
+    // step boundaries (32 steps per period).
+    let c = Controller::builder(Unicycle { r: 1.0 }).eps(0.1).build().unwrap();
+    let x0 = SVector::from([0.3, -0.4, 0.2]);
+    let a = c.coefficients(0.0, &x0).unwrap();
+    let kappa = match c.frequencies()[2] {
+        liestab::ColumnFrequency::Degree2(k) => k as f64,
+        f => panic!("{f:?}"),
+    };
+    let amp = 2.0 * (std::f64::consts::PI * kappa * a[2].abs() / 0.1).sqrt();
+    let tr = c.simulate(x0, 0.1).integrator(liestab::Integrator::rk4()).run().unwrap();
+    assert!((tr.peak_inputs[1] - (a[1].abs() + amp)).abs() < 1e-9, "{:?} {a:?}", tr.peak_inputs);
+    // The bound the limits use is the same closed form.
+    assert!((c.input_peaks(&a)[1] - (a[1].abs() + amp)).abs() < 1e-12);
+}
+
+#[test]
+fn saturation_clips_what_the_plant_receives_and_says_so() {
+    let free = Controller::builder(Unicycle { r: 1.0 }).gamma(0.5).eps(1.0).build().unwrap();
+    let x0 = SVector::from([-0.5, -0.5, 0.0]);
+    // Limits that are never reached change nothing, bit for bit (sampled feedback).
+    let plain = free.simulate(x0, 5.0).run().unwrap();
+    let wide = free.simulate(x0, 5.0).saturation([1e3, 1e3]).run().unwrap();
+    assert_eq!(plain.states, wide.states);
+    assert!(!wide.diagnostics.iter().any(|d| matches!(d, Diagnostic::InputsSaturated { .. })));
+    // The TurtleBot's limits: the unlimited design commands more, the plant clips it.
+    let clipped = free.simulate(x0, 5.0).saturation([0.22, 2.84]).run().unwrap();
+    let notes: Vec<String> = clipped
+        .diagnostics
+        .iter()
+        .filter(|d| matches!(d, Diagnostic::InputsSaturated { .. }))
+        .map(|d| d.to_string())
+        .collect();
+    assert_eq!(notes.len(), 1, "{notes:?}");
+    assert!(
+        notes[0].starts_with("the controller commanded |roll| up to ")
+            && notes[0].ends_with(", above the plant's limit 0.22: the plant clipped it; design the controller with input_limits"),
+        "{}",
+        notes[0]
+    );
+    assert!(clipped.peak_inputs[0] > 0.22 && clipped.states != plain.states);
+    // A controller designed with the limits never triggers it.
+    let limited = Controller::builder(Unicycle { r: 1.0 })
+        .gamma(0.5)
+        .eps(1.0)
+        .input_limits([0.22, 2.84])
+        .build()
+        .unwrap();
+    let run = limited.simulate(x0, 5.0).saturation([0.22, 2.84]).run().unwrap();
+    assert!(!run.diagnostics.iter().any(|d| matches!(d, Diagnostic::InputsSaturated { .. })));
+    assert!(run.peak_inputs[0] <= 0.22 && run.peak_inputs[0] > 0.2, "{:?}", run.peak_inputs);
 }

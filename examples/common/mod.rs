@@ -137,6 +137,8 @@ pub struct Row {
     pub warnings: Vec<String>,
     pub steps: usize,
     pub wall: Duration,
+    /// The largest `|u_i|` commanded, per input.
+    pub peaks: Vec<f64>,
 }
 
 impl Row {
@@ -176,6 +178,7 @@ impl Row {
             warnings,
             steps: tr.map_or(0, |t| t.steps),
             wall,
+            peaks: tr.map_or(vec![], |t| t.peak_inputs.iter().copied().collect()),
         }
     }
 }
@@ -183,7 +186,7 @@ impl Row {
 /// Prints the rows as a table; warnings follow the row they belong to.
 pub fn print_table(rows: &[Row]) {
     println!(
-        "{:<38} {:>10} {:>10} {:>10} {:>6} {:<18} {:>7} {:>9} {:>8}",
+        "{:<38} {:>10} {:>10} {:>10} {:>6} {:<18} {:>7} {:>9} {:>8}  {}",
         "run",
         "final |x|",
         "mean t>T/2",
@@ -192,13 +195,15 @@ pub fn print_table(rows: &[Row]) {
         "verdict",
         "steps",
         "wall",
-        "finer Δ"
+        "finer Δ",
+        "peak |u_i|"
     );
     for r in rows {
         let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.2}"));
         let dev = r.deviation.map_or("-".to_string(), |d| format!("{d:.1e}"));
+        let peaks: Vec<String> = r.peaks.iter().map(|p| format!("{p:.3}")).collect();
         println!(
-            "{:<38} {:>10.3e} {:>10.3e} {:>10.3e} {:>6} {:<18} {:>7} {:>7.1}ms {:>8}",
+            "{:<38} {:>10.3e} {:>10.3e} {:>10.3e} {:>6} {:<18} {:>7} {:>7.1}ms {:>8}  {}",
             r.name,
             r.final_norm,
             r.mean_last_half,
@@ -207,7 +212,8 @@ pub fn print_table(rows: &[Row]) {
             r.verdict,
             r.steps,
             r.wall.as_secs_f64() * 1e3,
-            dev
+            dev,
+            peaks.join(" ")
         );
         if r.outcome != "ok" {
             println!("    {}", r.outcome);

@@ -76,6 +76,7 @@ mod tests {
             rhs_evals: 0,
             integrator: Integrator::default(),
             error_estimate: None,
+            peak_inputs: SVector::zeros(),
             diagnostics: vec![],
         }
     }

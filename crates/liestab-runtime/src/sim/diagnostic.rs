@@ -44,6 +44,16 @@ pub enum Diagnostic {
         /// The final error `|x_ref(t_end) - x*|` of the finer run.
         reference_final_error: f64,
     },
+    /// The controller commanded more than the plant's saturation
+    /// ([`crate::Simulation::saturation`]) passes: the plant clipped it.
+    InputsSaturated {
+        /// The input's name.
+        input: &'static str,
+        /// The largest `|u_i|` commanded.
+        peak: f64,
+        /// The plant's limit.
+        limit: f64,
+    },
     /// What the run did: converged, settled in a neighbourhood, or diverged (see [`Verdict`]).
     Verdict(Verdict),
 }
@@ -76,6 +86,11 @@ impl std::fmt::Display for Diagnostic {
                 "inaccurate integration: a finer run ({reference}) ends {final_deviation:.2e} \
                  away (its final |x - x*| is {reference_final_error:.3e}); refine the step or \
                  the tolerance before drawing conclusions"
+            ),
+            Diagnostic::InputsSaturated { input, peak, limit } => write!(
+                f,
+                "the controller commanded |{input}| up to {peak:.3e}, above the plant's limit \
+                 {limit}: the plant clipped it; design the controller with input_limits"
             ),
             Diagnostic::Verdict(v) => write!(f, "{v}"),
         }

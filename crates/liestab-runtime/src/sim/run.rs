@@ -73,6 +73,14 @@ where
             }
             traj.error_estimate = Some(estimate);
         }
+        if let Some(limits) = &self.saturation {
+            for (i, (&peak, &limit)) in traj.peak_inputs.iter().zip(limits).enumerate() {
+                if peak > limit {
+                    let input = S::FIELD_NAMES[i];
+                    traj.diagnostics.push(Diagnostic::InputsSaturated { input, peak, limit });
+                }
+            }
+        }
         traj.diagnostics.push(Diagnostic::Verdict(traj.verdict()));
         Ok(traj)
     }

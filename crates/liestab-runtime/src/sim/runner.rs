@@ -61,6 +61,7 @@ where
             rhs_evals: 0,
             integrator,
             error_estimate: None,
+            peak_inputs: SVector::zeros(),
             diagnostics: sim.diagnostics(),
         };
         let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
@@ -93,13 +94,44 @@ where
             self.memo = (t, base, n);
         }
         let (_, base, n) = self.memo;
-        let control = match held {
-            Some(a) => c.system().fields(x) * (n + c.inputs_from_coefficients(t, a)),
+        let control = match (held, &self.sim.saturation) {
+            (Some(a), None) => {
+                let u = c.inputs_from_coefficients(t, a);
+                // The inputs of a sampled run depend on t alone: every stage is an instant
+                // of the real input signal.
+                self.track_peaks(&u);
+                c.system().fields(x) * (n + u)
+            }
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
-            None => c.control_rhs_at(t, base, x, &n)?,
+            (None, None) => c.control_rhs_at(t, base, x, &n)?,
+            (held, Some(limits)) => {
+                let u = match held {
+                    Some(a) => c.inputs_from_coefficients(t, a),
+                    None => c.inputs(t, x)?,
+                };
+                self.track_peaks(&u);
+                let clipped = SVector::<f64, M>::from_fn(|i, _| {
+                    let v = u[i] + n[i];
+                    // NaN passes through, to be refused as a non-finite state.
+                    if v.abs() > limits[i] {
+                        limits[i].copysign(v)
+                    } else {
+                        v
+                    }
+                });
+                c.system().fields(x) * clipped
+            }
         };
         Ok(self.sim.drift.drift(t, x) + control)
+    }
+
+    /// Keeps the largest `|u_i|` commanded so far.
+    #[inline]
+    fn track_peaks(&mut self, u: &SVector<f64, M>) {
+        for (p, v) in self.traj.peak_inputs.iter_mut().zip(u.iter()) {
+            *p = p.max(v.abs());
+        }
     }
 
     pub(super) fn record(
@@ -110,13 +142,18 @@ where
     ) -> Result<(), ControlError<N>> {
         self.traj.times.push(t);
         self.traj.states.push(*x);
-        if self.sim.settings.record_inputs {
+        // Continuous feedback's inputs are seen at the recorded instants (the fused path
+        // does not return them); sampled ones at every stage as well.
+        if self.sim.settings.record_inputs || held.is_none() {
             let c = self.sim.controller;
             let u = match held {
                 Some(a) => c.inputs_from_coefficients(t, a),
                 None => c.inputs(t, x)?,
             };
-            self.traj.inputs.push(u);
+            self.track_peaks(&u);
+            if self.sim.settings.record_inputs {
+                self.traj.inputs.push(u);
+            }
         }
         self.next_record += 1;
         Ok(())

@@ -27,6 +27,7 @@ pub struct Simulation<'c, S, G, D, const N: usize, const M: usize> {
     pub(super) disturbances: Option<&'c [f64]>,
     pub(super) progress: Option<&'c dyn Fn(f64)>,
     pub(super) input_errors: Option<&'c dyn Fn(f64) -> SVector<f64, M>>,
+    pub(super) saturation: Option<[f64; M]>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -47,6 +48,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             disturbances: None,
             progress: None,
             input_errors: None,
+            saturation: None,
         }
     }
 }
@@ -98,6 +100,7 @@ where
             disturbances: self.disturbances,
             progress: self.progress,
             input_errors: self.input_errors,
+            saturation: self.saturation,
         }
     }
 
@@ -172,6 +175,17 @@ where
     /// inputs are the controller's `u`, without `n`.
     pub fn input_errors(mut self, n: &'c dyn Fn(f64) -> SVector<f64, M>) -> Self {
         self.input_errors = Some(n);
+        self
+    }
+
+    /// Actuator saturation: the plant clips what it receives to `|u_i| <= limits[i]`
+    /// (`f64::INFINITY` for none), whatever the controller commands (with the input errors
+    /// added). A run whose commanded inputs exceed the limits gets a
+    /// [`crate::Diagnostic::InputsSaturated`]; compare a controller designed with
+    /// [`crate::ControllerBuilder::input_limits`]. The fused right-hand side is not used, since
+    /// the inputs are needed one by one.
+    pub fn saturation(mut self, limits: [f64; M]) -> Self {
+        self.saturation = Some(limits);
         self
     }
 

@@ -38,6 +38,10 @@ pub struct Trajectory<const N: usize, const M: usize> {
     /// The difference to a finer run, when requested with
     /// [`crate::Simulation::estimate_error`].
     pub error_estimate: Option<ErrorEstimate>,
+    /// The largest `|u_i|` the controller commanded (without input errors): over every
+    /// integrator stage with sampled feedback (there the inputs depend on time alone), at the
+    /// recorded instants with continuous feedback.
+    pub peak_inputs: SVector<f64, M>,
     /// Notes about the run; a complete run's last note is its [`Diagnostic::Verdict`].
     pub diagnostics: Vec<Diagnostic>,
 }
@@ -223,6 +227,7 @@ mod tests {
             rhs_evals: 0,
             integrator: Integrator::default(),
             error_estimate: None,
+            peak_inputs: SVector::zeros(),
             diagnostics: vec![],
         }
     }
