@@ -186,7 +186,7 @@ impl Row {
 /// Prints the rows as a table; warnings follow the row they belong to.
 pub fn print_table(rows: &[Row]) {
     println!(
-        "{:<38} {:>10} {:>10} {:>10} {:>6} {:<18} {:>7} {:>9} {:>8}  {}",
+        "{:<38} {:>10} {:>10} {:>10} {:>6} {:<18} {:>7} {:>9} {:>8}  peak |u_i|",
         "run",
         "final |x|",
         "mean t>T/2",
@@ -195,8 +195,7 @@ pub fn print_table(rows: &[Row]) {
         "verdict",
         "steps",
         "wall",
-        "finer Δ",
-        "peak |u_i|"
+        "finer Δ"
     );
     for r in rows {
         let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.2}"));
