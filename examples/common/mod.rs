@@ -123,6 +123,7 @@ pub fn or_exit<T, E: std::fmt::Display>(what: &str, r: Result<T, E>) -> T {
 }
 
 /// One line of the summary table.
+#[derive(Clone)]
 pub struct Row {
     pub name: String,
     pub outcome: String,

@@ -1401,3 +1401,71 @@ pub fn basin_plot(path: &Path, title: &str, radii: &[f64], series: &[(&str, Vec<
     root.present()?;
     Ok(())
 }
+
+/// Each input over time (one panel per input) with its limit `±u_max` dashed: one line per run,
+/// from the recorded inputs (`record_inputs`).
+pub fn inputs_against_limits<const N: usize, const M: usize>(
+    path: &Path,
+    title: &str,
+    runs: &[(&str, &Trajectory<N, M>)],
+    limits: &[f64; M],
+    t_max: f64,
+) -> Drawn {
+    register_font();
+    let panel = 220u32;
+    let root = BitMapBackend::new(path, (900, 50 + panel * M as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(50);
+    top.titled(title, ("sans-serif", 22))?;
+    for (i, area) in body.split_evenly((M, 1)).iter().enumerate() {
+        let peak = runs
+            .iter()
+            .flat_map(|(_, tr)| tr.inputs.iter().map(move |u| u[i].abs()))
+            .fold(limits[i], f64::max);
+        let hi = 1.1 * peak;
+        let mut chart = ChartBuilder::on(area)
+            .margin(6)
+            .margin_right(24)
+            .x_label_area_size(28)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_max, -hi..hi)?;
+        let name = runs.first().map_or("", |(_, tr)| tr.input_names[i]);
+        chart
+            .configure_mesh()
+            .y_desc(name)
+            .x_label_formatter(&|v| short(*v))
+            .y_label_formatter(&|v| short(*v))
+            .label_style(("sans-serif", 13))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
+        for (k, (label, tr)) in runs.iter().enumerate() {
+            let c = color(k);
+            let points = tr
+                .times
+                .iter()
+                .zip(&tr.inputs)
+                .filter(|(t, _)| **t <= t_max)
+                .map(|(t, u)| (*t, u[i]));
+            chart.draw_series(LineSeries::new(points, c.stroke_width(1)))?.label(*label).legend(
+                move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)),
+            );
+        }
+        for sign in [1.0, -1.0] {
+            let l = sign * limits[i];
+            chart.draw_series(std::iter::once(DashedPathElement::new(
+                vec![(0.0, l), (t_max, l)],
+                6,
+                4,
+                BLACK.stroke_width(2),
+            )))?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(GREY)
+            .label_font(("sans-serif", 13))
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}

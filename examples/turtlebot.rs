@@ -1,0 +1,169 @@
+//! A controller a real robot can execute: a differential-drive robot with the velocity limits
+//! of a TurtleBot3 Burger (`|v| <= 0.22 m/s`, `|omega| <= 2.84 rad/s`), `eps = 1 s`, sampled at
+//! the period as on the authors' hardware (Zuyev, Grushkovskaya and Eisner,
+//! arXiv:2602.19334). The controller designed with `input_limits` parks within the limits; the
+//! default design commands many times more, and on a robot that clips its inputs it is shown
+//! beside it. Then the same robot with one off-hooked trailer (degree 3; hitch offset 0.115 m
+//! and trailer length 0.15 m are assumptions, the size of a small hobby kit).
+//!
+//! `cargo run --release --example turtlebot -- --help`
+
+mod common;
+
+use clap::Parser;
+use common::*;
+use liestab::models::{OneTrailer, Unicycle};
+use liestab::nalgebra::SVector;
+use liestab::{ControlAffine, Controller, Feedback, Trajectory};
+
+/// The Burger's limits: forward speed (m/s) and turn rate (rad/s).
+const LIMITS: [f64; 2] = [0.22, 2.84];
+
+/// Starts: half a metre behind and to the side, beside and turned, ahead and rotated.
+const STARTS: [[f64; 4]; 3] =
+    [[-0.5, -0.5, 0.0, 0.0], [0.5, 0.0, 1.5, 1.2], [0.0, 0.5, -0.5, -0.3]];
+
+/// The first time after which `|position| < 1 cm` and every angle is below 1 degree for good.
+fn parked<const N: usize, const M: usize>(tr: &Trajectory<N, M>) -> Option<f64> {
+    let ok = |x: &SVector<f64, N>| {
+        x[0].hypot(x[1]) < 0.01 && (2..N).all(|k| x[k].abs() < 1f64.to_radians())
+    };
+    let last_bad = tr.states.iter().rposition(|x| !ok(x))?;
+    tr.times.get(last_bad + 1).copied()
+}
+
+fn print_parked<const N: usize, const M: usize>(name: &str, tr: &Trajectory<N, M>) {
+    match parked(tr) {
+        Some(t) => println!("  {name}: within 1 cm and 1 degree from t = {t:.1} s"),
+        None if tr.states.last().is_some_and(|x| x[0].hypot(x[1]) < 0.01) => {
+            println!("  {name}: within 1 cm and 1 degree from the start")
+        }
+        None => println!("  {name}: not within 1 cm and 1 degree by the end"),
+    }
+}
+
+/// Runs `c` from each start, optionally on a plant that clips to `LIMITS`.
+fn runs<S: ControlAffine<N, 2> + Clone, const N: usize>(
+    cli: &Cli,
+    name: &str,
+    c: &Controller<S, N, 2>,
+    clip: bool,
+    t_end: f64,
+) -> Vec<(String, Trajectory<N, 2>, Row)> {
+    let mut out = Vec::new();
+    for (k, x0) in STARTS.iter().enumerate() {
+        let x0 = SVector::<f64, N>::from_fn(|i, _| x0[i]);
+        let label = format!("{name}, start {}", k + 1);
+        let (run, wall) = with_progress(&label, t_end, |p| {
+            let sim = c
+                .simulate(x0, t_end)
+                .feedback(cli.feedback_or(Feedback::Sampled))
+                .integrator(cli.integrator())
+                .record_inputs(true)
+                .record_every(0.02)
+                .estimate_error(true)
+                .progress(p);
+            if clip {
+                sim.saturation(LIMITS).run()
+            } else {
+                sim.run()
+            }
+        });
+        let row = Row::new(&label, &run, wall);
+        match run {
+            Ok(tr) => out.push((label, tr, row)),
+            Err(e) => {
+                print_table(&[row]);
+                eprintln!("{label}: {e}");
+            }
+        }
+    }
+    out
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let out = cli.out_dir("turtlebot");
+    let (gamma, eps) = (cli.gamma.unwrap_or(0.5), cli.eps.unwrap_or(1.0));
+    let t_end = cli.t_end.unwrap_or(300.0);
+    let robot = Unicycle { r: 1.0 };
+    let build = |limited: bool| {
+        let b = Controller::builder(robot).gamma(gamma).eps(eps);
+        let b = if limited { b.input_limits(LIMITS) } else { b };
+        or_exit("invalid controller", b.build())
+    };
+    let (limited, free) = (build(true), build(false));
+    println!(
+        "TurtleBot3 Burger: limits |v| <= {} m/s, |omega| <= {} rad/s; gamma = {gamma}, eps = {eps} s, \
+         frequencies {:?}",
+        LIMITS[0],
+        LIMITS[1],
+        limited.frequencies()
+    );
+    cli.print_integrator();
+    println!();
+    let with = runs(&cli, "limited", &limited, false, t_end);
+    let clipped = runs(&cli, "unlimited, clipped by the plant", &free, true, t_end);
+    let unclipped = runs(&cli, "unlimited (not executable)", &free, false, t_end);
+    let rows: Vec<Row> =
+        with.iter().chain(&clipped).chain(&unclipped).map(|(_, _, r)| r.clone()).collect();
+    print_table(&rows);
+    println!();
+    for (label, tr, _) in with.iter().chain(&clipped).chain(&unclipped) {
+        print_parked(label, tr);
+    }
+    println!();
+
+    // One trailer: degree 3.
+    let towing = OneTrailer { d0: 0.115, l1: 0.15 };
+    let trailer = or_exit(
+        "invalid controller",
+        Controller::builder(towing).gamma(gamma).eps(eps).input_limits(LIMITS).build(),
+    );
+    println!(
+        "with a trailer (d0 = 0.115 m, l1 = 0.15 m, assumed): frame [{}], frequencies {:?}",
+        OneTrailer::COLUMN_NAMES.join(", "),
+        trailer.frequencies()
+    );
+    let towed = runs(&cli, "trailer, limited", &trailer, false, 2.0 * t_end);
+    print_table(&towed.iter().map(|(_, _, r)| r.clone()).collect::<Vec<_>>());
+    for (label, tr, _) in &towed {
+        print_parked(label, tr);
+    }
+    println!();
+
+    let first = |v: &[(String, Trajectory<3, 2>, Row)]| v.first().map(|(_, t, _)| t.clone());
+    if let (Some(a), Some(b)) = (first(&with), first(&clipped)) {
+        let path = out.join("inputs.png");
+        report(
+            &path,
+            pictures::inputs_against_limits(
+                &path,
+                "Burger, start 1: commanded inputs and the limits (dashed), first 20 s",
+                &[("limited", &a), ("unlimited, as commanded (the plant clips at the dashes)", &b)],
+                &LIMITS,
+                20.0,
+            ),
+        );
+        let curves = [Run::new("limited", &a), Run::new("unlimited, clipped", &b)];
+        save_plot(&out, "parking.png", "Burger parking from (-0.5 m, -0.5 m, 0)", &curves);
+        let rover = pictures::Rover { length: 0.14 };
+        save_top_views(
+            &out,
+            &rover,
+            &[
+                ("top_limited.png", "Burger with input_limits, from above", &a),
+                ("top_clipped.png", "Unlimited design on a clipping robot, from above", &b),
+            ],
+        );
+    }
+    if let Some((_, tr, _)) = towed.first() {
+        let train = pictures::Train { length: 0.14, hitches: vec![(0.115, 0.15)] };
+        save_top_views(
+            &out,
+            &train,
+            &[("top_trailer.png", "Burger with a trailer, from above", tr)],
+        );
+    }
+    println!("CSV and PNG files are in {}", out.display());
+}
