@@ -14,7 +14,7 @@ use clap::Parser;
 use common::*;
 use liestab::models::{OneTrailer, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{ControlAffine, Controller, Feedback, Trajectory};
+use liestab::{ControlAffine, Controller, Feedback, SimSettings, Sweep, Trajectory};
 
 /// The Burger's limits: forward speed (m/s) and turn rate (rad/s).
 const LIMITS: [f64; 2] = [0.22, 2.84];
@@ -132,6 +132,8 @@ fn main() {
     }
     println!();
 
+    recommend(0.5 * t_end);
+
     let first = |v: &[(String, Trajectory<3, 2>, Row)]| v.first().map(|(_, t, _)| t.clone());
     if let (Some(a), Some(b)) = (first(&with), first(&clipped)) {
         let path = out.join("inputs.png");
@@ -166,4 +168,53 @@ fn main() {
         );
     }
     println!("CSV and PNG files are in {}", out.display());
+}
+
+/// The design helper: for the Burger's limits, starts on a circle of radius 0.5 m and the time
+/// budget, which `eps` and `gamma` park best (the smallest worst-case error at the budget), by a
+/// short sweep with the limited controller as the template.
+fn recommend(budget: f64) {
+    let starts = (0..8).map(|k| {
+        let a = std::f64::consts::TAU * k as f64 / 8.0;
+        SVector::from([0.5 * a.cos(), 0.5 * a.sin(), 0.0])
+    });
+    let template = Controller::builder(Unicycle { r: 1.0 }).input_limits(LIMITS);
+    let mut cells = Vec::new();
+    // gamma * eps in {0.25, 0.5, 0.75}: inside Theorem 1's eps < 1 / gamma.
+    for eps in [0.5, 1.0, 2.0] {
+        let table = Sweep::new(template.clone(), budget)
+            .settings(SimSettings::new())
+            .eps([eps])
+            .gamma([0.25 / eps, 0.5 / eps, 0.75 / eps])
+            .initial_states(starts.clone())
+            .run();
+        match table {
+            Ok(t) => cells.extend(t.cells()),
+            Err(e) => eprintln!("sweep at eps = {eps}: {e}"),
+        }
+    }
+    cells.sort_by(|a, b| a.worst_final_error.total_cmp(&b.worst_final_error));
+    println!("design helper: starts on the circle |(x, y)| = 0.5 m, budget {budget} s, limits {LIMITS:?}");
+    println!(
+        "{:>6} {:>7} {:>16} {:>16} {:>18}",
+        "eps", "gamma", "worst |x(T)|", "median |x(T)|", "worst peak |u|"
+    );
+    for c in &cells {
+        let peaks: Vec<String> = c.worst_peak_inputs.iter().map(|p| format!("{p:.3}")).collect();
+        println!(
+            "{:>6} {:>7.3} {:>16.3e} {:>16.3e} {:>18}",
+            c.eps,
+            c.gamma,
+            c.worst_final_error,
+            c.median_final_error,
+            peaks.join(" ")
+        );
+    }
+    if let Some(best) = cells.first() {
+        println!(
+            "recommendation: eps = {}, gamma = {:.3} (the smallest worst-case error after {budget} s)",
+            best.eps, best.gamma
+        );
+    }
+    println!();
 }

@@ -235,3 +235,28 @@ fn saturation_clips_what_the_plant_receives_and_says_so() {
     assert!(!run.diagnostics.iter().any(|d| matches!(d, Diagnostic::InputsSaturated { .. })));
     assert!(run.peak_inputs[0] <= 0.22 && run.peak_inputs[0] > 0.2, "{:?}", run.peak_inputs);
 }
+
+#[test]
+fn sweep_rows_carry_the_peak_inputs() {
+    use liestab::{Sweep, SweepTable};
+    let starts = [SVector::from([-0.5, -0.5, 0.0]), SVector::from([0.5, 0.0, 1.5])];
+    let sweep = |limited: bool| {
+        let b = Controller::builder(Unicycle { r: 1.0 });
+        let b = if limited { b.input_limits([0.22, 2.84]) } else { b };
+        Sweep::new(b, 10.0).eps([0.5, 1.0]).gamma([0.25, 0.5]).initial_states(starts).run().unwrap()
+    };
+    let (limited, free) = (sweep(true), sweep(false));
+    for r in &limited.rows {
+        assert!(r.peak_inputs[0] <= 0.22 && r.peak_inputs[1] <= 2.84, "{r:?}");
+    }
+    assert!(free.rows.iter().all(|r| r.peak_inputs[0] > 0.22), "{:?}", free.rows);
+    // Per cell: the worst over the starts; and the CSV keeps them exactly.
+    for cell in free.cells() {
+        let rows = free.rows.iter().filter(|r| r.eps == cell.eps && r.gamma == cell.gamma);
+        let worst = rows.map(|r| r.peak_inputs[0]).fold(0.0, f64::max);
+        assert_eq!(cell.worst_peak_inputs[0], worst);
+    }
+    let mut csv = Vec::new();
+    free.write_csv(&mut csv).unwrap();
+    assert_eq!(SweepTable::<3>::read_csv(csv.as_slice()).unwrap(), free);
+}

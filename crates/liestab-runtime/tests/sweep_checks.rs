@@ -35,7 +35,7 @@ fn with_header(text: &str, header: &str) -> String {
 }
 
 const HEADER: &str = "index,shard,shards,runs,eps,gamma,frequencies,x_0,y_0,theta_0,\
-                      initial_error,final_error,decay_rate,practical_radius,steps,outcome,message";
+                      initial_error,final_error,decay_rate,practical_radius,peak_inputs,steps,outcome,message";
 
 #[test]
 fn the_header_must_name_every_column_in_order() {

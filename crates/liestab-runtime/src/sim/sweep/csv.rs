@@ -12,11 +12,12 @@ use crate::sim::verdict::Verdict;
 const LEADING: [&str; 7] = ["index", "shard", "shards", "runs", "eps", "gamma", "frequencies"];
 
 /// The columns after the initial state.
-const TRAILING: [&str; 7] = [
+const TRAILING: [&str; 8] = [
     "initial_error",
     "final_error",
     "decay_rate",
     "practical_radius",
+    "peak_inputs",
     "steps",
     "outcome",
     "message",
@@ -117,6 +118,7 @@ impl<const N: usize> SweepTable<N> {
                 r.final_error.to_string(),
                 r.decay_rate.map_or(String::new(), |d| d.to_string()),
                 r.practical_radius.to_string(),
+                r.peak_inputs.iter().map(f64::to_string).collect::<Vec<_>>().join(" "),
                 r.steps.to_string(),
                 r.outcome.kind().to_string(),
                 message,
@@ -182,8 +184,12 @@ impl<const N: usize> SweepTable<N> {
             let final_error = num(c + 1)?;
             let decay_rate = if field(c + 2).is_empty() { None } else { Some(num(c + 2)?) };
             let practical_radius = num(c + 3)?;
-            let message = field(c + 6).to_string();
-            let outcome = match field(c + 5) {
+            let peak_inputs = field(c + 4)
+                .split_whitespace()
+                .map(|v| v.parse::<f64>().map_err(|_| bad(c + 4)))
+                .collect::<Result<Vec<f64>, _>>()?;
+            let message = field(c + 7).to_string();
+            let outcome = match field(c + 6) {
                 "converged" => {
                     RunOutcome::Finished(Verdict::Converged { initial_error, final_error })
                 }
@@ -196,7 +202,7 @@ impl<const N: usize> SweepTable<N> {
                 }
                 "stopped" => RunOutcome::Stopped(message),
                 "invalid" => RunOutcome::Invalid(message),
-                _ => return Err(bad(c + 5)),
+                _ => return Err(bad(c + 6)),
             };
             rows.push(SweepRow {
                 index,
@@ -208,7 +214,8 @@ impl<const N: usize> SweepTable<N> {
                 final_error,
                 decay_rate,
                 practical_radius,
-                steps: int(c + 4)?,
+                peak_inputs,
+                steps: int(c + 5)?,
                 outcome,
             });
         }

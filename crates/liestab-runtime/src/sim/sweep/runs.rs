@@ -99,6 +99,7 @@ where
             final_error: f64::NAN,
             decay_rate: None,
             practical_radius: f64::NAN,
+            peak_inputs: Vec::new(),
             steps: 0,
             outcome: RunOutcome::Invalid(String::new()),
         };
@@ -136,6 +137,7 @@ where
             row.final_error = t.final_error();
             row.decay_rate = t.decay_rate();
             row.practical_radius = t.practical_radius();
+            row.peak_inputs = t.peak_inputs.iter().copied().collect();
             row.steps = t.steps;
         }
         row.outcome = outcome;

@@ -51,6 +51,9 @@ pub struct SweepRow<const N: usize> {
     pub decay_rate: Option<f64>,
     /// The largest `|x - x*|` over the last half.
     pub practical_radius: f64,
+    /// The largest `|u_i|` the controller commanded, per input (see
+    /// [`crate::Trajectory::peak_inputs`]; empty when the run did not start).
+    pub peak_inputs: Vec<f64>,
     /// Integrator steps.
     pub steps: usize,
     /// How it ended.
@@ -79,6 +82,9 @@ pub struct CellSummary {
     /// Median decay rate (fitted at the period boundaries) over the runs that have one (NaN if
     /// none).
     pub median_decay_rate: f64,
+    /// The largest `|u_i|` commanded over the cell's runs, per input (to tell which
+    /// `(eps, gamma)` respect given limits).
+    pub worst_peak_inputs: Vec<f64>,
 }
 
 /// The results of a sweep, one row per run, ordered by index.
@@ -147,10 +153,19 @@ impl<const N: usize> SweepTable<N> {
                     fraction_converged: converged as f64 / rows.len() as f64,
                     fraction_failed: failed as f64 / rows.len() as f64,
                     median_decay_rate: median(&rates),
+                    worst_peak_inputs: worst_peaks(&rows),
                 }
             })
             .collect()
     }
+}
+
+/// The largest entry per input over the rows that have peaks.
+fn worst_peaks<const N: usize>(rows: &[&SweepRow<N>]) -> Vec<f64> {
+    let m = rows.iter().map(|r| r.peak_inputs.len()).max().unwrap_or(0);
+    (0..m)
+        .map(|i| rows.iter().filter_map(|r| r.peak_inputs.get(i)).fold(0.0, |a: f64, b| a.max(*b)))
+        .collect()
 }
 
 /// The median (NaN for no values; NaN values sort last).
