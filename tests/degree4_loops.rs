@@ -89,3 +89,26 @@ fn the_two_trailer_robot_parks_with_the_default_controller_and_frame_auto() {
         }
     }
 }
+
+#[test]
+fn degree4_frames_work_fused_and_in_f32() {
+    // The chained form's frame is fused (the emitted solve and right-hand side): they agree
+    // with the general path, degree-4 terms included.
+    const { assert!(Chained5::FUSED) };
+    let c = Controller::builder(Chained5).build().unwrap();
+    let c32 = Controller::builder(Chained5).build_in::<f32>().unwrap();
+    for (k, x) in STARTS.iter().enumerate() {
+        let x = SVector::from(*x);
+        for i in 0..20 {
+            let t = 0.1 * i as f64 / 20.0 + k as f64;
+            let general = Chained5.fields(&x) * c.inputs(t, &x).unwrap();
+            let fused = c.control_rhs(t, &x).unwrap();
+            assert!((general - fused).norm() <= 1e-12 * general.norm(), "{x:?} {t}");
+            // f32: the same inputs to its precision: the harmonics up to 33 (3 kappa of the
+            // degree-4 column) multiply the phase's rounding, 2e-4 of the amplitude at t = 2.
+            let u = c.inputs(t, &x).unwrap();
+            let u32 = c32.inputs(t as f32, &x.cast::<f32>()).unwrap().cast::<f64>();
+            assert!((u - u32).norm() <= 1e-3 * u.norm(), "{u:?} {u32:?}");
+        }
+    }
+}
