@@ -260,3 +260,18 @@ fn sweep_rows_carry_the_peak_inputs() {
     free.write_csv(&mut csv).unwrap();
     assert_eq!(SweepTable::<3>::read_csv(csv.as_slice()).unwrap(), free);
 }
+
+#[test]
+fn continuous_peaks_come_from_the_recorded_inputs() {
+    use liestab::Feedback;
+    let c = Controller::builder(Unicycle { r: 1.0 }).build().unwrap();
+    let x0 = SVector::from([0.3, -0.4, 0.2]);
+    let unseen = c.simulate(x0, 1.0).feedback(Feedback::Continuous).run().unwrap();
+    assert!(unseen.peak_inputs.iter().all(|p| p.is_nan()), "{:?}", unseen.peak_inputs);
+    let seen =
+        c.simulate(x0, 1.0).feedback(Feedback::Continuous).record_inputs(true).run().unwrap();
+    for i in 0..2 {
+        let max = seen.inputs.iter().map(|u| u[i].abs()).fold(0.0, f64::max);
+        assert_eq!(seen.peak_inputs[i], max);
+    }
+}

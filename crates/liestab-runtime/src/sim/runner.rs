@@ -10,6 +10,7 @@ use super::integrator::Integrator;
 use super::norm::norm;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
+use crate::control::feedback::Feedback;
 use crate::error::ControlError;
 use crate::system::ControlAffine;
 
@@ -61,7 +62,16 @@ where
             rhs_evals: 0,
             integrator,
             error_estimate: None,
-            peak_inputs: SVector::zeros(),
+            // Unknown (NaN) where no input is seen: continuous feedback through the fused path
+            // without recorded inputs (computing them would cost an evaluation per record).
+            peak_inputs: if sim.settings.feedback == Feedback::Continuous
+                && !sim.settings.record_inputs
+                && sim.saturation.is_none()
+            {
+                SVector::repeat(f64::NAN)
+            } else {
+                SVector::zeros()
+            },
             diagnostics: sim.diagnostics(),
         };
         let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
@@ -142,18 +152,15 @@ where
     ) -> Result<(), ControlError<N>> {
         self.traj.times.push(t);
         self.traj.states.push(*x);
-        // Continuous feedback's inputs are seen at the recorded instants (the fused path
-        // does not return them); sampled ones at every stage as well.
-        if self.sim.settings.record_inputs || held.is_none() {
+        if self.sim.settings.record_inputs {
             let c = self.sim.controller;
             let u = match held {
                 Some(a) => c.inputs_from_coefficients(t, a),
                 None => c.inputs(t, x)?,
             };
+            // Continuous feedback's inputs are seen here (the fused path does not return them).
             self.track_peaks(&u);
-            if self.sim.settings.record_inputs {
-                self.traj.inputs.push(u);
-            }
+            self.traj.inputs.push(u);
         }
         self.next_record += 1;
         Ok(())

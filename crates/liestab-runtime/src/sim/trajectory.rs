@@ -39,8 +39,9 @@ pub struct Trajectory<const N: usize, const M: usize> {
     /// [`crate::Simulation::estimate_error`].
     pub error_estimate: Option<ErrorEstimate>,
     /// The largest `|u_i|` the controller commanded (without input errors): over every
-    /// integrator stage with sampled feedback (there the inputs depend on time alone), at the
-    /// recorded instants with continuous feedback.
+    /// integrator stage with sampled feedback (there the inputs depend on time alone) or with
+    /// [`crate::Simulation::saturation`]; with continuous feedback at the recorded instants
+    /// when the inputs are recorded, else NaN (the fused path does not return them).
     pub peak_inputs: SVector<f64, M>,
     /// Notes about the run; a complete run's last note is its [`Diagnostic::Verdict`].
     pub diagnostics: Vec<Diagnostic>,
