@@ -1,0 +1,69 @@
+//! Which frame columns `build` accepts (issue 21): every field index below the number of
+//! fields, and for degree 4 only the words with a law (a field thrice, or both fields
+//! twice); a degree-4 word of three fields is refused. Hand-written systems with three fields
+//! and the frame `F(x) = I` (the controller trusts the frame).
+
+use liestab_runtime::frequency::ColumnFrequency;
+use liestab_runtime::{BuildError, ControlAffine, Controller, FrameColumn, Real};
+use nalgebra::{SMatrix, SVector};
+
+/// Three fields and one more column `$w`.
+macro_rules! system {
+    ($name:ident, $w:expr) => {
+        #[derive(Clone, Copy, Debug)]
+        struct $name;
+
+        impl ControlAffine<4, 3> for $name {
+            const STATE_NAMES: [&'static str; 4] = ["x1", "x2", "x3", "x4"];
+            const PARAM_NAMES: &'static [&'static str] = &[];
+            const FIELD_NAMES: [&'static str; 3] = ["f1", "f2", "f3"];
+            const FRAME: [FrameColumn; 4] =
+                [FrameColumn::field(0), FrameColumn::field(1), FrameColumn::field(2), $w];
+            const COLUMN_NAMES: [&'static str; 4] = ["f1", "f2", "f3", "w"];
+            const FIELD_FORMULAS: [[&'static str; 4]; 3] = [[""; 4]; 3];
+            const FRAME_FORMULAS: [[&'static str; 4]; 4] = [[""; 4]; 4];
+
+            fn fields<T: Real>(&self, _: &SVector<T, 4>) -> SMatrix<T, 4, 3> {
+                SMatrix::<T, 4, 3>::identity()
+            }
+
+            fn frame<T: Real>(&self, _: &SVector<T, 4>) -> SMatrix<T, 4, 4> {
+                SMatrix::<T, 4, 4>::identity()
+            }
+        }
+    };
+}
+
+system!(ThreeFieldsFirst, FrameColumn::word([0, 1, 2, 0]));
+system!(ThreeFieldsLast, FrameColumn::word([0, 1, 0, 2]));
+system!(ThreeFieldsTwice, FrameColumn::word([2, 1, 2, 0]));
+system!(OutOfRange, FrameColumn::bracket(0, 3));
+system!(OutOfRange4, FrameColumn::word([0, 3, 0, 0]));
+system!(Thrice, FrameColumn::word([2, 0, 2, 2]));
+system!(ThriceLast, FrameColumn::word([1, 2, 2, 2]));
+system!(Twice, FrameColumn::word([1, 2, 2, 1]));
+
+fn build<S: ControlAffine<4, 3>>(s: S) -> Result<[ColumnFrequency; 4], BuildError> {
+    Controller::builder(s).build().map(|c| *c.frequencies())
+}
+
+#[test]
+fn degree4_words_of_three_fields_and_unknown_fields_are_refused() {
+    let refused = Err(BuildError::InvalidFrame { column: "w" });
+    assert_eq!(build(ThreeFieldsFirst), refused);
+    assert_eq!(build(ThreeFieldsLast), refused);
+    assert_eq!(build(ThreeFieldsTwice), refused);
+    assert_eq!(build(OutOfRange), refused);
+    assert_eq!(build(OutOfRange4), refused);
+}
+
+#[test]
+fn degree4_words_with_a_law_get_their_kind() {
+    let none = ColumnFrequency::None;
+    // The smallest valid integers of each kind (no other oscillation to avoid): kappa = 1;
+    // (2, 1), (3, 2) and (3, 1) break 1 + 2 = 3, 2 + 2 = 4 and 1 + 1 + 3 = 5 among
+    // (kappa1, kappa2, kappa'), so both fields twice get (4, 3).
+    assert_eq!(build(Thrice), Ok([none, none, none, ColumnFrequency::Degree4Thrice(1)]));
+    assert_eq!(build(ThriceLast), Ok([none, none, none, ColumnFrequency::Degree4Thrice(1)]));
+    assert_eq!(build(Twice), Ok([none, none, none, ColumnFrequency::Degree4Twice(4, 3)]));
+}
