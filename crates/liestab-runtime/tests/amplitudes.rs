@@ -407,3 +407,44 @@ fn invalid_limits_are_refused_with_their_value() {
 fn controller_result(l: [f64; 2]) -> Result<Controller<Hall, 7, 2>, BuildError> {
     Controller::builder(Hall).eps(EPS).input_limits(l).build()
 }
+
+#[test]
+fn unchecked_degree4_frequencies_need_a_positive_kappa_prime() {
+    let build = |f: ColumnFrequency| {
+        Controller::builder(Hall)
+            .eps(EPS)
+            .unchecked_frequencies()
+            .degree4_frequencies([Degree4Thrice(1), f, Degree4Thrice(4)])
+            .build()
+    };
+    // kappa' = 2 kappa1 - kappa2 <= 0, kappa1 = kappa2 or a zero: no oscillation.
+    for f in [(2, 4), (3, 6), (3, 7), (3, 3), (0, 2), (2, 0), (0, 0)] {
+        let f = Degree4Twice(f.0, f.1);
+        assert_eq!(build(f).map(|_| ()), Err(BuildError::DegenerateFrequency { column: "c5" }));
+    }
+    let zero = Controller::builder(Hall)
+        .unchecked_frequencies()
+        .degree4_frequencies([Degree4Thrice(0), Degree4Twice(4, 3), Degree4Thrice(4)])
+        .build();
+    assert_eq!(zero.map(|_| ()), Err(BuildError::DegenerateFrequency { column: "c4" }));
+    // Up to kappa' = 1 (kappa2 = 2 kappa1 - 1): accepted, and the law is the closed form with
+    // these values (kappa2 > kappa1 included).
+    for (k1, k2) in [(3, 5), (5, 9), (4, 1), (2, 3)] {
+        let f = Degree4Twice(k1, k2);
+        let c = build(f).unwrap();
+        assert_eq!(c.frequencies()[5], f);
+        let letters = Hall::FRAME[5].letters();
+        for a in [0.6, -1.3] {
+            let scale = 2.0 * degree4_closed_form(letters, f, a, 0.0)[0].abs();
+            for k in 0..40 {
+                let t = EPS * k as f64 / 40.0;
+                let got = c.inputs_from_coefficients(t, &e(5, a));
+                let want = degree4_closed_form(letters, f, a, t);
+                assert!(
+                    close(got[0], want[0], scale) && close(got[1], want[1], scale),
+                    "{f:?} a = {a} t = {t}: {got:?} vs {want:?}"
+                );
+            }
+        }
+    }
+}
