@@ -67,3 +67,37 @@ fn degree4_words_with_a_law_get_their_kind() {
     assert_eq!(build(ThriceLast), Ok([none, none, none, ColumnFrequency::Degree4Thrice(1)]));
     assert_eq!(build(Twice), Ok([none, none, none, ColumnFrequency::Degree4Twice(4, 3)]));
 }
+
+#[test]
+fn degree4_frequencies_are_listed_by_name() {
+    let thrice = Controller::builder(Thrice)
+        .unchecked_frequencies()
+        .degree4_frequencies([ColumnFrequency::Degree4Thrice(7)])
+        .build()
+        .unwrap();
+    assert_eq!(
+        thrice.frequency_list().collect::<Vec<_>>(),
+        Vec::from([("w", "kappa", 7), ("w", "kappa'", 21)])
+    );
+    assert_eq!(thrice.max_kappa(), 21);
+    // kappa' = 2 kappa1 - kappa2 = 1, below both.
+    let twice = Controller::builder(Twice)
+        .unchecked_frequencies()
+        .degree4_frequencies([ColumnFrequency::Degree4Twice(5, 9)])
+        .build()
+        .unwrap();
+    assert_eq!(
+        twice.frequency_list().collect::<Vec<_>>(),
+        Vec::from([("w", "kappa1", 5), ("w", "kappa2", 9), ("w", "kappa'", 1)])
+    );
+    assert_eq!(twice.max_kappa(), 9);
+    let checked = Controller::builder(Twice)
+        .degree4_frequencies([ColumnFrequency::Degree4Twice(7, 3)])
+        .build()
+        .unwrap();
+    assert_eq!(
+        checked.frequency_list().collect::<Vec<_>>(),
+        Vec::from([("w", "kappa1", 7), ("w", "kappa2", 3), ("w", "kappa'", 11)])
+    );
+    assert_eq!(checked.max_kappa(), 11);
+}
