@@ -147,7 +147,9 @@ impl TwoTrailers {
 
 /// `det F(0)` of [`TwoTrailers`] in closed form: `(d0 + l1)(d0 + l2)(d1 + l2) / (l1^4 l2^4)`.
 pub fn two_trailers_det_at_origin(p: &TwoTrailers) -> f64 {
-    (p.d0 + p.l1) * (p.d0 + p.l2) * (p.d1 + p.l2) / (p.l1.powi(4) * p.l2.powi(4))
+    let (l1, l2) = (p.l1 * p.l1, p.l2 * p.l2);
+    // No powi: the facade builds without std.
+    (p.d0 + p.l1) * (p.d0 + p.l2) * (p.d1 + p.l2) / (l1 * l1 * l2 * l2)
 }
 
 /// The robot with one off-hooked trailer (hitch offset `d0`, length `l1`): its frame needs
