@@ -140,7 +140,7 @@ fn f32_follows_f64() {
         "vehicle: worst relative difference of u by condition [1,2) [2,10) [10,100) [100,1000): {}",
         worst.map(|w| format!("{w:.1e}")).join(" ")
     );
-    // Measured: 3.9e-6, 2.9e-6, 1.8e-6, 1.8e-6. No loss with the condition: the vehicle's
+    // Measured: 2.7e-6, 1.3e-6, 1.2e-6, 1.8e-6 (3.9e-6 ... with libm's sinf). No loss with the condition: the vehicle's
     // ill-conditioning is a scaling by sec x5 that the pivoted solve undoes exactly.
     assert!(worst.iter().all(|w| *w < 2e-5), "{worst:?}");
 
@@ -165,7 +165,7 @@ fn f32_follows_f64() {
         "car: worst relative difference of u by condition [1,10) [10,100) [100,1000): {}",
         worst_car.map(|w| format!("{w:.1e}")).join(" ")
     );
-    // Measured: 5.3e-5 (no state reached condition 10). The car's oscillators are faster and
+    // Measured: 2.0e-5 (5.3e-5 with libm's sinf; no state reached condition 10). The car's oscillators are faster and
     // larger than the vehicle's (kappa up to 5): the f32 angle's resolution, about 1e-7 rad
     // times kappa, times the oscillation's amplitude over |u|; not the solve.
     assert!(worst_car[0] < 1e-4, "{worst_car:?}");
