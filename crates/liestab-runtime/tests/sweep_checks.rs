@@ -62,7 +62,7 @@ fn the_header_must_name_every_column_in_order() {
 
     let short = with_header(&text, &HEADER.replace(",message", ""));
     let e = SweepTable::<3>::read_csv(short.as_bytes()).unwrap_err();
-    assert_eq!(e.to_string(), "the header has 16 columns, expected 17");
+    assert_eq!(e.to_string(), "the header has 17 columns, expected 18");
 }
 
 #[test]
