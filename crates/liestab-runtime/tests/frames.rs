@@ -37,6 +37,7 @@ macro_rules! system {
 system!(ThreeFieldsFirst, FrameColumn::word([0, 1, 2, 0]));
 system!(ThreeFieldsLast, FrameColumn::word([0, 1, 0, 2]));
 system!(ThreeFieldsTwice, FrameColumn::word([2, 1, 2, 0]));
+system!(ThreeFieldsMid, FrameColumn::word([0, 1, 1, 2]));
 system!(OutOfRange, FrameColumn::bracket(0, 3));
 system!(OutOfRange4, FrameColumn::word([0, 3, 0, 0]));
 system!(Thrice, FrameColumn::word([2, 0, 2, 2]));
@@ -53,6 +54,7 @@ fn degree4_words_of_three_fields_and_unknown_fields_are_refused() {
     assert_eq!(build(ThreeFieldsFirst), refused);
     assert_eq!(build(ThreeFieldsLast), refused);
     assert_eq!(build(ThreeFieldsTwice), refused);
+    assert_eq!(build(ThreeFieldsMid), refused);
     assert_eq!(build(OutOfRange), refused);
     assert_eq!(build(OutOfRange4), refused);
 }
@@ -100,4 +102,55 @@ fn degree4_frequencies_are_listed_by_name() {
         Vec::from([("w", "kappa1", 7), ("w", "kappa2", 3), ("w", "kappa'", 11)])
     );
     assert_eq!(checked.max_kappa(), 11);
+}
+
+/// Two fields and ten degree-3 columns `[[f1, f2], f1]` (`F(x) = I`): 40 frequencies.
+#[derive(Clone, Copy, Debug)]
+struct Many;
+
+impl ControlAffine<12, 2> for Many {
+    const STATE_NAMES: [&'static str; 12] = [""; 12];
+    const PARAM_NAMES: &'static [&'static str] = &[];
+    const FIELD_NAMES: [&'static str; 2] = ["f1", "f2"];
+    const FRAME: [FrameColumn; 12] = {
+        let mut f = [FrameColumn::word([0, 1, 0]); 12];
+        f[0] = FrameColumn::field(0);
+        f[1] = FrameColumn::field(1);
+        f
+    };
+    const COLUMN_NAMES: [&'static str; 12] =
+        ["f1", "f2", "c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"];
+    const FIELD_FORMULAS: [[&'static str; 12]; 2] = [[""; 12]; 2];
+    const FRAME_FORMULAS: [[&'static str; 12]; 12] = [[""; 12]; 12];
+
+    fn fields<T: Real>(&self, _: &SVector<T, 12>) -> SMatrix<T, 12, 2> {
+        SMatrix::<T, 12, 2>::identity()
+    }
+
+    fn frame<T: Real>(&self, _: &SVector<T, 12>) -> SMatrix<T, 12, 12> {
+        SMatrix::<T, 12, 12>::identity()
+    }
+}
+
+#[test]
+fn every_frequency_of_many_columns_is_listed() {
+    // Four per degree-3 column: the list holds four per column (not 36 in all).
+    let pairs: Vec<(u32, u32)> = (0..10).map(|k| (k + 1, 2 * k + 3)).collect();
+    let c = Controller::builder(Many)
+        .unchecked_frequencies()
+        .degree3_frequencies(pairs.iter().copied())
+        .build()
+        .unwrap();
+    let list: Vec<_> = c.frequency_list().collect();
+    assert_eq!(list.len(), 40);
+    let (k1, k2) = (10, 21);
+    assert_eq!(
+        list[36..],
+        [
+            ("c9", "kappa1", k1),
+            ("c9", "kappa2", k2),
+            ("c9", "kappa3", k1 + k2),
+            ("c9", "kappa4", k2 - k1)
+        ]
+    );
 }
