@@ -154,3 +154,12 @@ fn every_frequency_of_many_columns_is_listed() {
         ]
     );
 }
+
+#[test]
+fn degree4_frequencies_display_their_free_integers() {
+    assert_eq!(ColumnFrequency::Degree4Thrice(7).to_string(), "kappa = 7");
+    assert_eq!(ColumnFrequency::Degree4Twice(4, 3).to_string(), "kappa1 = 4, kappa2 = 3");
+    assert_eq!(ColumnFrequency::Degree2(5).to_string(), "kappa = 5");
+    assert_eq!(ColumnFrequency::Degree3(2, 5).to_string(), "kappa1 = 2, kappa2 = 5");
+    assert_eq!(ColumnFrequency::None.to_string(), "-");
+}
