@@ -74,7 +74,7 @@ pub enum BuildError {
     #[error(transparent)]
     Frequency(#[from] FrequencyError),
     /// Even the unchecked path needs `kappa > 0` and `kappa1 != kappa2`.
-    #[error("column {column}: the oscillation is undefined (kappa = 0, or kappa1 = kappa2)")]
+    #[error("column {column}: the oscillation is undefined (kappa = 0, kappa1 = kappa2, or kappa' = 2 kappa1 - kappa2 <= 0)")]
     DegenerateFrequency {
         /// The column.
         column: &'static str,
@@ -108,7 +108,7 @@ pub enum BuildError {
         max: usize,
     },
     /// A frame description names a field that does not exist (hand-written systems only).
-    #[error("column {column} of the frame names a field index out of range")]
+    #[error("column {column} of the frame names a field index out of range, or is a degree-4 word of three or more fields (which has no law)")]
     InvalidFrame {
         /// The column.
         column: &'static str,

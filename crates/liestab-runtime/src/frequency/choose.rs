@@ -162,12 +162,14 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
                     }
                 }
             }
-            // Keys are distinct (the largest frequency and kappa1 fix kappa2), so an unstable
-            // sort is exact.
+            // kappa2 breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix
+            // it), so the keys are distinct and an unstable sort is exact.
             out.sort_unstable_by_key(|f| match *f {
-                ColumnFrequency::Degree3(x, y) => (x + y, x),
-                ColumnFrequency::Degree4Twice(x, y) => ((2 * x).saturating_sub(y).max(x).max(y), x),
-                _ => (0, 0),
+                ColumnFrequency::Degree3(x, y) => (x + y, x, y),
+                ColumnFrequency::Degree4Twice(x, y) => {
+                    ((2 * x).saturating_sub(y).max(x).max(y), x, y)
+                }
+                _ => (0, 0, 0),
             });
         }
     }
