@@ -89,7 +89,7 @@ fn main() {
     let robot = Unicycle { r: 1.0 };
     let build = |limited: bool| {
         let b = Controller::builder(robot).gamma(gamma).eps(eps);
-        let b = if limited { b.input_limits(LIMITS) } else { b };
+        let b = if limited { b.input_limits(LIMITS).amplitude_weights(LIMITS) } else { b };
         or_exit("invalid controller", b.build())
     };
     let (limited, free) = (build(true), build(false));
@@ -118,7 +118,12 @@ fn main() {
     let towing = OneTrailer { d0: 0.115, l1: 0.15 };
     let trailer = or_exit(
         "invalid controller",
-        Controller::builder(towing).gamma(gamma).eps(eps).input_limits(LIMITS).build(),
+        Controller::builder(towing)
+            .gamma(gamma)
+            .eps(eps)
+            .input_limits(LIMITS)
+            .amplitude_weights(LIMITS)
+            .build(),
     );
     println!(
         "with a trailer (d0 = 0.115 m, l1 = 0.15 m, assumed): frame [{}], frequencies {:?}",
@@ -178,7 +183,8 @@ fn recommend(budget: f64) {
         let a = std::f64::consts::TAU * k as f64 / 8.0;
         SVector::from([0.5 * a.cos(), 0.5 * a.sin(), 0.0])
     });
-    let template = Controller::builder(Unicycle { r: 1.0 }).input_limits(LIMITS);
+    let template =
+        Controller::builder(Unicycle { r: 1.0 }).input_limits(LIMITS).amplitude_weights(LIMITS);
     let mut cells = Vec::new();
     // gamma * eps in {0.25, 0.5, 0.75}: inside Theorem 1's eps < 1 / gamma.
     for eps in [0.5, 1.0, 2.0] {

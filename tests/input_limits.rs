@@ -81,8 +81,14 @@ fn no_input_exceeds_its_limit_at_any_instant() {
         let w = worst_ratio(auv, [1.0, 0.5, 2.0, 0.7], &mut rng, 0.8);
         assert!(w <= 1.0 + 1e-9 && w > 0.5, "vehicle: {w}");
         let uni = Controller::builder(Unicycle { r: 1.0 }).gamma(gamma).eps(eps);
-        let w = worst_ratio(uni, [0.22, 2.84], &mut rng, 0.7);
+        let w = worst_ratio(uni.clone(), [0.22, 2.84], &mut rng, 0.7);
         assert!(w <= 1.0 + 1e-9 && w > 0.8, "unicycle: {w}");
+        // Amplitudes shared in proportion to the limits: the bound holds as tightly.
+        let w = worst_ratio(uni.amplitude_weights([0.22, 2.84]), [0.22, 2.84], &mut rng, 0.7);
+        assert!(w <= 1.0 + 1e-9 && w > 0.8, "unicycle, weighted: {w}");
+        let car = Controller::builder(FrontWheelCar).gamma(gamma).eps(eps);
+        let w = worst_ratio(car.amplitude_weights([0.5, 1.5]), [0.5, 1.5], &mut rng, 1.0);
+        assert!(w <= 1.0 + 1e-9 && w > 0.8, "car, weighted: {w}");
     }
 }
 
@@ -274,4 +280,76 @@ fn continuous_peaks_come_from_the_recorded_inputs() {
         let max = seen.inputs.iter().map(|u| u[i].abs()).fold(0.0, f64::max);
         assert_eq!(seen.peak_inputs[i], max);
     }
+}
+
+#[test]
+fn gain_shaping_multiplies_the_coefficients_by_h() {
+    use liestab::GainShaping;
+    let x = SVector::from([0.3, -0.4, 1.2]);
+    let r2 = x.norm_squared();
+    let plain = Controller::builder(Unicycle { r: 1.0 }).gamma(0.7).build().unwrap();
+    let a = plain.coefficients(0.0, &x).unwrap();
+    for (shaping, h) in [
+        (GainShaping::Quadratic, 1.0),
+        (GainShaping::Rational { c: 4.0 }, 1.0 / (1.0 + 4.0 * r2)),
+        (GainShaping::InverseNorm { delta: 0.02 }, 1.0 / (r2 + 0.0004f64).sqrt()),
+    ] {
+        let c = Controller::builder(Unicycle { r: 1.0 }).gamma(0.7).gain_shaping(shaping);
+        let b = c.build().unwrap().coefficients(0.0, &x).unwrap();
+        assert!((b - a * h).norm() <= 1e-14 * (a * h).norm(), "{shaping:?}: {b:?} against {a:?}");
+    }
+    // Around a target: h depends on x - x*.
+    let target = SVector::from([1.0, 2.0, 0.5]);
+    let c = Controller::builder(Unicycle { r: 1.0 })
+        .target(target)
+        .gain_shaping(GainShaping::Rational { c: 1.0 })
+        .build()
+        .unwrap();
+    let free = Controller::builder(Unicycle { r: 1.0 }).target(target).build().unwrap();
+    let y = target + x;
+    let (b, a) = (c.coefficients(0.0, &y).unwrap(), free.coefficients(0.0, &y).unwrap());
+    assert!((b - a / (1.0 + r2)).norm() <= 1e-14 * a.norm(), "{b:?}");
+    // Near the target the inverse norm multiplies the gain by 1 / delta: eps = 0.1 with
+    // gamma = 1 and delta = 0.05 is outside eps < 1 / gamma for sampling.
+    let shaped = |delta: f64| {
+        Controller::builder(Unicycle { r: 1.0 })
+            .gain_shaping(GainShaping::InverseNorm { delta })
+            .build()
+            .unwrap()
+            .violates_sampling_condition()
+    };
+    assert!(shaped(0.05) && !shaped(0.2));
+}
+
+#[test]
+fn invalid_shaping_and_weights_are_refused() {
+    use liestab::GainShaping;
+    let b = || Controller::builder(Unicycle { r: 1.0 });
+    for (shaping, name) in [
+        (GainShaping::Rational { c: 0.0 }, "gain_shaping c"),
+        (GainShaping::Rational { c: f64::NAN }, "gain_shaping c"),
+        (GainShaping::InverseNorm { delta: -1.0 }, "gain_shaping delta"),
+        (GainShaping::InverseNorm { delta: f64::INFINITY }, "gain_shaping delta"),
+    ] {
+        match b().gain_shaping(shaping).build() {
+            Err(BuildError::InvalidSetting { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{shaping:?}: {other:?}"),
+        }
+    }
+    let e = b().gain_shaping(GainShaping::InverseNorm { delta: 0.0 }).build().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "invalid setting gain_shaping delta = 0: it must be positive and finite in the controller's float type"
+    );
+    for w in [[0.0, 1.0], [1.0, -2.0], [f64::NAN, 1.0], [1.0, f64::INFINITY]] {
+        let e = b().amplitude_weights(w).build().unwrap_err();
+        assert!(
+            e.to_string().starts_with("invalid setting amplitude_weights = ")
+                && e.to_string().ends_with(": each weight must be positive and finite"),
+            "{w:?}: {e}"
+        );
+    }
+    // Ratios that overflow (the product of a degree-3 column's weights).
+    let car = Controller::builder(FrontWheelCar).amplitude_weights([1e-200, 1e200]).build();
+    assert!(car.unwrap_err().to_string().ends_with("the weights' ratios overflow"));
 }

@@ -31,7 +31,8 @@ mod sim;
 pub use sim::*;
 
 pub use control::{
-    Controller, ControllerBuilder, Feedback, Sample, BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION,
+    Controller, ControllerBuilder, Feedback, GainShaping, Sample, BRACKET_GAIN_LIMIT,
+    DEFAULT_MAX_CONDITION,
 };
 pub use error::{BuildError, ControlError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};

@@ -109,7 +109,16 @@ fn one_period_error<S: ControlAffine<8, 2> + Copy>(
     if unchecked {
         b = b.unchecked_frequencies();
     }
-    let c = b.build().unwrap();
+    displacement_error(system, &b.build().unwrap(), a)
+}
+
+/// `x(eps) - eps F(0) a` from `x(0) = 0` under `c`'s inputs for frozen `a`.
+fn displacement_error<S: ControlAffine<8, 2> + Copy>(
+    system: S,
+    c: &Controller<S, 8, 2>,
+    a: SVector<f64, 8>,
+) -> SVector<f64, 8> {
+    let eps = c.eps();
     let rhs = |t: f64, x: &SVector<f64, 8>| -> Result<SVector<f64, 8>, ()> {
         Ok(system.fields(x) * c.inputs_from_coefficients(t, &a))
     };
@@ -161,6 +170,49 @@ fn each_degree4_word_alone_moves_by_exactly_eps_a_times_its_bracket() {
                             "{name} column {column} a = {alpha} eps {eps} {f:?}: {rel:e} {err:?}"
                         );
                     }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn amplitude_weights_keep_each_words_motion_exactly() {
+    // Weights 13 to 1 (a robot's speed and turn-rate limits) and the reverse: every column of
+    // degree 1 to 4 alone, and the weights do change its amplitudes by w_i / G. A column of
+    // degree d alone is exact on the system truncated to step d, which is the system's first
+    // coordinates (of degree <= d: the system is triangular); higher words err like eps.
+    let f = [THRICE, ColumnFrequency::Degree4Twice(5, 2), ColumnFrequency::Degree4Thrice(4)];
+    let eps = 0.05;
+    // Each column alone: any frequencies do (unchecked, as above).
+    let plain = Controller::builder(Nil).eps(eps).degree4_frequencies(f).unchecked_frequencies();
+    let plain = plain.build().unwrap();
+    for w in [[0.22, 2.84], [3.0, 0.5]] {
+        let c = Controller::builder(Nil)
+            .eps(eps)
+            .degree4_frequencies(f)
+            .unchecked_frequencies()
+            .amplitude_weights(w)
+            .build()
+            .unwrap();
+        for column in 0..8 {
+            let letters = Nil::FRAME[column].letters();
+            let g = letters.iter().map(|&l| w[l]).product::<f64>().powf(1.0 / letters.len() as f64);
+            for alpha in [0.7, -0.45] {
+                let step = [2, 2, 3, 5, 5, 8, 8, 8][column];
+                let err = displacement_error(Nil, &c, e(column, alpha));
+                let rel = err.rows(0, step).norm() / (eps * alpha.abs());
+                assert!(rel < 1e-8, "weights {w:?} column {column} a = {alpha}: {rel:e}");
+                let (peaks, plain_peaks) =
+                    (c.input_peaks(&e(column, alpha)), plain.input_peaks(&e(column, alpha)));
+                for i in 0..2 {
+                    let rho = if letters.len() == 1 { 1.0 } else { w[i] / g };
+                    let want = rho * plain_peaks[i];
+                    assert!(
+                        (peaks[i] - want).abs() <= 1e-12 * want.max(1.0),
+                        "column {column} input {i}: {} against {want}",
+                        peaks[i]
+                    );
                 }
             }
         }

@@ -6,7 +6,10 @@ use liestab_core::{FrameColumn, MAX_STATES};
 use nalgebra::SVector;
 
 use super::controller::Controller;
+use super::limits::checked_limits;
 use super::numerics::{split, to_f64};
+use super::shaping::GainShaping;
+use super::weights::term_weights;
 use crate::error::BuildError;
 use crate::frequency::choose::{complete, complete_unchecked};
 use crate::frequency::column::ColumnFrequency;
@@ -45,6 +48,8 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     pub(crate) unchecked: bool,
     pub(crate) max_condition: Option<f64>,
     pub(crate) limits: Option<[f64; M]>,
+    pub(crate) weights: Option<[f64; M]>,
+    pub(crate) shaping: GainShaping,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -63,6 +68,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             unchecked: false,
             max_condition: None,
             limits: None,
+            weights: None,
+            shaping: GainShaping::Quadratic,
         }
     }
 }
@@ -110,6 +117,31 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// checked numerically: `tests/input_limits.rs`, `examples/turtlebot.rs`).
     pub fn input_limits(mut self, limits: [f64; M]) -> Self {
         self.limits = Some(limits);
+        self
+    }
+
+    /// Shares each bracket column's oscillations among its fields in proportion to the
+    /// weights `w_i > 0` (in field order), keeping the column's motion: input `i`'s terms of
+    /// a column whose word names the fields `l_1 .. l_d` are multiplied by `w_i / G` with
+    /// `G = (w_l1 ... w_ld)^(1/d)`. The paper's law is `w = (1, ..., 1)` (the default).
+    ///
+    /// With [`ControllerBuilder::input_limits`], weights equal to the limits let a slow input
+    /// and a fast one reach their limits together: a differential-drive robot with
+    /// `|v| <= 0.22`, `|omega| <= 2.84` gets 13 times more sideways motion per period than with
+    /// equal weights. Each column's one-period displacement on its nilpotent system is
+    /// unchanged exactly (`tests/input_limits.rs`); the remainder terms of Theorem 1's proof
+    /// change by bounded factors, and the closed loops are checked numerically.
+    pub fn amplitude_weights(mut self, weights: [f64; M]) -> Self {
+        self.weights = Some(weights);
+        self
+    }
+
+    /// A state-dependent factor of the gains, `a(x) = -Gamma h(x) F(x)^{-1} (x - x*)`, as on
+    /// the authors' hardware (arXiv:2602.19334). Theorem 1 is stated for `h = 1`; near the
+    /// target a shaped law is the paper's with gains `Gamma h(x*)`, so the theorem's
+    /// conditions apply to those (for [`GainShaping::InverseNorm`], `Gamma / delta`).
+    pub fn gain_shaping(mut self, shaping: GainShaping) -> Self {
+        self.shaping = shaping;
         self
     }
 
@@ -278,31 +310,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
-        let limits = match self.limits {
-            None => None,
-            Some(l) => {
-                if let Some(&v) = l.iter().find(|v| v.is_nan() || **v <= 0.0) {
-                    return Err(BuildError::InvalidSetting {
-                        name: "input_limits",
-                        value: v,
-                        reason: "each limit must be positive (f64::INFINITY for none)",
-                    });
-                }
-                let mut out = [T::zero(); M];
-                for (o, v) in out.iter_mut().zip(l) {
-                    // An f32 limit above its range is no limit (infinite), not an error.
-                    *o = nalgebra::convert(v);
-                    if *o == T::zero() {
-                        return Err(BuildError::InvalidSetting {
-                            name: "input_limits",
-                            value: v,
-                            reason: "it is zero in the controller's float type",
-                        });
-                    }
-                }
-                Some(out)
-            }
-        };
+        let limits = checked_limits::<T, M>(self.limits)?;
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
@@ -326,6 +334,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             frequencies,
             kappa,
             amplitude: amplitude_t,
+            term_weights: term_weights(&frame, self.weights)?,
+            shaping: self.shaping.checked()?,
             max_condition: nalgebra::convert(max_condition),
             limits,
             plan,

@@ -6,6 +6,7 @@ use core::cmp::Ordering::{Equal, Less};
 use nalgebra::{SMatrix, SVector};
 
 use super::numerics::{solved_with_condition, state_f64, to_f64};
+use super::shaping::Shaping;
 use crate::error::ControlError;
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::list::named_frequencies;
@@ -41,7 +42,11 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// The constant of the amplitude per column: `pi kappa / eps`, `2 pi^2 kappa3 kappa4 /
     /// eps^2`, `(kappa w)^3` or `8 kappa1 kappa2 kappa' w^3` with `w = 2 pi / eps`.
     pub(super) amplitude: [T; N],
+    /// The factor of each term of each column (see [`crate::ControllerBuilder::amplitude_weights`]).
+    pub(super) term_weights: [[T; 3]; N],
     pub(super) max_condition: T,
+    /// The factor `h(x)` of the gains.
+    pub(super) shaping: Shaping<T>,
     /// The largest `|u_i|` the law may command (see [`crate::ControllerBuilder::input_limits`]).
     pub(super) limits: Option<[T; M]>,
     /// How `F(x) a = b` splits into blocks.
@@ -65,11 +70,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// The bracket columns whose `gamma_j * eps` exceeds [`BRACKET_GAIN_LIMIT`]: column index
-    /// and `gamma_j * eps`.
+    /// and `gamma_j * eps` (times the gain shaping's `h` at the target).
     pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, T)> + '_ {
         let limit: T = nalgebra::convert(BRACKET_GAIN_LIMIT);
         S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
-            let ge = self.gains[j] * self.eps;
+            let ge = self.gains[j] * self.shaping.at_target() * self.eps;
             (!c.is_field() && ge > limit).then_some((j, ge))
         })
     }
@@ -116,9 +121,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
-    /// the largest `gamma_j`).
+    /// the largest `gamma_j`; with gain shaping, times `h` at the target).
     pub fn violates_sampling_condition(&self) -> bool {
-        self.max_gain() * self.eps >= T::one()
+        self.max_gain() * self.shaping.at_target() * self.eps >= T::one()
     }
 
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
@@ -172,8 +177,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let Some((mut a, condition)) = solved else {
             return Err(singular(f64::INFINITY));
         };
+        let h = self.shaping.factor(&(x - self.target));
         for (aj, g) in a.iter_mut().zip(&self.gains) {
-            *aj *= *g;
+            *aj *= *g * h;
         }
         // A NaN estimate is refused too (it compares as neither less nor equal).
         let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));

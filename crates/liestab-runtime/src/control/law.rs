@@ -29,7 +29,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let two = T::one() + T::one();
         let c = two * (self.amplitude[j] * aj.abs()).sqrt();
         let (s, co) = harmonic(base, self.kappa[j][0]);
-        (c * aj.signum() * co, c * s)
+        let [wa, wb, _] = self.term_weights[j];
+        (wa * c * aj.signum() * co, wb * c * s)
     }
 
     /// The terms `(u_l1, u_l2, u_l3)` of degree-3 column `j` with coefficient
@@ -41,7 +42,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let c = two * cbrt(self.amplitude[j] * aj);
         let c1 = harmonic(base, self.kappa[j][0]).1;
         let s2 = harmonic(base, self.kappa[j][1]).0;
-        (c * c1, c * s2, c * c1 * s2)
+        let [w1, w2, w3] = self.term_weights[j];
+        (w1 * c * c1, w2 * c * s2, w3 * c * c1 * s2)
     }
 
     /// The terms `(u_a, u_b)` of degree-4 column `j` with coefficient `aj`, for its two fields
@@ -60,7 +62,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let amplitude = (self.amplitude[j] * aj.abs()).sqrt().sqrt();
         let s = aj.signum();
         let [k1, k2, k3] = self.kappa[j];
-        match *S::FRAME[j].letters() {
+        let [wa, wb, _] = self.term_weights[j];
+        let (ua, ub) = match *S::FRAME[j].letters() {
             [a, _, c, d] if c == d => {
                 let cos = two * amplitude * harmonic(base, k1).1;
                 let sin = (two + two + two) * amplitude * harmonic(base, k2).0;
@@ -74,7 +77,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                 let ub = harmonic(base, k2).1 + s * harmonic(base, k3).0;
                 (amplitude * harmonic(base, k1).1, amplitude * ub)
             }
-        }
+        };
+        (wa * ua, wb * ub)
     }
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).

@@ -14,6 +14,7 @@ use nalgebra::SVector;
 
 use super::controller::Controller;
 use super::numerics::cbrt;
+use crate::error::BuildError;
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -40,18 +41,19 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let mut out = [[T::zero(); 4]; M];
         for (j, column) in S::FRAME.iter().enumerate() {
             let m = (self.amplitude[j] * a[j].abs()).max(T::zero());
+            let [w0, w1, w2] = self.term_weights[j];
             match *column.letters() {
                 [i] => out[i][0] += a[j].abs(),
                 [l0, l1] => {
                     let c = two * m.sqrt();
-                    out[l0][1] += c;
-                    out[l1][1] += c;
+                    out[l0][1] += w0 * c;
+                    out[l1][1] += w1 * c;
                 }
                 [l0, l1, l2] => {
                     let c = two * cbrt(m);
-                    out[l0][2] += c;
-                    out[l1][2] += c;
-                    out[l2][2] += c;
+                    out[l0][2] += w0 * c;
+                    out[l1][2] += w1 * c;
+                    out[l2][2] += w2 * c;
                 }
                 [l0, l1, c, d] => {
                     let r = m.sqrt().sqrt();
@@ -62,8 +64,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                         (true, false) => (six * r, two * r),
                         (false, _) => (r, two * r),
                     };
-                    out[l0][3] += p;
-                    out[l1][3] += q;
+                    out[l0][3] += w0 * p;
+                    out[l1][3] += w1 * q;
                 }
                 // `build` refuses other degrees.
                 _ => {}
@@ -108,4 +110,31 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let s6 = s3 * s3;
         a * (s6 * s6)
     }
+}
+
+/// The limits in the controller's float type, refusing a non-positive or NaN limit and one
+/// that is zero in `T` (an `f32` limit above its range is no limit, not an error).
+pub(crate) fn checked_limits<T: Real, const M: usize>(
+    limits: Option<[f64; M]>,
+) -> Result<Option<[T; M]>, BuildError> {
+    let Some(l) = limits else { return Ok(None) };
+    if let Some(&v) = l.iter().find(|v| v.is_nan() || **v <= 0.0) {
+        return Err(BuildError::InvalidSetting {
+            name: "input_limits",
+            value: v,
+            reason: "each limit must be positive (f64::INFINITY for none)",
+        });
+    }
+    let mut out = [T::zero(); M];
+    for (o, v) in out.iter_mut().zip(l) {
+        *o = nalgebra::convert(v);
+        if *o == T::zero() {
+            return Err(BuildError::InvalidSetting {
+                name: "input_limits",
+                value: v,
+                reason: "it is zero in the controller's float type",
+            });
+        }
+    }
+    Ok(Some(out))
 }

@@ -6,6 +6,8 @@
 //! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
 //! - `law.rs`: the oscillating inputs for given coefficients;
 //! - `limits.rs`: the peak of each input and the scaling of `a(x)` to the input limits;
+//! - `shaping.rs`: the state-dependent gain factor `h(x)` of the hardware experiments;
+//! - `weights.rs`: how a bracket's oscillations are shared among its fields;
 //! - `sample.rs`: the sampled feedback as a control task runs it;
 //! - `rhs.rs`: the closed-loop right-hand side in one (fused) evaluation;
 //! - `lean.rs`: the lean RK4 loop that returns only the final state;
@@ -20,8 +22,11 @@ mod limits;
 pub(crate) mod numerics;
 mod rhs;
 pub(crate) mod sample;
+mod shaping;
+mod weights;
 
 pub use builder::{ControllerBuilder, DEFAULT_MAX_CONDITION};
 pub use controller::{Controller, BRACKET_GAIN_LIMIT};
 pub use feedback::Feedback;
 pub use sample::Sample;
+pub use shaping::GainShaping;
