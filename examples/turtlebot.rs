@@ -14,10 +14,13 @@ use clap::Parser;
 use common::*;
 use liestab::models::{OneTrailer, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{ControlAffine, Controller, Feedback, SimSettings, Sweep, Trajectory};
+use liestab::{ControlAffine, Controller, Feedback, GainShaping, Sweep, Trajectory};
 
 /// The Burger's limits: forward speed (m/s) and turn rate (rad/s).
 const LIMITS: [f64; 2] = [0.22, 2.84];
+
+/// The shaped design's `delta` (m): `h = 1 / sqrt(|x|^2 + delta^2)`, the thesis code's default.
+const DELTA: f64 = 0.02;
 
 /// Starts: half a metre behind and to the side, beside and turned, ahead and rotated.
 const STARTS: [[f64; 4]; 3] =
@@ -87,32 +90,40 @@ fn main() {
     let (gamma, eps) = (cli.gamma.unwrap_or(0.5), cli.eps.unwrap_or(1.0));
     let t_end = cli.t_end.unwrap_or(300.0);
     let robot = Unicycle { r: 1.0 };
-    let build = |limited: bool| {
-        let b = Controller::builder(robot).gamma(gamma).eps(eps);
-        let b = if limited { b.input_limits(LIMITS).amplitude_weights(LIMITS) } else { b };
-        or_exit("invalid controller", b.build())
-    };
-    let (limited, free) = (build(true), build(false));
+    let base = || Controller::builder(robot).gamma(gamma).eps(eps);
+    // The hardware's shaping (arXiv:2602.19334, delta as in the thesis code), with the gain at
+    // the target equal to gamma: h(x*) = 1 / DELTA.
+    let shaped =
+        || base().gamma(gamma * DELTA).gain_shaping(GainShaping::InverseNorm { delta: DELTA });
+    let designs = [
+        ("limited", base().input_limits(LIMITS).amplitude_weights(LIMITS), false),
+        ("limited, equal weights", base().input_limits(LIMITS), false),
+        ("shaped h (hardware's), clipped", shaped(), true),
+        ("shaped h and limited", shaped().input_limits(LIMITS).amplitude_weights(LIMITS), false),
+        ("unlimited, clipped by the plant", base(), true),
+        ("unlimited (not executable)", base(), false),
+    ];
+    let designs =
+        designs.map(|(name, b, clip)| (name, or_exit("invalid controller", b.build()), clip));
     println!(
         "TurtleBot3 Burger: limits |v| <= {} m/s, |omega| <= {} rad/s; gamma = {gamma}, eps = {eps} s, \
-         frequencies {:?}",
+         frequencies {:?}; shaped: h = 1 / sqrt(|x|^2 + {DELTA}^2), gain gamma * {DELTA}",
         LIMITS[0],
         LIMITS[1],
-        limited.frequencies()
+        designs[0].1.frequencies()
     );
     cli.print_integrator();
     println!();
-    let with = runs(&cli, "limited", &limited, false, t_end);
-    let clipped = runs(&cli, "unlimited, clipped by the plant", &free, true, t_end);
-    let unclipped = runs(&cli, "unlimited (not executable)", &free, false, t_end);
-    let rows: Vec<Row> =
-        with.iter().chain(&clipped).chain(&unclipped).map(|(_, _, r)| r.clone()).collect();
+    let results: Vec<_> =
+        designs.iter().map(|(name, c, clip)| runs(&cli, name, c, *clip, t_end)).collect();
+    let rows: Vec<Row> = results.iter().flatten().map(|(_, _, r)| r.clone()).collect();
     print_table(&rows);
     println!();
-    for (label, tr, _) in with.iter().chain(&clipped).chain(&unclipped) {
+    for (label, tr, _) in results.iter().flatten() {
         print_parked(label, tr);
     }
     println!();
+    let (with, clipped) = (&results[0], &results[4]);
 
     // One trailer: degree 3.
     let towing = OneTrailer { d0: 0.115, l1: 0.15 };
@@ -140,7 +151,7 @@ fn main() {
     recommend(0.5 * t_end);
 
     let first = |v: &[(String, Trajectory<3, 2>, Row)]| v.first().map(|(_, t, _)| t.clone());
-    if let (Some(a), Some(b)) = (first(&with), first(&clipped)) {
+    if let (Some(a), Some(b)) = (first(with), first(clipped)) {
         let path = out.join("inputs.png");
         report(
             &path,
@@ -176,8 +187,8 @@ fn main() {
 }
 
 /// The design helper: for the Burger's limits, starts on a circle of radius 0.5 m and the time
-/// budget, which `eps` and `gamma` park best (the smallest worst-case error at the budget), by a
-/// short sweep with the limited controller as the template.
+/// budget, which `eps` and `gamma` park best (the smallest worst-case error at the budget): one
+/// sweep with the limited controller as the template, ranked by `SweepTable::ranked_cells`.
 fn recommend(budget: f64) {
     let starts = (0..8).map(|k| {
         let a = std::f64::consts::TAU * k as f64 / 8.0;
@@ -185,21 +196,16 @@ fn recommend(budget: f64) {
     });
     let template =
         Controller::builder(Unicycle { r: 1.0 }).input_limits(LIMITS).amplitude_weights(LIMITS);
-    let mut cells = Vec::new();
     // gamma * eps in {0.25, 0.5, 0.75}: inside Theorem 1's eps < 1 / gamma.
-    for eps in [0.5, 1.0, 2.0] {
-        let table = Sweep::new(template.clone(), budget)
-            .settings(SimSettings::new())
-            .eps([eps])
-            .gamma([0.25 / eps, 0.5 / eps, 0.75 / eps])
-            .initial_states(starts.clone())
-            .run();
-        match table {
-            Ok(t) => cells.extend(t.cells()),
-            Err(e) => eprintln!("sweep at eps = {eps}: {e}"),
-        }
-    }
-    cells.sort_by(|a, b| a.worst_final_error.total_cmp(&b.worst_final_error));
+    let table = Sweep::new(template, budget)
+        .eps([0.5, 1.0, 2.0])
+        .gamma_times_eps([0.25, 0.5, 0.75])
+        .initial_states(starts)
+        .run();
+    let cells = match table {
+        Ok(t) => t.ranked_cells(Some(&LIMITS)),
+        Err(e) => return eprintln!("design sweep: {e}"),
+    };
     println!("design helper: starts on the circle |(x, y)| = 0.5 m, budget {budget} s, limits {LIMITS:?}");
     println!(
         "{:>6} {:>7} {:>16} {:>16} {:>18}",
@@ -216,11 +222,12 @@ fn recommend(budget: f64) {
             peaks.join(" ")
         );
     }
-    if let Some(best) = cells.first() {
-        println!(
+    match cells.first() {
+        Some(best) => println!(
             "recommendation: eps = {}, gamma = {:.3} (the smallest worst-case error after {budget} s)",
             best.eps, best.gamma
-        );
+        ),
+        None => println!("no cell parked every start within the limits"),
     }
     println!();
 }

@@ -353,3 +353,34 @@ fn invalid_shaping_and_weights_are_refused() {
     let car = Controller::builder(FrontWheelCar).amplitude_weights([1e-200, 1e200]).build();
     assert!(car.unwrap_err().to_string().ends_with("the weights' ratios overflow"));
 }
+
+#[test]
+fn the_design_helper_ranks_feasible_cells_by_their_worst_error() {
+    use liestab::Sweep;
+    let limits = [0.22, 2.84];
+    let starts = [SVector::from([-0.5, -0.5, 0.0]), SVector::from([0.0, 0.5, -0.5])];
+    let robot = || Controller::builder(Unicycle { r: 1.0 });
+    let sweep = |template: ControllerBuilder<Unicycle, 3, 2>| {
+        Sweep::new(template, 40.0)
+            .eps([0.5, 1.0])
+            .gamma_times_eps([0.25, 0.5])
+            .initial_states(starts)
+            .run()
+            .unwrap()
+    };
+    let table = sweep(robot().input_limits(limits).amplitude_weights(limits));
+    let cells: Vec<(f64, f64)> = table.cells().iter().map(|c| (c.eps, c.gamma)).collect();
+    assert_eq!(cells, [(0.5, 0.5), (0.5, 1.0), (1.0, 0.25), (1.0, 0.5)]);
+    let ranked = table.ranked_cells(Some(&limits));
+    assert_eq!(ranked.len(), 4, "{ranked:?}");
+    assert!(ranked.windows(2).all(|w| w[0].worst_final_error <= w[1].worst_final_error));
+    // Not the sweep's order: the larger gamma * eps first.
+    let order: Vec<(f64, f64)> = ranked.iter().map(|c| (c.eps, c.gamma)).collect();
+    assert_eq!(order, [(0.5, 1.0), (1.0, 0.5), (0.5, 0.5), (1.0, 0.25)], "{ranked:?}");
+    // Every cell runs at the speed limit: none fits a tighter one.
+    assert!(table.ranked_cells(Some(&[0.21, 2.84])).is_empty());
+    // The unlimited design exceeds the limits in every cell.
+    let free = sweep(robot());
+    assert!(free.ranked_cells(Some(&limits)).is_empty());
+    assert_eq!(free.ranked_cells(None).len(), 4);
+}

@@ -40,6 +40,8 @@ pub(super) struct Grid<'p, S, const N: usize, const M: usize> {
     pub(super) eps: Option<Vec<f64>>,
     /// `None`: the template's gain only.
     pub(super) gamma: Option<Vec<f64>>,
+    /// The `gamma` values are products `gamma * eps` ([`Sweep::gamma_times_eps`]).
+    pub(super) gamma_per_eps: bool,
     /// Column gains `gamma * factor_j` instead of `gamma` for every column.
     pub(super) gain_factors: Option<[f64; N]>,
     pub(super) frequencies: Vec<FrequencyChoice>,
@@ -65,6 +67,7 @@ where
             t_end,
             eps: None,
             gamma: None,
+            gamma_per_eps: false,
             gain_factors: None,
             frequencies: vec![FrequencyChoice::automatic()],
             initial: Vec::new(),
@@ -100,6 +103,16 @@ where
     /// [`ControllerBuilder::gamma`] (which replaces the template's column gains).
     pub fn gamma(mut self, values: impl IntoIterator<Item = f64>) -> Self {
         self.grid.gamma = Some(values.into_iter().collect());
+        self.grid.gamma_per_eps = false;
+        self
+    }
+
+    /// The products `gamma * eps` to try, each cell's gain being `value / eps` (replaces
+    /// [`Sweep::gamma`]): Theorem 1's sampling condition is `gamma * eps < 1`, so a design
+    /// sweep over `eps` keeps the same products.
+    pub fn gamma_times_eps(mut self, values: impl IntoIterator<Item = f64>) -> Self {
+        self.grid.gamma = Some(values.into_iter().collect());
+        self.grid.gamma_per_eps = true;
         self
     }
 

@@ -58,7 +58,8 @@ where
         let (rest, si) = (index / s, index % s);
         let (rest, fi) = (rest / f, rest % f);
         let (ei, gi) = (rest / g, rest % g);
-        (eps[ei], gamma[gi], &grid.frequencies[fi], &grid.initial[si])
+        let gamma = if grid.gamma_per_eps { gamma[gi] / eps[ei] } else { gamma[gi] };
+        (eps[ei], gamma, &grid.frequencies[fi], &grid.initial[si])
     }
 
     fn run_one(&self, index: usize) -> SweepRow<N> {

@@ -160,6 +160,30 @@ impl<const N: usize> SweepTable<N> {
     }
 }
 
+impl<const N: usize> SweepTable<N> {
+    /// The design helper's answer: the cells in which every run converged or settled (and,
+    /// given `limits`, whose worst peak inputs are known and within them), best first: by the
+    /// worst final error, then the median. With a limited template and a time budget as
+    /// `t_end`, the first cell is the `(eps, gamma)` that parks fastest from every start.
+    pub fn ranked_cells(&self, limits: Option<&[f64]>) -> Vec<CellSummary> {
+        let within = |c: &CellSummary| match limits {
+            None => true,
+            Some(l) => {
+                c.worst_peak_inputs.len() == l.len()
+                    && c.worst_peak_inputs.iter().zip(l).all(|(p, l)| *p <= *l)
+            }
+        };
+        let mut cells: Vec<CellSummary> =
+            self.cells().into_iter().filter(|c| c.fraction_failed == 0.0 && within(c)).collect();
+        cells.sort_by(|a, b| {
+            a.worst_final_error
+                .total_cmp(&b.worst_final_error)
+                .then(a.median_final_error.total_cmp(&b.median_final_error))
+        });
+        cells
+    }
+}
+
 /// The largest entry per input over the rows that have peaks.
 fn worst_peaks<const N: usize>(rows: &[&SweepRow<N>]) -> Vec<f64> {
     let m = rows.iter().map(|r| r.peak_inputs.len()).max().unwrap_or(0);
