@@ -96,16 +96,23 @@ fn no_input_exceeds_its_limit_at_any_instant() {
 fn f32_inputs_stay_within_their_limits() {
     let limits = [0.5f32, 1.5];
     let c = Controller::builder(FrontWheelCar).input_limits([0.5, 1.5]).build_in::<f32>().unwrap();
+    let weighted = Controller::builder(FrontWheelCar)
+        .input_limits([0.5, 1.5])
+        .amplitude_weights([0.5, 1.5])
+        .build_in::<f32>()
+        .unwrap();
     let mut rng = Rng(11);
     let mut worst: f32 = 0.0;
-    for _ in 0..50 {
-        let x = SVector::<f32, 4>::from_fn(|_, _| rng.uniform(-1.0, 1.0) as f32);
-        let s = c.sample(0.0, &x).unwrap();
-        for k in 0..200 {
-            let t = 0.1 * k as f32 / 200.0;
-            for u in [s.inputs(t), c.inputs(t, &x).unwrap()] {
-                for i in 0..2 {
-                    worst = worst.max(u[i].abs() / limits[i]);
+    for c in [c, weighted] {
+        for _ in 0..50 {
+            let x = SVector::<f32, 4>::from_fn(|_, _| rng.uniform(-1.0, 1.0) as f32);
+            let s = c.sample(0.0, &x).unwrap();
+            for k in 0..200 {
+                let t = 0.1 * k as f32 / 200.0;
+                for u in [s.inputs(t), c.inputs(t, &x).unwrap()] {
+                    for i in 0..2 {
+                        worst = worst.max(u[i].abs() / limits[i]);
+                    }
                 }
             }
         }
@@ -183,6 +190,31 @@ fn a_limited_unicycle_parks_from_half_a_metre() {
         for u in &tr.inputs {
             assert!(u[0].abs() <= limits[0] && u[1].abs() <= limits[1], "{u:?}");
         }
+    }
+}
+
+#[test]
+fn weights_equal_to_the_limits_park_the_unicycle_ten_times_sooner() {
+    // As above with the amplitudes shared in proportion to the limits: the bracket moves the
+    // robot sideways by up to u_max_1 u_max_2 eps / (4 pi kappa) = 50 mm per period, 13 times
+    // more, so 0.5 m takes about ten periods; bound fixed before the run: within 1 mm by 60 s
+    // (the example measures 14 to 23 s to 1 cm and 1 degree), within the limits throughout.
+    let limits = [0.22, 2.84];
+    let c = Controller::builder(Unicycle { r: 1.0 })
+        .gamma(0.5)
+        .eps(1.0)
+        .input_limits(limits)
+        .amplitude_weights(limits)
+        .build()
+        .unwrap();
+    for x0 in [[-0.5, -0.5, 0.0], [0.5, 0.0, 1.5], [0.0, 0.5, -0.5]] {
+        let x0 = SVector::from(x0);
+        let tr = c.simulate(x0, 60.0).record_inputs(true).record_every(0.01).run().unwrap();
+        assert!(tr.final_error() < 1e-3, "{x0:?}: {}", tr.final_error());
+        let peaks = tr.peak_inputs;
+        assert!(peaks[0] <= limits[0] && peaks[1] <= limits[1], "{peaks:?}");
+        // Both inputs work near their limits (equal weights leave the turn rate below 0.26).
+        assert!(peaks[0] > 0.9 * limits[0] && peaks[1] > 0.5 * limits[1], "{peaks:?}");
     }
 }
 
