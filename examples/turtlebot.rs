@@ -1,9 +1,9 @@
 //! A controller a real robot can execute: a differential-drive robot with the velocity limits
 //! of a TurtleBot3 Burger (`|v| <= 0.22 m/s`, `|omega| <= 2.84 rad/s`), `eps = 1 s`, sampled at
 //! the period as on the authors' hardware (Zuyev, Grushkovskaya and Eisner,
-//! arXiv:2602.19334). The controller designed with `input_limits` parks within the limits; the
-//! default design commands many times more, and on a robot that clips its inputs it is shown
-//! beside it. Then the same robot with one off-hooked trailer (degree 3; hitch offset 0.115 m
+//! arXiv:2602.19334). The controller designed with `input_limits` and `amplitude_weights` parks
+//! within the limits; beside it the same with equal weights, the hardware's shaped gain, and the
+//! default design, which commands many times more, on a robot that clips its inputs. Then the same robot with one off-hooked trailer (degree 3; hitch offset 0.115 m
 //! and trailer length 0.15 m are assumptions, the size of a small hobby kit).
 //!
 //! `cargo run --release --example turtlebot -- --help`

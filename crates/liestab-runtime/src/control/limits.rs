@@ -5,8 +5,8 @@
 //! `|a_j|`: `|a_j|` (a field), `2 sqrt(c_j |a_j|)` on both fields of a degree-2 column,
 //! `2 cbrt(c_j |a_j|)` on each of the three of a degree-3 column, and
 //! `(c_j |a_j|)^(1/4)` times 2 and 6 (a field thrice) or 1 and 2 (both fields twice) on the
-//! two of a degree-4 column. The sum of an input's amplitudes bounds `|u_i(t)|` at every
-//! instant. Scaling `a` by `s` scales a degree-`d` column's amplitudes by `s^(1/d)`, so with
+//! two of a degree-4 column, each times its amplitude weight. The sum of an input's amplitudes
+//! bounds `|u_i(t)|` at every instant. Scaling `a` by `s` scales a degree-`d` column's amplitudes by `s^(1/d)`, so with
 //! `sigma = s^(1/12)` each bound is a polynomial in `sigma` with non-negative coefficients
 //! (powers 12, 6, 4, 3), and the largest feasible `s` is found by bisection on it.
 
