@@ -11,29 +11,17 @@
 mod common;
 
 use clap::Parser;
+use common::scenarios::{parked, BURGER_LIMITS, BURGER_STARTS};
 use common::*;
 use liestab::models::{OneTrailer, Unicycle};
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, Controller, Feedback, GainShaping, Sweep, Trajectory};
 
-/// The Burger's limits: forward speed (m/s) and turn rate (rad/s).
-const LIMITS: [f64; 2] = [0.22, 2.84];
+const LIMITS: [f64; 2] = BURGER_LIMITS;
+const STARTS: [[f64; 4]; 3] = BURGER_STARTS;
 
 /// The shaped design's `delta` (m): `h = 1 / sqrt(|x|^2 + delta^2)`, the thesis code's default.
 const DELTA: f64 = 0.02;
-
-/// Starts: half a metre behind and to the side, beside and turned, ahead and rotated.
-const STARTS: [[f64; 4]; 3] =
-    [[-0.5, -0.5, 0.0, 0.0], [0.5, 0.0, 1.5, 1.2], [0.0, 0.5, -0.5, -0.3]];
-
-/// The first time after which `|position| < 1 cm` and every angle is below 1 degree for good.
-fn parked<const N: usize, const M: usize>(tr: &Trajectory<N, M>) -> Option<f64> {
-    let ok = |x: &SVector<f64, N>| {
-        x[0].hypot(x[1]) < 0.01 && (2..N).all(|k| x[k].abs() < 1f64.to_radians())
-    };
-    let last_bad = tr.states.iter().rposition(|x| !ok(x))?;
-    tr.times.get(last_bad + 1).copied()
-}
 
 fn print_parked<const N: usize, const M: usize>(name: &str, tr: &Trajectory<N, M>) {
     match parked(tr) {

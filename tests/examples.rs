@@ -154,3 +154,36 @@ fn the_penny_parks_at_the_origin_and_at_a_target_and_continuous_feedback_runs_aw
     assert!((tr.practical_radius() - 50.3).abs() < 0.05, "{}", tr.practical_radius());
     assert!(tr.verdict().diverged(), "{}", tr.verdict());
 }
+
+#[test]
+fn the_burger_parks_when_readme_says() {
+    // README's table (examples/turtlebot.rs): sampled, gamma = 0.5, eps = 1 s, recorded every
+    // 0.02 s; the park times to within two recording steps.
+    use liestab::models::Unicycle;
+    use liestab::GainShaping;
+    let base = || Controller::builder(Unicycle { r: 1.0 }).gamma(0.5).eps(1.0);
+    let shaped = base().gamma(0.5 * 0.02).gain_shaping(GainShaping::InverseNorm { delta: 0.02 });
+    let designs = [
+        (
+            base().input_limits(BURGER_LIMITS).amplitude_weights(BURGER_LIMITS),
+            false,
+            [22.6, 21.6, 13.8],
+        ),
+        (base().input_limits(BURGER_LIMITS), false, [131.8, 89.6, 127.9]),
+        (shaped, true, [97.6, 158.7, 84.6]),
+        (base(), true, [22.5, 9.5, 25.6]),
+    ];
+    for (b, clip, times) in designs {
+        let c = b.build().unwrap();
+        for (x0, want) in BURGER_STARTS.iter().zip(times) {
+            let x0 = SVector::from([x0[0], x0[1], x0[2]]);
+            let sim = c.simulate(x0, 300.0).record_every(0.02);
+            let sim = if clip { sim.saturation(BURGER_LIMITS) } else { sim };
+            let t = parked(&sim.run().unwrap()).unwrap();
+            assert!(
+                (t - want).abs() < 0.05,
+                "{x0:?} clip {clip}: parked at {t}, README says {want}"
+            );
+        }
+    }
+}

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use liestab::models::{FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{BuildError, ControlAffine, Controller};
+use liestab::{BuildError, ControlAffine, Controller, Trajectory};
 
 /// Initial state of Fig. 1: `(5, 10, 10, 3 pi / 2, pi / 4, -pi)`.
 pub fn underwater_x0() -> SVector<f64, 6> {
@@ -148,4 +148,22 @@ pub fn three_input_controller(
     eps: f64,
 ) -> Result<Controller<ThreeInputNilpotent, 5, 3>, BuildError> {
     Controller::builder(ThreeInputNilpotent).gamma(gamma).eps(eps).build()
+}
+
+/// A TurtleBot3 Burger's limits: forward speed (m/s) and turn rate (rad/s).
+pub const BURGER_LIMITS: [f64; 2] = [0.22, 2.84];
+
+/// The Burger's starts: half a metre behind and to the side, beside and turned, ahead and
+/// rotated (trailer angles, when there is a trailer, last).
+pub const BURGER_STARTS: [[f64; 4]; 3] =
+    [[-0.5, -0.5, 0.0, 0.0], [0.5, 0.0, 1.5, 1.2], [0.0, 0.5, -0.5, -0.3]];
+
+/// The first recorded time after which `|position| < 1 cm` and every angle is below 1 degree for
+/// good (`None` if that never holds at the end, or holds from the start).
+pub fn parked<const N: usize, const M: usize>(tr: &Trajectory<N, M>) -> Option<f64> {
+    let ok = |x: &SVector<f64, N>| {
+        x[0].hypot(x[1]) < 0.01 && (2..N).all(|k| x[k].abs() < 1f64.to_radians())
+    };
+    let last_bad = tr.states.iter().rposition(|x| !ok(x))?;
+    tr.times.get(last_bad + 1).copied()
 }
