@@ -388,21 +388,25 @@ fn invalid_shaping_and_weights_are_refused() {
 
 #[test]
 fn the_design_helper_ranks_feasible_cells_by_their_worst_error() {
-    use liestab::Sweep;
+    use liestab::{FrequencyChoice, Sweep};
     let limits = [0.22, 2.84];
+    // A second choice with kappa = 0, which every run of its cells refuses: failed cells.
+    let invalid = FrequencyChoice { degree2: Some(vec![0]), degree3: None };
     let starts = [SVector::from([-0.5, -0.5, 0.0]), SVector::from([0.0, 0.5, -0.5])];
     let robot = || Controller::builder(Unicycle { r: 1.0 });
     let sweep = |template: ControllerBuilder<Unicycle, 3, 2>| {
         Sweep::new(template, 40.0)
             .eps([0.5, 1.0])
             .gamma_times_eps([0.25, 0.5])
+            .frequencies([FrequencyChoice::automatic(), invalid.clone()])
             .initial_states(starts)
             .run()
             .unwrap()
     };
     let table = sweep(robot().input_limits(limits).amplitude_weights(limits));
     let cells: Vec<(f64, f64)> = table.cells().iter().map(|c| (c.eps, c.gamma)).collect();
-    assert_eq!(cells, [(0.5, 0.5), (0.5, 1.0), (1.0, 0.25), (1.0, 0.5)]);
+    let grid = [(0.5, 0.5), (0.5, 1.0), (1.0, 0.25), (1.0, 0.5)];
+    assert_eq!(cells, grid.iter().flat_map(|c| [*c, *c]).collect::<Vec<_>>());
     let ranked = table.ranked_cells(Some(&limits));
     assert_eq!(ranked.len(), 4, "{ranked:?}");
     assert!(ranked.windows(2).all(|w| w[0].worst_final_error <= w[1].worst_final_error));
