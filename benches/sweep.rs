@@ -22,7 +22,11 @@ fn main() {
         Sweep::new(Controller::builder(UnderwaterVehicle), 10.0)
             .eps((0..cells).map(|i| 0.08 + 0.004 * i as f64))
             .gamma((0..cells).map(|i| 8.0 + 0.4 * i as f64))
-            .frequencies([FrequencyChoice { degree2: Some(vec![1, 2]), degree3: None }])
+            .frequencies([FrequencyChoice {
+                degree2: Some(vec![1, 2]),
+                degree3: None,
+                degree4: None,
+            }])
             .sample_ball(scenarios::underwater_x0(), 0.5, starts, 1)
             .drift(scenarios::underwater_drift_1a)
             .settings(

@@ -110,7 +110,11 @@ fn main() {
             Sweep::new(Controller::builder(UnderwaterVehicle), args.t_end)
                 .eps(eps.iter().copied())
                 .gamma(gamma.iter().copied())
-                .frequencies([FrequencyChoice { degree2: Some(vec![1, 2]), degree3: None }])
+                .frequencies([FrequencyChoice {
+                    degree2: Some(vec![1, 2]),
+                    degree3: None,
+                    degree4: None,
+                }])
                 .initial_states([underwater_x0()])
                 .sample_sphere(SVector::zeros(), 2.0, 3, 1)
                 .drift(underwater_drift_1a)

@@ -391,7 +391,7 @@ fn the_design_helper_ranks_feasible_cells_by_their_worst_error() {
     use liestab::{FrequencyChoice, Sweep};
     let limits = [0.22, 2.84];
     // A second choice with kappa = 0, which every run of its cells refuses: failed cells.
-    let invalid = FrequencyChoice { degree2: Some(vec![0]), degree3: None };
+    let invalid = FrequencyChoice { degree2: Some(vec![0]), degree3: None, degree4: None };
     let starts = [SVector::from([-0.5, -0.5, 0.0]), SVector::from([0.0, 0.5, -0.5])];
     let robot = || Controller::builder(Unicycle { r: 1.0 });
     let sweep = |template: ControllerBuilder<Unicycle, 3, 2>| {

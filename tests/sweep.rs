@@ -16,7 +16,7 @@ fn hovercraft_sweep() -> Sweep<'static, Hovercraft, liestab::NoDrift, 3, 2> {
         .gamma([0.5, 1.0, 20.0])
         .frequencies([
             FrequencyChoice::automatic(),
-            FrequencyChoice { degree2: Some(vec![0]), degree3: None },
+            FrequencyChoice { degree2: Some(vec![0]), degree3: None, degree4: None },
         ])
         .sample_ball(V3::zeros(), 1.0, 3, 11)
         .initial_states([V3::new(0.5, -0.5, 0.2)])
@@ -220,7 +220,8 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
     use liestab::ControllerBuilder;
     type V4 = SVector<f64, 4>;
     let x0 = V4::new(0.5, -0.3, 0.2, 0.1);
-    let paper = FrequencyChoice { degree2: Some(vec![7]), degree3: Some(vec![(3, 1)]) };
+    let paper =
+        FrequencyChoice { degree2: Some(vec![7]), degree3: Some(vec![(3, 1)]), degree4: None };
     let sweep = |template: ControllerBuilder<FrontWheelCar, 4, 2>| {
         Sweep::new(template, 2.0)
             .eps([0.1])
@@ -270,4 +271,36 @@ fn gain_factors_unchecked_frequencies_and_the_condition_bound_reach_every_run() 
         assert!(m.contains("above max_condition = 1.0e0"), "{m}");
         assert!(row.steps < 64, "stopped after {} steps", row.steps);
     }
+}
+
+#[test]
+fn degree4_frequencies_vary_per_cell() {
+    use liestab::models::Chained5;
+    use liestab::ColumnFrequency;
+    let x0 = SVector::from([0.1, -0.1, 0.05, 0.02, -0.02]);
+    let given = |k| FrequencyChoice {
+        degree4: Some(vec![ColumnFrequency::Degree4Thrice(k)]),
+        ..FrequencyChoice::automatic()
+    };
+    let settings = SimSettings::new().integrator(Integrator::Rk4 { steps_per_period: Some(400) });
+    let table = Sweep::new(Controller::builder(Chained5).eps(0.1), 2.0)
+        .frequencies([FrequencyChoice::automatic(), given(13), given(0)])
+        .initial_states([x0])
+        .settings(settings.clone())
+        .run()
+        .unwrap();
+    let labels: Vec<&str> = table.rows.iter().map(|r| r.frequencies.as_str()).collect();
+    assert_eq!(labels, ["auto", "auto; auto; 13", "auto; auto; 0"]);
+    // Each cell ran with its own frequencies: the same final state as a direct simulation.
+    for (row, k) in table.rows.iter().zip([None, Some(13)]) {
+        let b = Controller::builder(Chained5).eps(0.1);
+        let b = match k {
+            Some(k) => b.degree4_frequencies([ColumnFrequency::Degree4Thrice(k)]),
+            None => b,
+        };
+        let direct = b.build().unwrap().simulate(x0, 2.0).settings(settings.clone()).run();
+        assert_eq!(row.final_error, direct.unwrap().final_error(), "{k:?}");
+    }
+    assert_ne!(table.rows[0].final_error, table.rows[1].final_error);
+    assert!(matches!(table.rows[2].outcome, RunOutcome::Invalid(_)), "{:?}", table.rows[2].outcome);
 }

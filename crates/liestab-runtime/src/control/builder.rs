@@ -423,6 +423,11 @@ impl<S, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
     pub(crate) fn given_degree3(&self) -> Option<&[(u32, u32)]> {
         self.degree3.as_ref().map(|g| g.values.as_slice())
     }
+
+    /// The given frequencies of the degree-4 columns, if any.
+    pub(crate) fn given_degree4(&self) -> Option<&[ColumnFrequency]> {
+        self.degree4.as_ref().map(|g| g.values.as_slice())
+    }
 }
 
 /// Frequencies given to the builder: the first [`MAX_STATES`] values and how many were given.

@@ -1,5 +1,7 @@
 //! The frequencies of one sweep cell.
 
+use crate::frequency::column::ColumnFrequency;
+
 /// The frequencies of one sweep cell: `None` for a kind means "chosen automatically".
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct FrequencyChoice {
@@ -7,6 +9,9 @@ pub struct FrequencyChoice {
     pub degree2: Option<Vec<u32>>,
     /// `(kappa1, kappa2)` per degree-3 column, in frame order.
     pub degree3: Option<Vec<(u32, u32)>>,
+    /// The frequencies of each degree-4 column, in frame order (see
+    /// [`crate::ControllerBuilder::degree4_frequencies`]).
+    pub degree4: Option<Vec<ColumnFrequency>>,
 }
 
 impl FrequencyChoice {
@@ -15,9 +20,10 @@ impl FrequencyChoice {
         Self::default()
     }
 
-    /// A label for tables: `auto`, or e.g. `7; 1-4` (degree 2; degree 3).
+    /// A label for tables: `auto`, or e.g. `7; 1-4` (degree 2; degree 3), and with degree-4
+    /// frequencies e.g. `2; 5-6; 1 5-2` (a field thrice: `kappa`; both twice: `kappa1-kappa2`).
     pub fn label(&self) -> String {
-        if self.degree2.is_none() && self.degree3.is_none() {
+        if self.degree2.is_none() && self.degree3.is_none() && self.degree4.is_none() {
             return "auto".to_string();
         }
         let degree2 = self.degree2.as_ref().map_or("auto".to_string(), |p| {
@@ -26,6 +32,20 @@ impl FrequencyChoice {
         let degree3 = self.degree3.as_ref().map_or("auto".to_string(), |t| {
             t.iter().map(|(a, b)| format!("{a}-{b}")).collect::<Vec<_>>().join(" ")
         });
-        format!("{degree2}; {degree3}")
+        match &self.degree4 {
+            None => format!("{degree2}; {degree3}"),
+            Some(f) => {
+                let degree4: Vec<String> = f
+                    .iter()
+                    .map(|f| match *f {
+                        ColumnFrequency::Degree4Thrice(k) => k.to_string(),
+                        ColumnFrequency::Degree4Twice(a, b) => format!("{a}-{b}"),
+                        // `build` refuses other kinds for a degree-4 column.
+                        other => format!("{other:?}"),
+                    })
+                    .collect();
+                format!("{degree2}; {degree3}; {}", degree4.join(" "))
+            }
+        }
     }
 }

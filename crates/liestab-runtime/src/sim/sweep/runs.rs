@@ -10,6 +10,7 @@ use super::error::SweepError;
 use super::grid::{SharedDomain, Sweep};
 use super::shard::Shard;
 use super::table::{RunOutcome, SweepRow, SweepTable};
+use crate::frequency::column::ColumnFrequency;
 use crate::sim::domain::Domain;
 use crate::sim::drift::Drift;
 use crate::sim::norm::norm;
@@ -75,6 +76,9 @@ where
         if let Some(t) = &freq.degree3 {
             b = b.degree3_frequencies(t.iter().copied());
         }
+        if let Some(f) = &freq.degree4 {
+            b = b.degree4_frequencies(f.iter().copied());
+        }
         if let Some(factors) = grid.gain_factors {
             b = b.column_gains(factors.map(|f| gamma * f));
         }
@@ -88,6 +92,10 @@ where
                 .degree3
                 .clone()
                 .or_else(|| grid.template.given_degree3().map(<[(u32, u32)]>::to_vec)),
+            degree4: freq
+                .degree4
+                .clone()
+                .or_else(|| grid.template.given_degree4().map(<[ColumnFrequency]>::to_vec)),
         }
         .label();
         let mut row = SweepRow {
