@@ -286,7 +286,7 @@ fn degree4_frequencies_vary_per_cell() {
     let table = Sweep::new(Controller::builder(Chained5).eps(0.1), 2.0)
         .frequencies([FrequencyChoice::automatic(), given(13), given(0)])
         .initial_states([x0])
-        .settings(settings.clone())
+        .settings(settings)
         .run()
         .unwrap();
     let labels: Vec<&str> = table.rows.iter().map(|r| r.frequencies.as_str()).collect();
@@ -298,7 +298,7 @@ fn degree4_frequencies_vary_per_cell() {
             Some(k) => b.degree4_frequencies([ColumnFrequency::Degree4Thrice(k)]),
             None => b,
         };
-        let direct = b.build().unwrap().simulate(x0, 2.0).settings(settings.clone()).run();
+        let direct = b.build().unwrap().simulate(x0, 2.0).settings(settings).run();
         assert_eq!(row.final_error, direct.unwrap().final_error(), "{k:?}");
     }
     assert_ne!(table.rows[0].final_error, table.rows[1].final_error);
