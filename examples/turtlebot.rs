@@ -15,7 +15,7 @@ use common::scenarios::{parked, BURGER_LIMITS, BURGER_STARTS};
 use common::*;
 use liestab::models::{OneTrailer, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{ControlAffine, Controller, Feedback, GainShaping, Sweep, Trajectory};
+use liestab::{CellSummary, ControlAffine, Controller, Feedback, GainShaping, Sweep, Trajectory};
 
 const LIMITS: [f64; 2] = BURGER_LIMITS;
 const STARTS: [[f64; 4]; 3] = BURGER_STARTS;
@@ -84,10 +84,10 @@ fn main() {
     let shaped =
         || base().gamma(gamma * DELTA).gain_shaping(GainShaping::InverseNorm { delta: DELTA });
     let designs = [
-        ("limited", base().input_limits(LIMITS).amplitude_weights(LIMITS), false),
+        ("limited", limited(base()), false),
         ("limited, equal weights", base().input_limits(LIMITS), false),
         ("shaped h (hardware's), clipped", shaped(), true),
-        ("shaped h and limited", shaped().input_limits(LIMITS).amplitude_weights(LIMITS), false),
+        ("shaped h and limited", limited(shaped()), false),
         ("unlimited, clipped by the plant", base(), true),
         ("unlimited (not executable)", base(), false),
     ];
@@ -113,19 +113,37 @@ fn main() {
     println!();
     let (with, clipped) = (&results[0], &results[4]);
 
-    // One trailer: degree 3.
+    let circle = (0..8).map(|k| {
+        let a = std::f64::consts::TAU * k as f64 / 8.0;
+        SVector::from([0.5 * a.cos(), 0.5 * a.sin(), 0.0])
+    });
+    recommend(
+        "the Burger, starts on the circle |(x, y)| = 0.5 m",
+        limited(Controller::builder(robot)),
+        circle,
+        &[0.5, 1.0, 2.0],
+        0.5 * t_end,
+    );
+
+    // One trailer: degree 3. Its degree-3 amplitude (|a| / eps^2)^(1/3) caps |a| at a multiple
+    // of eps^2 within the limits, so the helper looks at longer periods.
     let towing = OneTrailer { d0: 0.115, l1: 0.15 };
+    let trailer_starts = STARTS.iter().map(|x| SVector::from(*x));
+    let best = recommend(
+        "the Burger with a trailer, the three starts",
+        limited(Controller::builder(towing)),
+        trailer_starts,
+        &[2.0, 4.0, 8.0],
+        4.0 * t_end,
+    );
+    let (t_eps, t_gamma) = best.map_or((8.0, 0.75 / 8.0), |c| (c.eps, c.gamma));
     let trailer = or_exit(
         "invalid controller",
-        Controller::builder(towing)
-            .gamma(gamma)
-            .eps(eps)
-            .input_limits(LIMITS)
-            .amplitude_weights(LIMITS)
-            .build(),
+        limited(Controller::builder(towing)).gamma(t_gamma).eps(t_eps).build(),
     );
     println!(
-        "with a trailer (d0 = 0.115 m, l1 = 0.15 m, assumed): frame [{}], frequencies {:?}",
+        "with a trailer (d0 = 0.115 m, l1 = 0.15 m, assumed): frame [{}], frequencies {:?}, \
+         the helper's eps = {t_eps} s, gamma = {t_gamma:.4}",
         OneTrailer::COLUMN_NAMES.join(", "),
         trailer.frequencies()
     );
@@ -135,8 +153,6 @@ fn main() {
         print_parked(label, tr);
     }
     println!();
-
-    recommend(0.5 * t_end);
 
     let first = |v: &[(String, Trajectory<3, 2>, Row)]| v.first().map(|(_, t, _)| t.clone());
     if let (Some(a), Some(b)) = (first(with), first(clipped)) {
@@ -174,27 +190,37 @@ fn main() {
     println!("CSV and PNG files are in {}", out.display());
 }
 
-/// The design helper: for the Burger's limits, starts on a circle of radius 0.5 m and the time
-/// budget, which `eps` and `gamma` park best (the smallest worst-case error at the budget): one
-/// sweep with the limited controller as the template, ranked by `SweepTable::ranked_cells`.
-fn recommend(budget: f64) {
-    let starts = (0..8).map(|k| {
-        let a = std::f64::consts::TAU * k as f64 / 8.0;
-        SVector::from([0.5 * a.cos(), 0.5 * a.sin(), 0.0])
-    });
-    let template =
-        Controller::builder(Unicycle { r: 1.0 }).input_limits(LIMITS).amplitude_weights(LIMITS);
-    // gamma * eps in {0.25, 0.5, 0.75}: inside Theorem 1's eps < 1 / gamma.
+/// The Burger's limits on a builder, with the amplitudes shared in proportion to them.
+fn limited<S: ControlAffine<N, 2>, const N: usize>(
+    b: liestab::ControllerBuilder<S, N, 2>,
+) -> liestab::ControllerBuilder<S, N, 2> {
+    b.input_limits(LIMITS).amplitude_weights(LIMITS)
+}
+
+/// The design helper: for the Burger's limits, the given starts and a time budget, which `eps`
+/// and `gamma` park best (the smallest worst-case error at the budget): one sweep over `eps`
+/// and `gamma * eps` in {0.375, 0.75} (inside Theorem 1's `eps < 1 / gamma`) with the limited
+/// controller as the template, ranked by `SweepTable::ranked_cells`. Returns the best cell.
+fn recommend<S: ControlAffine<N, 2> + Clone + Sync, const N: usize>(
+    what: &str,
+    template: liestab::ControllerBuilder<S, N, 2>,
+    starts: impl IntoIterator<Item = SVector<f64, N>>,
+    eps: &[f64],
+    budget: f64,
+) -> Option<CellSummary> {
     let table = Sweep::new(template, budget)
-        .eps([0.5, 1.0, 2.0])
-        .gamma_times_eps([0.25, 0.5, 0.75])
+        .eps(eps.iter().copied())
+        .gamma_times_eps([0.375, 0.75])
         .initial_states(starts)
         .run();
     let cells = match table {
         Ok(t) => t.ranked_cells(Some(&LIMITS)),
-        Err(e) => return eprintln!("design sweep: {e}"),
+        Err(e) => {
+            eprintln!("design sweep: {e}");
+            return None;
+        }
     };
-    println!("design helper: starts on the circle |(x, y)| = 0.5 m, budget {budget} s, limits {LIMITS:?}");
+    println!("design helper for {what}: budget {budget} s, limits {LIMITS:?}");
     println!(
         "{:>6} {:>7} {:>16} {:>16} {:>18}",
         "eps", "gamma", "worst |x(T)|", "median |x(T)|", "worst peak |u|"
@@ -202,7 +228,7 @@ fn recommend(budget: f64) {
     for c in &cells {
         let peaks: Vec<String> = c.worst_peak_inputs.iter().map(|p| format!("{p:.3}")).collect();
         println!(
-            "{:>6} {:>7.3} {:>16.3e} {:>16.3e} {:>18}",
+            "{:>6} {:>7.4} {:>16.3e} {:>16.3e} {:>18}",
             c.eps,
             c.gamma,
             c.worst_final_error,
@@ -212,10 +238,11 @@ fn recommend(budget: f64) {
     }
     match cells.first() {
         Some(best) => println!(
-            "recommendation: eps = {}, gamma = {:.3} (the smallest worst-case error after {budget} s)",
+            "recommendation: eps = {}, gamma = {:.4} (the smallest worst-case error after {budget} s)",
             best.eps, best.gamma
         ),
         None => println!("no cell parked every start within the limits"),
     }
     println!();
+    cells.into_iter().next()
 }

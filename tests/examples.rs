@@ -187,3 +187,25 @@ fn the_burger_parks_when_readme_says() {
         }
     }
 }
+
+#[test]
+fn the_burger_with_a_trailer_parks_within_its_limits_at_the_helpers_design() {
+    // README: the design helper's eps = 8 s, gamma = 0.75 / 8 parks the Burger with a trailer
+    // (d0 = 0.115 m, l1 = 0.15 m) from the three starts at 351.4, 319.4, 381.6 s, within the
+    // limits throughout (every stage of the sampled run counts in peak_inputs).
+    use liestab::models::OneTrailer;
+    let c = Controller::builder(OneTrailer { d0: 0.115, l1: 0.15 })
+        .gamma(0.75 / 8.0)
+        .eps(8.0)
+        .input_limits(BURGER_LIMITS)
+        .amplitude_weights(BURGER_LIMITS)
+        .build()
+        .unwrap();
+    for (x0, want) in BURGER_STARTS.iter().zip([351.4, 319.4, 381.6]) {
+        let tr = c.simulate(SVector::from(*x0), 600.0).record_every(0.02).run().unwrap();
+        let t = parked(&tr).unwrap();
+        assert!((t - want).abs() < 0.05, "{x0:?}: parked at {t}, README says {want}");
+        let p = &tr.peak_inputs;
+        assert!(p[0] <= BURGER_LIMITS[0] && p[1] <= BURGER_LIMITS[1], "{p:?}");
+    }
+}
