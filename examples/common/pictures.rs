@@ -71,13 +71,7 @@ pub fn short(v: f64) -> String {
     if !v.is_finite() {
         return format!("{v}");
     }
-    let decimals = (2 - v.abs().log10().floor() as i32).max(0) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
+    significant(v, 3)
 }
 
 /// A value with two significant digits: plain from 0.01 to 1000, else `4.2e-3`.
@@ -85,7 +79,12 @@ pub fn two_digits(v: f64) -> String {
     if !(0.01..1000.0).contains(&v.abs()) {
         return format!("{v:.1e}");
     }
-    let decimals = (1 - v.abs().log10().floor() as i32).max(0) as usize;
+    significant(v, 2)
+}
+
+/// `v` with `digits` significant digits (at least the integer part), trailing zeros dropped.
+fn significant(v: f64, digits: i32) -> String {
+    let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
     let s = format!("{v:.decimals$}");
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
