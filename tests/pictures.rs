@@ -163,3 +163,17 @@ fn heatmaps_and_basin_plot() {
         .unwrap();
     written(&f);
 }
+
+#[test]
+fn axis_numbers_read_as_written() {
+    let shorts: Vec<String> = [0.02, 0.0381, 5.47, 20.0, 1234.6, -0.5, 1e-13, 0.1 + 0.2]
+        .iter()
+        .map(|v| short(*v))
+        .collect();
+    assert_eq!(shorts, ["0.02", "0.0381", "5.47", "20", "1235", "-0.5", "0", "0.3"]);
+    let twos: Vec<String> =
+        [0.0042, 0.042, 4.25, 42.0, 999.0, 1500.0].iter().map(|v| two_digits(*v)).collect();
+    assert_eq!(twos, ["4.2e-3", "0.042", "4.2", "42", "999", "1.5e3"]);
+    let powers: Vec<String> = [-5.0, -2.0, 0.0, 3.0, 4.0].iter().map(|p| power_label(*p)).collect();
+    assert_eq!(powers, ["1e-5", "0.01", "1", "1000", "1e4"]);
+}
