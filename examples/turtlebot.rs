@@ -11,17 +11,16 @@
 mod common;
 
 use clap::Parser;
-use common::scenarios::{parked, BURGER_LIMITS, BURGER_STARTS};
+use common::scenarios::{
+    burger_designs, burger_limited, parked, BURGER_DELTA, BURGER_LIMITS, BURGER_STARTS,
+};
 use common::*;
 use liestab::models::{OneTrailer, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{CellSummary, ControlAffine, Controller, Feedback, GainShaping, Sweep, Trajectory};
+use liestab::{CellSummary, ControlAffine, Controller, Feedback, SimSettings, Sweep, Trajectory};
 
 const LIMITS: [f64; 2] = BURGER_LIMITS;
 const STARTS: [[f64; 4]; 3] = BURGER_STARTS;
-
-/// The shaped design's `delta` (m): `h = 1 / sqrt(|x|^2 + delta^2)`, the thesis code's default.
-const DELTA: f64 = 0.02;
 
 fn print_parked<const N: usize, const M: usize>(name: &str, tr: &Trajectory<N, M>) {
     match parked(tr) {
@@ -78,24 +77,12 @@ fn main() {
     let (gamma, eps) = (cli.gamma.unwrap_or(0.5), cli.eps.unwrap_or(1.0));
     let t_end = cli.t_end.unwrap_or(300.0);
     let robot = Unicycle { r: 1.0 };
-    let base = || Controller::builder(robot).gamma(gamma).eps(eps);
-    // The hardware's shaping (arXiv:2602.19334, delta as in the thesis code), with the gain at
-    // the target equal to gamma: h(x*) = 1 / DELTA.
-    let shaped =
-        || base().gamma(gamma * DELTA).gain_shaping(GainShaping::InverseNorm { delta: DELTA });
-    let designs = [
-        ("limited", limited(base()), false),
-        ("limited, equal weights", base().input_limits(LIMITS), false),
-        ("shaped h (hardware's), clipped", shaped(), true),
-        ("shaped h and limited", limited(shaped()), false),
-        ("unlimited, clipped by the plant", base(), true),
-        ("unlimited (not executable)", base(), false),
-    ];
+    let designs = burger_designs(gamma, eps);
     let designs =
         designs.map(|(name, b, clip)| (name, or_exit("invalid controller", b.build()), clip));
     println!(
         "TurtleBot3 Burger: limits |v| <= {} m/s, |omega| <= {} rad/s; gamma = {gamma}, eps = {eps} s, \
-         frequencies {:?}; shaped: h = 1 / sqrt(|x|^2 + {DELTA}^2), gain gamma * {DELTA}",
+         frequencies {:?}; shaped: h = {BURGER_DELTA} / sqrt(|x|^2 + {BURGER_DELTA}^2)",
         LIMITS[0],
         LIMITS[1],
         designs[0].1.frequencies()
@@ -113,16 +100,20 @@ fn main() {
     println!();
     let (with, clipped) = (&results[0], &results[4]);
 
+    let settings = SimSettings::new()
+        .feedback(cli.feedback_or(Feedback::Sampled))
+        .integrator(cli.integrator());
     let circle = (0..8).map(|k| {
         let a = std::f64::consts::TAU * k as f64 / 8.0;
         SVector::from([0.5 * a.cos(), 0.5 * a.sin(), 0.0])
     });
     recommend(
         "the Burger, starts on the circle |(x, y)| = 0.5 m",
-        limited(Controller::builder(robot)),
+        burger_limited(Controller::builder(robot)),
         circle,
         &[0.5, 1.0, 2.0],
         0.5 * t_end,
+        settings,
     );
 
     // One trailer: degree 3. Its degree-3 amplitude (|a| / eps^2)^(1/3) caps |a| at a multiple
@@ -131,19 +122,21 @@ fn main() {
     let trailer_starts = STARTS.iter().map(|x| SVector::from(*x));
     let best = recommend(
         "the Burger with a trailer, the three starts",
-        limited(Controller::builder(towing)),
+        burger_limited(Controller::builder(towing)),
         trailer_starts,
         &[2.0, 4.0, 8.0],
         4.0 * t_end,
+        settings,
     );
-    let (t_eps, t_gamma) = best.map_or((8.0, 0.75 / 8.0), |c| (c.eps, c.gamma));
+    let (t_eps, t_gamma, whose) =
+        best.map_or((8.0, 0.75 / 8.0, "README's"), |c| (c.eps, c.gamma, "the helper's"));
     let trailer = or_exit(
         "invalid controller",
-        limited(Controller::builder(towing)).gamma(t_gamma).eps(t_eps).build(),
+        burger_limited(Controller::builder(towing)).gamma(t_gamma).eps(t_eps).build(),
     );
     println!(
         "with a trailer (d0 = 0.115 m, l1 = 0.15 m, assumed): frame [{}], frequencies {:?}, \
-         the helper's eps = {t_eps} s, gamma = {t_gamma:.4}",
+         {whose} eps = {t_eps} s, gamma = {t_gamma:.4}",
         OneTrailer::COLUMN_NAMES.join(", "),
         trailer.frequencies()
     );
@@ -190,13 +183,6 @@ fn main() {
     println!("CSV and PNG files are in {}", out.display());
 }
 
-/// The Burger's limits on a builder, with the amplitudes shared in proportion to them.
-fn limited<S: ControlAffine<N, 2>, const N: usize>(
-    b: liestab::ControllerBuilder<S, N, 2>,
-) -> liestab::ControllerBuilder<S, N, 2> {
-    b.input_limits(LIMITS).amplitude_weights(LIMITS)
-}
-
 /// The design helper: for the Burger's limits, the given starts and a time budget, which `eps`
 /// and `gamma` park best (the smallest worst-case error at the budget): one sweep over `eps`
 /// and `gamma * eps` in {0.375, 0.75} (inside Theorem 1's `eps < 1 / gamma`) with the limited
@@ -207,8 +193,10 @@ fn recommend<S: ControlAffine<N, 2> + Clone + Sync, const N: usize>(
     starts: impl IntoIterator<Item = SVector<f64, N>>,
     eps: &[f64],
     budget: f64,
+    settings: SimSettings,
 ) -> Option<CellSummary> {
     let table = Sweep::new(template, budget)
+        .settings(settings)
         .eps(eps.iter().copied())
         .gamma_times_eps([0.375, 0.75])
         .initial_states(starts)

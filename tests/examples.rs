@@ -158,32 +158,45 @@ fn the_penny_parks_at_the_origin_and_at_a_target_and_continuous_feedback_runs_aw
 #[test]
 fn the_burger_parks_when_readme_says() {
     // README's table (examples/turtlebot.rs): sampled, gamma = 0.5, eps = 1 s, recorded every
-    // 0.02 s; the park times to within two recording steps.
-    use liestab::models::Unicycle;
-    use liestab::GainShaping;
-    let base = || Controller::builder(Unicycle { r: 1.0 }).gamma(0.5).eps(1.0);
-    let shaped = base().gamma(0.5 * 0.02).gain_shaping(GainShaping::InverseNorm { delta: 0.02 });
-    let designs = [
-        (
-            base().input_limits(BURGER_LIMITS).amplitude_weights(BURGER_LIMITS),
-            false,
-            [22.6, 21.6, 13.8],
-        ),
-        (base().input_limits(BURGER_LIMITS), false, [131.8, 89.6, 127.9]),
-        (shaped, true, [97.6, 158.7, 84.6]),
-        (base(), true, [22.5, 9.5, 25.6]),
+    // 0.02 s: the park times to within two recording steps, the same with tolerances 100x
+    // tighter, and the peak inputs (commanded, before any clipping).
+    let times = [
+        [22.6, 21.6, 13.8],
+        [131.8, 89.6, 127.9],
+        [97.6, 158.7, 84.6],
+        [76.7, 164.6, 78.6],
+        [22.5, 9.5, 25.6],
+        [7.6, 8.7, 9.6],
     ];
-    for (b, clip, times) in designs {
+    let peaks =
+        [[0.22, 2.84], [0.22, 0.26], [0.32, 0.33], [0.09, 1.08], [2.02, 2.52], [2.02, 2.52]];
+    let finer = Integrator::DormandPrince { rtol: 1e-12, atol: 1e-14, max_step: None };
+    for (((name, b, clip), times), peaks) in
+        burger_designs(0.5, 1.0).into_iter().zip(times).zip(peaks)
+    {
         let c = b.build().unwrap();
+        let mut worst = [0.0f64; 2];
         for (x0, want) in BURGER_STARTS.iter().zip(times) {
             let x0 = SVector::from([x0[0], x0[1], x0[2]]);
-            let sim = c.simulate(x0, 300.0).record_every(0.02);
-            let sim = if clip { sim.saturation(BURGER_LIMITS) } else { sim };
-            let t = parked(&sim.run().unwrap()).unwrap();
-            assert!(
-                (t - want).abs() < 0.05,
-                "{x0:?} clip {clip}: parked at {t}, README says {want}"
-            );
+            for integrator in [None, Some(finer)] {
+                let mut sim = c.simulate(x0, 300.0).record_every(0.02);
+                if let Some(i) = integrator {
+                    sim = sim.integrator(i);
+                }
+                let sim = if clip { sim.saturation(BURGER_LIMITS) } else { sim };
+                let tr = sim.run().unwrap();
+                let t = parked(&tr).unwrap();
+                assert!(
+                    (t - want).abs() < 0.05,
+                    "{name} {x0:?}: parked at {t}, README says {want}"
+                );
+                for (w, p) in worst.iter_mut().zip(tr.peak_inputs.iter()) {
+                    *w = w.max(*p);
+                }
+            }
+        }
+        for (w, p) in worst.iter().zip(peaks) {
+            assert!((w - p).abs() <= 0.006, "{name}: peaks {worst:?}, README {peaks:?}");
         }
     }
 }
@@ -194,18 +207,16 @@ fn the_burger_with_a_trailer_parks_within_its_limits_at_the_helpers_design() {
     // (d0 = 0.115 m, l1 = 0.15 m) from the three starts at 351.4, 319.4, 381.6 s, within the
     // limits throughout (every stage of the sampled run counts in peak_inputs).
     use liestab::models::OneTrailer;
-    let c = Controller::builder(OneTrailer { d0: 0.115, l1: 0.15 })
-        .gamma(0.75 / 8.0)
-        .eps(8.0)
-        .input_limits(BURGER_LIMITS)
-        .amplitude_weights(BURGER_LIMITS)
-        .build()
-        .unwrap();
+    let b = Controller::builder(OneTrailer { d0: 0.115, l1: 0.15 }).gamma(0.75 / 8.0).eps(8.0);
+    let c = burger_limited(b).build().unwrap();
+    let finer = Integrator::DormandPrince { rtol: 1e-12, atol: 1e-14, max_step: None };
     for (x0, want) in BURGER_STARTS.iter().zip([351.4, 319.4, 381.6]) {
-        let tr = c.simulate(SVector::from(*x0), 600.0).record_every(0.02).run().unwrap();
-        let t = parked(&tr).unwrap();
-        assert!((t - want).abs() < 0.05, "{x0:?}: parked at {t}, README says {want}");
-        let p = &tr.peak_inputs;
-        assert!(p[0] <= BURGER_LIMITS[0] && p[1] <= BURGER_LIMITS[1], "{p:?}");
+        let sim = || c.simulate(SVector::from(*x0), 600.0).record_every(0.02);
+        for tr in [sim().run().unwrap(), sim().integrator(finer).run().unwrap()] {
+            let t = parked(&tr).unwrap();
+            assert!((t - want).abs() < 0.05, "{x0:?}: parked at {t}, README says {want}");
+            let p = &tr.peak_inputs;
+            assert!(p[0] <= BURGER_LIMITS[0] && p[1] <= BURGER_LIMITS[1], "{p:?}");
+        }
     }
 }

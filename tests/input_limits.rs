@@ -89,6 +89,23 @@ fn no_input_exceeds_its_limit_at_any_instant() {
         let car = Controller::builder(FrontWheelCar).gamma(gamma).eps(eps);
         let w = worst_ratio(car.amplitude_weights([0.5, 1.5]), [0.5, 1.5], &mut rng, 1.0);
         assert!(w <= 1.0 + 1e-9 && w > 0.8, "car, weighted: {w}");
+        // kappa1 > kappa2 (the paper's own car values): the degree-3 amplitude constant is
+        // negative, and its terms count all the same.
+        let paper = Controller::builder(FrontWheelCar)
+            .eps(eps)
+            .degree2_frequencies([7])
+            .degree3_frequencies([(3, 1)])
+            .unchecked_frequencies();
+        let w = worst_ratio(paper, [0.5, 1.5], &mut rng, 1.0);
+        assert!(w <= 1.0 + 1e-9 && w > 0.8, "car, kappa1 > kappa2: {w}");
+        // Shaped (h up to 1 near the target): the limits apply to the shaped coefficients.
+        let shaped = Controller::builder(Unicycle { r: 1.0 })
+            .gamma(gamma)
+            .eps(eps)
+            .gain_shaping(liestab::GainShaping::InverseNorm { delta: 0.05 })
+            .amplitude_weights([0.22, 2.84]);
+        let w = worst_ratio(shaped, [0.22, 2.84], &mut rng, 0.7);
+        assert!(w <= 1.0 + 1e-9 && w > 0.5, "unicycle, shaped: {w}");
     }
 }
 
@@ -174,7 +191,7 @@ fn invalid_limits_are_refused() {
 fn a_limited_unicycle_parks_from_half_a_metre() {
     // A TurtleBot3 Burger's limits (0.22 m/s, 2.84 rad/s), eps = 1 s, sampled at the period.
     // Bounds fixed before the run: the lateral part moves through the bracket alone, at most
-    // u_max^2 eps / (4 pi kappa) = 3.9 mm per period at kappa = 1, so 0.5 m takes about 130 s;
+    // u_max^2 eps^2 / (4 pi kappa) = 3.9 mm per period at kappa = 1, so 0.5 m takes about 130 s;
     // within 300 s the robot is within 1 cm, and no recorded input exceeds its limit.
     let limits = [0.22, 2.84];
     let c = Controller::builder(Unicycle { r: 1.0 })
@@ -194,9 +211,9 @@ fn a_limited_unicycle_parks_from_half_a_metre() {
 }
 
 #[test]
-fn weights_equal_to_the_limits_park_the_unicycle_ten_times_sooner() {
+fn weights_equal_to_the_limits_park_the_unicycle_within_60_s() {
     // As above with the amplitudes shared in proportion to the limits: the bracket moves the
-    // robot sideways by up to u_max_1 u_max_2 eps / (4 pi kappa) = 50 mm per period, 13 times
+    // robot sideways by up to u_max_1 u_max_2 eps^2 / (4 pi kappa) = 50 mm per period, 13 times
     // more, so 0.5 m takes about ten periods; bound fixed before the run: within 1 mm by 60 s
     // (the example measures 14 to 23 s to 1 cm and 1 degree), within the limits throughout.
     let limits = [0.22, 2.84];
@@ -322,9 +339,9 @@ fn gain_shaping_multiplies_the_coefficients_by_h() {
     let plain = Controller::builder(Unicycle { r: 1.0 }).gamma(0.7).build().unwrap();
     let a = plain.coefficients(0.0, &x).unwrap();
     for (shaping, h) in [
-        (GainShaping::Quadratic, 1.0),
+        (GainShaping::Constant, 1.0),
         (GainShaping::Rational { c: 4.0 }, 1.0 / (1.0 + 4.0 * r2)),
-        (GainShaping::InverseNorm { delta: 0.02 }, 1.0 / (r2 + 0.0004f64).sqrt()),
+        (GainShaping::InverseNorm { delta: 0.02 }, 0.02 / (r2 + 0.0004f64).sqrt()),
     ] {
         let c = Controller::builder(Unicycle { r: 1.0 }).gamma(0.7).gain_shaping(shaping);
         let b = c.build().unwrap().coefficients(0.0, &x).unwrap();
@@ -341,16 +358,15 @@ fn gain_shaping_multiplies_the_coefficients_by_h() {
     let y = target + x;
     let (b, a) = (c.coefficients(0.0, &y).unwrap(), free.coefficients(0.0, &y).unwrap());
     assert!((b - a / (1.0 + r2)).norm() <= 1e-14 * a.norm(), "{b:?}");
-    // Near the target the inverse norm multiplies the gain by 1 / delta: eps = 0.1 with
-    // gamma = 1 and delta = 0.05 is outside eps < 1 / gamma for sampling.
-    let shaped = |delta: f64| {
-        Controller::builder(Unicycle { r: 1.0 })
-            .gain_shaping(GainShaping::InverseNorm { delta })
-            .build()
-            .unwrap()
-            .violates_sampling_condition()
-    };
-    assert!(shaped(0.05) && !shaped(0.2));
+    // h(x*) = 1: at the target the shaped law is the paper's, bit for bit.
+    let near = SVector::from([1e-9, -2e-9, 1e-9]);
+    let shaped = Controller::builder(Unicycle { r: 1.0 })
+        .gain_shaping(GainShaping::InverseNorm { delta: 0.5 })
+        .build()
+        .unwrap();
+    let (s, p) =
+        (shaped.coefficients(0.0, &near).unwrap(), plain.coefficients(0.0, &near).unwrap());
+    assert!((s - p / 0.7).norm() <= 1e-15 * p.norm() / 0.7, "{s:?} {p:?}");
 }
 
 #[test]
@@ -362,6 +378,9 @@ fn invalid_shaping_and_weights_are_refused() {
         (GainShaping::Rational { c: f64::NAN }, "gain_shaping c"),
         (GainShaping::InverseNorm { delta: -1.0 }, "gain_shaping delta"),
         (GainShaping::InverseNorm { delta: f64::INFINITY }, "gain_shaping delta"),
+        // Its square underflows: h would be 0 / 0 at the target.
+        (GainShaping::InverseNorm { delta: 1e-170 }, "gain_shaping delta"),
+        (GainShaping::Rational { c: 1e200 }, "gain_shaping c"),
     ] {
         match b().gain_shaping(shaping).build() {
             Err(BuildError::InvalidSetting { name: n, .. }) => assert_eq!(n, name),
@@ -371,7 +390,8 @@ fn invalid_shaping_and_weights_are_refused() {
     let e = b().gain_shaping(GainShaping::InverseNorm { delta: 0.0 }).build().unwrap_err();
     assert_eq!(
         e.to_string(),
-        "invalid setting gain_shaping delta = 0: it must be positive and finite in the controller's float type"
+        "invalid setting gain_shaping delta = 0: it and its square must be positive and finite in the \
+         controller's float type"
     );
     for w in [[0.0, 1.0], [1.0, -2.0], [f64::NAN, 1.0], [1.0, f64::INFINITY]] {
         let e = b().amplitude_weights(w).build().unwrap_err();
@@ -381,8 +401,10 @@ fn invalid_shaping_and_weights_are_refused() {
             "{w:?}: {e}"
         );
     }
-    // Ratios that overflow (the product of a degree-3 column's weights).
-    let car = Controller::builder(FrontWheelCar).amplitude_weights([1e-200, 1e200]).build();
+    // Factors that overflow (w2 / G = 1e400 for [[f1, f2], f1]); a product that would overflow
+    // with factors that do not is fine (in logarithms).
+    Controller::builder(FrontWheelCar).amplitude_weights([1e-200, 1e200]).build().unwrap();
+    let car = Controller::builder(FrontWheelCar).amplitude_weights([1e-300, 1e300]).build();
     assert!(car.unwrap_err().to_string().ends_with("the weights' ratios overflow"));
 }
 
@@ -419,4 +441,37 @@ fn the_design_helper_ranks_feasible_cells_by_their_worst_error() {
     let free = sweep(robot());
     assert!(free.ranked_cells(Some(&limits)).is_empty());
     assert_eq!(free.ranked_cells(None).len(), 4);
+}
+
+#[test]
+fn equal_weights_are_the_paper_law_bit_for_bit() {
+    let x = SVector::from([0.4, -0.3, 0.2, 0.1]);
+    let plain = Controller::builder(FrontWheelCar).build().unwrap();
+    let equal = Controller::builder(FrontWheelCar).amplitude_weights([2.5, 2.5]).build().unwrap();
+    for k in 0..40 {
+        let t = 0.1 * k as f64 / 40.0;
+        assert_eq!(plain.inputs(t, &x).unwrap(), equal.inputs(t, &x).unwrap());
+    }
+}
+
+#[test]
+fn weights_follow_the_letters_of_a_three_field_word() {
+    // [[f1, f2], f3] of three distinct fields alone: input i's term is w_i / G times the
+    // unweighted one at every instant, G = (w1 w2 w3)^(1/3).
+    use liestab::models::ThreeInputNilpotent;
+    let w = [0.5f64, 2.0, 7.0];
+    let g = (w[0] * w[1] * w[2]).powf(1.0 / 3.0);
+    let plain = Controller::builder(ThreeInputNilpotent).build().unwrap();
+    let weighted = Controller::builder(ThreeInputNilpotent).amplitude_weights(w).build().unwrap();
+    let column = ThreeInputNilpotent::FRAME.iter().position(|c| c.degree() == 3).unwrap();
+    let mut a = SVector::<f64, 5>::zeros();
+    a[column] = -0.8;
+    for k in 0..100 {
+        let t = 0.1 * k as f64 / 100.0;
+        let (u, v) =
+            (plain.inputs_from_coefficients(t, &a), weighted.inputs_from_coefficients(t, &a));
+        for i in 0..3 {
+            assert!((v[i] - w[i] / g * u[i]).abs() <= 1e-12 * u.norm(), "t {t} input {i}");
+        }
+    }
 }

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use liestab::models::{FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{BuildError, ControlAffine, Controller, Trajectory};
+use liestab::{BuildError, ControlAffine, Controller, ControllerBuilder, GainShaping, Trajectory};
 
 /// Initial state of Fig. 1: `(5, 10, 10, 3 pi / 2, pi / 4, -pi)`.
 pub fn underwater_x0() -> SVector<f64, 6> {
@@ -157,6 +157,36 @@ pub const BURGER_LIMITS: [f64; 2] = [0.22, 2.84];
 /// rotated (trailer angles, when there is a trailer, last).
 pub const BURGER_STARTS: [[f64; 4]; 3] =
     [[-0.5, -0.5, 0.0, 0.0], [0.5, 0.0, 1.5, 1.2], [0.0, 0.5, -0.5, -0.3]];
+
+/// The shaped designs' `delta` (m and rad): `h = delta / sqrt(|x|^2 + delta^2)`, the thesis
+/// code's default.
+pub const BURGER_DELTA: f64 = 0.02;
+
+/// The Burger's limits on a builder, with the amplitudes shared in proportion to them.
+pub fn burger_limited<S: ControlAffine<N, 2>, const N: usize>(
+    b: ControllerBuilder<S, N, 2>,
+) -> ControllerBuilder<S, N, 2> {
+    b.input_limits(BURGER_LIMITS).amplitude_weights(BURGER_LIMITS)
+}
+
+/// The Burger's designs that README's table compares, at `gamma` and `eps`: name, builder and
+/// whether the plant clips at the limits.
+pub fn burger_designs(
+    gamma: f64,
+    eps: f64,
+) -> [(&'static str, ControllerBuilder<Unicycle, 3, 2>, bool); 6] {
+    let base = || Controller::builder(Unicycle { r: 1.0 }).gamma(gamma).eps(eps);
+    // The hardware's shape, with the same gain at the target.
+    let shaped = || base().gain_shaping(GainShaping::InverseNorm { delta: BURGER_DELTA });
+    [
+        ("limited", burger_limited(base()), false),
+        ("limited, equal weights", base().input_limits(BURGER_LIMITS), false),
+        ("shaped h (hardware's), clipped", shaped(), true),
+        ("shaped h and limited", burger_limited(shaped()), false),
+        ("unlimited, clipped by the plant", base(), true),
+        ("unlimited (not executable)", base(), false),
+    ]
+}
 
 /// The first recorded time after which `|position| < 1 cm` and every angle is below 1 degree for
 /// good (`None` if that never holds at the end, or holds from the start).

@@ -219,6 +219,88 @@ fn amplitude_weights_keep_each_words_motion_exactly() {
     }
 }
 
+/// `S` with its fields scaled, `f_i -> w_i f_i`: each frame column scales by the product of the
+/// weights over its word's letters.
+#[derive(Clone, Copy, Debug)]
+struct Scaled<S>(S, [f64; 2]);
+
+impl<S: ControlAffine<8, 2>> Scaled<S> {
+    fn column_scale(&self, j: usize) -> f64 {
+        S::FRAME[j].letters().iter().map(|&l| self.1[l]).product()
+    }
+}
+
+impl<S: ControlAffine<8, 2>> ControlAffine<8, 2> for Scaled<S> {
+    const STATE_NAMES: [&'static str; 8] = S::STATE_NAMES;
+    const PARAM_NAMES: &'static [&'static str] = S::PARAM_NAMES;
+    const FIELD_NAMES: [&'static str; 2] = S::FIELD_NAMES;
+    const FRAME: [FrameColumn; 8] = S::FRAME;
+    const COLUMN_NAMES: [&'static str; 8] = S::COLUMN_NAMES;
+    const FIELD_FORMULAS: [[&'static str; 8]; 2] = S::FIELD_FORMULAS;
+    const FRAME_FORMULAS: [[&'static str; 8]; 8] = S::FRAME_FORMULAS;
+
+    fn fields<T: Real>(&self, x: &SVector<T, 8>) -> SMatrix<T, 8, 2> {
+        let mut f = self.0.fields(x);
+        for i in 0..2 {
+            f.column_mut(i).scale_mut(nalgebra::convert(self.1[i]));
+        }
+        f
+    }
+
+    fn frame<T: Real>(&self, x: &SVector<T, 8>) -> SMatrix<T, 8, 8> {
+        let mut m = self.0.frame(x);
+        for j in 0..8 {
+            m.column_mut(j).scale_mut(nalgebra::convert(self.column_scale(j)));
+        }
+        m
+    }
+}
+
+/// The weighted law is exactly the paper's law for the system with fields `w_i f_i` and inputs
+/// `u_i / w_i` (so Theorem 1 covers it): the same coefficients up to the columns' scales, and
+/// `u_i = w_i * (that law's input i)` at every instant, all eight columns together.
+fn check_weights_are_a_rescaling<S: ControlAffine<8, 2> + Copy>(system: S) {
+    let f = [THRICE, ColumnFrequency::Degree4Twice(5, 2), ColumnFrequency::Degree4Thrice(4)];
+    let x = SVector::from([0.1, -0.2, 0.05, 0.3, -0.1, 0.2, -0.05, 0.15]);
+    for w in [[0.22, 2.84], [3.0, 0.5]] {
+        let weighted = Controller::builder(system)
+            .eps(0.05)
+            .degree4_frequencies(f)
+            .unchecked_frequencies()
+            .amplitude_weights(w)
+            .build()
+            .unwrap();
+        let scaled = Scaled(system, w);
+        let plain = Controller::builder(scaled)
+            .eps(0.05)
+            .degree4_frequencies(f)
+            .unchecked_frequencies()
+            .build()
+            .unwrap();
+        let (a, c) =
+            (weighted.coefficients(0.0, &x).unwrap(), plain.coefficients(0.0, &x).unwrap());
+        for j in 0..8 {
+            let want = scaled.column_scale(j) * c[j];
+            assert!((a[j] - want).abs() <= 1e-12 * a.norm(), "w {w:?} column {j}: {a} {c}");
+        }
+        for k in 0..200 {
+            let t = 0.05 * k as f64 / 200.0;
+            let (u, v) = (weighted.inputs(t, &x).unwrap(), plain.inputs(t, &x).unwrap());
+            for i in 0..2 {
+                let want = w[i] * v[i];
+                assert!((u[i] - want).abs() <= 1e-12 * u.norm(), "w {w:?} t {t} input {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn weighted_law_is_the_papers_law_for_fields_scaled_by_the_weights() {
+    check_weights_are_a_rescaling(Nil);
+    // Words spelled [[[f1, f2], f2], f1] and [[[f2, f1], f2], f2]: letters, not positions.
+    check_weights_are_a_rescaling(NilSwapped);
+}
+
 /// `|x(eps) - eps F(0) a| / eps` at each `eps`, for the automatic frequencies of `rule`.
 fn relative_errors<S: ControlAffine<N, 2> + Copy, const N: usize>(
     system: S,

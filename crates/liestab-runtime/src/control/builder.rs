@@ -69,7 +69,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             max_condition: None,
             limits: None,
             weights: None,
-            shaping: GainShaping::Quadratic,
+            shaping: GainShaping::Constant,
         }
     }
 }
@@ -121,25 +121,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     /// Shares each bracket column's oscillations among its fields in proportion to the
-    /// weights `w_i > 0` (in field order), keeping the column's motion: input `i`'s terms of
-    /// a column whose word names the fields `l_1 .. l_d` are multiplied by `w_i / G` with
-    /// `G = (w_l1 ... w_ld)^(1/d)`. The paper's law is `w = (1, ..., 1)` (the default).
-    ///
-    /// With [`ControllerBuilder::input_limits`], weights equal to the limits let a slow input
-    /// and a fast one reach their limits together: a differential-drive robot with
-    /// `|v| <= 0.22`, `|omega| <= 2.84` gets 13 times more sideways motion per period than with
-    /// equal weights. Each column's one-period displacement on its nilpotent system is
-    /// unchanged exactly (`tests/input_limits.rs`); the remainder terms of Theorem 1's proof
-    /// change by bounded factors, and the closed loops are checked numerically.
+    /// weights `w_i > 0` (in field order; only their ratios matter): input `i`'s terms of a
+    /// column whose word names the fields `l_1 .. l_d` times `w_i / (w_l1 ... w_ld)^(1/d)`.
+    /// This is exactly the paper's law for the fields `w_i f_i` and inputs `u_i / w_i`, so
+    /// Theorem 1 covers it; with weights equal to finite [`ControllerBuilder::input_limits`],
+    /// a slow input and a fast one reach their limits together. Default: the paper's, all 1.
     pub fn amplitude_weights(mut self, weights: [f64; M]) -> Self {
         self.weights = Some(weights);
         self
     }
 
-    /// A state-dependent factor of the gains, `a(x) = -Gamma h(x) F(x)^{-1} (x - x*)`, as on
-    /// the authors' hardware (arXiv:2602.19334). Theorem 1 is stated for `h = 1`; near the
-    /// target a shaped law is the paper's with gains `Gamma h(x*)`, so the theorem's
-    /// conditions apply to those (for [`GainShaping::InverseNorm`], `Gamma / delta`).
+    /// A state-dependent factor of the gains, `a(x) = -Gamma h(x) F(x)^{-1} (x - x*)` with
+    /// `h(x*) = 1`, the shapes of the authors' hardware runs (arXiv:2602.19334; see
+    /// [`GainShaping`] for how their constants translate). Theorem 1 is stated for `h = 1`;
+    /// near the target a shaped law is the paper's with the same gains, and far from it `h`
+    /// only shortens the step (only checked numerically: `examples/turtlebot.rs`).
     pub fn gain_shaping(mut self, shaping: GainShaping) -> Self {
         self.shaping = shaping;
         self
@@ -248,6 +244,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
             }
         }
+        // The settings before the frequencies and the frame at the target.
+        let limits = checked_limits::<T, M>(self.limits)?;
+        let term_weights = term_weights(&frame, self.weights)?;
+        let shaping = self.shaping.checked()?;
         let frequencies = self.frequencies(&frame)?;
         let mut kappa = [[0u32; 3]; N];
         let mut amplitude = [0.0; N];
@@ -310,7 +310,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
-        let limits = checked_limits::<T, M>(self.limits)?;
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
@@ -334,8 +333,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             frequencies,
             kappa,
             amplitude: amplitude_t,
-            term_weights: term_weights(&frame, self.weights)?,
-            shaping: self.shaping.checked()?,
+            term_weights,
+            shaping,
             max_condition: nalgebra::convert(max_condition),
             limits,
             plan,

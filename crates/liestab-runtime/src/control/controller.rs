@@ -64,24 +64,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.gains.iter().copied().fold(T::zero(), T::max)
     }
 
-    /// The largest gain at the target, where the law is the paper's with gains
-    /// `gamma_j h(x*)`: [`Controller::max_gain`] times the gain shaping's `h(x*)` (1 unless
-    /// shaped with [`crate::GainShaping::InverseNorm`]).
-    pub fn max_gain_at_target(&self) -> T {
-        self.max_gain() * self.shaping.at_target()
-    }
-
     /// The gain of each column, in frame order.
     pub fn column_gains(&self) -> &[T; N] {
         &self.gains
     }
 
     /// The bracket columns whose `gamma_j * eps` exceeds [`BRACKET_GAIN_LIMIT`]: column index
-    /// and `gamma_j * eps` (times the gain shaping's `h` at the target).
+    /// and `gamma_j * eps`.
     pub fn overshooting_bracket_columns(&self) -> impl Iterator<Item = (usize, T)> + '_ {
         let limit: T = nalgebra::convert(BRACKET_GAIN_LIMIT);
         S::FRAME.iter().enumerate().filter_map(move |(j, c)| {
-            let ge = self.gains[j] * self.shaping.at_target() * self.eps;
+            let ge = self.gains[j] * self.eps;
             (!c.is_field() && ge > limit).then_some((j, ge))
         })
     }
@@ -128,9 +121,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:
-    /// the largest `gamma_j`; with gain shaping, times `h` at the target).
+    /// the largest `gamma_j`, which a gain shaping keeps at the target).
     pub fn violates_sampling_condition(&self) -> bool {
-        self.max_gain_at_target() * self.eps >= T::one()
+        self.max_gain() * self.eps >= T::one()
     }
 
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block

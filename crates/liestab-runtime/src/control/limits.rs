@@ -40,7 +40,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let two = T::one() + T::one();
         let mut out = [[T::zero(); 4]; M];
         for (j, column) in S::FRAME.iter().enumerate() {
-            let m = (self.amplitude[j] * a[j].abs()).max(T::zero());
+            // The law takes the cube root of amplitude * a: negative for kappa1 > kappa2.
+            let m = (self.amplitude[j] * a[j]).abs();
             let [w0, w1, w2] = self.term_weights[j];
             match *column.letters() {
                 [i] => out[i][0] += a[j].abs(),

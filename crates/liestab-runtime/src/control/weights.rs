@@ -5,8 +5,9 @@
 //! one-period displacement is a multilinear integral of the terms, homogeneous of degree
 //! `m_i` in input `i`'s. Multiplying input `i`'s terms of the column by `rho_i = w_i / G` with
 //! `G = (prod over the letters of w)^(1/d)` keeps `prod rho_i^(m_i) = 1`, so the column moves
-//! the state exactly as before, while the amplitudes are shared in proportion to `w`: with
-//! `w` the input limits, a slow input and a fast one reach their limits together.
+//! the state exactly as before, while the amplitudes are shared in proportion to `w`. It is
+//! the paper's law for the fields `w_i f_i` and inputs `u_i / w_i` (the frame's columns scale
+//! by the product of their letters' weights, the coefficients by its inverse).
 
 use liestab_core::FrameColumn;
 
@@ -36,12 +37,13 @@ pub(crate) fn term_weights<T: Real, const N: usize, const M: usize>(
             [_, _, _] => letters,
             _ => continue,
         };
-        // Relative to the first letter's weight, so that equal weights give exactly 1.
-        let w0 = w[letters[0]];
-        let product: f64 = letters.iter().map(|&l| w[l] / w0).product();
-        let mean = nalgebra::ComplexField::powf(product, 1.0 / letters.len() as f64);
+        // In logarithms (no product to overflow), relative to the first letter's weight, so
+        // that equal weights give exactly exp(0) = 1.
+        let ln =
+            |l: usize| nalgebra::ComplexField::ln(w[l]) - nalgebra::ComplexField::ln(w[letters[0]]);
+        let mean = letters.iter().map(|&l| ln(l)).sum::<f64>() / letters.len() as f64;
         for (f, &l) in factors.iter_mut().zip(terms) {
-            let v = w[l] / w0 / mean;
+            let v = nalgebra::ComplexField::exp(ln(l) - mean);
             *f = nalgebra::convert(v);
             if !(v.is_finite() && v > 0.0 && f.is_finite() && *f > T::zero()) {
                 return Err(BuildError::InvalidSetting {

@@ -24,9 +24,7 @@ where
         let c = self.controller;
         let mut notes = Vec::new();
         if self.settings.feedback == Feedback::Sampled && c.violates_sampling_condition() {
-            notes.push(Diagnostic::SamplingConditionViolated {
-                gamma_eps: c.max_gain_at_target() * c.eps(),
-            });
+            notes.push(Diagnostic::SamplingConditionViolated { gamma_eps: c.max_gain() * c.eps() });
         }
         for &hz in self.disturbances.unwrap_or(&[]).iter().filter(|f| f.is_finite()) {
             let kappa = hz.abs() * c.eps();

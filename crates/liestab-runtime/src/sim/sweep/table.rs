@@ -162,9 +162,10 @@ impl<const N: usize> SweepTable<N> {
 
 impl<const N: usize> SweepTable<N> {
     /// The design helper's answer: the cells in which every run converged or settled (and,
-    /// given `limits`, whose worst peak inputs are known and within them), best first: by the
-    /// worst final error, then the median. With a limited template and a time budget as
-    /// `t_end`, the first cell is the `(eps, gamma)` that parks fastest from every start.
+    /// given `limits`, whose worst peak inputs are known, one per limit, and within them),
+    /// best first: by the worst final error, then the median. With a limited template and a
+    /// time budget as `t_end`, the first cell is the `(eps, gamma)` that ends closest to the
+    /// target from every start.
     pub fn ranked_cells(&self, limits: Option<&[f64]>) -> Vec<CellSummary> {
         let within = |c: &CellSummary| match limits {
             None => true,
