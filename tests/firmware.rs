@@ -310,6 +310,165 @@ fn firmware_in_qemu_matches_the_host() {
     }
 }
 
+/// The firmware's ELF, built by [`firmware_in_qemu_matches_the_host`] (or by `cargo build
+/// --release` in `examples/embedded` with the same target directory).
+fn firmware_elf() -> PathBuf {
+    firmware_target_dir().join("thumbv7em-none-eabihf/release/liestab-embedded")
+}
+
+/// Builds the firmware (release, in [`firmware_target_dir`]).
+fn build_firmware() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--quiet", "--target-dir"])
+        .arg(firmware_target_dir())
+        .current_dir(&dir)
+        .env_remove("CARGO_TARGET_DIR")
+        .env_remove("CARGO_BUILD_TARGET_DIR")
+        .env_remove("RUSTFLAGS")
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "the firmware does not build");
+}
+
+/// The instructions that the Cortex-M4 executes per call of the control law's steps, counted
+/// in QEMU (`-icount shift=0`) by single-stepping through its GDB stub from a function's
+/// entry to its return: every instruction of the call and of everything it calls, exact and
+/// deterministic. Prints the counts of the first calls (`sample` once per period,
+/// `Sample::inputs` at each RK4 stage); the README's and BENCHMARKS.md's figures.
+#[test]
+#[ignore = "needs `rustup target add thumbv7em-none-eabihf` and qemu-system-arm; .ci/run runs it"]
+fn firmware_instructions_per_update() {
+    build_firmware();
+    let elf = std::fs::read(firmware_elf()).expect("the firmware's ELF");
+    let socket = Path::new(env!("CARGO_TARGET_TMPDIR")).join("firmware-gdb.sock");
+    let _ = std::fs::remove_file(&socket);
+    let mut qemu = Command::new("qemu-system-arm")
+        .args(["-machine", "mps2-an386", "-cpu", "cortex-m4", "-nographic"])
+        .args(["-semihosting-config", "enable=on,target=native", "-icount", "shift=0", "-S"])
+        .arg("-chardev")
+        .arg(format!("socket,id=gdb0,path={},server=on,wait=off", socket.display()))
+        .args(["-gdb", "chardev:gdb0", "-kernel"])
+        .arg(firmware_elf())
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("qemu-system-arm runs");
+    let mut gdb = Gdb::connect(&socket);
+    let mut rows = Vec::new();
+    for name in [
+        "liestab_embedded::car_sample",
+        "liestab_embedded::car_inputs",
+        "liestab_embedded::vehicle_sample",
+        "liestab_embedded::vehicle_inputs",
+    ] {
+        let at = symbol(&elf, name);
+        let counts: Vec<u64> = (0..3).map(|_| gdb.instructions_of_call(at)).collect();
+        rows.push((name, counts));
+    }
+    drop(gdb);
+    let _ = qemu.kill();
+    let _ = qemu.wait();
+    for (name, counts) in &rows {
+        println!("{name}: {counts:?} instructions in its first calls");
+        assert!(counts.iter().all(|&c| c > 20 && c < 100_000), "{name}: {counts:?}");
+    }
+}
+
+/// The address of the function whose demangled name starts with `prefix` (one instance).
+fn symbol(elf: &[u8], prefix: &str) -> u64 {
+    use object::{Object, ObjectSymbol, SymbolKind};
+    let file = object::File::parse(elf).expect("an ELF file");
+    let found: Vec<u64> = file
+        .symbols()
+        .filter(|s| s.kind() == SymbolKind::Text && s.size() > 0)
+        .filter(|s| {
+            s.name().is_ok_and(|n| format!("{:#}", rustc_demangle::demangle(n)).starts_with(prefix))
+        })
+        .map(|s| s.address() & !1)
+        .collect();
+    assert_eq!(found.len(), 1, "{prefix}: {found:x?}");
+    found[0]
+}
+
+/// A minimal client of QEMU's GDB stub (the remote serial protocol): breakpoints, continue,
+/// single steps, registers.
+struct Gdb {
+    stream: std::os::unix::net::UnixStream,
+}
+
+impl Gdb {
+    fn connect(socket: &Path) -> Gdb {
+        for _ in 0..200 {
+            if let Ok(stream) = std::os::unix::net::UnixStream::connect(socket) {
+                stream.set_read_timeout(Some(std::time::Duration::from_secs(120))).unwrap();
+                return Gdb { stream };
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        panic!("QEMU's GDB stub did not open {}", socket.display());
+    }
+
+    /// Sends one packet and returns the reply's payload.
+    fn command(&mut self, payload: &str) -> String {
+        use std::io::{Read, Write};
+        let sum = payload.bytes().fold(0u8, |s, b| s.wrapping_add(b));
+        write!(self.stream, "${payload}#{sum:02x}").unwrap();
+        let mut reply = Vec::new();
+        let mut byte = [0u8];
+        // Skip the acknowledgement, then read `$payload#xx`.
+        loop {
+            self.stream.read_exact(&mut byte).unwrap();
+            if byte[0] == b'$' {
+                break;
+            }
+        }
+        loop {
+            self.stream.read_exact(&mut byte).unwrap();
+            if byte[0] == b'#' {
+                break;
+            }
+            reply.push(byte[0]);
+        }
+        let mut sum = [0u8; 2];
+        self.stream.read_exact(&mut sum).unwrap();
+        self.stream.write_all(b"+").unwrap();
+        String::from_utf8(reply).unwrap()
+    }
+
+    /// The registers r0 to r15 (13 = sp, 14 = lr, 15 = pc).
+    fn registers(&mut self) -> [u64; 16] {
+        // `g`: r0 to r15 first, 8 hex digits each, little-endian.
+        let hex = self.command("g");
+        std::array::from_fn(|r| {
+            let word = &hex[8 * r..8 * r + 8];
+            u32::from_str_radix(word, 16).unwrap().swap_bytes() as u64
+        })
+    }
+
+    /// Runs to the next call of the function at `at` and counts the instructions executed
+    /// until it returns (to its caller's return address with the stack pointer of its entry).
+    fn instructions_of_call(&mut self, at: u64) -> u64 {
+        assert_eq!(self.command(&format!("Z0,{at:x},2")), "OK");
+        let stop = self.command("c");
+        assert!(stop.starts_with('T') || stop.starts_with('S'), "{stop}");
+        assert_eq!(self.command(&format!("z0,{at:x},2")), "OK");
+        let entry = self.registers();
+        assert_eq!(entry[15], at);
+        let (ret, sp) = (entry[14] & !1, entry[13]);
+        let mut count = 0;
+        loop {
+            self.command("s");
+            count += 1;
+            let r = self.registers();
+            if r[15] == ret && r[13] == sp {
+                return count;
+            }
+        }
+    }
+}
+
 /// The functions reachable from those named `roots` (demangled path prefixes) by direct calls
 /// and tail calls (Thumb-2 `BL` and `B.W`): name and size in bytes.
 fn code_size(elf: &[u8], roots: &[&str]) -> Vec<(String, u64)> {
