@@ -249,8 +249,10 @@ fn firmware_in_qemu_matches_the_host() {
     assert!(out.status.success(), "the firmware failed:\n{stdout}\n{stderr}");
     println!("{stdout}");
 
-    let car = SVector::<f64, 4>::from_column_slice(&numbers(&stdout, "car x(10) ="));
-    let vehicle = SVector::<f64, 6>::from_column_slice(&numbers(&stdout, "vehicle x(10) ="));
+    // The printed f32 values (shortest round-trip decimals) as the f32 they are, exactly.
+    let printed = |prefix| numbers(&stdout, prefix).iter().map(|&v| v as f32 as f64).collect();
+    let car = SVector::<f64, 4>::from_vec(printed("car x(10) ="));
+    let vehicle = SVector::<f64, 6>::from_vec(printed("vehicle x(10) ="));
     let car32 = run_car(&car_controller::<f32>().unwrap()).unwrap().cast::<f64>();
     let car64 = run_car(&car_controller::<f64>().unwrap()).unwrap();
     let v32 = run_vehicle(&vehicle_controller::<f32>().unwrap()).unwrap().cast::<f64>();
@@ -267,11 +269,12 @@ fn firmware_in_qemu_matches_the_host() {
         (vehicle - v64).norm(),
         (v32 - v64).norm()
     );
-    // The device's libm differs from the host's sin/cos in the last bits: the firmware is as
-    // close to f64 as the host's f32 run is (relative to the final state, which the loops
-    // shrink by 1e-4 to 1e-5; the f64 runs here use eps = 0.1 exactly).
-    assert!(relative(&car, &car32) < 1e-2, "car: {car} vs {car32}");
-    assert!(relative(&vehicle, &v32) < 1e-3, "vehicle: {vehicle} vs {v32}");
+    // The law in f32 takes liestab's own f32 kernels on both (the same IEEE arithmetic; the
+    // square root is correctly rounded on both): the firmware's run is the host's f32 run
+    // (measured: equal bit for bit), and as close to f64 (relative to the final state, which
+    // the loops shrink by 1e-4 to 1e-5; the f64 runs here use eps = 0.1 exactly).
+    assert!(relative(&car, &car32) < 1e-6, "car: {car} vs {car32}");
+    assert!(relative(&vehicle, &v32) < 1e-6, "vehicle: {vehicle} vs {v32}");
     assert!((car - car64).norm() < 2.0 * (car32 - car64).norm() + 1e-9, "car: {car} vs {car64}");
     assert!((vehicle - v64).norm() < 2.0 * (v32 - v64).norm() + 1e-9, "{vehicle} vs {v64}");
 
@@ -298,15 +301,29 @@ fn firmware_in_qemu_matches_the_host() {
         let soft = part(&|n| n.starts_with("__aeabi") || n.starts_with("compiler_builtins"));
         println!(
             "{name}: control law {total} bytes of .text in {} functions: liestab {liestab} \
-             (sample, inputs, solve), libm {libm} (sin_cos, sqrt, cbrt), compiler builtins \
-             {soft} (libm's f32 kernels compute in soft f64; memcpy), the rest {} (panics)",
+             (sample, inputs, solve, the f32 kernels), libm {libm} (sqrtf of the input \
+             limits), compiler builtins {soft} (f64 to f32 and back for parameters and errors; \
+             memclr), the rest {} (panics)",
             functions.len(),
             total - liestab - libm - soft
         );
-        // Measured with the firmware's opt-level "s": car 10594 (liestab 1892), vehicle 10786
-        // (liestab 2084); at opt-level 3 13934 and 14426.
-        assert!(liestab > 1024 && liestab < 8 * 1024, "{name}: {functions:?}");
-        assert!(total < 16 * 1024, "{name}: {functions:?}");
+        let others: Vec<String> = functions
+            .iter()
+            .filter(|f| !f.0.starts_with("liestab"))
+            .map(|f| format!("{} {}", f.0.rsplit_once("::h").map_or(&*f.0, |n| n.0), f.1))
+            .collect();
+        println!("  not liestab's: {}", others.join(", "));
+        // Measured with the firmware's opt-level "s": car 6462, vehicle 6664 (12788 and 13064
+        // with libm's sincosf and cbrtf, which compute in soft f64).
+        assert!(liestab > 1024 && total < 8 * 1024, "{name}: {functions:?}");
+        // The law in f32 computes in f32: no software f64 arithmetic (conversions only).
+        let f64_arithmetic = ["__aeabi_dadd", "__aeabi_dsub", "__aeabi_dmul", "__aeabi_ddiv"];
+        let f64_kernels = ["libm::math::sincosf", "libm::math::cbrtf", "libm::math::k_"];
+        assert!(
+            !functions.iter().any(|f| f64_arithmetic.contains(&&*f.0)
+                || f64_kernels.iter().any(|k| f.0.starts_with(k))),
+            "{name}: {functions:?}"
+        );
     }
 }
 

@@ -13,7 +13,8 @@
 
 // Unit tests use std even without the feature.
 #![cfg_attr(not(any(feature = "std", test)), no_std)]
-#![forbid(unsafe_code)]
+// Unsafe only for the FPU's square root on Arm (`math/fpu.rs`, which allows it).
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 mod control;
@@ -21,6 +22,7 @@ mod error;
 pub mod frequency;
 pub mod integrate;
 mod linalg;
+mod math;
 mod real;
 mod system;
 
@@ -53,6 +55,7 @@ pub mod prelude {
 /// Items the generated code refers to; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::math::{cos, sin, sin_cos, sqrt};
     pub use liestab_core::pivot_replaces;
     pub use nalgebra::{ComplexField, RealField};
 

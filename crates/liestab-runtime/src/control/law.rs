@@ -4,7 +4,8 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{cbrt, fraction, harmonic, sin_cos_turns};
+use super::numerics::{fraction, harmonic};
+use crate::math::{cbrt, sin_cos_turns, sqrt};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -27,7 +28,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     #[inline]
     pub(crate) fn degree2_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
         let two = T::one() + T::one();
-        let c = two * (self.amplitude[j] * aj.abs()).sqrt();
+        let c = two * sqrt(self.amplitude[j] * aj.abs());
         let (s, co) = harmonic(base, self.kappa[j][0]);
         (c * aj.signum() * co, c * s)
     }
@@ -57,7 +58,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     #[inline]
     pub(crate) fn degree4_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
         let two = T::one() + T::one();
-        let amplitude = (self.amplitude[j] * aj.abs()).sqrt().sqrt();
+        let amplitude = sqrt(sqrt(self.amplitude[j] * aj.abs()));
         let s = aj.signum();
         let [k1, k2, k3] = self.kappa[j];
         match *S::FRAME[j].letters() {

@@ -1,8 +1,10 @@
 //! Float tricks of the control law: exact period reduction, the period split in two halves,
-//! the harmonics by binary powers, a fast cube root, and conversions for messages.
+//! the harmonics by binary powers, and conversions for messages.
 
 use nalgebra::SVector;
 
+// The cube root is among the elementary functions (`crate::math`); `limits.rs` takes it here.
+pub(crate) use crate::math::cbrt;
 use crate::real::Real;
 
 /// `v` as an `f64` (exact for `f32`), for errors and checks.
@@ -39,54 +41,6 @@ pub(crate) fn fraction<T: Real>(p: T) -> T {
         p - rounded
     } else {
         T::zero()
-    }
-}
-
-/// The real cube root of `v` (signed), for the amplitude of a degree-3 bracket. In `f64`
-/// the libm crate's (musl's) `cbrt`, within an ulp and faster than the correctly rounded one
-/// that Rust links on x86-64 Linux; other types their own (for `f32` on a microcontroller
-/// libm's `cbrtf`, which needs no soft `f64`).
-#[inline]
-pub(crate) fn cbrt<T: Real>(v: T) -> T {
-    match v.to_subset() {
-        Some(x) if core::mem::size_of::<T>() == 8 => nalgebra::convert(libm::cbrt(x)),
-        _ => v.cbrt(),
-    }
-}
-
-/// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns). In `f32` its own
-/// kernel: the quadrant `q = round(4 p)` is split off exactly, and on `|x| <= pi / 4` the
-/// minimax polynomials of FreeBSD's `__kernel_sindf` and `__kernel_cosdf` are evaluated in
-/// `f32` (within 1.2e-7 of the exact values over the whole range, tested), so that a
-/// single-precision FPU needs no software `f64` (libm's `sinf` computes in `f64`). Other types
-/// their own `sin_cos`, bit for bit.
-#[inline]
-pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
-    if core::mem::size_of::<T>() != 4 {
-        return (T::two_pi() * p).sin_cos();
-    }
-    let c = |v: f64| -> T { nalgebra::convert(v) };
-    let four = c(4.0);
-    let q = four * p - fraction(four * p);
-    // Exact: q / 4 is a multiple of 1/4 next to p.
-    let x = T::two_pi() * (p - q / four);
-    let z = x * x;
-    let sin = x + x
-        * z
-        * (c(-0.166_666_666_416_265_24)
-            + z * (c(0.008_333_329_385_889_463)
-                + z * (c(-0.000_198_393_348_360_966_3) + z * c(2.718_311_493_989_822e-6))));
-    let cos = T::one()
-        + z * (c(-0.499_999_997_251_031)
-            + z * (c(0.041_666_623_323_739_06)
-                + z * (c(-0.001_388_676_377_460_993) + z * c(2.439_044_879_627_741e-5))));
-    // q is one of -2, -1, 0, 1, 2.
-    let quadrant = to_f64(q) as i32;
-    match quadrant.rem_euclid(4) {
-        0 => (sin, cos),
-        1 => (cos, -sin),
-        2 => (-sin, -cos),
-        _ => (-cos, sin),
     }
 }
 
@@ -129,50 +83,7 @@ pub(crate) fn harmonic<T: Real>((s, c): (T, T), k: u32) -> (T, T) {
 
 #[cfg(test)]
 mod tests {
-    use super::{cbrt, fraction, harmonic, sin_cos_turns, split};
-
-    #[test]
-    fn f32_sines_are_within_1_2e_7_of_the_exact_ones() {
-        let mut worst = 0.0f64;
-        let n = 2_000_000;
-        for i in 0..=n {
-            let p = (i as f64 / n as f64 - 0.5) as f32;
-            let (s, c) = sin_cos_turns(p);
-            let x = std::f64::consts::TAU * p as f64;
-            worst = worst.max((s as f64 - x.sin()).abs()).max((c as f64 - x.cos()).abs());
-        }
-        assert!(worst <= 1.2e-7, "{worst:e}");
-        // The quadrants' signs and the ends of the range.
-        assert_eq!(sin_cos_turns(0.25f32), (1.0, sin_cos_turns(0.25f32).1));
-        assert!(sin_cos_turns(0.25f32).1.abs() < 1e-7);
-        assert_eq!(sin_cos_turns(-0.5f32).1, -1.0);
-        assert_eq!(sin_cos_turns(0.0f32), (0.0, 1.0));
-        let (s, c) = sin_cos_turns(-0.3f32);
-        let x = std::f64::consts::TAU * -0.3f32 as f64;
-        assert!((s as f64 - x.sin()).abs() < 1.2e-7 && (c as f64 - x.cos()).abs() < 1.2e-7);
-        // f64 is std's, bit for bit.
-        assert_eq!(sin_cos_turns(0.123f64), (std::f64::consts::TAU * 0.123).sin_cos());
-    }
-
-    #[test]
-    fn cube_roots_match_std_within_three_ulp() {
-        let mut worst = 0.0f64;
-        for i in 0..200_000 {
-            // Signs, magnitudes from 1e-300 to 1e300, subnormals, integers.
-            let x = (i as f64 - 1e5) * 1.37e-3 * 10f64.powi((i % 601) - 300);
-            let (got, want) = (cbrt(x), x.cbrt());
-            if want != 0.0 {
-                worst = worst.max(((got - want) / want).abs());
-            } else {
-                assert_eq!(got, 0.0);
-            }
-        }
-        assert!(worst <= 5.6e-16, "{worst:e}");
-        assert_eq!(cbrt(-27.0f64), -3.0);
-        assert_eq!(cbrt(8.0f32), 2.0);
-        assert_eq!(cbrt(5e-320f64), 5e-320f64.cbrt());
-        assert!(cbrt(f64::NAN).is_nan() && cbrt(f64::NEG_INFINITY) == f64::NEG_INFINITY);
-    }
+    use super::{fraction, harmonic, split};
 
     #[test]
     fn fractions_reduce_exactly() {

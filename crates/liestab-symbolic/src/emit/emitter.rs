@@ -5,7 +5,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::cse::{Schedule, Step};
-use crate::expr::{Graph, Id, Node};
+use crate::expr::{Func, Graph, Id, Node};
 
 /// Emits the nodes of one schedule: temporaries for bound nodes, expressions for the rest.
 pub(crate) struct Emitter<'a> {
@@ -61,7 +61,7 @@ impl Emitter<'_> {
                     let (vs, vc) = (temp(s), temp(c));
                     let Node::Func(_, u) = *self.g.node(s) else { continue };
                     let u = self.expr(u);
-                    quote!(let (#vs, #vc): (T, T) = <T as ::liestab::__private::ComplexField>::sin_cos(#u);)
+                    quote!(let (#vs, #vc): (T, T) = ::liestab::__private::sin_cos::<T>(#u);)
                 }
             });
         }
@@ -180,9 +180,16 @@ impl Emitter<'_> {
             }
             Node::Func(f, a) => {
                 let a = self.expr(*a);
-                // The DSL names are those of nalgebra's `ComplexField` methods.
+                // The DSL names are those of nalgebra's `ComplexField` methods; the runtime's
+                // own `sin`, `cos` and `sqrt` take `f32`'s kernels in `f32` (no soft `f64` on a
+                // single-precision FPU) and are `ComplexField`'s for other types.
                 let name = format_ident!("{}", f.name());
-                quote!(<T as ::liestab::__private::#cf>::#name(#a))
+                match f {
+                    Func::Sin | Func::Cos | Func::Sqrt => {
+                        quote!(::liestab::__private::#name::<T>(#a))
+                    }
+                    _ => quote!(<T as ::liestab::__private::#cf>::#name(#a)),
+                }
             }
             Node::Atan2(y, x) => {
                 let (y, x) = (self.expr(*y), self.expr(*x));

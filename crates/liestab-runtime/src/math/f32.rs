@@ -1,0 +1,275 @@
+//! `f32`'s own kernels: the sine and cosine of any angle and of a phase in turns, and the cube
+//! root, in `f32` arithmetic only, so that a single-precision FPU (a Cortex-M4F) needs no
+//! software `f64`: libm's `sinf`, `cosf` and `cbrtf` compute in `f64`.
+//!
+//! Bounds, tested against `f64` (the tests at the end; every `f32` checked once): `sin_cos`
+//! within 6.7e-8 of the exact values for every finite `f32` (NaN for infinities and NaN),
+//! `sin_cos_turns` within 8.1e-8 on `[-1/2, 1/2]`, `cbrt` within 1.2 ulp for every `f32`.
+
+use core::f32::consts::{FRAC_2_PI, TAU};
+
+/// FreeBSD's `__kernel_sindf` coefficients (minimax for `sin` on `|x| <= pi / 4`), in `f32`.
+const SIN: [f32; 4] = [
+    -0.166_666_666_416_265_24_f64 as f32,
+    0.008_333_329_385_889_463_f64 as f32,
+    -0.000_198_393_348_360_966_3_f64 as f32,
+    2.718_311_493_989_822e-6_f64 as f32,
+];
+
+/// FreeBSD's `__kernel_cosdf` coefficients (minimax for `cos` on `|x| <= pi / 4`), in `f32`
+/// (the first rounds to `-1/2`).
+const COS: [f32; 4] = [
+    -0.499_999_997_251_031_f64 as f32,
+    0.041_666_623_323_739_06_f64 as f32,
+    -0.001_388_676_377_460_993_f64 as f32,
+    2.439_044_879_627_741e-5_f64 as f32,
+];
+
+/// `pi / 2` in three parts (Cody and Waite): 8 and 12 significant bits, so that `k P1` and
+/// `k P2` are exact for `k < 2^12`, and the rest (`pi / 2 - P1 - P2 - P3` is 1.7e-15).
+const PIO2: [f32; 3] = [1.570_312_5, 4.837_512_969_970_703e-4, 7.549_790_126_404_332e-8];
+
+/// Below this `|x|` the reduction is Cody and Waite's (`k = round(2 |x| / pi) < 2^12`);
+/// above it Payne and Hanek's, in integers.
+const CODY_WAITE_LIMIT: f32 = 4096.0;
+
+/// `pi / 2 * 2^31`, rounded: `pi / 2` in fixed point.
+const PIO2_FIXED: u64 = 0xc90f_daa2;
+
+/// The bits of `2 / pi` after the binary point, 32 to a word, after a word of zeros (the bits
+/// before the point): the 96 that [`payne_hanek`] takes from bit `e - 1` on, for every finite
+/// `f32` (`e <= 104`).
+const TWO_OVER_PI: [u32; 8] =
+    [0, 0xa2f9_836e, 0x4e44_1529, 0xfc27_57d1, 0xf534_ddc0, 0xdb62_9599, 0x3c43_9041, 0xfe51_63ab];
+
+/// `2^23`: adding and subtracting it rounds an `f32` below it to an integer.
+const ROUNDER: f32 = 8_388_608.0;
+
+/// `v` rounded to the nearest integer (ties to even), exact; `v` itself from `2^23` on, where
+/// every `f32` is an integer. Needs no `floor` call.
+#[inline]
+fn round(v: f32) -> f32 {
+    if v.abs() < ROUNDER {
+        if v >= 0.0 {
+            (v + ROUNDER) - ROUNDER
+        } else {
+            (v - ROUNDER) + ROUNDER
+        }
+    } else {
+        v
+    }
+}
+
+/// `(sin x, cos x)` for `|x| <= pi / 4` (and a little beyond): the minimax polynomials, the
+/// cosine's `1 - z / 2` with its rounding error carried (`COS[0]` is `-1/2` in `f32`): within
+/// 0.76 and 0.78 ulp.
+#[inline]
+fn kernel(x: f32) -> (f32, f32) {
+    let z = x * x;
+    let sin = x + x * z * (SIN[0] + z * (SIN[1] + z * (SIN[2] + z * SIN[3])));
+    let half = 0.5 * z;
+    let w = 1.0 - half;
+    let cos = w + (((1.0 - w) - half) + z * z * (COS[1] + z * (COS[2] + z * COS[3])));
+    (sin, cos)
+}
+
+/// `(sin, cos)` of `x + q pi / 2` from `(sin x, cos x)` (`q` modulo 4).
+#[inline]
+fn quadrant(q: u32, (sin, cos): (f32, f32)) -> (f32, f32) {
+    match q & 3 {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
+/// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): the quadrant
+/// `q = round(4 p)` is split off exactly, and the kernel evaluated at `2 pi (p - q / 4)`.
+#[inline]
+pub(crate) fn sin_cos_turns(p: f32) -> (f32, f32) {
+    let q = round(4.0 * p);
+    // Exact: q / 4 is a multiple of 1/4 next to p.
+    let x = TAU * (p - q / 4.0);
+    // q is one of -2, -1, 0, 1, 2 (as u32 modulo 4: two's complement).
+    quadrant(q as i32 as u32, kernel(x))
+}
+
+/// `(sin x, cos x)` for any `x`: `|x|` reduced to `[-pi / 4, pi / 4]` and a quadrant (Cody and
+/// Waite's three-part `pi / 2` below 4096, whose first two products and subtractions are exact;
+/// the integer Payne-Hanek reduction above), then the kernel. NaN for infinities and NaN.
+#[inline]
+pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
+    let a = x.abs();
+    let (q, r) = if a < CODY_WAITE_LIMIT {
+        let k = round(a * FRAC_2_PI);
+        (k as u32, ((a - k * PIO2[0]) - k * PIO2[1]) - k * PIO2[2])
+    } else if a <= f32::MAX {
+        payne_hanek(a)
+    } else {
+        return (x - x, x - x);
+    };
+    let (sin, cos) = quadrant(q, kernel(r));
+    (if x.is_sign_negative() { -sin } else { sin }, cos)
+}
+
+/// `a = (q + r / (pi / 2)) pi / 2` with `|r| <= pi / 4` for a finite `a >= 2^12`, in integer
+/// arithmetic: `a = m 2^e` (`m` the 24-bit significand) times the 96 bits of `2 / pi` that
+/// decide `a 2 / pi` modulo 4 (the bits before give multiples of 4, those after less than
+/// 2^-70), kept to 62 bits after the point: `r` is within 2^-61 before it is rounded, which
+/// keeps the relative accuracy of the f32 nearest to a multiple of `pi / 2` (`r = 1.6e-9`).
+#[inline(never)]
+fn payne_hanek(a: f32) -> (u32, f32) {
+    let bits = a.to_bits();
+    let m = ((bits & 0x007f_ffff) | 0x0080_0000) as u64;
+    // a = m 2^e with e = exponent - 150; the bits of 2 / pi needed start at its bit e - 1,
+    // at position e + 30 of the table (its first word is the zeros before the point).
+    let start = (bits >> 23).wrapping_sub(120);
+    let (word, shift) = ((start >> 5) as usize, start & 31);
+    let w = |i: usize| TWO_OVER_PI[(word + i) & 7] as u64;
+    let part = |i: usize| ((((w(i) << 32) | w(i + 1)) << shift) >> 32) & 0xffff_ffff;
+    // a 2 / pi modulo 4, as a fixed-point number with 62 bits after the point.
+    let y = ((m * part(0)) << 32).wrapping_add(m * part(1)).wrapping_add((m * part(2)) >> 32);
+    let q = y.wrapping_add(1 << 61) >> 62;
+    let f = y.wrapping_sub(q << 62) as i64;
+    let magnitude = f.unsigned_abs();
+    if magnitude == 0 {
+        return (q as u32, 0.0);
+    }
+    // r = |f| 2^-62 pi / 2: the leading 32 bits of |f| times pi / 2 in 32 bits, in integers,
+    // rounded to f32 once (the truncations are below 2^-30 of r).
+    let lz = magnitude.leading_zeros();
+    let product = ((magnitude << lz) >> 32) * PIO2_FIXED;
+    let lz2 = product.leading_zeros();
+    let top = ((product << lz2) >> 32) as u32 as f32;
+    // r = product 2^(-61 - lz) = top 2^(-29 - lz - lz2); lz <= 63 and lz2 <= 1 keep it normal.
+    let r = top * f32::from_bits((98 - lz - lz2) << 23);
+    (q as u32, if f < 0 { -r } else { r })
+}
+
+/// The real cube root of `x` (signed) in `f32`: a first guess from the exponent divided by 3
+/// (musl's `cbrtf`), a Halley step on `u = t^3 / x` to about 15 bits and one in correction form
+/// to the float's precision (within 1.2 ulp). Infinities, zeros and NaN are themselves.
+#[inline]
+pub(crate) fn cbrt(x: f32) -> f32 {
+    // (127 - 127 / 3 - 0.03306235651) 2^23, and the same less 24 / 3 for subnormals, which are
+    // scaled by 2^24 first.
+    const B1: u32 = 709_958_130;
+    const B2: u32 = 642_849_266;
+    let bits = x.to_bits();
+    let magnitude = bits & 0x7fff_ffff;
+    if magnitude >= 0x7f80_0000 || magnitude == 0 {
+        return x + x;
+    }
+    let a = f32::from_bits(magnitude);
+    let mut t = if magnitude < 0x0080_0000 {
+        f32::from_bits((a * 16_777_216.0).to_bits() / 3 + B2)
+    } else {
+        f32::from_bits(magnitude / 3 + B1)
+    };
+    // u = t^3 / a without overflow or underflow (t^3 alone would overflow near f32::MAX).
+    let u = t * t * (t / a);
+    t = t * (u + 2.0) / (u + u + 1.0);
+    let u = t * t * (t / a);
+    t -= t * (u - 1.0) / (u + u + 1.0);
+    f32::from_bits(t.to_bits() | (bits & 0x8000_0000))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{cbrt, sin_cos, sin_cos_turns};
+
+    /// The worst absolute difference of `(sin, cos)` from `f64`'s over `xs`.
+    fn worst(xs: impl Iterator<Item = f32>) -> (f64, f32) {
+        let mut worst = (0.0f64, 0.0f32);
+        for x in xs {
+            let (s, c) = sin_cos(x);
+            let (es, ec) = (x as f64).sin_cos();
+            let e = (s as f64 - es).abs().max((c as f64 - ec).abs());
+            if e > worst.0 {
+                worst = (e, x);
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn sines_are_within_6_7e_8_below_4096() {
+        // One f32 in 29 in [0, 8), a dense grid to 4096, and both sides of the switch to
+        // Payne-Hanek.
+        let small = (0..0x4100_0000u32).step_by(29).map(f32::from_bits);
+        let (e, at) = worst(small);
+        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        let grid = (0..=4_000_000u32).map(|i| i as f32 * (4096.0 / 4e6));
+        let (e, at) = worst(grid.flat_map(|x| [x, -x]));
+        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        let edge = (0..100_000u32).map(|i| f32::from_bits(4096f32.to_bits() - 50_000 + i));
+        let (e, at) = worst(edge);
+        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+    }
+
+    #[test]
+    fn sines_are_within_6_7e_8_for_every_finite_float() {
+        // One f32 in 61 from 2^12 to f32::MAX (16 million), negated too. Every f32, run once:
+        // 6.64e-8 at most (at 1.2e29), 6.54e-8 below 4096.
+        let large = (4096f32.to_bits()..=f32::MAX.to_bits()).step_by(61).map(f32::from_bits);
+        let (e, at) = worst(large.flat_map(|x| [x, -x]));
+        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        // The f32 nearest to a multiple of pi / 2, 16367173 2^72 (1.6e-9 from it), keeps its
+        // small sine's relative accuracy; so do the floats next to pi / 2 and pi.
+        for x in [16_367_173.0 * 2f32.powi(72), 1.570_796_4, 3.141_592_7, f32::MAX] {
+            let ((s, c), (es, ec)) = (sin_cos(x), (x as f64).sin_cos());
+            let (small, exact) = if es.abs() < ec.abs() { (s, es) } else { (c, ec) };
+            assert!(((small as f64 - exact) / exact).abs() < 1e-6, "{x:e}: {small:e} {exact:e}");
+            assert!(worst([x, -x].into_iter()).0 <= 6.7e-8, "{x:e}");
+        }
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        assert!(sin_cos(-0.0).0.is_sign_negative());
+        for x in [f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            let (s, c) = sin_cos(x);
+            assert!(s.is_nan() && c.is_nan(), "{x}");
+        }
+    }
+
+    #[test]
+    fn sines_of_turns_are_within_8_1e_8() {
+        let mut worst = 0.0f64;
+        let n = 2_000_000;
+        for i in 0..=n {
+            let p = (i as f64 / n as f64 - 0.5) as f32;
+            let (s, c) = sin_cos_turns(p);
+            let x = std::f64::consts::TAU * p as f64;
+            worst = worst.max((s as f64 - x.sin()).abs()).max((c as f64 - x.cos()).abs());
+        }
+        // Every f32 in [-1/2, 1/2], run once: 8.06e-8 at +-0.1241 and +-0.1259.
+        assert!(worst <= 8.1e-8, "{worst:e}");
+        // The quadrants' signs and the ends of the range.
+        assert_eq!(sin_cos_turns(0.25), (1.0, sin_cos_turns(0.25).1));
+        assert!(sin_cos_turns(0.25).1.abs() < 1e-7);
+        assert_eq!(sin_cos_turns(-0.5).1, -1.0);
+        assert_eq!(sin_cos_turns(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn cube_roots_are_within_1_2_ulp() {
+        // Every 97th f32 bit pattern, both signs: subnormals, normals, the largest.
+        let mut worst = 0.0f64;
+        for bits in (1..0x7f80_0000u32).step_by(97).chain([0x7f7f_ffff]) {
+            for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                let (got, want) = (cbrt(x) as f64, (x as f64).cbrt());
+                // In ulps of the f32 result: 2^-23 relative at worst.
+                let ulp = f32::EPSILON as f64 * 2f64.powi((want.abs().log2().floor()) as i32);
+                worst = worst.max((got - want).abs() / ulp);
+            }
+        }
+        // Every f32 (run once): 1.158 ulp at 7.08e-39, a subnormal.
+        assert!(worst <= 1.2, "{worst} ulp");
+        assert_eq!(cbrt(8.0), 2.0);
+        assert_eq!(cbrt(-27.0), -3.0);
+        assert_eq!(cbrt(0.0).to_bits(), 0);
+        assert_eq!(cbrt(-0.0).to_bits(), (-0.0f32).to_bits());
+        assert_eq!(cbrt(f32::INFINITY), f32::INFINITY);
+        assert_eq!(cbrt(f32::NEG_INFINITY), f32::NEG_INFINITY);
+        assert!(cbrt(f32::NAN).is_nan());
+    }
+}

@@ -1,0 +1,131 @@
+//! The elementary functions of the control law and of the generated code, in the working
+//! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, see [`f32`]), and
+//! `T`'s own (nalgebra's `ComplexField`) for every other type, `f64` bit for bit.
+//!
+//! The choice is by type (`T` is `f32` exactly, through `Any`), made at compile time.
+
+mod f32;
+
+use core::any::Any;
+
+use crate::real::Real;
+
+/// `v` as a `U` when `T` is `U`, else `None`; a constant after monomorphisation.
+#[inline(always)]
+fn same<T: Any + Copy, U: Any + Copy>(v: T) -> Option<U> {
+    (&v as &dyn Any).downcast_ref::<U>().copied()
+}
+
+/// `f(v)` in `f32` when `T` is `f32`.
+#[inline(always)]
+fn in_f32<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f32) -> R) -> Option<S> {
+    same::<T, f32>(v).and_then(|v| same(f(v)))
+}
+
+/// `(sin x, cos x)`; in `f32` within 6.7e-8 for every finite `x`.
+#[inline]
+pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+    in_f32(x, f32::sin_cos).unwrap_or_else(|| x.sin_cos())
+}
+
+/// `sin x`; in `f32` within 6.7e-8 for every finite `x`.
+#[inline]
+pub fn sin<T: Real>(x: T) -> T {
+    in_f32(x, |v| f32::sin_cos(v).0).unwrap_or_else(|| x.sin())
+}
+
+/// `cos x`; in `f32` within 6.7e-8 for every finite `x`.
+#[inline]
+pub fn cos<T: Real>(x: T) -> T {
+    in_f32(x, |v| f32::sin_cos(v).1).unwrap_or_else(|| x.cos())
+}
+
+/// `sqrt x`, correctly rounded; in `f32` on an Arm FPU its `vsqrt.f32` (libm's `sqrtf` is
+/// software there).
+#[inline]
+pub fn sqrt<T: Real>(x: T) -> T {
+    fpu::sqrt(x)
+}
+
+/// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
+/// is split off exactly (within 8.1e-8); other types `T::two_pi() * p`'s own `sin_cos`.
+#[inline]
+pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
+    in_f32(p, f32::sin_cos_turns).unwrap_or_else(|| (T::two_pi() * p).sin_cos())
+}
+
+/// The real cube root of `v` (signed), for the amplitude of a degree-3 bracket. In `f64` the
+/// libm crate's (musl's) `cbrt`, within an ulp and faster than the correctly rounded one that
+/// Rust links on x86-64 Linux; in `f32` its own (within 1.2 ulp, no `f64`); other types their
+/// own.
+#[inline]
+pub(crate) fn cbrt<T: Real>(v: T) -> T {
+    let f64_cbrt = || same::<T, f64>(v).and_then(|x| same(libm::cbrt(x)));
+    in_f32(v, f32::cbrt).or_else(f64_cbrt).unwrap_or_else(|| v.cbrt())
+}
+
+/// The FPU's square root where there is one that Rust cannot reach without `std` (Arm's
+/// hard-float targets); elsewhere `T`'s own, which is the hardware's.
+#[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
+mod fpu;
+
+#[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
+mod fpu {
+    use crate::real::Real;
+
+    /// `T`'s own square root.
+    #[inline]
+    pub(super) fn sqrt<T: Real>(x: T) -> T {
+        x.sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{cbrt, cos, sin, sin_cos, sin_cos_turns, sqrt};
+
+    #[test]
+    fn f64_and_other_types_are_their_own_bit_for_bit() {
+        for i in 0..10_000 {
+            let x = (i as f64 - 5e3) * 0.0123;
+            assert_eq!(sin_cos(x), x.sin_cos());
+            assert_eq!((sin(x), cos(x)), (x.sin(), x.cos()));
+            assert_eq!(sqrt(x.abs()).to_bits(), x.abs().sqrt().to_bits());
+            assert_eq!(cbrt(x).to_bits(), libm::cbrt(x).to_bits());
+            let p = x / 61.5;
+            assert_eq!(sin_cos_turns(p), (std::f64::consts::TAU * p).sin_cos());
+        }
+    }
+
+    #[test]
+    fn f32_takes_its_own_kernels() {
+        for i in 0..10_000 {
+            let x = (i as f32 - 5e3) * 0.0123;
+            assert_eq!(sin_cos(x), super::f32::sin_cos(x));
+            assert_eq!((sin(x), cos(x)), super::f32::sin_cos(x));
+            assert_eq!(cbrt(x), super::f32::cbrt(x));
+            assert_eq!(sqrt(x.abs()), x.abs().sqrt());
+            let p = x / 61.5;
+            assert_eq!(sin_cos_turns(p), super::f32::sin_cos_turns(p));
+        }
+    }
+
+    #[test]
+    fn f64_cube_roots_match_std_within_three_ulp() {
+        let mut worst = 0.0f64;
+        for i in 0..200_000 {
+            // Signs, magnitudes from 1e-300 to 1e300, subnormals, integers.
+            let x = (i as f64 - 1e5) * 1.37e-3 * 10f64.powi((i % 601) - 300);
+            let (got, want) = (cbrt(x), x.cbrt());
+            if want != 0.0 {
+                worst = worst.max(((got - want) / want).abs());
+            } else {
+                assert_eq!(got, 0.0);
+            }
+        }
+        assert!(worst <= 5.6e-16, "{worst:e}");
+        assert_eq!(cbrt(-27.0f64), -3.0);
+        assert_eq!(cbrt(5e-320f64), 5e-320f64.cbrt());
+        assert!(cbrt(f64::NAN).is_nan() && cbrt(f64::NEG_INFINITY) == f64::NEG_INFINITY);
+    }
+}
