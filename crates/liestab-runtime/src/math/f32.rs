@@ -96,20 +96,27 @@ pub(crate) fn sin_cos_turns(p: f32) -> (f32, f32) {
 }
 
 /// `(sin x, cos x)` for any `x`: `|x|` reduced to `[-pi / 4, pi / 4]` and a quadrant (Cody and
-/// Waite's three-part `pi / 2` below 4096, whose first two products and subtractions are exact;
-/// the integer Payne-Hanek reduction above), then the kernel. NaN for infinities and NaN.
+/// Waite's three-part `pi / 2` below 4096, whose first two products and subtractions are exact,
+/// the last one's rounding error carried to first order; the integer Payne-Hanek reduction
+/// above), then the kernel: within 1.13 ulp of the exact values from `pi / 4` to 8 (0.78 below),
+/// 6.7e-8 absolute everywhere. NaN for infinities and NaN.
 #[inline]
 pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
     let a = x.abs();
-    let (q, r) = if a < CODY_WAITE_LIMIT {
+    let (q, r, lo) = if a < CODY_WAITE_LIMIT {
         let k = round(a * FRAC_2_PI);
-        (k as u32, ((a - k * PIO2[0]) - k * PIO2[1]) - k * PIO2[2])
+        let (t, p) = ((a - k * PIO2[0]) - k * PIO2[1], k * PIO2[2]);
+        let r = t - p;
+        // The rounding error of r (Fast2Sum), carried to first order.
+        (k as u32, r, (t - r) - p)
     } else if a <= f32::MAX {
-        payne_hanek(a)
+        let (q, r) = payne_hanek(a);
+        (q, r, 0.0)
     } else {
         return (x - x, x - x);
     };
-    let (sin, cos) = quadrant(q, kernel(r));
+    let (s, c) = kernel(r);
+    let (sin, cos) = quadrant(q, (s + lo * c, c - lo * s));
     (if x.is_sign_negative() { -sin } else { sin }, cos)
 }
 
