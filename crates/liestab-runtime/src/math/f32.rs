@@ -27,7 +27,9 @@ const COS: [f32; 4] = [
 
 /// `pi / 2` in three parts (Cody and Waite): 8 and 12 significant bits, so that `k P1` and
 /// `k P2` are exact for `k < 2^12`, and the rest (`pi / 2 - P1 - P2 - P3` is 1.7e-15).
-const PIO2: [f32; 3] = [1.570_312_5, 4.837_512_969_970_703e-4, 7.549_790_126_404_332e-8];
+/// As bits: 1.5703125, 4.837513e-4 and 7.54979e-8.
+const PIO2: [f32; 3] =
+    [f32::from_bits(0x3fc9_0000), f32::from_bits(0x39fd_a000), f32::from_bits(0x33a2_2169)];
 
 /// Below this `|x|` the reduction is Cody and Waite's (`k = round(2 |x| / pi) < 2^12`);
 /// above it Payne and Hanek's, in integers.
@@ -113,7 +115,7 @@ pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
         let (q, r) = payne_hanek(a);
         (q, r, 0.0)
     } else {
-        return (x - x, x - x);
+        return (f32::NAN, f32::NAN);
     };
     let (s, c) = kernel(r);
     let (sin, cos) = quadrant(q, (s + lo * c, c - lo * s));
@@ -184,7 +186,25 @@ pub(crate) fn cbrt(x: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
-    use super::{cbrt, sin_cos, sin_cos_turns};
+    use super::{cbrt, sin_cos, sin_cos_turns, PIO2};
+
+    #[test]
+    fn the_parts_of_pi_over_2_are_exact_in_their_products() {
+        // Significant bits: 8 and 11 (of 12), so that k P1 and k P2 are exact for k < 2^12; the
+        // three are pi / 2 to 1.7e-15.
+        let bits = |v: f32| 24 - (v.to_bits() & 0x7f_ffff | 0x80_0000).trailing_zeros();
+        assert_eq!((bits(PIO2[0]), bits(PIO2[1])), (8, 11));
+        let sum = PIO2.iter().map(|&p| p as f64).sum::<f64>();
+        assert!(
+            (sum - std::f64::consts::FRAC_PI_2).abs() < 2e-15,
+            "{:e}",
+            sum - std::f64::consts::FRAC_PI_2
+        );
+        for k in [1.0f32, 2607.0, 4095.0] {
+            assert_eq!((k * PIO2[0]) as f64, k as f64 * PIO2[0] as f64);
+            assert_eq!((k * PIO2[1]) as f64, k as f64 * PIO2[1] as f64);
+        }
+    }
 
     /// The worst absolute difference of `(sin, cos)` from `f64`'s over `xs`.
     fn worst(xs: impl Iterator<Item = f32>) -> (f64, f32) {
@@ -224,7 +244,8 @@ mod tests {
         assert!(e <= 6.7e-8, "{e:e} at {at:e}");
         // The f32 nearest to a multiple of pi / 2, 16367173 2^72 (1.6e-9 from it), keeps its
         // small sine's relative accuracy; so do the floats next to pi / 2 and pi.
-        for x in [16_367_173.0 * 2f32.powi(72), 1.570_796_4, 3.141_592_7, f32::MAX] {
+        use core::f32::consts::{FRAC_PI_2, PI};
+        for x in [16_367_173.0 * 2f32.powi(72), FRAC_PI_2, PI, f32::MAX] {
             let ((s, c), (es, ec)) = (sin_cos(x), (x as f64).sin_cos());
             let (small, exact) = if es.abs() < ec.abs() { (s, es) } else { (c, ec) };
             assert!(((small as f64 - exact) / exact).abs() < 1e-6, "{x:e}: {small:e} {exact:e}");
