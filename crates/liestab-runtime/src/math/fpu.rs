@@ -2,20 +2,11 @@
 //! unstable intrinsics: `libm`'s `sqrtf` computes it in integer arithmetic on Arm.
 #![allow(unsafe_code)]
 
-use super::in_f32;
-use crate::real::Real;
-
-/// `sqrt x` by the FPU in `f32`; `T`'s own for other types.
+/// `sqrt x` by `vsqrt.f32`, correctly rounded (IEEE 754). The operands pass in core registers:
+/// Rust's `sreg` operands need the double-precision `vfp2` feature, which a Cortex-M4F lacks;
+/// `s0` is saved and restored around it.
 #[inline]
-pub(super) fn sqrt<T: Real>(x: T) -> T {
-    in_f32(x, vsqrt).unwrap_or_else(|| x.sqrt())
-}
-
-/// `vsqrt.f32`, correctly rounded (IEEE 754). The operands pass in core registers: Rust's
-/// `sreg` operands need the double-precision `vfp2` feature, which a Cortex-M4F lacks; `s0`
-/// is saved and restored around it.
-#[inline]
-fn vsqrt(x: f32) -> f32 {
+pub(super) fn sqrt(x: f32) -> f32 {
     let r: u32;
     // SAFETY: the instructions only read and write `s0`, which they restore, and the operands'
     // core registers; no memory, no stack, no flags (FPSCR's cumulative flags aside).

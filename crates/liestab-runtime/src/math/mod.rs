@@ -1,5 +1,5 @@
 //! The elementary functions of the control law and of the generated code, in the working
-//! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, see [`f32`]), and
+//! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, `f32.rs`), and
 //! `T`'s own (nalgebra's `ComplexField`) for every other type, `f64` bit for bit.
 //!
 //! The choice is by type (`T` is `f32` exactly, through `Any`), made at compile time.
@@ -44,7 +44,7 @@ pub fn cos<T: Real>(x: T) -> T {
 /// software there).
 #[inline]
 pub fn sqrt<T: Real>(x: T) -> T {
-    fpu::sqrt(x)
+    in_f32(x, fpu::sqrt).unwrap_or_else(|| x.sqrt())
 }
 
 /// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
@@ -64,19 +64,17 @@ pub(crate) fn cbrt<T: Real>(v: T) -> T {
     in_f32(v, f32::cbrt).or_else(f64_cbrt).unwrap_or_else(|| v.cbrt())
 }
 
-/// The FPU's square root where there is one that Rust cannot reach without `std` (Arm's
-/// hard-float targets); elsewhere `T`'s own, which is the hardware's.
+/// The `f32` square root of the FPU where Rust cannot reach it without `std` (Arm's hard-float
+/// targets); elsewhere `f32`'s own (`std`'s or libm's, the hardware's where it has one).
 #[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
 mod fpu;
 
 #[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
 mod fpu {
-    use crate::real::Real;
-
-    /// `T`'s own square root.
+    /// `f32`'s own square root.
     #[inline]
-    pub(super) fn sqrt<T: Real>(x: T) -> T {
-        x.sqrt()
+    pub(super) fn sqrt(x: f32) -> f32 {
+        nalgebra::ComplexField::sqrt(x)
     }
 }
 
