@@ -25,11 +25,15 @@ const COS: [f32; 4] = [
     2.439_044_879_627_741e-5_f64 as f32,
 ];
 
-/// `pi / 2` in three parts (Cody and Waite): 8 and 12 significant bits, so that `k P1` and
-/// `k P2` are exact for `k < 2^12`, and the rest (`pi / 2 - P1 - P2 - P3` is 1.7e-15).
-/// As bits: 1.5703125, 4.837513e-4 and 7.54979e-8.
-const PIO2: [f32; 3] =
-    [f32::from_bits(0x3fc9_0000), f32::from_bits(0x39fd_a000), f32::from_bits(0x33a2_2169)];
+/// `pi / 2` in four parts (Cody and Waite): 8, 11 and 11 significant bits, so that `k P1`,
+/// `k P2` and `k P3` are exact for `k < 2^12`, and the rest (`pi / 2 - P1 - ... - P4` is
+/// 8.3e-20). As bits: 1.5703125, 4.837513e-4, 7.549534e-8 and 2.563344e-12.
+const PIO2: [f32; 4] = [
+    f32::from_bits(0x3fc9_0000),
+    f32::from_bits(0x39fd_a000),
+    f32::from_bits(0x33a2_2000),
+    f32::from_bits(0x2c34_611a),
+];
 
 /// Below this `|x|` the reduction is Cody and Waite's (`k = round(2 |x| / pi) < 2^12`);
 /// above it Payne and Hanek's, in integers.
@@ -43,6 +47,9 @@ const PIO2_FIXED: u64 = 0xc90f_daa2;
 /// `f32` (`e <= 104`).
 const TWO_OVER_PI: [u32; 8] =
     [0, 0xa2f9_836e, 0x4e44_1529, 0xfc27_57d1, 0xf534_ddc0, 0xdb62_9599, 0x3c43_9041, 0xfe51_63ab];
+
+/// `2 pi - TAU`: what `2 pi` loses in `f32`.
+const TAU_LO: f32 = (core::f64::consts::TAU - TAU as f64) as f32;
 
 /// `2^23`: adding and subtracting it rounds an `f32` below it to an integer.
 const ROUNDER: f32 = 8_388_608.0;
@@ -62,16 +69,18 @@ fn round(v: f32) -> f32 {
     }
 }
 
-/// `(sin x, cos x)` for `|x| <= pi / 4` (and a little beyond): the minimax polynomials, the
-/// cosine's `1 - z / 2` with its rounding error carried (`COS[0]` is `-1/2` in `f32`): within
-/// 0.76 and 0.78 ulp.
+/// `(sin(x + lo), cos(x + lo))` for `|x| <= pi / 4` (and a little beyond) and a small `lo` (a
+/// remainder's rounding error): the minimax polynomials, `lo` to first order, and the cosine's
+/// `1 - x^2 / 2` with its rounding error carried (`COS[0]` is `-1/2` in `f32`), each rounded
+/// once at the end: within 0.76 and 0.78 ulp for `lo = 0`.
 #[inline]
-fn kernel(x: f32) -> (f32, f32) {
+fn kernel(x: f32, lo: f32) -> (f32, f32) {
     let z = x * x;
-    let sin = x + x * z * (SIN[0] + z * (SIN[1] + z * (SIN[2] + z * SIN[3])));
     let half = 0.5 * z;
     let w = 1.0 - half;
-    let cos = w + (((1.0 - w) - half) + z * z * (COS[1] + z * (COS[2] + z * COS[3])));
+    let sin = x + (x * z * (SIN[0] + z * (SIN[1] + z * (SIN[2] + z * SIN[3]))) + lo * w);
+    let tail = z * z * (COS[1] + z * (COS[2] + z * COS[3]));
+    let cos = w + ((((1.0 - w) - half) + tail) - lo * x);
     (sin, cos)
 }
 
@@ -91,16 +100,17 @@ fn quadrant(q: u32, (sin, cos): (f32, f32)) -> (f32, f32) {
 #[inline]
 pub(crate) fn sin_cos_turns(p: f32) -> (f32, f32) {
     let q = round(4.0 * p);
-    // Exact: q / 4 is a multiple of 1/4 next to p.
-    let x = TAU * (p - q / 4.0);
+    // Exact: q / 4 is a multiple of 1/4 next to p; 2 pi's rounding to f32 is carried.
+    let d = p - q / 4.0;
     // q is one of -2, -1, 0, 1, 2 (as u32 modulo 4: two's complement).
-    quadrant(q as i32 as u32, kernel(x))
+    quadrant(q as i32 as u32, kernel(TAU * d, TAU_LO * d))
 }
 
 /// `(sin x, cos x)` for any `x`: `|x|` reduced to `[-pi / 4, pi / 4]` and a quadrant (Cody and
-/// Waite's three-part `pi / 2` below 4096, whose first two products and subtractions are exact,
-/// the last one's rounding error carried to first order; the integer Payne-Hanek reduction
-/// above), then the kernel: within 1.13 ulp of the exact values from `pi / 4` to 8 (0.78 below),
+/// Waite's four-part `pi / 2` below 4096, whose products and first two subtractions are exact,
+/// the third's rounding error and the fourth part carried to first order, so that the sines
+/// near zero keep their relative accuracy; the integer Payne-Hanek reduction above), then the
+/// kernel: within 1.13 ulp of the exact values from `pi / 4` to 8 (0.78 below),
 /// 6.7e-8 absolute everywhere. NaN for infinities and NaN.
 #[inline]
 pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
@@ -109,26 +119,26 @@ pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
         let k = round(a * FRAC_2_PI);
         let (t, p) = ((a - k * PIO2[0]) - k * PIO2[1], k * PIO2[2]);
         let r = t - p;
-        // The rounding error of r (Fast2Sum), carried to first order.
-        (k as u32, r, (t - r) - p)
+        // r's rounding error (Fast2Sum: exact, and zero when |r| < 2^-10, where r is exact)
+        // and the last part, carried to first order.
+        (k as u32, r, ((t - r) - p) - k * PIO2[3])
     } else if a <= f32::MAX {
-        let (q, r) = payne_hanek(a);
-        (q, r, 0.0)
+        payne_hanek(a)
     } else {
         return (f32::NAN, f32::NAN);
     };
-    let (s, c) = kernel(r);
-    let (sin, cos) = quadrant(q, (s + lo * c, c - lo * s));
+    let (sin, cos) = quadrant(q, kernel(r, lo));
     (if x.is_sign_negative() { -sin } else { sin }, cos)
 }
 
-/// `a = (q + r / (pi / 2)) pi / 2` with `|r| <= pi / 4` for a finite `a >= 2^12`, in integer
-/// arithmetic: `a = m 2^e` (`m` the 24-bit significand) times the 96 bits of `2 / pi` that
-/// decide `a 2 / pi` modulo 4 (the bits before give multiples of 4, those after less than
-/// 2^-70), kept to 62 bits after the point: `r` is within 2^-61 before it is rounded, which
-/// keeps the relative accuracy of the f32 nearest to a multiple of `pi / 2` (`r = 1.6e-9`).
+/// `a = q pi / 2 + r + lo` with `|r| <= pi / 4` and `lo` below an ulp of `r`, for a finite
+/// `a >= 2^12`, in integer arithmetic: `a = m 2^e` (`m` the 24-bit significand) times the 96
+/// bits of `2 / pi` that decide `a 2 / pi` modulo 4 (the bits before give multiples of 4,
+/// those after less than 2^-70), kept to 62 bits after the point (2^-61 in `r`), then times
+/// `pi / 2` to 2^-30 of `r`: the f32 nearest to a multiple of `pi / 2` (`r = 1.6e-9`) keeps
+/// its sine's relative accuracy.
 #[inline(never)]
-fn payne_hanek(a: f32) -> (u32, f32) {
+fn payne_hanek(a: f32) -> (u32, f32, f32) {
     let bits = a.to_bits();
     let m = ((bits & 0x007f_ffff) | 0x0080_0000) as u64;
     // a = m 2^e with e = exponent - 150; the bits of 2 / pi needed start at its bit e - 1,
@@ -143,17 +153,24 @@ fn payne_hanek(a: f32) -> (u32, f32) {
     let f = y.wrapping_sub(q << 62) as i64;
     let magnitude = f.unsigned_abs();
     if magnitude == 0 {
-        return (q as u32, 0.0);
+        return (q as u32, 0.0, 0.0);
     }
-    // r = |f| 2^-62 pi / 2: the leading 32 bits of |f| times pi / 2 in 32 bits, in integers,
-    // rounded to f32 once (the truncations are below 2^-30 of r).
+    // r = |f| 2^-62 pi / 2: the leading 32 bits of |f| times pi / 2 in 32 bits, in integers
+    // (the truncations are below 2^-30 of r), normalised; then its leading 24 bits (exact in
+    // f32) and the next 32 (rounded) as the remainder.
     let lz = magnitude.leading_zeros();
     let product = ((magnitude << lz) >> 32) * PIO2_FIXED;
     let lz2 = product.leading_zeros();
-    let top = ((product << lz2) >> 32) as u32 as f32;
-    // r = product 2^(-61 - lz) = top 2^(-29 - lz - lz2); lz <= 63 and lz2 <= 1 keep it normal.
-    let r = top * f32::from_bits((98 - lz - lz2) << 23);
-    (q as u32, if f < 0 { -r } else { r })
+    let p = product << lz2;
+    // r = p 2^(-61 - lz - lz2); lz <= 63 and lz2 <= 1 keep both scales normal.
+    let scale = |shift: u32| f32::from_bits((127 + shift - 61 - lz - lz2) << 23);
+    let hi = ((p >> 40) as u32 as f32) * scale(40);
+    let lo = ((p >> 8) as u32 as f32) * scale(8);
+    if f < 0 {
+        (q as u32, -hi, -lo)
+    } else {
+        (q as u32, hi, lo)
+    }
 }
 
 /// The real cube root of `x` (signed) in `f32`: a first guess from the exponent divided by 3
@@ -190,20 +207,35 @@ mod tests {
 
     #[test]
     fn the_parts_of_pi_over_2_are_exact_in_their_products() {
-        // Significant bits: 8 and 11 (of 12), so that k P1 and k P2 are exact for k < 2^12; the
-        // three are pi / 2 to 1.7e-15.
-        let bits = |v: f32| 24 - (v.to_bits() & 0x7f_ffff | 0x80_0000).trailing_zeros();
-        assert_eq!((bits(PIO2[0]), bits(PIO2[1])), (8, 11));
+        // Significant bits: 8, 11 and 11, so that k P1, k P2 and k P3 are exact for k < 2^12;
+        // the four are pi / 2 to 8.3e-20 (f64 sees 6e-17, its own rounding of pi / 2).
+        let bits = |v: f32| 24 - ((v.to_bits() & 0x7f_ffff) | 0x80_0000).trailing_zeros();
+        assert_eq!(PIO2[..3].iter().map(|&p| bits(p)).collect::<Vec<_>>(), [8, 11, 11]);
         let sum = PIO2.iter().map(|&p| p as f64).sum::<f64>();
-        assert!(
-            (sum - std::f64::consts::FRAC_PI_2).abs() < 2e-15,
-            "{:e}",
-            sum - std::f64::consts::FRAC_PI_2
-        );
+        assert!((sum - std::f64::consts::FRAC_PI_2).abs() < 1e-16, "{sum:e}");
         for k in [1.0f32, 2607.0, 4095.0] {
-            assert_eq!((k * PIO2[0]) as f64, k as f64 * PIO2[0] as f64);
-            assert_eq!((k * PIO2[1]) as f64, k as f64 * PIO2[1] as f64);
+            for p in &PIO2[..3] {
+                assert_eq!((k * p) as f64, k as f64 * *p as f64);
+            }
         }
+    }
+
+    #[test]
+    fn sines_near_zero_keep_their_relative_accuracy() {
+        // The floats next to k pi / 2 for every k of Cody and Waite's range, where sin or cos
+        // is as small as 1e-9: within 1.5 ulp of the small value.
+        let mut worst = 0.0f64;
+        for k in 1..2608u32 {
+            let near = (k as f64 * std::f64::consts::FRAC_PI_2) as f32;
+            for x in [near, f32::from_bits(near.to_bits() + 1), f32::from_bits(near.to_bits() - 1)]
+            {
+                let ((s, c), (es, ec)) = (sin_cos(x), (x as f64).sin_cos());
+                let (small, exact) = if es.abs() < ec.abs() { (s, es) } else { (c, ec) };
+                let ulp = f32::EPSILON as f64 * 2f64.powi(exact.abs().log2().floor() as i32);
+                worst = worst.max((small as f64 - exact).abs() / ulp);
+            }
+        }
+        assert!(worst <= 1.5, "{worst} ulp");
     }
 
     /// The worst absolute difference of `(sin, cos)` from `f64`'s over `xs`.
