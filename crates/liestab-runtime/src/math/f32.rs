@@ -3,8 +3,8 @@
 //! software `f64`: libm's `sinf`, `cosf` and `cbrtf` compute in `f64`.
 //!
 //! Bounds, tested against `f64` (the tests at the end; every `f32` checked once): `sin_cos`
-//! within 6.7e-8 of the exact values for every finite `f32` (NaN for infinities and NaN),
-//! `sin_cos_turns` within 8.1e-8 on `[-1/2, 1/2]`, `cbrt` within 1.2 ulp for every `f32`.
+//! within 5.2e-8 of the exact values for every finite `f32` (NaN for infinities and NaN),
+//! `sin_cos_turns` within 6.5e-8 on `[-1/2, 1/2]`, `cbrt` within 1.2 ulp for every `f32`.
 
 use core::f32::consts::{FRAC_2_PI, TAU};
 
@@ -110,8 +110,8 @@ pub(crate) fn sin_cos_turns(p: f32) -> (f32, f32) {
 /// Waite's four-part `pi / 2` below 4096, whose products and first two subtractions are exact,
 /// the third's rounding error and the fourth part carried to first order, so that the sines
 /// near zero keep their relative accuracy; the integer Payne-Hanek reduction above), then the
-/// kernel: within 1.13 ulp of the exact values from `pi / 4` to 8 (0.78 below),
-/// 6.7e-8 absolute everywhere. NaN for infinities and NaN.
+/// kernel: within 0.81 ulp of the exact values from `pi / 4` to 8 (0.78 below), 5.2e-8
+/// everywhere. NaN for infinities and NaN.
 #[inline]
 pub(crate) fn sin_cos(x: f32) -> (f32, f32) {
     let a = x.abs();
@@ -223,7 +223,7 @@ mod tests {
     #[test]
     fn sines_near_zero_keep_their_relative_accuracy() {
         // The floats next to k pi / 2 for every k of Cody and Waite's range, where sin or cos
-        // is as small as 1e-9: within 1.5 ulp of the small value.
+        // is as small as 1e-9: within 0.81 ulp of the small value.
         let mut worst = 0.0f64;
         for k in 1..2608u32 {
             let near = (k as f64 * std::f64::consts::FRAC_PI_2) as f32;
@@ -235,7 +235,7 @@ mod tests {
                 worst = worst.max((small as f64 - exact).abs() / ulp);
             }
         }
-        assert!(worst <= 1.5, "{worst} ulp");
+        assert!(worst <= 0.81, "{worst} ulp");
     }
 
     /// The worst absolute difference of `(sin, cos)` from `f64`'s over `xs`.
@@ -253,27 +253,38 @@ mod tests {
     }
 
     #[test]
-    fn sines_are_within_6_7e_8_below_4096() {
+    fn sines_are_within_5_2e_8_below_4096() {
         // One f32 in 29 in [0, 8), a dense grid to 4096, and both sides of the switch to
         // Payne-Hanek.
         let small = (0..0x4100_0000u32).step_by(29).map(f32::from_bits);
         let (e, at) = worst(small);
-        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        assert!(e <= 5.2e-8, "{e:e} at {at:e}");
         let grid = (0..=4_000_000u32).map(|i| i as f32 * (4096.0 / 4e6));
         let (e, at) = worst(grid.flat_map(|x| [x, -x]));
-        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        assert!(e <= 5.2e-8, "{e:e} at {at:e}");
         let edge = (0..100_000u32).map(|i| f32::from_bits(4096f32.to_bits() - 50_000 + i));
         let (e, at) = worst(edge);
-        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        assert!(e <= 5.2e-8, "{e:e} at {at:e}");
+        // In ulps of the result, one f32 in 7 from pi / 4 to 8 (every f32, run once: 0.805 and
+        // 0.808 ulp), the zeros of sin and cos included.
+        let ulp = |v: f64| f32::EPSILON as f64 * 2f64.powi(v.abs().log2().floor() as i32);
+        let mut worst_ulp = 0.0f64;
+        for bits in (core::f32::consts::FRAC_PI_4.to_bits()..8f32.to_bits()).step_by(7) {
+            let x = f32::from_bits(bits);
+            let ((s, c), (es, ec)) = (sin_cos(x), (x as f64).sin_cos());
+            worst_ulp = worst_ulp.max((s as f64 - es).abs() / ulp(es));
+            worst_ulp = worst_ulp.max((c as f64 - ec).abs() / ulp(ec));
+        }
+        assert!(worst_ulp <= 0.81, "{worst_ulp} ulp");
     }
 
     #[test]
-    fn sines_are_within_6_7e_8_for_every_finite_float() {
+    fn sines_are_within_5_2e_8_for_every_finite_float() {
         // One f32 in 61 from 2^12 to f32::MAX (16 million), negated too. Every f32, run once:
-        // 6.64e-8 at most (at 1.2e29), 6.54e-8 below 4096.
+        // 5.11e-8 at most (at 1.35e19).
         let large = (4096f32.to_bits()..=f32::MAX.to_bits()).step_by(61).map(f32::from_bits);
         let (e, at) = worst(large.flat_map(|x| [x, -x]));
-        assert!(e <= 6.7e-8, "{e:e} at {at:e}");
+        assert!(e <= 5.2e-8, "{e:e} at {at:e}");
         // The f32 nearest to a multiple of pi / 2, 16367173 2^72 (1.6e-9 from it), keeps its
         // small sine's relative accuracy; so do the floats next to pi / 2 and pi.
         use core::f32::consts::{FRAC_PI_2, PI};
@@ -281,7 +292,7 @@ mod tests {
             let ((s, c), (es, ec)) = (sin_cos(x), (x as f64).sin_cos());
             let (small, exact) = if es.abs() < ec.abs() { (s, es) } else { (c, ec) };
             assert!(((small as f64 - exact) / exact).abs() < 1e-6, "{x:e}: {small:e} {exact:e}");
-            assert!(worst([x, -x].into_iter()).0 <= 6.7e-8, "{x:e}");
+            assert!(worst([x, -x].into_iter()).0 <= 5.2e-8, "{x:e}");
         }
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
         assert!(sin_cos(-0.0).0.is_sign_negative());
@@ -292,7 +303,7 @@ mod tests {
     }
 
     #[test]
-    fn sines_of_turns_are_within_8_1e_8() {
+    fn sines_of_turns_are_within_6_5e_8() {
         let mut worst = 0.0f64;
         let n = 2_000_000;
         for i in 0..=n {
@@ -301,8 +312,8 @@ mod tests {
             let x = std::f64::consts::TAU * p as f64;
             worst = worst.max((s as f64 - x.sin()).abs()).max((c as f64 - x.cos()).abs());
         }
-        // Every f32 in [-1/2, 1/2], run once: 8.06e-8 at +-0.1241 and +-0.1259.
-        assert!(worst <= 8.1e-8, "{worst:e}");
+        // Every f32 in [-1/2, 1/2], run once: 6.40e-8 at +-0.1218 and +-0.1231.
+        assert!(worst <= 6.5e-8, "{worst:e}");
         // The quadrants' signs and the ends of the range.
         assert_eq!(sin_cos_turns(0.25), (1.0, sin_cos_turns(0.25).1));
         assert!(sin_cos_turns(0.25).1.abs() < 1e-7);

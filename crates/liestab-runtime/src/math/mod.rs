@@ -22,19 +22,19 @@ fn in_f32<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f32) -> R)
     same::<T, f32>(v).and_then(|v| same(f(v)))
 }
 
-/// `(sin x, cos x)`; in `f32` within 6.7e-8 for every finite `x`.
+/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     in_f32(x, f32::sin_cos).unwrap_or_else(|| x.sin_cos())
 }
 
-/// `sin x`; in `f32` within 6.7e-8 for every finite `x`.
+/// `sin x`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn sin<T: Real>(x: T) -> T {
     in_f32(x, |v| f32::sin_cos(v).0).unwrap_or_else(|| x.sin())
 }
 
-/// `cos x`; in `f32` within 6.7e-8 for every finite `x`.
+/// `cos x`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
     in_f32(x, |v| f32::sin_cos(v).1).unwrap_or_else(|| x.cos())
@@ -48,7 +48,7 @@ pub fn sqrt<T: Real>(x: T) -> T {
 }
 
 /// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
-/// is split off exactly (within 8.1e-8); other types `T::two_pi() * p`'s own `sin_cos`.
+/// is split off exactly (within 6.5e-8); other types `T::two_pi() * p`'s own `sin_cos`.
 #[inline]
 pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
     in_f32(p, f32::sin_cos_turns).unwrap_or_else(|| (T::two_pi() * p).sin_cos())
