@@ -16,42 +16,62 @@ fn same<T: Any + Copy, U: Any + Copy>(v: T) -> Option<U> {
     (&v as &dyn Any).downcast_ref::<U>().copied()
 }
 
-/// `f(v)` in `f32` when `T` is `f32`.
+/// `f(v)` in `f32` when `T` is `f32`, else `None`. The test and the conversions stay at the
+/// call site (no closure of the `Option` combinators between them), so that the optimiser
+/// sees `Some` for `f32` and drops `T`'s own function, whatever it inlines.
 #[inline(always)]
 fn in_f32<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f32) -> R) -> Option<S> {
-    same::<T, f32>(v).and_then(|v| same(f(v)))
+    match same::<T, f32>(v) {
+        Some(v) => same(f(v)),
+        None => None,
+    }
 }
 
 /// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-    in_f32(x, f32::sin_cos).unwrap_or_else(|| x.sin_cos())
+    match in_f32(x, f32::sin_cos) {
+        Some(r) => r,
+        None => x.sin_cos(),
+    }
 }
 
 /// `sin x`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn sin<T: Real>(x: T) -> T {
-    in_f32(x, |v| f32::sin_cos(v).0).unwrap_or_else(|| x.sin())
+    match in_f32(x, |v| f32::sin_cos(v).0) {
+        Some(r) => r,
+        None => x.sin(),
+    }
 }
 
 /// `cos x`; in `f32` within 5.2e-8 for every finite `x`.
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
-    in_f32(x, |v| f32::sin_cos(v).1).unwrap_or_else(|| x.cos())
+    match in_f32(x, |v| f32::sin_cos(v).1) {
+        Some(r) => r,
+        None => x.cos(),
+    }
 }
 
 /// `sqrt x`, correctly rounded; in `f32` on an Arm FPU its `vsqrt.f32` (libm's `sqrtf` is
 /// software there).
 #[inline]
 pub fn sqrt<T: Real>(x: T) -> T {
-    in_f32(x, fpu::sqrt).unwrap_or_else(|| x.sqrt())
+    match in_f32(x, fpu::sqrt) {
+        Some(r) => r,
+        None => x.sqrt(),
+    }
 }
 
 /// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
 /// is split off exactly (within 6.5e-8); other types `T::two_pi() * p`'s own `sin_cos`.
 #[inline]
 pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
-    in_f32(p, f32::sin_cos_turns).unwrap_or_else(|| (T::two_pi() * p).sin_cos())
+    match in_f32(p, f32::sin_cos_turns) {
+        Some(r) => r,
+        None => (T::two_pi() * p).sin_cos(),
+    }
 }
 
 /// The real cube root of `v` (signed), for the amplitude of a degree-3 bracket. In `f64` the
@@ -60,8 +80,13 @@ pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
 /// own.
 #[inline]
 pub(crate) fn cbrt<T: Real>(v: T) -> T {
-    let f64_cbrt = || same::<T, f64>(v).and_then(|x| same(libm::cbrt(x)));
-    in_f32(v, f32::cbrt).or_else(f64_cbrt).unwrap_or_else(|| v.cbrt())
+    if let Some(r) = in_f32(v, f32::cbrt) {
+        return r;
+    }
+    match same::<T, f64>(v) {
+        Some(x) => same(libm::cbrt(x)).unwrap_or_else(|| v.cbrt()),
+        None => v.cbrt(),
+    }
 }
 
 /// The `f32` square root of the FPU where Rust cannot reach it without `std` (Arm's hard-float
