@@ -9,7 +9,9 @@
 //! The modules follow the pipeline: `system.rs` (what the macro implements), `frequency/`
 //! (the frequency rules), `linalg/` (the block LU of `F(x) a = b`), `control/` (builder,
 //! controller, law, sample, the fused right-hand side and the lean loop), `integrate/` (RK4
-//! on a time grid, Dormand-Prince), `sim/` (settings, runs, trajectories, verdicts, sweeps).
+//! on a time grid, Dormand-Prince), `sim/` (settings, runs, trajectories, verdicts, sweeps);
+//! `math/` holds the elementary functions that the law and the generated code call (`f32`'s
+//! own kernels in `f32`).
 
 // Unit tests use std even without the feature.
 #![cfg_attr(not(any(feature = "std", test)), no_std)]
