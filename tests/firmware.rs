@@ -359,9 +359,10 @@ fn build_firmware() {
 fn firmware_instructions_per_update() {
     build_firmware();
     let elf = std::fs::read(firmware_elf()).expect("the firmware's ELF");
-    let socket = Path::new(env!("CARGO_TARGET_TMPDIR")).join("firmware-gdb.sock");
+    // A short path (a Unix socket's is limited to about 100 bytes), one per test process.
+    let socket = std::env::temp_dir().join(format!("liestab-gdb-{}.sock", std::process::id()));
     let _ = std::fs::remove_file(&socket);
-    let mut qemu = Command::new("qemu-system-arm")
+    let qemu = Command::new("qemu-system-arm")
         .args(["-machine", "mps2-an386", "-cpu", "cortex-m4", "-nographic"])
         .args(["-semihosting-config", "enable=on,target=native", "-icount", "shift=0", "-S"])
         .arg("-chardev")
@@ -372,6 +373,8 @@ fn firmware_instructions_per_update() {
         .stdout(std::process::Stdio::null())
         .spawn()
         .expect("qemu-system-arm runs");
+    // Ends QEMU however the test ends (a failed step or read panics).
+    let qemu = KillOnDrop(qemu);
     let mut gdb = Gdb::connect(&socket);
     let mut rows = Vec::new();
     for name in [
@@ -385,11 +388,21 @@ fn firmware_instructions_per_update() {
         rows.push((name, counts));
     }
     drop(gdb);
-    let _ = qemu.kill();
-    let _ = qemu.wait();
+    drop(qemu);
+    let _ = std::fs::remove_file(&socket);
     for (name, counts) in &rows {
         println!("{name}: {counts:?} instructions in its first calls");
         assert!(counts.iter().all(|&c| c > 20 && c < 100_000), "{name}: {counts:?}");
+    }
+}
+
+/// A child process, killed and reaped when dropped.
+struct KillOnDrop(std::process::Child);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
     }
 }
 
