@@ -249,8 +249,10 @@ fn firmware_in_qemu_matches_the_host() {
     assert!(out.status.success(), "the firmware failed:\n{stdout}\n{stderr}");
     println!("{stdout}");
 
-    let car = SVector::<f64, 4>::from_column_slice(&numbers(&stdout, "car x(10) ="));
-    let vehicle = SVector::<f64, 6>::from_column_slice(&numbers(&stdout, "vehicle x(10) ="));
+    // The printed f32 values (shortest round-trip decimals) as the f32 they are, exactly.
+    let printed = |prefix| numbers(&stdout, prefix).iter().map(|&v| v as f32 as f64).collect();
+    let car = SVector::<f64, 4>::from_vec(printed("car x(10) ="));
+    let vehicle = SVector::<f64, 6>::from_vec(printed("vehicle x(10) ="));
     let car32 = run_car(&car_controller::<f32>().unwrap()).unwrap().cast::<f64>();
     let car64 = run_car(&car_controller::<f64>().unwrap()).unwrap();
     let v32 = run_vehicle(&vehicle_controller::<f32>().unwrap()).unwrap().cast::<f64>();
@@ -267,11 +269,12 @@ fn firmware_in_qemu_matches_the_host() {
         (vehicle - v64).norm(),
         (v32 - v64).norm()
     );
-    // The device's libm differs from the host's sin/cos in the last bits: the firmware is as
-    // close to f64 as the host's f32 run is (relative to the final state, which the loops
-    // shrink by 1e-4 to 1e-5; the f64 runs here use eps = 0.1 exactly).
-    assert!(relative(&car, &car32) < 1e-2, "car: {car} vs {car32}");
-    assert!(relative(&vehicle, &v32) < 1e-3, "vehicle: {vehicle} vs {v32}");
+    // The law in f32 takes liestab's own f32 kernels on both (the same IEEE arithmetic; the
+    // square root is correctly rounded on both): the firmware's run is the host's f32 run
+    // (measured: equal bit for bit), and as close to f64 (relative to the final state, which
+    // the loops shrink by 1e-4 to 1e-5; the f64 runs here use eps = 0.1 exactly).
+    assert!(relative(&car, &car32) < 1e-6, "car: {car} vs {car32}");
+    assert!(relative(&vehicle, &v32) < 1e-6, "vehicle: {vehicle} vs {v32}");
     assert!((car - car64).norm() < 2.0 * (car32 - car64).norm() + 1e-9, "car: {car} vs {car64}");
     assert!((vehicle - v64).norm() < 2.0 * (v32 - v64).norm() + 1e-9, "{vehicle} vs {v64}");
 
@@ -298,15 +301,201 @@ fn firmware_in_qemu_matches_the_host() {
         let soft = part(&|n| n.starts_with("__aeabi") || n.starts_with("compiler_builtins"));
         println!(
             "{name}: control law {total} bytes of .text in {} functions: liestab {liestab} \
-             (sample, inputs, solve), libm {libm} (sin_cos, sqrt, cbrt), compiler builtins \
-             {soft} (libm's f32 kernels compute in soft f64; memcpy), the rest {} (panics)",
+             (sample, inputs, solve, the f32 kernels), libm {libm} (sqrtf of the input \
+             limits), compiler builtins {soft} (f64 to f32 and back for parameters and errors; \
+             memclr), the rest {} (panics)",
             functions.len(),
             total - liestab - libm - soft
         );
-        // Measured with the firmware's opt-level "s": car 10594 (liestab 1892), vehicle 10786
-        // (liestab 2084); at opt-level 3 13934 and 14426.
-        assert!(liestab > 1024 && liestab < 8 * 1024, "{name}: {functions:?}");
-        assert!(total < 16 * 1024, "{name}: {functions:?}");
+        let others: Vec<String> = functions
+            .iter()
+            .filter(|f| !f.0.starts_with("liestab"))
+            .map(|f| format!("{} {}", f.0.rsplit_once("::h").map_or(&*f.0, |n| n.0), f.1))
+            .collect();
+        println!("  not liestab's: {}", others.join(", "));
+        // Measured with the firmware's opt-level "s": car 6462, vehicle 6664 (12788 and 13064
+        // with libm's sincosf and cbrtf, which compute in soft f64).
+        assert!(liestab > 1024 && total < 8 * 1024, "{name}: {functions:?}");
+        // The law in f32 computes in f32: no software f64 arithmetic (conversions only).
+        let f64_arithmetic = ["__aeabi_dadd", "__aeabi_dsub", "__aeabi_dmul", "__aeabi_ddiv"];
+        let f64_kernels = ["libm::math::sincosf", "libm::math::cbrtf", "libm::math::k_"];
+        assert!(
+            !functions.iter().any(|f| f64_arithmetic.contains(&&*f.0)
+                || f64_kernels.iter().any(|k| f.0.starts_with(k))),
+            "{name}: {functions:?}"
+        );
+    }
+}
+
+/// The firmware's ELF, built by [`firmware_in_qemu_matches_the_host`] (or by `cargo build
+/// --release` in `examples/embedded` with the same target directory).
+fn firmware_elf() -> PathBuf {
+    firmware_target_dir().join("thumbv7em-none-eabihf/release/liestab-embedded")
+}
+
+/// Builds the firmware (release, in [`firmware_target_dir`]).
+fn build_firmware() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--quiet", "--target-dir"])
+        .arg(firmware_target_dir())
+        .current_dir(&dir)
+        .env_remove("CARGO_TARGET_DIR")
+        .env_remove("CARGO_BUILD_TARGET_DIR")
+        .env_remove("RUSTFLAGS")
+        .env_remove("CARGO_ENCODED_RUSTFLAGS")
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "the firmware does not build");
+}
+
+/// The instructions that the Cortex-M4 executes per call of the control law's steps, counted
+/// in QEMU (`-icount shift=0`) by single-stepping through its GDB stub from a function's
+/// entry to its return: every instruction of the call and of everything it calls, exact and
+/// deterministic. Prints the counts of the first calls (`sample` once per period,
+/// `Sample::inputs` at each RK4 stage); the README's and BENCHMARKS.md's figures.
+#[test]
+#[ignore = "needs `rustup target add thumbv7em-none-eabihf` and qemu-system-arm; .ci/run runs it"]
+fn firmware_instructions_per_update() {
+    build_firmware();
+    let elf = std::fs::read(firmware_elf()).expect("the firmware's ELF");
+    // A short path (a Unix socket's is limited to about 100 bytes), one per test process.
+    let socket = std::env::temp_dir().join(format!("liestab-gdb-{}.sock", std::process::id()));
+    let _ = std::fs::remove_file(&socket);
+    let qemu = Command::new("qemu-system-arm")
+        .args(["-machine", "mps2-an386", "-cpu", "cortex-m4", "-nographic"])
+        .args(["-semihosting-config", "enable=on,target=native", "-icount", "shift=0", "-S"])
+        .arg("-chardev")
+        .arg(format!("socket,id=gdb0,path={},server=on,wait=off", socket.display()))
+        .args(["-gdb", "chardev:gdb0", "-kernel"])
+        .arg(firmware_elf())
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("qemu-system-arm runs");
+    // Ends QEMU however the test ends (a failed step or read panics).
+    let qemu = KillOnDrop(qemu);
+    let mut gdb = Gdb::connect(&socket);
+    let mut rows = Vec::new();
+    for name in [
+        "liestab_embedded::car_sample",
+        "liestab_embedded::car_inputs",
+        "liestab_embedded::vehicle_sample",
+        "liestab_embedded::vehicle_inputs",
+    ] {
+        let at = symbol(&elf, name);
+        let counts: Vec<u64> = (0..3).map(|_| gdb.instructions_of_call(at)).collect();
+        rows.push((name, counts));
+    }
+    drop(gdb);
+    drop(qemu);
+    let _ = std::fs::remove_file(&socket);
+    for (name, counts) in &rows {
+        println!("{name}: {counts:?} instructions in its first calls");
+        assert!(counts.iter().all(|&c| c > 20 && c < 100_000), "{name}: {counts:?}");
+    }
+}
+
+/// A child process, killed and reaped when dropped.
+struct KillOnDrop(std::process::Child);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// The address of the function whose demangled name starts with `prefix` (one instance).
+fn symbol(elf: &[u8], prefix: &str) -> u64 {
+    use object::{Object, ObjectSymbol, SymbolKind};
+    let file = object::File::parse(elf).expect("an ELF file");
+    let found: Vec<u64> = file
+        .symbols()
+        .filter(|s| s.kind() == SymbolKind::Text && s.size() > 0)
+        .filter(|s| {
+            s.name().is_ok_and(|n| format!("{:#}", rustc_demangle::demangle(n)).starts_with(prefix))
+        })
+        .map(|s| s.address() & !1)
+        .collect();
+    assert_eq!(found.len(), 1, "{prefix}: {found:x?}");
+    found[0]
+}
+
+/// A minimal client of QEMU's GDB stub (the remote serial protocol): breakpoints, continue,
+/// single steps, registers.
+struct Gdb {
+    stream: std::os::unix::net::UnixStream,
+}
+
+impl Gdb {
+    fn connect(socket: &Path) -> Gdb {
+        for _ in 0..200 {
+            if let Ok(stream) = std::os::unix::net::UnixStream::connect(socket) {
+                stream.set_read_timeout(Some(std::time::Duration::from_secs(120))).unwrap();
+                return Gdb { stream };
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        panic!("QEMU's GDB stub did not open {}", socket.display());
+    }
+
+    /// Sends one packet and returns the reply's payload.
+    fn command(&mut self, payload: &str) -> String {
+        use std::io::{Read, Write};
+        let sum = payload.bytes().fold(0u8, |s, b| s.wrapping_add(b));
+        write!(self.stream, "${payload}#{sum:02x}").unwrap();
+        let mut reply = Vec::new();
+        let mut byte = [0u8];
+        // Skip the acknowledgement, then read `$payload#xx`.
+        loop {
+            self.stream.read_exact(&mut byte).unwrap();
+            if byte[0] == b'$' {
+                break;
+            }
+        }
+        loop {
+            self.stream.read_exact(&mut byte).unwrap();
+            if byte[0] == b'#' {
+                break;
+            }
+            reply.push(byte[0]);
+        }
+        let mut sum = [0u8; 2];
+        self.stream.read_exact(&mut sum).unwrap();
+        self.stream.write_all(b"+").unwrap();
+        String::from_utf8(reply).unwrap()
+    }
+
+    /// The registers r0 to r15 (13 = sp, 14 = lr, 15 = pc).
+    fn registers(&mut self) -> [u64; 16] {
+        // `g`: r0 to r15 first, 8 hex digits each, little-endian.
+        let hex = self.command("g");
+        std::array::from_fn(|r| {
+            let word = &hex[8 * r..8 * r + 8];
+            u32::from_str_radix(word, 16).unwrap().swap_bytes() as u64
+        })
+    }
+
+    /// Runs to the next call of the function at `at` and counts the instructions executed
+    /// until it returns (to its caller's return address with the stack pointer of its entry).
+    fn instructions_of_call(&mut self, at: u64) -> u64 {
+        assert_eq!(self.command(&format!("Z0,{at:x},2")), "OK");
+        let stop = self.command("c");
+        assert!(stop.starts_with('T') || stop.starts_with('S'), "{stop}");
+        assert_eq!(self.command(&format!("z0,{at:x},2")), "OK");
+        let entry = self.registers();
+        assert_eq!(entry[15], at);
+        let (ret, sp) = (entry[14] & !1, entry[13]);
+        let mut count = 0;
+        loop {
+            self.command("s");
+            count += 1;
+            let r = self.registers();
+            if r[15] == ret && r[13] == sp {
+                return count;
+            }
+        }
     }
 }
 

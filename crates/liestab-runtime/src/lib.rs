@@ -9,11 +9,14 @@
 //! The modules follow the pipeline: `system.rs` (what the macro implements), `frequency/`
 //! (the frequency rules), `linalg/` (the block LU of `F(x) a = b`), `control/` (builder,
 //! controller, law, sample, the fused right-hand side and the lean loop), `integrate/` (RK4
-//! on a time grid, Dormand-Prince), `sim/` (settings, runs, trajectories, verdicts, sweeps).
+//! on a time grid, Dormand-Prince), `sim/` (settings, runs, trajectories, verdicts, sweeps);
+//! `math/` holds the elementary functions that the law and the generated code call (`f32`'s
+//! own kernels in `f32`).
 
 // Unit tests use std even without the feature.
 #![cfg_attr(not(any(feature = "std", test)), no_std)]
-#![forbid(unsafe_code)]
+// Unsafe only for the FPU's square root on Arm (`math/fpu.rs`, which allows it).
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 mod control;
@@ -21,6 +24,7 @@ mod error;
 pub mod frequency;
 pub mod integrate;
 mod linalg;
+mod math;
 mod real;
 mod system;
 
@@ -54,6 +58,7 @@ pub mod prelude {
 /// Items the generated code refers to; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::math::{cos, sin, sin_cos, sqrt};
     pub use liestab_core::pivot_replaces;
     pub use nalgebra::{ComplexField, RealField};
 
