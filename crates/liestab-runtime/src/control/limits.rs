@@ -13,8 +13,8 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::cbrt;
 use crate::error::BuildError;
+use crate::math::{cbrt, sqrt};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -46,7 +46,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             match *column.letters() {
                 [i] => out[i][0] += a[j].abs(),
                 [l0, l1] => {
-                    let c = two * m.sqrt();
+                    let c = two * sqrt(m);
                     out[l0][1] += w0 * c;
                     out[l1][1] += w1 * c;
                 }
@@ -57,7 +57,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                     out[l2][2] += w2 * c;
                 }
                 [l0, l1, c, d] => {
-                    let r = m.sqrt().sqrt();
+                    let r = sqrt(sqrt(m));
                     let six = two + two + two;
                     // A field thrice: 2 r on it, 6 r on the other; both twice: r and 2 r.
                     let (p, q) = match (c == d, c == l0) {

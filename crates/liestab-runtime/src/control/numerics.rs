@@ -3,8 +3,6 @@
 
 use nalgebra::SVector;
 
-// The cube root is among the elementary functions (`crate::math`); `limits.rs` takes it here.
-pub(crate) use crate::math::cbrt;
 use crate::real::Real;
 
 /// `v` as an `f64` (exact for `f32`), for errors and checks.

@@ -6,6 +6,7 @@
 use nalgebra::SVector;
 
 use crate::error::BuildError;
+use crate::math::sqrt;
 use crate::real::Real;
 
 /// The factor `h` of `a(x) = -Gamma h(x) F(x)^{-1} (x - x*)`, a function of the Euclidean
@@ -72,7 +73,7 @@ impl<T: Real> Shaping<T> {
         match *self {
             Shaping::Constant => T::one(),
             Shaping::Rational(c) => T::one() / (T::one() + c * e.norm_squared()),
-            Shaping::InverseNorm(d) => d / (e.norm_squared() + d * d).sqrt(),
+            Shaping::InverseNorm(d) => d / sqrt(e.norm_squared() + d * d),
         }
     }
 }
