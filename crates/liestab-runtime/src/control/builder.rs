@@ -244,10 +244,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
             }
         }
-        // The settings before the frequencies and the frame at the target.
-        let limits = checked_limits::<T, M>(self.limits)?;
-        let term_weights = term_weights(&frame, self.weights)?;
-        let shaping = self.shaping.checked()?;
         let frequencies = self.frequencies(&frame)?;
         let mut kappa = [[0u32; 3]; N];
         let mut amplitude = [0.0; N];
@@ -279,6 +275,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 }
             }
         }
+        let limits = checked_limits::<T, M>(self.limits)?;
+        let term_weights = term_weights(&frame, self.weights)?;
+        let shaping = self.shaping.checked()?;
         let plan = BlockPlan::new(&S::FRAME_PATTERN);
         // a(x) must be defined where it acts: at the target itself, in the working type.
         // Every parameter must survive the conversion to T (f32 underflows below 1e-45 and
