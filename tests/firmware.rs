@@ -301,8 +301,7 @@ fn firmware_in_qemu_matches_the_host() {
         let soft = part(&|n| n.starts_with("__aeabi") || n.starts_with("compiler_builtins"));
         println!(
             "{name}: control law {total} bytes of .text in {} functions: liestab {liestab} \
-             (sample, inputs, solve, the f32 kernels), libm {libm} (sqrtf of the input \
-             limits), compiler builtins {soft} (f64 to f32 and back for parameters and errors; \
+             (sample, inputs, solve, the f32 kernels), libm {libm}, compiler builtins {soft} (f64 to f32 and back for parameters and errors; \
              memclr), the rest {} (panics)",
             functions.len(),
             total - liestab - libm - soft
