@@ -106,6 +106,25 @@ pub(crate) fn sin_cos_turns(p: f32) -> (f32, f32) {
     quadrant(q as i32 as u32, kernel(TAU * d, TAU_LO * d))
 }
 
+/// `x^n` by repeated squaring (`1 / x^-n` for negative `n`).
+pub(crate) fn powi(x: f32, n: i32) -> f32 {
+    let (mut base, mut e, mut acc) = (x, n.unsigned_abs(), 1.0f32);
+    while e > 0 {
+        if e & 1 == 1 {
+            acc *= base;
+        }
+        e >>= 1;
+        if e > 0 {
+            base *= base;
+        }
+    }
+    if n < 0 {
+        1.0 / acc
+    } else {
+        acc
+    }
+}
+
 /// `(sin x, cos x)` for any `x`: `|x|` reduced to `[-pi / 4, pi / 4]` and a quadrant (Cody and
 /// Waite's four-part `pi / 2` below 4096, whose products and first two subtractions are exact,
 /// the third's rounding error and the fourth part carried to first order, so that the sines
@@ -203,7 +222,25 @@ pub(crate) fn cbrt(x: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
-    use super::{cbrt, sin_cos, sin_cos_turns, PIO2};
+    use super::{cbrt, powi, sin_cos, sin_cos_turns, PIO2};
+
+    #[test]
+    fn integer_powers_are_within_n_roundings() {
+        // Relative to the exact power (in f64), each of the at most 2 log2(n) products rounds
+        // once: within |n| ulps, and exact for powers of two.
+        for n in -6..=9i32 {
+            for k in 1..2000 {
+                let x = (k as f32 * 0.00731 - 7.3) * 1.37;
+                let (got, exact) = (powi(x, n) as f64, (x as f64).powi(n));
+                let bound = n.unsigned_abs().max(1) as f64 * f32::EPSILON as f64;
+                assert!((got - exact).abs() <= bound * exact.abs(), "{x}^{n}: {got} {exact}");
+            }
+            assert_eq!(powi(2.0, n), 2f32.powi(n), "2^{n}");
+        }
+        assert_eq!(powi(0.0, 3), 0.0);
+        assert_eq!(powi(-1.5, 0), 1.0);
+        assert!(powi(f32::NAN, 2).is_nan());
+    }
 
     #[test]
     fn the_parts_of_pi_over_2_are_exact_in_their_products() {

@@ -64,6 +64,17 @@ pub fn sqrt<T: Real>(x: T) -> T {
     }
 }
 
+/// `x^n` for an integer `n`; in `f32` by repeated squaring in `f32` (`no_std` nalgebra takes
+/// libm's `powf` for it, software `f64` on a single-precision FPU), within `|n|` roundings;
+/// other types their own `powi`, `f64` bit for bit.
+#[inline]
+pub fn powi<T: Real>(x: T, n: i32) -> T {
+    match in_f32(x, |v| f32::powi(v, n)) {
+        Some(r) => r,
+        None => x.powi(n),
+    }
+}
+
 /// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
 /// is split off exactly (within 6.5e-8); other types `T::two_pi() * p`'s own `sin_cos`.
 #[inline]

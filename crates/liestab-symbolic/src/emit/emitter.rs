@@ -53,7 +53,7 @@ impl Emitter<'_> {
                         be
                     } else {
                         let e = Literal::i32_unsuffixed(e);
-                        quote!(<T as ::liestab::__private::ComplexField>::powi(#be, #e))
+                        quote!(::liestab::__private::powi::<T>(#be, #e))
                     };
                     quote!(let #v: T = #one / #den;)
                 }
@@ -151,7 +151,7 @@ impl Emitter<'_> {
                         be
                     } else {
                         let e = Literal::i32_unsuffixed(e);
-                        quote!(<T as ::liestab::__private::#cf>::powi(#be, #e))
+                        quote!(::liestab::__private::powi::<T>(#be, #e))
                     }
                 };
                 let shared = |b: Id, e: i32| e < 0 && self.s.recips.contains(&(b, -e));
