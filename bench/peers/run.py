@@ -17,6 +17,7 @@
 Usage: python3 bench/peers/run.py    (installs CasADi, SymPy, SciPy into target/peers-venv)
 """
 
+import argparse
 import json
 import os
 import subprocess
@@ -87,32 +88,56 @@ CAR_X0 = [5.0, 3.0, -3.141592653589793 / 2, 3.141592653589793 / 4]
 # vehicle (kappa up to 2, eps 0.1) and 112 per period for the car (kappa up to 7, eps 0.5).
 AUV_STEPS = 3200
 CAR_STEPS = 2240
+# Sampled feedback within the theorem's eps < 1 / gamma (at Fig. 1a's gamma eps = 1 and the
+# car's eps = 0.5 it diverges): the vehicle at eps 0.02, the car at 0.05 (max gamma_j eps
+# 0.75), with the same 16 steps per fastest oscillation and a(x) sampled every period.
+AUV_SAMPLED_EPS = 0.02
+CAR_SAMPLED_EPS = 0.05
+AUV_SAMPLED_STEPS = 16000
+CAR_SAMPLED_STEPS = 22400
+AUV_STEPS_PER_PERIOD = AUV_SAMPLED_STEPS // 500
+CAR_STEPS_PER_PERIOD = CAR_SAMPLED_STEPS // 200
 RK4_REPEATS = 51
 
 
 def casadi_rhs_functions(ca):
-    """The closed-loop right-hand sides xdot = g(t, x) + f(x) u(t, x) as SX functions."""
+    """The closed loops xdot = g(t, x) + f(x) u as SX functions, for both systems:
+    `NAME_rhs(t, x)` with continuous feedback (u = h(t, a(x))), and for sampled feedback the
+    coefficients `NAME_coef(x) = a(x)` and the held-coefficient right-hand side
+    `NAME_held(t, x, a)` (u = h(t, a) with a = a(x(t_j)) held over the period), at the
+    sampled runs' shorter periods (AUV_SAMPLED_EPS, CAR_SAMPLED_EPS). Both modes build u and
+    xdot from the same expressions."""
     pi = ca.pi
 
     def bracket(a, b, x):  # [a, b] = Db a - Da b
         return ca.mtimes(ca.jacobian(b, x), a) - ca.mtimes(ca.jacobian(a, x), b)
+
+    def functions(name, t, x, a_of_x, xdot_of, eps, sampled_eps):
+        held = ca.SX.sym("a", x.shape[0])
+        return [
+            ca.Function(f"{name}_rhs", [t, x], [xdot_of(a_of_x, eps)], {"cse": True}),
+            ca.Function(f"{name}_coef", [x], [a_of_x], {"cse": True}),
+            ca.Function(f"{name}_held", [t, x, held], [xdot_of(held, sampled_eps)], {"cse": True}),
+        ]
 
     # Underwater vehicle, Fig. 1a: gamma 10, eps 0.1, kappa (1, 2), drift (0, 2, 5 sin t, 0, 0, 0).
     t = ca.SX.sym("t")
     x = ca.SX.sym("x", 6)
     f = auv_fields_casadi(ca, x)
     frame = ca.horzcat(f[0], f[1], f[2], f[3], bracket(f[0], f[2], x), bracket(f[0], f[3], x))
-    gamma, eps = 10.0, 0.1
-    a = ca.solve(frame, -gamma * x)
-    u = [a[0], a[1], a[2], a[3]]
-    for (j1, j2), k, aj in zip(((0, 2), (0, 3)), (1.0, 2.0), (a[4], a[5])):
-        amp = 2.0 * ca.sqrt(pi * k * ca.fabs(aj) / eps)
-        wt = 2.0 * pi * k / eps * t
-        u[j1] = u[j1] + amp * ca.sign(aj) * ca.cos(wt)
-        u[j2] = u[j2] + amp * ca.sin(wt)
-    g = ca.vertcat(0, 2.0, 5.0 * ca.sin(t), 0, 0, 0)
-    xdot = g + ca.mtimes(ca.horzcat(*f), ca.vertcat(*u))
-    auv = ca.Function("auv_rhs", [t, x], [xdot], {"cse": True})
+    gamma = 10.0
+
+    def auv_xdot(a, eps):
+        u = [a[0], a[1], a[2], a[3]]
+        for (j1, j2), k, aj in zip(((0, 2), (0, 3)), (1.0, 2.0), (a[4], a[5])):
+            amp = 2.0 * ca.sqrt(pi * k * ca.fabs(aj) / eps)
+            wt = 2.0 * pi * k / eps * t
+            u[j1] = u[j1] + amp * ca.sign(aj) * ca.cos(wt)
+            u[j2] = u[j2] + amp * ca.sin(wt)
+        g = ca.vertcat(0, 2.0, 5.0 * ca.sin(t), 0, 0, 0)
+        return g + ca.mtimes(ca.horzcat(*f), ca.vertcat(*u))
+
+    auv = functions("auv", t, x, ca.solve(frame, -gamma * x), auv_xdot, 0.1, AUV_SAMPLED_EPS)
 
     # Front-wheel car, Fig. 2 with valid frequencies: eps 0.5, gains (15, 15, 15/7, 3),
     # kappa 7 for [drive, steer], (kappa1, kappa2) = (1, 4) for [[drive, steer], drive];
@@ -124,38 +149,37 @@ def casadi_rhs_functions(ca):
     steer = ca.vertcat(0, 0, 0, 1)
     b12 = bracket(drive, steer, x)
     frame = ca.horzcat(drive, steer, b12, bracket(b12, drive, x))
-    eps = 0.5
     gains = ca.vertcat(15.0, 15.0, 15.0 / 7.0, 3.0)
-    a = gains * ca.solve(frame, -x)
-    kappa, k1, k2 = 7.0, 1.0, 4.0
-    u = [a[0], a[1]]
-    amp = 2.0 * ca.sqrt(pi * kappa * ca.fabs(a[2]) / eps)
-    wt = 2.0 * pi * kappa / eps * t
-    u[0] = u[0] + amp * ca.sign(a[2]) * ca.cos(wt)
-    u[1] = u[1] + amp * ca.sin(wt)
-    # Signed cube root (CasADi has no cbrt).
-    v = 2.0 * pi * pi * (k1 + k2) * (k2 - k1) / (eps * eps) * a[3]
-    cst = 2.0 * ca.sign(v) * ca.power(ca.fabs(v), 1.0 / 3.0)
-    c1 = ca.cos(2.0 * pi * k1 / eps * t)
-    s2 = ca.sin(2.0 * pi * k2 / eps * t)
-    u[0] = u[0] + cst * c1
-    u[1] = u[1] + cst * s2
-    u[0] = u[0] + cst * c1 * s2
-    g = drive * (2.0 * ca.cos(10.0 * pi * t)) + steer * ca.sin(20.0 * pi * t)
-    xdot = g + drive * u[0] + steer * u[1]
-    car = ca.Function("car_rhs", [t, x], [xdot], {"cse": True})
+
+    def car_xdot(a, eps):
+        kappa, k1, k2 = 7.0, 1.0, 4.0
+        u = [a[0], a[1]]
+        amp = 2.0 * ca.sqrt(pi * kappa * ca.fabs(a[2]) / eps)
+        wt = 2.0 * pi * kappa / eps * t
+        u[0] = u[0] + amp * ca.sign(a[2]) * ca.cos(wt)
+        u[1] = u[1] + amp * ca.sin(wt)
+        # Signed cube root (CasADi has no cbrt).
+        v = 2.0 * pi * pi * (k1 + k2) * (k2 - k1) / (eps * eps) * a[3]
+        cst = 2.0 * ca.sign(v) * ca.power(ca.fabs(v), 1.0 / 3.0)
+        c1 = ca.cos(2.0 * pi * k1 / eps * t)
+        s2 = ca.sin(2.0 * pi * k2 / eps * t)
+        u[0] = u[0] + cst * c1
+        u[1] = u[1] + cst * s2
+        u[0] = u[0] + cst * c1 * s2
+        g = drive * (2.0 * ca.cos(10.0 * pi * t)) + steer * ca.sin(20.0 * pi * t)
+        return g + drive * u[0] + steer * u[1]
+
+    car = functions("car", t, x, gains * ca.solve(frame, -x), car_xdot, 0.5, CAR_SAMPLED_EPS)
     return auv, car
 
 
-def casadi_closed_loop():
-    """CasADi's generated C of both right-hand sides under a C RK4 loop; cvodes for Fig. 1a."""
-    import casadi as ca
-
-    auv, car = casadi_rhs_functions(ca)
+def build_rk4_driver(ca, auv, car):
+    """CasADi's generated C of every right-hand side, compiled with the C RK4 loop
+    (rk4_driver.c) and the hand-derived closed forms (hand_auv.h)."""
     os.makedirs(OUT, exist_ok=True)
     cg = ca.CodeGenerator("casadi_closed_loop.c", {"with_header": True})
-    cg.add(auv)
-    cg.add(car)
+    for fun in auv + car:
+        cg.add(fun)
     cwd = os.getcwd()
     os.chdir(OUT)
     try:
@@ -167,14 +191,33 @@ def casadi_closed_loop():
         ["gcc", "-O3", "-march=native", "-o", exe, os.path.join(os.path.dirname(__file__), "rk4_driver.c"),
          os.path.join(OUT, "casadi_closed_loop.c"), "-I", OUT, "-lm"]
     )
+    return exe
+
+
+# The C driver's right-hand sides: name, steps, steps per period (sampled), x0.
+C_RUNS = (
+    ("auv", AUV_STEPS, AUV_STEPS_PER_PERIOD, AUV_X0),
+    ("car", CAR_STEPS, CAR_STEPS_PER_PERIOD, CAR_X0),
+    ("auv_sampled", AUV_SAMPLED_STEPS, AUV_STEPS_PER_PERIOD, AUV_X0),
+    ("car_sampled", CAR_SAMPLED_STEPS, CAR_STEPS_PER_PERIOD, CAR_X0),
+    ("auv_hand", AUV_STEPS, AUV_STEPS_PER_PERIOD, AUV_X0),
+)
+
+
+def run_rk4_driver(exe):
     out = {}
-    for name, steps, x0 in (("auv", AUV_STEPS, AUV_X0), ("car", CAR_STEPS, CAR_X0)):
-        res = subprocess.check_output([exe, name, str(steps), "10", str(RK4_REPEATS)] + [repr(v) for v in x0])
-        out[name] = json.loads(res.decode())
-    # CasADi's own adaptive integrator (CVODES, BDF with Newton) on Fig. 1a.
+    for name, steps, per, x0 in C_RUNS:
+        args = [exe, name, str(steps), "10", str(RK4_REPEATS), str(per)] + [repr(v) for v in x0]
+        out[name] = json.loads(subprocess.check_output(args).decode())
+    return out
+
+
+def cvodes_closed_loop(ca, auv_rhs):
+    """CasADi's own adaptive integrator (CVODES, BDF with Newton) on Fig. 1a."""
+    out = {}
     t = ca.SX.sym("t")
     x = ca.SX.sym("x", 6)
-    dae = {"t": t, "x": x, "ode": auv(t, x)}
+    dae = {"t": t, "x": x, "ode": auv_rhs(t, x)}
     for rtol in (1e-6, 1e-8):
         opts = {"reltol": rtol, "abstol": rtol / 100, "max_num_steps": 1000000}
         integ = ca.integrator("cvodes_auv", "cvodes", dae, 0.0, 10.0, opts)
@@ -190,11 +233,31 @@ def casadi_closed_loop():
     return out
 
 
-def liestab_closed_loop_rk4():
+def build_liestab():
     subprocess.check_call(["cargo", "build", "--release", "-q", "-p", "liestab-peers"], cwd=ROOT)
+
+
+def liestab_closed_loop_rk4():
     exe = os.path.join(ROOT, "target", "release", "closed_loop_rk4")
     out = subprocess.check_output([exe, str(RK4_REPEATS)]).decode()
     return json.loads(out)
+
+
+def keep_least(best, new):
+    """Merges one run's results into `best`, keeping each entry's least median (a shared
+    machine only adds time); the final states of repeated runs must be the same bits."""
+    for key, value in new.items():
+        if "median_s" in value:
+            if key not in best:
+                best[key] = dict(value, medians_s=[value["median_s"]])
+                continue
+            old = best[key]
+            if old["final"] != value["final"]:
+                raise SystemExit(f"{key}: the final state changed between runs")
+            old["medians_s"].append(value["median_s"])
+            old["median_s"] = min(old["medians_s"])
+        else:
+            keep_least(best.setdefault(key, {}), value)
 
 
 def scipy_closed_loop(rtol, atol, max_step):
@@ -248,24 +311,34 @@ def scipy_closed_loop(rtol, atol, max_step):
 
 
 def liestab_closed_loop(rtol, atol, max_step):
-    subprocess.check_call(["cargo", "build", "--release", "-q", "-p", "liestab-peers"], cwd=ROOT)
     exe = os.path.join(ROOT, "target", "release", "closed_loop")
     out = subprocess.check_output([exe, str(rtol), str(atol), str(max_step), "21"]).decode()
     return json.loads(out)
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--only", choices=("frame", "scipy", "rk4"), action="append",
+                        help="run only these parts (repeatable; default: all)")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="run the RK4 comparison this many times, alternating the sides, "
+                             "and keep each row's least median (default 1)")
+    args = parser.parse_args()
+    parts = set(args.only or ("frame", "scipy", "rk4"))
     ensure_venv()
     import numpy as np
 
-    report = {"machine": os.uname().machine, "cpus": os.cpu_count()}
-    report["frame"] = casadi_frame_bench()
-    fr = report["frame"]
-    fr["ratio_liestab_over_casadi"] = fr["liestab_ns"] / fr["casadi_ns"]
-    print(f"F(x) underwater: liestab {fr['liestab_ns']:.1f} ns, CasADi {fr['casadi_ns']:.1f} ns "
-          f"(ratio {fr['ratio_liestab_over_casadi']:.2f}), max |difference| {fr['max_abs_diff']:.1e}")
+    build_liestab()
+    report = {"machine": os.uname().machine, "cpus": os.cpu_count(),
+              "load_average_at_start": os.getloadavg()}
+    if "frame" in parts:
+        report["frame"] = casadi_frame_bench()
+        fr = report["frame"]
+        fr["ratio_liestab_over_casadi"] = fr["liestab_ns"] / fr["casadi_ns"]
+        print(f"F(x) underwater: liestab {fr['liestab_ns']:.1f} ns, CasADi {fr['casadi_ns']:.1f} ns "
+              f"(ratio {fr['ratio_liestab_over_casadi']:.2f}), max |difference| {fr['max_abs_diff']:.1e}")
     # SciPy's RK45 and liestab's Dormand-Prince are the same method; one tolerance each.
-    for rtol, atol in [(1e-6, 1e-8), (1e-8, 1e-10)]:
+    for rtol, atol in [(1e-6, 1e-8), (1e-8, 1e-10)] if "scipy" in parts else []:
         max_step = 0.1 / (4 * 2)
         sp_res = scipy_closed_loop(rtol, atol, max_step)
         ls_res = liestab_closed_loop(rtol, atol, max_step)
@@ -276,36 +349,80 @@ def main():
         print(f"closed loop Fig. 1a, rtol {rtol:g}: SciPy {sp_res['median_s'] * 1e3:.1f} ms "
               f"({sp_res['nfev']} evaluations), liestab {ls_res['median_s'] * 1e3:.3f} ms "
               f"({ls_res['rhs_evals']} evaluations): {ratio:.0f}x; final states differ by {diff:.1e}")
-    # Fixed-step RK4 at equal steps: CasADi's generated C against liestab.
-    cas = casadi_closed_loop()
-    ls = liestab_closed_loop_rk4()
-    report["rk4"] = {"casadi": cas, "liestab": ls}
+    if "rk4" in parts:
+        rk4_report(report, args.runs)
+    os.makedirs(OUT, exist_ok=True)
+    with open(os.path.join(OUT, "peers.json"), "w") as fh:
+        json.dump(report, fh, indent=2)
+    print(f"wrote {os.path.join(OUT, 'peers.json')}")
+
+
+def rk4_report(report, runs):
+    """Fixed-step RK4 at equal steps: CasADi's generated C and the hand-derived C against
+    liestab, continuous and sampled; liestab's Dormand-Prince per evaluation against its RK4."""
+    import casadi as ca
+    import numpy as np
+
+    auv, car = casadi_rhs_functions(ca)
+    exe = build_rk4_driver(ca, auv, car)
+    cas, ls = {}, {}
+    for _ in range(max(runs, 1)):
+        keep_least(cas, run_rk4_driver(exe))
+        keep_least(ls, liestab_closed_loop_rk4())
+        keep_least(ls, {"auv_dopri5_rtol1e-8": liestab_closed_loop(1e-8, 1e-10, 0.1 / 8)})
+    cas.update(cvodes_closed_loop(ca, auv[0]))
+    report["rk4"] = {"casadi": cas, "liestab": ls, "runs": runs,
+                     "load_average_at_end": os.getloadavg()}
+    least = " (least of {runs} medians)".format(runs=runs) if runs > 1 else ""
+
+    def compare(label, c, way, l):
+        diff = float(np.max(np.abs(np.array(c["final"]) - np.array(l["final"]))))
+        ratio = l["median_s"] / c["median_s"]
+        report["rk4"][f"{label}_{way}_ratio_liestab_over_casadi"] = ratio
+        report["rk4"][f"{label}_{way}_final_state_max_abs_diff"] = diff
+        print(f"  liestab {way}: {l['median_s'] * 1e3:.3f} ms (ratio {ratio:.2f}), "
+              f"final states differ by {diff:.1e}")
+        # Equal steps, equal final states: otherwise the ratio compares different runs.
+        limit = 1e-9 if way.startswith("f64") else 1e-4
+        if not diff <= limit:
+            raise SystemExit(f"{label} {way}: final states differ by {diff:.1e} > {limit:g}")
+
     for name in ("auv", "car"):
         c, l = cas[name], ls[name]
-        print(f"RK4 {name}, {c['rhs_evals']} evaluations: CasADi C {c['median_s'] * 1e3:.3f} ms")
+        print(f"RK4 {name}, continuous, {c['rhs_evals']} evaluations: CasADi C "
+              f"{c['median_s'] * 1e3:.3f} ms{least}")
         for way in ("f64", "f64_input_errors", "f64_lean", "f32"):
-            if way not in l:
-                continue
-            diff = float(np.max(np.abs(np.array(c["final"]) - np.array(l[way]["final"]))))
-            ratio = l[way]["median_s"] / c["median_s"]
-            report["rk4"][f"{name}_{way}_ratio_liestab_over_casadi"] = ratio
-            report["rk4"][f"{name}_{way}_final_state_max_abs_diff"] = diff
-            print(f"  liestab {way}: {l[way]['median_s'] * 1e3:.3f} ms (ratio {ratio:.2f}), "
-                  f"final states differ by {diff:.1e}")
-            # Equal steps, equal final states: otherwise the ratio compares different runs.
-            limit = 1e-9 if way.startswith("f64") else 1e-4
-            if not diff <= limit:
-                raise SystemExit(f"{name} {way}: final states differ by {diff:.1e} > {limit:g}")
+            if way in l:
+                compare(name, c, way, l[way])
+        c = cas[f"{name}_sampled"]
+        print(f"RK4 {name}, sampled, {c['rhs_evals']} evaluations: CasADi C "
+              f"{c['median_s'] * 1e3:.3f} ms{least}")
+        compare(f"{name}_sampled", c, "f64", l["f64_sampled"])
+    c = cas["auv_hand"]
+    print(f"RK4 auv, continuous, hand-derived closed forms in C: {c['median_s'] * 1e3:.3f} ms{least}")
+    for way in ("f64", "f64_lean"):
+        compare("auv_hand", c, way, ls["auv"][way])
+
+    def per_eval(r):
+        return r["median_s"] / r["rhs_evals"]
+
+    # Per right-hand-side evaluation: sampled against continuous, adaptive against RK4.
+    per = report["rk4"]["per_evaluation"] = {}
+    for name, continuous in (("auv", "f64"), ("car", "f64_input_errors")):
+        l = ls[name]
+        per[f"{name}_sampled_over_continuous"] = per_eval(l["f64_sampled"]) / per_eval(l[continuous])
+        print(f"{name}: sampled / continuous per evaluation {per[f'{name}_sampled_over_continuous']:.3f} "
+              f"({per_eval(l['f64_sampled']) * 1e9:.1f} / {per_eval(l[continuous]) * 1e9:.1f} ns)")
+    dp = ls["auv_dopri5_rtol1e-8"]
+    per["auv_dopri5_over_rk4"] = per_eval(dp) / per_eval(ls["auv"]["f64"])
+    print(f"auv: Dormand-Prince rtol 1e-8 / RK4 per evaluation {per['auv_dopri5_over_rk4']:.3f} "
+          f"({per_eval(dp) * 1e9:.1f} ns x {dp['rhs_evals']} / {per_eval(ls['auv']['f64']) * 1e9:.1f} ns)")
     for rtol in (1e-6, 1e-8):
         cv = cas[f"cvodes_rtol{rtol:g}"]
         diff = float(np.max(np.abs(np.array(cv["final"]) - np.array(ls["auv"]["f64"]["final"]))))
         cv["final_state_max_abs_diff_to_rk4"] = diff
         print(f"CasADi cvodes Fig. 1a rtol {rtol:g}: {cv['median_s'] * 1e3:.1f} ms "
               f"(final state differs from RK4 by {diff:.1e})")
-    os.makedirs(OUT, exist_ok=True)
-    with open(os.path.join(OUT, "peers.json"), "w") as fh:
-        json.dump(report, fh, indent=2)
-    print(f"wrote {os.path.join(OUT, 'peers.json')}")
 
 
 if __name__ == "__main__":
