@@ -196,6 +196,32 @@ fn a_nan_state_is_not_a_singular_frame() {
     );
 }
 
+/// The lean loop checks the time once for a run whose every stage time keeps the phase, and in
+/// every evaluation otherwise: the first stage time that loses it is refused, as before.
+#[test]
+fn the_lean_loop_refuses_the_first_time_that_loses_the_phase() {
+    let c = Controller::builder(UnderwaterVehicle).gamma(1.0).eps(0.1).build_in::<f32>().unwrap();
+    // At the target the state stays there, whatever the step.
+    let x0 = SVector::<f32, 6>::zeros();
+    let none = |_t: f32, _x: &SVector<f32, 6>| SVector::zeros();
+    let zero = |_t: f32| SVector::zeros();
+    // 2^23 periods of 0.1 end near t = 838861: a run to 1e6 in 4 steps of 2.5e5 passes every
+    // stage time up to 7.5e5 and refuses the next one, 8.75e5.
+    match c.rk4_final_state(x0, 1e6, 4, none, zero) {
+        Err(ControlError::InvalidTime { t, eps }) => {
+            assert_eq!(t, 8.75e5);
+            assert!((eps - 0.1).abs() < 1e-7, "{eps}");
+        }
+        other => panic!("{other:?}"),
+    }
+    for t_end in [f32::NAN, f32::INFINITY] {
+        let e = c.rk4_final_state(x0, t_end, 4, none, zero).unwrap_err();
+        assert!(matches!(e, ControlError::InvalidTime { .. }), "{t_end}: {e:?}");
+    }
+    // Within the limit the run goes through without a per-evaluation check of the time.
+    assert_eq!(c.rk4_final_state(x0, 4e5, 4, none, zero), Ok(x0));
+}
+
 #[test]
 fn review_findings_stay_fixed() {
     let c = Controller::builder(Hovercraft).build().unwrap();

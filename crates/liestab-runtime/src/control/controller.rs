@@ -1,11 +1,9 @@
 //! The controller: its parameters, their accessors, and the coefficients
 //! `a(x) = -Gamma F(x)^{-1} (x - x*)` with the singular-frame check.
 
-use core::cmp::Ordering::{Equal, Less};
-
 use nalgebra::{SMatrix, SVector};
 
-use super::numerics::{solved_with_condition, state_f64, to_f64};
+use super::numerics::solved_with_condition;
 use crate::error::ControlError;
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::list::named_frequencies;
@@ -134,60 +132,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.scale_solution(t, x, self.plan.solve(frame, &rhs))
     }
 
-    /// Refuses a non-finite state.
-    #[inline]
-    pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
-        // The oscillators' phase is t / eps modulo 1: lost entirely once the period count
-        // reaches 1 / epsilon (every float is an integer there), undefined for a non-finite t.
-        let periods = (t * self.inv_eps).abs();
-        // NaN compares as neither less nor greater: refused too.
-        let phase_kept = periods < T::one() / T::default_epsilon();
-        if !phase_kept {
-            return Err(ControlError::InvalidTime { t: to_f64(t), eps: to_f64(self.eps) });
-        }
-        if x.iter().any(|v| !v.is_finite()) {
-            return Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) });
-        }
-        Ok(())
-    }
-
-    /// The control law's half of the coefficients, shared by the general and the emitted
-    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
-    /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
-    /// above `max_condition` (or NaN) and non-finite coefficients, then scaled down to the
-    /// input limits if there are any.
-    #[inline]
-    pub(crate) fn scale_solution(
-        &self,
-        t: T,
-        x: &SVector<T, N>,
-        solved: Option<(SVector<T, N>, T)>,
-    ) -> Result<SVector<T, N>, ControlError<N>> {
-        let singular = |condition: f64| ControlError::SingularFrame {
-            t: to_f64(t),
-            x: state_f64(x),
-            condition,
-            max_condition: to_f64(self.max_condition),
-        };
-        let Some((mut a, condition)) = solved else {
-            return Err(singular(f64::INFINITY));
-        };
-        for (aj, g) in a.iter_mut().zip(&self.gains) {
-            *aj *= *g;
-        }
-        // A NaN estimate is refused too (it compares as neither less nor equal).
-        let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));
-        if !within || a.iter().any(|v| !v.is_finite()) {
-            return Err(singular(to_f64(condition)));
-        }
-        // The oscillators' amplitudes grow with |a| (as sqrt or cbrt of `amplitude * a`): a
-        // product that overflows would make infinite or NaN inputs from a finite `a`.
-        if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
-            return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
-        }
-        Ok(self.limit_coefficients(a))
-    }
-
     /// `a(x)`, evaluating the frame: through the macro's straight-line solve when it
     /// specialised the frame (`S::FUSED`), else through the general block LU.
     pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
@@ -196,9 +140,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             let b = self.target - x;
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
             // the general path is not compiled in beside the emitted one.
-            let solved = self.system.solve_frame(x, &b);
-            let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
-            return self.scale_solution(t, x, solved);
+            return self.scale_pivoted(t, x, self.system.solve_frame(x, &b));
         }
         // coefficients_with_frame refuses a non-finite x.
         self.coefficients_with_frame(t, x, &self.system.frame(x))
@@ -238,21 +180,5 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
         self.finite_output(t, x, self.inputs_from_coefficients(t, &a))
-    }
-
-    /// `v` if every entry is finite, else [`ControlError::Overflow`]: what the control law
-    /// returns is checked, not only what goes in.
-    #[inline]
-    pub(crate) fn finite_output<const K: usize>(
-        &self,
-        t: T,
-        x: &SVector<T, N>,
-        v: SVector<T, K>,
-    ) -> Result<SVector<T, K>, ControlError<N>> {
-        if v.iter().all(|e| e.is_finite()) {
-            Ok(v)
-        } else {
-            Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) })
-        }
     }
 }

@@ -2,6 +2,7 @@
 
 use nalgebra::SVector;
 
+use super::checks::Checked;
 use super::controller::Controller;
 use super::numerics::{state_f64, to_f64};
 use crate::error::ControlError;
@@ -35,6 +36,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let Some(grid) = grid else {
             return Err(ControlError::InvalidSteps { steps, max: MAX_STEPS });
         };
+        // Every stage time lies in [0, t_end] (up to rounding): checked once for the run
+        // where it can be, in every evaluation otherwise.
+        let checked = if self.keeps_phase_until(t_end) { Checked::Time } else { Checked::Nothing };
         // The oscillators' angle at the last stage time: the two middle stages share it.
         let mut memo: Option<(T, (T, T))> = None;
         let rhs = |t: T, y: &SVector<T, N>| -> Result<SVector<T, N>, ControlError<N>> {
@@ -47,7 +51,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
                 }
             };
             let n = input_errors(t);
-            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n)?)
+            Ok(drift(t, y) + self.control_rhs_at(t, base, y, &n, checked)?)
         };
         let x = rk4_over(&grid, x0, rhs)?;
         if x.iter().any(|v| !v.is_finite()) {

@@ -4,6 +4,8 @@
 //!
 //! - `builder.rs`: the parameters, checked once ([`ControllerBuilder::build`]);
 //! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
+//! - `checks.rs`: what the law refuses (time, state, singular frame, overflow), checked
+//!   where it can fail;
 //! - `law.rs`: the oscillating inputs for given coefficients;
 //! - `limits.rs`: the peak of each input and the scaling of `a(x)` to the input limits;
 //! - `sample.rs`: the sampled feedback as a control task runs it;
@@ -12,6 +14,7 @@
 //! - `numerics.rs`: the float tricks they rely on.
 
 pub(crate) mod builder;
+pub(crate) mod checks;
 pub(crate) mod controller;
 pub(crate) mod feedback;
 mod law;

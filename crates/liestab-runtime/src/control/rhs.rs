@@ -10,8 +10,8 @@
 
 use nalgebra::SVector;
 
+use super::checks::Checked;
 use super::controller::Controller;
-use super::numerics::solved_with_condition;
 use crate::error::ControlError;
 use crate::real::Real;
 use crate::system::{ColumnLaw, ControlAffine};
@@ -38,8 +38,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
         pivot_max: T,
         pivot_min: T,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        let solution = solved_with_condition(*solved, pivot_max, pivot_min);
-        self.controller.scale_solution(self.t, self.x, solution)
+        self.controller.scale_pivoted(self.t, self.x, Some((*solved, pivot_max, pivot_min)))
     }
 
     #[inline(always)]
@@ -92,12 +91,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         n: &SVector<T, M>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        let rhs = self.control_rhs_at(t, self.base_angle(t), x, n)?;
+        let rhs = self.control_rhs_at(t, self.base_angle(t), x, n, Checked::Nothing)?;
         self.finite_output(t, x, rhs)
     }
 
     /// [`Controller::control_rhs_with_input_errors`] with the base angle's `(sin, cos)` at
-    /// `t` already computed (the integrator's middle stages share it).
+    /// `t` already computed (the integrator's middle stages share it), checking of `(t, x)`
+    /// only what the caller has not (`checked`), and not checking the result (the
+    /// integrators check the states).
     #[inline(always)]
     pub(crate) fn control_rhs_at(
         &self,
@@ -105,10 +106,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         base: (T, T),
         x: &SVector<T, N>,
         n: &SVector<T, M>,
+        checked: Checked,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         if S::FUSED {
             // The general path checks the state in `coefficients_with_frame`.
-            self.check_state(t, x)?;
+            self.check_unchecked(t, x, checked)?;
             let law = Law { controller: self, t, x, base, offset: *n };
             let b = *self.target() - x;
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular.

@@ -10,6 +10,7 @@ use super::integrator::Integrator;
 use super::norm::norm;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
+use crate::control::checks::{all_finite, Checked};
 use crate::control::feedback::Feedback;
 use crate::error::ControlError;
 use crate::system::ControlAffine;
@@ -30,6 +31,9 @@ pub(super) struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
     /// The last stage time with what depends on it only (the oscillators' angle, the input
     /// errors): RK4's middle stages share their time.
     pub(super) memo: (f64, (f64, f64), SVector<f64, M>),
+    /// What `rhs` has checked before it calls the law: the state always, the time once for
+    /// the whole run (the settings bound `t_end / eps`, so this is the case).
+    checked: Checked,
 }
 
 impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
@@ -75,7 +79,19 @@ where
             diagnostics: sim.diagnostics(),
         };
         let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
-        Runner { sim, integrator, report, traj, record_dt, next_record: 0, rhs_evals: 0, memo }
+        let checked =
+            if c.keeps_phase_until(sim.t_end) { Checked::TimeAndState } else { Checked::Nothing };
+        Runner {
+            sim,
+            integrator,
+            report,
+            traj,
+            record_dt,
+            next_record: 0,
+            rhs_evals: 0,
+            memo,
+            checked,
+        }
     }
 
     pub(super) fn progress(&self, t: f64) {
@@ -94,7 +110,7 @@ where
     ) -> Result<SVector<f64, N>, ControlError<N>> {
         self.rhs_evals += 1;
         let c = self.sim.controller;
-        if x.iter().any(|v| !v.is_finite()) {
+        if !all_finite(x) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
         if self.memo.0 != t {
@@ -104,6 +120,9 @@ where
             self.memo = (t, base, n);
         }
         let (_, base, n) = self.memo;
+        // The drift first: what it calls (such as a sine of t) does not wait for the state's
+        // chain through the law, and the next stage waits only for that chain.
+        let drift = self.sim.drift.drift(t, x);
         let control = match (held, &self.sim.saturation) {
             (Some(a), None) => {
                 let u = c.inputs_from_coefficients(t, a);
@@ -114,7 +133,7 @@ where
             }
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
-            (None, None) => c.control_rhs_at(t, base, x, &n)?,
+            (None, None) => c.control_rhs_at(t, base, x, &n, self.checked)?,
             (held, Some(limits)) => {
                 let u = match held {
                     Some(a) => c.inputs_from_coefficients(t, a),
@@ -133,7 +152,7 @@ where
                 c.system().fields(x) * clipped
             }
         };
-        Ok(self.sim.drift.drift(t, x) + control)
+        Ok(drift + control)
     }
 
     /// Keeps the largest `|u_i|` commanded so far.

@@ -1,0 +1,220 @@
+//! What the control law refuses, checked where it can fail and no more often: a time that
+//! loses the oscillators' phase ([`ControlError::InvalidTime`]), a non-finite state
+//! ([`ControlError::NonFiniteState`]), a singular frame ([`ControlError::SingularFrame`]) and
+//! coefficients whose amplitudes or inputs overflow ([`ControlError::Overflow`]).
+//!
+//! The checks of a solve run in every evaluation of a closed loop, so they come in two
+//! stages: one branch-free test that is true only where every check passes (the common
+//! case), and the exact checks, in order, only where it is false. The errors are those of the
+//! exact checks alone.
+
+use core::cmp::Ordering::{Equal, Less};
+
+use nalgebra::SVector;
+
+use super::controller::Controller;
+use super::numerics::{solved_with_condition, state_f64, to_f64};
+use crate::error::ControlError;
+use crate::real::Real;
+use crate::system::ControlAffine;
+
+/// What the caller of the law has checked about `(t, x)` itself, so that the law does not
+/// check it again in every evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Checked {
+    /// Nothing: the law checks the time and the state.
+    Nothing,
+    /// Every time of the run keeps the phase ([`Controller::keeps_phase_until`]); the law
+    /// checks the state.
+    Time,
+    /// The time as for `Time`, and the state is finite.
+    TimeAndState,
+}
+
+/// True when every entry is finite; without early exits, so that it compiles to a few
+/// vector compares and one branch at the caller.
+#[inline]
+pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
+    v.iter().fold(true, |ok, e| ok & e.is_finite())
+}
+
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
+    /// Refuses a time that loses the oscillators' phase and a non-finite state.
+    #[inline]
+    pub(crate) fn check_state(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
+        self.check_time(t)?;
+        self.check_finite(t, x)
+    }
+
+    /// The checks of `(t, x)` that the caller has not done ([`Checked`]).
+    #[inline(always)]
+    pub(crate) fn check_unchecked(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        checked: Checked,
+    ) -> Result<(), ControlError<N>> {
+        match checked {
+            Checked::Nothing => self.check_state(t, x),
+            Checked::Time => self.check_finite(t, x),
+            Checked::TimeAndState => Ok(()),
+        }
+    }
+
+    /// Refuses a time whose phase `t / eps` modulo 1 is lost: entirely once the period count
+    /// reaches `1 / epsilon` (every float is an integer there), undefined for a non-finite `t`.
+    #[inline]
+    pub(crate) fn check_time(&self, t: T) -> Result<(), ControlError<N>> {
+        let periods = (t * self.inv_eps).abs();
+        // NaN compares as neither less nor greater: refused too.
+        if periods < T::one() / T::default_epsilon() {
+            Ok(())
+        } else {
+            Err(ControlError::InvalidTime { t: to_f64(t), eps: to_f64(self.eps) })
+        }
+    }
+
+    /// True when every time between `0` and `t_end` (and a few roundings beyond, as the
+    /// stages of a fixed-step grid reach) passes [`Controller::check_time`]: a loop over such
+    /// a run checks the time once, not in every evaluation. Half the limit leaves room for
+    /// the roundings; a run beyond it checks every evaluation.
+    pub(crate) fn keeps_phase_until(&self, t_end: T) -> bool {
+        let half: T = nalgebra::convert(0.5);
+        (t_end * self.inv_eps).abs() < half / T::default_epsilon()
+    }
+
+    /// Refuses a non-finite state.
+    #[inline]
+    pub(crate) fn check_finite(&self, t: T, x: &SVector<T, N>) -> Result<(), ControlError<N>> {
+        if all_finite(x) {
+            Ok(())
+        } else {
+            Err(ControlError::NonFiniteState { t: to_f64(t), x: state_f64(x) })
+        }
+    }
+
+    /// `v` if every entry is finite, else [`ControlError::Overflow`]: what the control law
+    /// returns is checked, not only what goes in.
+    #[inline]
+    pub(crate) fn finite_output<const K: usize>(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        v: SVector<T, K>,
+    ) -> Result<SVector<T, K>, ControlError<N>> {
+        if all_finite(&v) {
+            Ok(v)
+        } else {
+            Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) })
+        }
+    }
+
+    /// [`Controller::scale_solution`] for a solve that reports its largest and smallest
+    /// pivot magnitude (the emitted `solve_frame` and `fused_rhs`), whose ratio is the
+    /// condition estimate: `None` is a failed solve.
+    #[inline]
+    pub(crate) fn scale_pivoted(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        if let Some((a, hi, lo)) = solved {
+            let a = self.scaled(a);
+            if self.clearly_regular(&a, hi, lo) {
+                return Ok(self.limit_coefficients(a));
+            }
+        }
+        let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
+        self.checked_solution(t, x, solved)
+    }
+
+    /// The control law's half of the coefficients, shared by the general and the emitted
+    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
+    /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
+    /// above `max_condition` (or NaN) and non-finite coefficients, then scaled down to the
+    /// input limits if there are any.
+    #[inline]
+    pub(crate) fn scale_solution(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        if let Some((a, condition)) = solved {
+            let a = self.scaled(a);
+            if self.clearly_regular(&a, condition, T::one()) {
+                return Ok(self.limit_coefficients(a));
+            }
+        }
+        self.checked_solution(t, x, solved)
+    }
+
+    /// `Gamma a`.
+    #[inline(always)]
+    fn scaled(&self, mut a: SVector<T, N>) -> SVector<T, N> {
+        for (aj, g) in a.iter_mut().zip(&self.gains) {
+            *aj *= *g;
+        }
+        a
+    }
+
+    /// A sufficient condition, without branches, for every check of
+    /// [`Controller::checked_solution`] to pass on `Gamma a` (`scaled`) with the pivot range
+    /// `[lo, hi]`: both finite with `lo` well above underflow, `hi <= max_condition (1 - 4
+    /// epsilon) lo` (so that `hi / lo <= max_condition` after any rounding of either side),
+    /// and a finite sum of the products `a_j amplitude_j` (each is then finite; `a_j` too, as
+    /// every amplitude is finite and a zero one makes an infinite `a_j` NaN). False where any
+    /// check might fail; the exact checks decide then.
+    #[inline(always)]
+    fn clearly_regular(&self, scaled: &SVector<T, N>, hi: T, lo: T) -> bool {
+        let c = |v: f64| -> T { nalgebra::convert(v) };
+        let margin = T::one() - c(4.0) * T::default_epsilon();
+        // 1e-30 is a normal number in f32 and f64: the product below has no underflow.
+        let pivots = (lo >= c(1e-30))
+            & lo.is_finite()
+            & hi.is_finite()
+            & (hi <= self.max_condition * margin * lo);
+        let mut sum = T::zero();
+        for (aj, amplitude) in scaled.iter().zip(&self.amplitude) {
+            sum += *aj * *amplitude;
+        }
+        // Zero for a finite sum, NaN for an infinite or NaN one.
+        pivots & (sum - sum == T::zero())
+    }
+
+    /// The exact checks of a solve, in order: a failed solve, an estimate above
+    /// `max_condition` (or NaN) or non-finite coefficients are a singular frame; a product
+    /// `a_j amplitude_j` that is not finite an overflow (the oscillators' amplitudes grow with
+    /// `|a|`, as the square or cube root of that product: an overflow would make infinite or
+    /// NaN inputs from a finite `a`). Then `Gamma a`, scaled down to the input limits if there
+    /// are any.
+    #[cold]
+    #[inline(never)]
+    fn checked_solution(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: Option<(SVector<T, N>, T)>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let singular = |condition: f64| ControlError::SingularFrame {
+            t: to_f64(t),
+            x: state_f64(x),
+            condition,
+            max_condition: to_f64(self.max_condition),
+        };
+        let Some((a, condition)) = solved else {
+            return Err(singular(f64::INFINITY));
+        };
+        let a = self.scaled(a);
+        // A NaN estimate is refused too (it compares as neither less nor equal).
+        let within = matches!(condition.partial_cmp(&self.max_condition), Some(Less | Equal));
+        if !within || a.iter().any(|v| !v.is_finite()) {
+            return Err(singular(to_f64(condition)));
+        }
+        if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
+            return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
+        }
+        Ok(self.limit_coefficients(a))
+    }
+}
