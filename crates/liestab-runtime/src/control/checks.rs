@@ -6,7 +6,9 @@
 //! The checks of a solve run in every evaluation of a closed loop, so they come in two
 //! stages: one branch-free test that is true only where every check passes (the common
 //! case), and the exact checks, in order, only where it is false. The errors are those of the
-//! exact checks alone.
+//! exact checks alone. A non-finite state always fails the test (it makes the right-hand side
+//! `x* - x` of the solve, and so the coefficients, non-finite), so the emitted path checks the
+//! state among the exact checks, not before the solve.
 
 use core::cmp::Ordering::{Equal, Less};
 
@@ -18,17 +20,14 @@ use crate::error::ControlError;
 use crate::real::Real;
 use crate::system::ControlAffine;
 
-/// What the caller of the law has checked about `(t, x)` itself, so that the law does not
-/// check it again in every evaluation.
+/// What the caller of the law has checked about `t` itself, so that the law does not check
+/// it again in every evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Checked {
-    /// Nothing: the law checks the time and the state.
+    /// Nothing: the law checks the time.
     Nothing,
-    /// Every time of the run keeps the phase ([`Controller::keeps_phase_until`]); the law
-    /// checks the state.
+    /// Every time of the run keeps the phase ([`Controller::keeps_phase_until`]).
     Time,
-    /// The time as for `Time`, and the state is finite.
-    TimeAndState,
 }
 
 /// True when every entry is finite; without early exits, so that it compiles to a few
@@ -46,18 +45,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.check_finite(t, x)
     }
 
-    /// The checks of `(t, x)` that the caller has not done ([`Checked`]).
+    /// The check of the time, unless the caller has done it ([`Checked`]).
     #[inline(always)]
-    pub(crate) fn check_unchecked(
-        &self,
-        t: T,
-        x: &SVector<T, N>,
-        checked: Checked,
-    ) -> Result<(), ControlError<N>> {
+    pub(crate) fn check_unchecked(&self, t: T, checked: Checked) -> Result<(), ControlError<N>> {
         match checked {
-            Checked::Nothing => self.check_state(t, x),
-            Checked::Time => self.check_finite(t, x),
-            Checked::TimeAndState => Ok(()),
+            Checked::Nothing => self.check_time(t),
+            Checked::Time => Ok(()),
         }
     }
 
@@ -111,8 +104,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// [`Controller::scale_solution`] for a solve that reports its largest and smallest
     /// pivot magnitude (the emitted `solve_frame` and `fused_rhs`), whose ratio is the
-    /// condition estimate: `None` is a failed solve.
-    #[inline]
+    /// condition estimate: `None` is a failed solve. A non-finite `x` is refused as such
+    /// (the caller need not check it). Always inlined: what is left in the closed loop's
+    /// stage is the branch-free test and one call out for the rest.
+    #[inline(always)]
     pub(crate) fn scale_pivoted(
         &self,
         t: T,
@@ -122,7 +117,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if let Some((a, hi, lo)) = solved {
             let a = self.scaled(a);
             if self.clearly_regular(&a, hi, lo) {
-                return Ok(self.limit_coefficients(a));
+                return Ok(self.limited(a));
             }
         }
         let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
@@ -144,10 +139,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if let Some((a, condition)) = solved {
             let a = self.scaled(a);
             if self.clearly_regular(&a, condition, T::one()) {
-                return Ok(self.limit_coefficients(a));
+                return Ok(self.limited(a));
             }
         }
         self.checked_solution(t, x, solved)
+    }
+
+    /// `a` scaled down to the input limits ([`Controller::limit_coefficients`]); the call,
+    /// which is not inlined, only where there are limits.
+    #[inline(always)]
+    fn limited(&self, a: SVector<T, N>) -> SVector<T, N> {
+        if self.limits.is_some() {
+            self.limit_coefficients(a)
+        } else {
+            a
+        }
     }
 
     /// `Gamma a`.
@@ -183,7 +189,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         pivots & (sum - sum == T::zero())
     }
 
-    /// The exact checks of a solve, in order: a failed solve, an estimate above
+    /// The exact checks of a solve, in order: a non-finite state, a failed solve, an estimate above
     /// `max_condition` (or NaN) or non-finite coefficients are a singular frame; a product
     /// `a_j amplitude_j` that is not finite an overflow (the oscillators' amplitudes grow with
     /// `|a|`, as the square or cube root of that product: an overflow would make infinite or
@@ -197,6 +203,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         solved: Option<(SVector<T, N>, T)>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
+        self.check_finite(t, x)?;
         let singular = |condition: f64| ControlError::SingularFrame {
             t: to_f64(t),
             x: state_f64(x),
@@ -215,6 +222,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
             return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
         }
-        Ok(self.limit_coefficients(a))
+        Ok(self.limited(a))
     }
 }

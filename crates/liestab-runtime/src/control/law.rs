@@ -79,8 +79,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
+        self.inputs_at(self.base_angle(t), a)
+    }
+
+    /// [`Controller::inputs_from_coefficients`] with the base angle's `(sin, cos)` at `t`
+    /// already computed (the integrator's middle stages share it).
+    #[inline]
+    pub(crate) fn inputs_at(&self, base: (T, T), a: &SVector<T, N>) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
-        let base = self.base_angle(t);
         for (j, column) in S::FRAME.iter().enumerate() {
             let aj = a[j];
             match *column.letters() {

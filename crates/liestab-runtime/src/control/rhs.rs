@@ -109,8 +109,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         checked: Checked,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         if S::FUSED {
-            // The general path checks the state in `coefficients_with_frame`.
-            self.check_unchecked(t, x, checked)?;
+            // The emitted solve's checks refuse a non-finite state (`scale_pivoted`), the general
+            // path's in `coefficients_with_frame`.
+            self.check_unchecked(t, checked)?;
             let law = Law { controller: self, t, x, base, offset: *n };
             let b = *self.target() - x;
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular.

@@ -41,6 +41,11 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
+/// Below this error estimate a step grows by the largest factor, 5: `0.9 err^(-1/5)` is at
+/// least 5.04 there (5 at `err = 1.89e-4`), so the clamp gives 5 exactly and `powf` (on the
+/// path from one step to the next) is not needed.
+const SMALL_ERROR: f64 = 1.8e-4;
+
 /// Settings of the adaptive integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances {
@@ -153,7 +158,11 @@ impl<const N: usize> DormandPrince<N> {
             }
             let err = (sum / N.max(1) as f64).sqrt();
             if err.is_finite() && err <= 1.0 {
-                let fac = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+                let fac = if err <= SMALL_ERROR {
+                    5.0
+                } else {
+                    (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0)
+                };
                 if !last {
                     self.h = h * fac;
                 } else {

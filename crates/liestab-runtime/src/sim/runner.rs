@@ -31,8 +31,8 @@ pub(super) struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
     /// The last stage time with what depends on it only (the oscillators' angle, the input
     /// errors): RK4's middle stages share their time.
     pub(super) memo: (f64, (f64, f64), SVector<f64, M>),
-    /// What `rhs` has checked before it calls the law: the state always, the time once for
-    /// the whole run (the settings bound `t_end / eps`, so this is the case).
+    /// Whether the time is checked once for the whole run (the settings bound `t_end / eps`,
+    /// so this is the case) rather than by the law in every evaluation.
     checked: Checked,
 }
 
@@ -79,8 +79,7 @@ where
             diagnostics: sim.diagnostics(),
         };
         let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
-        let checked =
-            if c.keeps_phase_until(sim.t_end) { Checked::TimeAndState } else { Checked::Nothing };
+        let checked = if c.keeps_phase_until(sim.t_end) { Checked::Time } else { Checked::Nothing };
         Runner {
             sim,
             integrator,
@@ -110,14 +109,14 @@ where
     ) -> Result<SVector<f64, N>, ControlError<N>> {
         self.rhs_evals += 1;
         let c = self.sim.controller;
+        // Before anything sees it: the drift below, and the held and saturated modes, which do
+        // not solve.
         if !all_finite(x) {
             return Err(ControlError::NonFiniteState { t, x: *x });
         }
         if self.memo.0 != t {
             let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
-            // Held coefficients take their oscillators from inputs_from_coefficients.
-            let base = if held.is_none() { c.base_angle(t) } else { (0.0, 1.0) };
-            self.memo = (t, base, n);
+            self.memo = (t, c.base_angle(t), n);
         }
         let (_, base, n) = self.memo;
         // The drift first: what it calls (such as a sine of t) does not wait for the state's
@@ -125,7 +124,7 @@ where
         let drift = self.sim.drift.drift(t, x);
         let control = match (held, &self.sim.saturation) {
             (Some(a), None) => {
-                let u = c.inputs_from_coefficients(t, a);
+                let u = c.inputs_at(base, a);
                 // The inputs of a sampled run depend on t alone: every stage is an instant
                 // of the real input signal.
                 self.track_peaks(&u);
@@ -134,25 +133,39 @@ where
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
             (None, None) => c.control_rhs_at(t, base, x, &n, self.checked)?,
-            (held, Some(limits)) => {
-                let u = match held {
-                    Some(a) => c.inputs_from_coefficients(t, a),
-                    None => c.inputs(t, x)?,
-                };
-                self.track_peaks(&u);
-                let clipped = SVector::<f64, M>::from_fn(|i, _| {
-                    let v = u[i] + n[i];
-                    // NaN passes through, to be refused as a non-finite state.
-                    if v.abs() > limits[i] {
-                        limits[i].copysign(v)
-                    } else {
-                        v
-                    }
-                });
-                c.system().fields(x) * clipped
-            }
+            (held, Some(limits)) => self.saturated_control(t, x, held, base, &n, limits)?,
         };
         Ok(drift + control)
+    }
+
+    /// `f(x)` times the inputs as the plant clips them to `limits` (`Simulation::saturation`).
+    /// Out of line: the stage of the other modes stays small, and keeps its registers.
+    #[inline(never)]
+    fn saturated_control(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: Option<&SVector<f64, N>>,
+        base: (f64, f64),
+        n: &SVector<f64, M>,
+        limits: &[f64; M],
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        let c = self.sim.controller;
+        let u = match held {
+            Some(a) => c.inputs_at(base, a),
+            None => c.inputs(t, x)?,
+        };
+        self.track_peaks(&u);
+        let clipped = SVector::<f64, M>::from_fn(|i, _| {
+            let v = u[i] + n[i];
+            // NaN passes through, to be refused as a non-finite state.
+            if v.abs() > limits[i] {
+                limits[i].copysign(v)
+            } else {
+                v
+            }
+        });
+        Ok(c.system().fields(x) * clipped)
     }
 
     /// Keeps the largest `|u_i|` commanded so far.
