@@ -220,6 +220,22 @@ fn the_lean_loop_refuses_the_first_time_that_loses_the_phase() {
     }
     // Within the limit the run goes through without a per-evaluation check of the time.
     assert_eq!(c.rk4_final_state(x0, 4e5, 4, none, zero), Ok(x0));
+    // Nor of the state: the emitted solve's checks still refuse a NaN stage state as such.
+    let nan_after = |t: f32, _x: &SVector<f32, 6>| {
+        if t > 1.0 {
+            SVector::repeat(f32::NAN)
+        } else {
+            SVector::zeros()
+        }
+    };
+    match c.rk4_final_state(x0, 2.0, 4, nan_after, zero) {
+        Err(ControlError::NonFiniteState { t, x }) => {
+            // The drift is NaN from the stage at 1.25 on; the next stage (also at 1.25) sees it.
+            assert_eq!(t, 1.25);
+            assert!(x.iter().all(|v| v.is_nan()), "{x:?}");
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
