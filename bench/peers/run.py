@@ -13,8 +13,19 @@
    RK4 loop (bench/peers/rk4_driver.c, gcc -O3 -march=native), against liestab's public
    simulation API in f64 and f32 (bench/peers/src/bin/closed_loop_rk4.rs); plus CasADi's own
    `cvodes` integrator at rtol 1e-6 and 1e-8 for Fig. 1a. Final states are compared.
+4. The sampled closed loops (the theorem's pi_eps feedback) of both systems at periods where
+   sampling converges (eps 0.02 and 0.05): CasADi's generated C of a(x), called at every
+   t_j = j eps, and of the held-coefficient right-hand side, under the same C RK4 loop, against
+   liestab's simulation with `Feedback::Sampled`.
+5. Fig. 1a's closed forms written by hand in C (bench/peers/hand_auv.h: the fields, F(x)^{-1}
+   by its blocks without a division, the oscillators, no checks) under the same C RK4 loop.
+6. Per right-hand-side evaluation: liestab's sampled against its continuous loop, and its
+   Dormand-Prince (rtol 1e-8) against its RK4 on Fig. 1a.
 
-Usage: python3 bench/peers/run.py    (installs CasADi, SymPy, SciPy into target/peers-venv)
+Usage: python3 bench/peers/run.py [--only frame|scipy|rk4] [--runs K]
+       (installs CasADi, SymPy, SciPy into target/peers-venv; --runs K repeats the RK4 parts
+       K times, alternating the sides, and keeps each row's least median: on a shared machine
+       interference only adds time)
 """
 
 import argparse
@@ -186,12 +197,17 @@ def build_rk4_driver(ca, auv, car):
         cg.generate()
     finally:
         os.chdir(cwd)
-    exe = os.path.join(OUT, "rk4_driver")
-    subprocess.check_call(
-        ["gcc", "-O3", "-march=native", "-o", exe, os.path.join(os.path.dirname(__file__), "rk4_driver.c"),
-         os.path.join(OUT, "casadi_closed_loop.c"), "-I", OUT, "-lm"]
-    )
-    return exe
+    exes = []
+    # -march=native as for every C peer; the second build for the baseline x86-64 that liestab
+    # is built for (cargo's default), to tell the instruction set from the code.
+    for name, flags in (("rk4_driver", ["-O3", "-march=native"]), ("rk4_driver_baseline", ["-O3"])):
+        exe = os.path.join(OUT, name)
+        subprocess.check_call(
+            ["gcc"] + flags + ["-o", exe, os.path.join(os.path.dirname(__file__), "rk4_driver.c"),
+                               os.path.join(OUT, "casadi_closed_loop.c"), "-I", OUT, "-lm"]
+        )
+        exes.append(exe)
+    return exes
 
 
 # The C driver's right-hand sides: name, steps, steps per period (sampled), x0.
@@ -204,11 +220,14 @@ C_RUNS = (
 )
 
 
-def run_rk4_driver(exe):
+def run_rk4_driver(exes):
+    native, baseline = exes
     out = {}
     for name, steps, per, x0 in C_RUNS:
-        args = [exe, name, str(steps), "10", str(RK4_REPEATS), str(per)] + [repr(v) for v in x0]
-        out[name] = json.loads(subprocess.check_output(args).decode())
+        args = [name, str(steps), "10", str(RK4_REPEATS), str(per)] + [repr(v) for v in x0]
+        out[name] = json.loads(subprocess.check_output([native] + args).decode())
+        if name == "auv_hand":
+            out["auv_hand_baseline"] = json.loads(subprocess.check_output([baseline] + args).decode())
     return out
 
 
@@ -364,10 +383,10 @@ def rk4_report(report, runs):
     import numpy as np
 
     auv, car = casadi_rhs_functions(ca)
-    exe = build_rk4_driver(ca, auv, car)
+    exes = build_rk4_driver(ca, auv, car)
     cas, ls = {}, {}
     for _ in range(max(runs, 1)):
-        keep_least(cas, run_rk4_driver(exe))
+        keep_least(cas, run_rk4_driver(exes))
         keep_least(ls, liestab_closed_loop_rk4())
         keep_least(ls, {"auv_dopri5_rtol1e-8": liestab_closed_loop(1e-8, 1e-10, 0.1 / 8)})
     cas.update(cvodes_closed_loop(ca, auv[0]))
@@ -398,10 +417,12 @@ def rk4_report(report, runs):
         print(f"RK4 {name}, sampled, {c['rhs_evals']} evaluations: CasADi C "
               f"{c['median_s'] * 1e3:.3f} ms{least}")
         compare(f"{name}_sampled", c, "f64", l["f64_sampled"])
-    c = cas["auv_hand"]
-    print(f"RK4 auv, continuous, hand-derived closed forms in C: {c['median_s'] * 1e3:.3f} ms{least}")
-    for way in ("f64", "f64_lean"):
-        compare("auv_hand", c, way, ls["auv"][way])
+    for hand, isa in (("auv_hand", "-march=native"), ("auv_hand_baseline", "baseline x86-64")):
+        c = cas[hand]
+        print(f"RK4 auv, continuous, hand-derived closed forms in C ({isa}): "
+              f"{c['median_s'] * 1e3:.3f} ms{least}")
+        for way in ("f64", "f64_lean"):
+            compare(hand, c, way, ls["auv"][way])
 
     def per_eval(r):
         return r["median_s"] / r["rhs_evals"]
