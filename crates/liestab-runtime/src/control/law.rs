@@ -1,5 +1,7 @@
 //! The oscillating inputs of equations (3) to (5): the base angle reduced modulo the period,
-//! each bracket column's terms (degrees 2 to 4), and the inputs for frozen coefficients.
+//! each bracket column's terms (degrees 2 to 4), and the inputs for frozen coefficients. Each
+//! column's terms are its amplitude (from the coefficient alone) times its oscillation (from
+//! the time alone), so that held coefficients take their roots once per period.
 
 use nalgebra::SVector;
 
@@ -26,10 +28,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// (equation (4)): `2 sqrt(pi kappa |a| / eps) (sign(a) cos(w t), sin(w t))`.
     #[inline]
     pub(crate) fn degree2_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
-        let two = T::one() + T::one();
-        let c = two * (self.amplitude[j] * aj.abs()).sqrt();
-        let (s, co) = harmonic(base, self.kappa[j][0]);
-        (c * aj.signum() * co, c * s)
+        self.degree2_oscillation(j, self.column_amplitude(j, aj), base)
     }
 
     /// The terms `(u_l1, u_l2, u_l3)` of degree-3 column `j` with coefficient
@@ -37,11 +36,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// cube root `c = 2 cbrt(2 pi^2 kappa3 kappa4 a / eps^2)`.
     #[inline]
     pub(crate) fn degree3_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T, T) {
-        let two = T::one() + T::one();
-        let c = two * cbrt(self.amplitude[j] * aj);
-        let c1 = harmonic(base, self.kappa[j][0]).1;
-        let s2 = harmonic(base, self.kappa[j][1]).0;
-        (c * c1, c * s2, c * c1 * s2)
+        self.degree3_oscillation(j, self.column_amplitude(j, aj), base)
     }
 
     /// The terms `(u_a, u_b)` of degree-4 column `j` with coefficient `aj`, for its two fields
@@ -56,9 +51,49 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     ///   `kappa' = 2 kappa1 - kappa2` and `A = (8 kappa1 kappa2 kappa' w^3 |aj|)^(1/4)`.
     #[inline]
     pub(crate) fn degree4_terms(&self, j: usize, aj: T, base: (T, T)) -> (T, T) {
+        self.degree4_oscillation(j, self.column_amplitude(j, aj), base)
+    }
+
+    /// What column `j`'s terms take from its coefficient `aj`, whatever the time: the factor
+    /// and the sign `(c, s)` of the terms above (`(aj, 1)` for a field; `(2 sqrt(pi kappa |a| /
+    /// eps), sign(a))`, `(2 cbrt(..), 1)`, `(T or A, sign(a))` by degree). Computed once per
+    /// period where `a` is held (the square and cube roots are not cheap).
+    #[inline]
+    pub(crate) fn column_amplitude(&self, j: usize, aj: T) -> (T, T) {
         let two = T::one() + T::one();
-        let amplitude = (self.amplitude[j] * aj.abs()).sqrt().sqrt();
-        let s = aj.signum();
+        match S::FRAME[j].degree() {
+            1 => (aj, T::one()),
+            2 => (two * (self.amplitude[j] * aj.abs()).sqrt(), aj.signum()),
+            3 => (two * cbrt(self.amplitude[j] * aj), T::one()),
+            _ => ((self.amplitude[j] * aj.abs()).sqrt().sqrt(), aj.signum()),
+        }
+    }
+
+    /// [`Controller::column_amplitude`] of every column: what held coefficients contribute
+    /// to the inputs ([`Controller::inputs_from_amplitudes`]).
+    pub(crate) fn amplitudes(&self, a: &SVector<T, N>) -> Amplitudes<T, N> {
+        core::array::from_fn(|j| self.column_amplitude(j, a[j]))
+    }
+
+    /// Degree-2 column `j`'s terms from its `(c, s)` at the base angle `base`.
+    #[inline]
+    fn degree2_oscillation(&self, j: usize, (c, sign): (T, T), base: (T, T)) -> (T, T) {
+        let (s, co) = harmonic(base, self.kappa[j][0]);
+        (c * sign * co, c * s)
+    }
+
+    /// Degree-3 column `j`'s terms from its `(c, 1)` at the base angle `base`.
+    #[inline]
+    fn degree3_oscillation(&self, j: usize, (c, _): (T, T), base: (T, T)) -> (T, T, T) {
+        let c1 = harmonic(base, self.kappa[j][0]).1;
+        let s2 = harmonic(base, self.kappa[j][1]).0;
+        (c * c1, c * s2, c * c1 * s2)
+    }
+
+    /// Degree-4 column `j`'s terms from its `(amplitude, s)` at the base angle `base`.
+    #[inline]
+    fn degree4_oscillation(&self, j: usize, (amplitude, s): (T, T), base: (T, T)) -> (T, T) {
+        let two = T::one() + T::one();
         let [k1, k2, k3] = self.kappa[j];
         match *S::FRAME[j].letters() {
             [a, _, c, d] if c == d => {
@@ -79,31 +114,35 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The oscillating inputs `u = h(t, .)` for frozen coefficients `a` (equations (3)-(5)).
     pub fn inputs_from_coefficients(&self, t: T, a: &SVector<T, N>) -> SVector<T, M> {
-        self.inputs_at(self.base_angle(t), a)
+        self.inputs_from_amplitudes(self.base_angle(t), &self.amplitudes(a))
     }
 
-    /// [`Controller::inputs_from_coefficients`] with the base angle's `(sin, cos)` at `t`
-    /// already computed (the integrator's middle stages share it).
+    /// The inputs for coefficients whose [`Controller::amplitudes`] are `amplitudes`, at the
+    /// base angle's `(sin, cos)` `base` (the integrator's middle stages share it).
     #[inline]
-    pub(crate) fn inputs_at(&self, base: (T, T), a: &SVector<T, N>) -> SVector<T, M> {
+    pub(crate) fn inputs_from_amplitudes(
+        &self,
+        base: (T, T),
+        amplitudes: &Amplitudes<T, N>,
+    ) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
         for (j, column) in S::FRAME.iter().enumerate() {
-            let aj = a[j];
+            let cs = amplitudes[j];
             match *column.letters() {
-                [i] => u[i] += aj,
+                [i] => u[i] += cs.0,
                 [j1, j2] => {
-                    let (p, q) = self.degree2_terms(j, aj, base);
+                    let (p, q) = self.degree2_oscillation(j, cs, base);
                     u[j1] += p;
                     u[j2] += q;
                 }
                 [l1, l2, l3] => {
-                    let (p, q, r) = self.degree3_terms(j, aj, base);
+                    let (p, q, r) = self.degree3_oscillation(j, cs, base);
                     u[l1] += p;
                     u[l2] += q;
                     u[l3] += r;
                 }
                 [a, b, _, _] => {
-                    let (p, q) = self.degree4_terms(j, aj, base);
+                    let (p, q) = self.degree4_oscillation(j, cs, base);
                     u[a] += p;
                     u[b] += q;
                 }
@@ -114,3 +153,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         u
     }
 }
+
+/// Every column's `(c, s)` for held coefficients ([`Controller::amplitudes`]).
+pub(crate) type Amplitudes<T, const N: usize> = [(T, T); N];

@@ -17,7 +17,7 @@ pub(crate) mod builder;
 pub(crate) mod checks;
 pub(crate) mod controller;
 pub(crate) mod feedback;
-mod law;
+pub(crate) mod law;
 mod lean;
 mod limits;
 pub(crate) mod numerics;

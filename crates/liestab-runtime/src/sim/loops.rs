@@ -45,7 +45,9 @@ where
                 // Whole steps, the last one shortened so that the run ends exactly at t_end.
                 let grid = TimeGrid::with_step(0.0, self.sim.t_end, eps / per as f64);
                 let every = ((self.record_dt / grid.step_size()).round() as usize).max(1);
-                let mut held = SVector::<f64, N>::zeros();
+                // What the coefficients held over the current period contribute to the inputs
+                // (sampled mode): their roots are taken once per period.
+                let mut held = [(0.0, 0.0); N];
                 // Countdowns instead of `k % per` and `k % every`: two integer divisions per
                 // step cost about as much as the control law's checks.
                 let (mut to_period, mut to_record) = (0, 0);
@@ -55,7 +57,7 @@ where
                         to_period = per;
                         self.progress(tk);
                         if sampled {
-                            held = c.coefficients(tk, &x).map_err(at(tk, x))?;
+                            held = c.amplitudes(&c.coefficients(tk, &x).map_err(at(tk, x))?);
                         }
                     }
                     to_period -= 1;
@@ -87,7 +89,7 @@ where
                     let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
                     self.progress(t);
                     if sampled {
-                        held = Some(c.coefficients(t, &x).map_err(at(t, x))?);
+                        held = Some(c.amplitudes(&c.coefficients(t, &x).map_err(at(t, x))?));
                     }
                     if sampled {
                         dp.reset_stage();

@@ -12,6 +12,7 @@ use super::simulation::Simulation;
 use super::trajectory::Trajectory;
 use crate::control::checks::{all_finite, Checked};
 use crate::control::feedback::Feedback;
+use crate::control::law::Amplitudes;
 use crate::error::ControlError;
 use crate::system::ControlAffine;
 
@@ -99,13 +100,14 @@ where
         }
     }
 
-    /// The closed-loop vector field; `held` is the sampled `a(x(t_j))` in sampled mode.
+    /// The closed-loop vector field; `held` is what the sampled `a(x(t_j))` contributes to the
+    /// inputs ([`Controller::amplitudes`](crate::Controller)) in sampled mode.
     #[inline]
     pub(super) fn rhs(
         &mut self,
         t: f64,
         x: &SVector<f64, N>,
-        held: Option<&SVector<f64, N>>,
+        held: Option<&Amplitudes<f64, N>>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
         self.rhs_evals += 1;
         let c = self.sim.controller;
@@ -124,7 +126,7 @@ where
         let drift = self.sim.drift.drift(t, x);
         let control = match (held, &self.sim.saturation) {
             (Some(a), None) => {
-                let u = c.inputs_at(base, a);
+                let u = c.inputs_from_amplitudes(base, a);
                 // The inputs of a sampled run depend on t alone: every stage is an instant
                 // of the real input signal.
                 self.track_peaks(&u);
@@ -145,14 +147,14 @@ where
         &mut self,
         t: f64,
         x: &SVector<f64, N>,
-        held: Option<&SVector<f64, N>>,
+        held: Option<&Amplitudes<f64, N>>,
         base: (f64, f64),
         n: &SVector<f64, M>,
         limits: &[f64; M],
     ) -> Result<SVector<f64, N>, ControlError<N>> {
         let c = self.sim.controller;
         let u = match held {
-            Some(a) => c.inputs_at(base, a),
+            Some(a) => c.inputs_from_amplitudes(base, a),
             None => c.inputs(t, x)?,
         };
         self.track_peaks(&u);
@@ -180,14 +182,14 @@ where
         &mut self,
         t: f64,
         x: &SVector<f64, N>,
-        held: Option<&SVector<f64, N>>,
+        held: Option<&Amplitudes<f64, N>>,
     ) -> Result<(), ControlError<N>> {
         self.traj.times.push(t);
         self.traj.states.push(*x);
         if self.sim.settings.record_inputs {
             let c = self.sim.controller;
             let u = match held {
-                Some(a) => c.inputs_from_coefficients(t, a),
+                Some(a) => c.inputs_from_amplitudes(c.base_angle(t), a),
                 None => c.inputs(t, x)?,
             };
             // Continuous feedback's inputs are seen here (the fused path does not return them).
