@@ -67,21 +67,27 @@ impl FrameColumn {
     }
 
     /// The number of fields in the word: 1 for a field, 2 for `[f_a, f_b]`, and so on.
+    // Inlined across crates: the control law matches on the columns of a constant frame in
+    // every evaluation, and folds the match only when it sees through these accessors.
+    #[inline]
     pub const fn degree(&self) -> usize {
         self.degree
     }
 
     /// True for a field (degree 1).
+    #[inline]
     pub const fn is_field(&self) -> bool {
         self.degree == 1
     }
 
     /// The field indices, innermost first: `[a, b, c]` for `[[f_a, f_b], f_c]`.
+    #[inline]
     pub fn letters(&self) -> &[usize] {
         &self.letters[..self.degree]
     }
 
     /// The `k`-th field index of the word (innermost first); `None` beyond its degree.
+    #[inline]
     pub const fn letter(&self, k: usize) -> Option<usize> {
         if k < self.degree {
             Some(self.letters[k])
@@ -102,6 +108,7 @@ impl FrameColumn {
     }
 
     /// The last (outermost) field index.
+    #[inline]
     pub const fn last(&self) -> usize {
         self.letters[self.degree - 1]
     }

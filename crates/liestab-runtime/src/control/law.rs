@@ -8,7 +8,7 @@ use nalgebra::SVector;
 use super::controller::Controller;
 use super::numerics::{cbrt, fraction, harmonic, sin_cos_turns};
 use crate::real::Real;
-use crate::system::ControlAffine;
+use crate::system::{ControlAffine, MAX_STATES};
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
     /// `(sin, cos)` of the base angle `2 pi t / eps`, reduced modulo the period first (to an
@@ -119,38 +119,51 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The inputs for coefficients whose [`Controller::amplitudes`] are `amplitudes`, at the
     /// base angle's `(sin, cos)` `base` (the integrator's middle stages share it).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn inputs_from_amplitudes(
         &self,
         base: (T, T),
         amplitudes: &Amplitudes<T, N>,
     ) -> SVector<T, M> {
         let mut u = SVector::<T, M>::zeros();
-        for (j, column) in S::FRAME.iter().enumerate() {
-            let cs = amplitudes[j];
-            match *column.letters() {
-                [i] => u[i] += cs.0,
-                [j1, j2] => {
-                    let (p, q) = self.degree2_oscillation(j, cs, base);
-                    u[j1] += p;
-                    u[j2] += q;
-                }
-                [l1, l2, l3] => {
-                    let (p, q, r) = self.degree3_oscillation(j, cs, base);
-                    u[l1] += p;
-                    u[l2] += q;
-                    u[l3] += r;
-                }
-                [a, b, _, _] => {
-                    let (p, q) = self.degree4_oscillation(j, cs, base);
-                    u[a] += p;
-                    u[b] += q;
-                }
-                // `build` refuses other degrees.
-                _ => {}
-            }
+        // Column by column with constant indices: each column's match on its letters (a
+        // constant of the system) then folds, and `u` stays in registers; a loop over the
+        // columns indexes `u` at run time (a third of a sampled run's own time). The builder
+        // refuses more than MAX_STATES columns; the loop keeps any others correct.
+        macro_rules! columns {
+            ($($j:literal)*) => { $( if $j < N { self.add_column_terms($j, amplitudes[$j], base, &mut u); } )* };
+        }
+        columns!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
+        for j in MAX_STATES..N {
+            self.add_column_terms(j, amplitudes[j], base, &mut u);
         }
         u
+    }
+
+    /// Adds column `j`'s terms for its `(c, s)` to the inputs its fields name.
+    #[inline(always)]
+    fn add_column_terms(&self, j: usize, cs: (T, T), base: (T, T), u: &mut SVector<T, M>) {
+        match *S::FRAME[j].letters() {
+            [i] => u[i] += cs.0,
+            [j1, j2] => {
+                let (p, q) = self.degree2_oscillation(j, cs, base);
+                u[j1] += p;
+                u[j2] += q;
+            }
+            [l1, l2, l3] => {
+                let (p, q, r) = self.degree3_oscillation(j, cs, base);
+                u[l1] += p;
+                u[l2] += q;
+                u[l3] += r;
+            }
+            [a, b, _, _] => {
+                let (p, q) = self.degree4_oscillation(j, cs, base);
+                u[a] += p;
+                u[b] += q;
+            }
+            // `build` refuses other degrees.
+            _ => {}
+        }
     }
 }
 
