@@ -186,8 +186,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         for (aj, amplitude) in scaled.iter().zip(&self.amplitude) {
             sum += *aj * *amplitude;
         }
-        // Zero for a finite sum, NaN for an infinite or NaN one.
-        pivots & (sum - sum == T::zero())
+        pivots & sum.is_finite()
     }
 
     /// The exact checks of a solve, in order: a non-finite state, a failed solve, an estimate above

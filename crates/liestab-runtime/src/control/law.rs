@@ -134,8 +134,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             ($($j:literal)*) => { $( if $j < N { self.add_column_terms($j, amplitudes[$j], base, &mut u); } )* };
         }
         columns!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
-        for j in MAX_STATES..N {
-            self.add_column_terms(j, amplitudes[j], base, &mut u);
+        for (j, &cs) in amplitudes.iter().enumerate().skip(MAX_STATES) {
+            self.add_column_terms(j, cs, base, &mut u);
         }
         u
     }
