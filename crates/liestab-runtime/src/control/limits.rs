@@ -14,7 +14,6 @@ use nalgebra::SVector;
 
 use super::controller::Controller;
 use crate::error::BuildError;
-use crate::math::{cbrt, sqrt};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -40,30 +39,27 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         let two = T::one() + T::one();
         let mut out = [[T::zero(); 4]; M];
         for (j, column) in S::FRAME.iter().enumerate() {
-            // The law takes the cube root of amplitude * a: negative for kappa1 > kappa2.
-            let m = (self.amplitude[j] * a[j]).abs();
+            // The law's own factor of the column's terms (the degree-3 one signed).
+            let c = self.column_amplitude(j, a[j]).0.abs();
             let [w0, w1, w2] = self.term_weights[j];
             match *column.letters() {
-                [i] => out[i][0] += a[j].abs(),
+                [i] => out[i][0] += c,
                 [l0, l1] => {
-                    let c = two * sqrt(m);
                     out[l0][1] += w0 * c;
                     out[l1][1] += w1 * c;
                 }
                 [l0, l1, l2] => {
-                    let c = two * cbrt(m);
                     out[l0][2] += w0 * c;
                     out[l1][2] += w1 * c;
                     out[l2][2] += w2 * c;
                 }
-                [l0, l1, c, d] => {
-                    let r = sqrt(sqrt(m));
+                [l0, l1, l2, l3] => {
                     let six = two + two + two;
-                    // A field thrice: 2 r on it, 6 r on the other; both twice: r and 2 r.
-                    let (p, q) = match (c == d, c == l0) {
-                        (true, true) => (two * r, six * r),
-                        (true, false) => (six * r, two * r),
-                        (false, _) => (r, two * r),
+                    // A field thrice: 2 c on it, 6 c on the other; both twice: c and 2 c.
+                    let (p, q) = match (l2 == l3, l2 == l0) {
+                        (true, true) => (two * c, six * c),
+                        (true, false) => (six * c, two * c),
+                        (false, _) => (c, two * c),
                     };
                     out[l0][3] += w0 * p;
                     out[l1][3] += w1 * q;
