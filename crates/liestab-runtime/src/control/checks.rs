@@ -161,15 +161,23 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// `Gamma h(x) a` (`h` the gain shaping's factor, 1 unless shaped).
     #[inline(always)]
     fn scaled(&self, x: &SVector<T, N>, mut a: SVector<T, N>) -> SVector<T, N> {
-        let h = match self.shaping {
-            Shaping::Constant => None,
-            shaping => Some(shaping.factor(&(x - self.target))),
-        };
+        if let Shaping::Constant = self.shaping {
+            for (aj, g) in a.iter_mut().zip(&self.gains) {
+                *aj *= *g;
+            }
+            a
+        } else {
+            self.shaped(x, a)
+        }
+    }
+
+    /// `Gamma h(x) a` for a shaped law, out of line: inlined, its code costs the unshaped
+    /// stage a tenth of its time.
+    #[inline(never)]
+    fn shaped(&self, x: &SVector<T, N>, mut a: SVector<T, N>) -> SVector<T, N> {
+        let h = self.shaping.factor(&(x - self.target));
         for (aj, g) in a.iter_mut().zip(&self.gains) {
-            *aj *= match h {
-                None => *g,
-                Some(h) => *g * h,
-            };
+            *aj *= *g * h;
         }
         a
     }
