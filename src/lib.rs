@@ -67,11 +67,37 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+//! # Input limits
+//!
+//! [`ControllerBuilder::input_limits`] makes the controller never command `|u_i| > u_max_i`,
+//! at any instant and any state; [`ControllerBuilder::amplitude_weights`] shares each
+//! bracket's oscillations among its fields (weights equal to the limits: a slow input and a
+//! fast one reach them together); [`ControllerBuilder::gain_shaping`] gives the hardware
+//! papers' state-dependent gains. `examples/turtlebot.rs` compares them.
+//!
+//! ```
+//! use liestab::models::Unicycle;
+//! use liestab::nalgebra::SVector;
+//! use liestab::Controller;
+//!
+//! let limits = [0.22, 2.84]; // a TurtleBot3 Burger: m/s, rad/s
+//! let burger = Controller::builder(Unicycle { r: 1.0 })
+//!     .gamma(0.5)
+//!     .eps(1.0)
+//!     .input_limits(limits)
+//!     .amplitude_weights(limits)
+//!     .build()?;
+//! let parked = burger.simulate(SVector::from([-0.5, -0.5, 0.0]), 60.0).run()?;
+//! assert!(parked.final_error() < 1e-3);
+//! assert!(parked.peak_inputs[0] <= limits[0] && parked.peak_inputs[1] <= limits[1]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! # Without `std`
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free: the macro,
 //! [`ControlAffine`], the frequency rules, [`Controller`] and [`Sample`], in `f32` or `f64`
-//! (the math functions come from `libm`). Simulation, trajectories and sweeps need the
+//! (in `f32` the elementary functions are liestab's own `f32` kernels, in `f64` libm's). Simulation, trajectories and sweeps need the
 //! default `std` feature. `examples/embedded` runs a closed loop on a Cortex-M4 in QEMU.
 
 #![cfg_attr(not(feature = "std"), no_std)]
