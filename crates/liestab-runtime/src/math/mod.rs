@@ -1,8 +1,10 @@
 //! The elementary functions of the control law and of the generated code, in the working
-//! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, `f32.rs`), and
-//! `T`'s own (nalgebra's `ComplexField`) for every other type, `f64` bit for bit.
+//! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, `f32.rs`); in
+//! `f64` the libm crate's (musl's) sine, cosine and cube root, within an ulp, the same on
+//! every platform and faster than the platform's (on x86-64 Linux glibc's `sincos` takes
+//! 1.6 times the instructions); `T`'s own (nalgebra's `ComplexField`) for every other type.
 //!
-//! The choice is by type (`T` is `f32` exactly, through `Any`), made at compile time.
+//! The choice is by type (`T` is `f32` or `f64` exactly, through `Any`), made at compile time.
 
 mod f32;
 
@@ -27,28 +29,46 @@ fn in_f32<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f32) -> R)
     }
 }
 
-/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`.
+/// `f(v)` in `f64` when `T` is `f64`, else `None` (as [`in_f32`]).
+#[inline(always)]
+fn in_f64<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f64) -> R) -> Option<S> {
+    match same::<T, f64>(v) {
+        Some(v) => same(f(v)),
+        None => None,
+    }
+}
+
+/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
 #[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-    match in_f32(x, f32::sin_cos) {
+    if let Some(r) = in_f32(x, f32::sin_cos) {
+        return r;
+    }
+    match in_f64(x, libm::sincos) {
         Some(r) => r,
         None => x.sin_cos(),
     }
 }
 
-/// `sin x`; in `f32` within 5.2e-8 for every finite `x`.
+/// `sin x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
 #[inline]
 pub fn sin<T: Real>(x: T) -> T {
-    match in_f32(x, |v| f32::sin_cos(v).0) {
+    if let Some(r) = in_f32(x, |v| f32::sin_cos(v).0) {
+        return r;
+    }
+    match in_f64(x, libm::sin) {
         Some(r) => r,
         None => x.sin(),
     }
 }
 
-/// `cos x`; in `f32` within 5.2e-8 for every finite `x`.
+/// `cos x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
-    match in_f32(x, |v| f32::sin_cos(v).1) {
+    if let Some(r) = in_f32(x, |v| f32::sin_cos(v).1) {
+        return r;
+    }
+    match in_f64(x, libm::cos) {
         Some(r) => r,
         None => x.cos(),
     }
@@ -76,12 +96,12 @@ pub fn powi<T: Real>(x: T, n: i32) -> T {
 }
 
 /// `(sin 2 pi p, cos 2 pi p)` for a phase `p` in `[-1/2, 1/2]` (in turns): in `f32` the quadrant
-/// is split off exactly (within 6.5e-8); other types `T::two_pi() * p`'s own `sin_cos`.
+/// is split off exactly (within 6.5e-8); other types [`sin_cos`] of `T::two_pi() * p`.
 #[inline]
 pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
     match in_f32(p, f32::sin_cos_turns) {
         Some(r) => r,
-        None => (T::two_pi() * p).sin_cos(),
+        None => sin_cos(T::two_pi() * p),
     }
 }
 
@@ -94,8 +114,8 @@ pub(crate) fn cbrt<T: Real>(v: T) -> T {
     if let Some(r) = in_f32(v, f32::cbrt) {
         return r;
     }
-    match same::<T, f64>(v) {
-        Some(x) => same(libm::cbrt(x)).unwrap_or_else(|| v.cbrt()),
+    match in_f64(v, libm::cbrt) {
+        Some(r) => r,
         None => v.cbrt(),
     }
 }
@@ -118,17 +138,40 @@ mod fpu {
 mod tests {
     use super::{cbrt, cos, sin, sin_cos, sin_cos_turns, sqrt};
 
+    /// The distance of `a` from `b` in units in the last place.
+    fn ulps(a: f64, b: f64) -> u64 {
+        let key = |v: f64| {
+            let b = v.to_bits() as i64;
+            if b < 0 {
+                i64::MIN - b
+            } else {
+                b
+            }
+        };
+        (key(a) - key(b)).unsigned_abs()
+    }
+
     #[test]
-    fn f64_and_other_types_are_their_own_bit_for_bit() {
-        for i in 0..10_000 {
-            let x = (i as f64 - 5e3) * 0.0123;
-            assert_eq!(sin_cos(x), x.sin_cos());
-            assert_eq!((sin(x), cos(x)), (x.sin(), x.cos()));
+    fn f64_takes_the_libm_crates_functions_within_an_ulp_of_std() {
+        let mut worst = 0;
+        for i in 0..200_000u32 {
+            // Magnitudes from 1e-20 to 1e20, both signs (a Weyl sequence in [-1, 1)).
+            let unit = (i as f64 * 0.754_877_666_246_692_7).fract() * 2.0 - 1.0;
+            let x = unit * 10f64.powi((i % 41) as i32 - 20);
+            let (s, c) = sin_cos(x);
+            assert_eq!((s.to_bits(), c.to_bits()), {
+                let (s, c) = libm::sincos(x);
+                (s.to_bits(), c.to_bits())
+            });
+            assert_eq!((sin(x).to_bits(), cos(x).to_bits()), (s.to_bits(), c.to_bits()));
+            worst = worst.max(ulps(s, x.sin())).max(ulps(c, x.cos()));
             assert_eq!(sqrt(x.abs()).to_bits(), x.abs().sqrt().to_bits());
             assert_eq!(cbrt(x).to_bits(), libm::cbrt(x).to_bits());
-            let p = x / 61.5;
-            assert_eq!(sin_cos_turns(p), (std::f64::consts::TAU * p).sin_cos());
+            let p = unit / 2.0;
+            assert_eq!(sin_cos_turns(p), libm::sincos(std::f64::consts::TAU * p));
         }
+        assert!(worst <= 1, "{worst} ulp from std's");
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
 
     #[test]
