@@ -7,7 +7,8 @@ mod ad;
 
 use ad::{oracle_frame, Fields};
 use liestab::models::{
-    ChainedForm, FrontWheelCar, ThreeInputNilpotent, UnderwaterVehicle, Unicycle,
+    Chained5, ChainedForm, FrontWheelCar, ThreeInputNilpotent, TwoTrailers, UnderwaterVehicle,
+    Unicycle,
 };
 use liestab::nalgebra::{SMatrix, SVector};
 use liestab::{ControlAffine, FrameColumn};
@@ -41,6 +42,11 @@ where
         let fields = s.fields(&SVector::from(x));
         let hand = SMatrix::<f64, N, M>::from_fn(|i, j| s.field(j, &x)[i]);
         assert_close(&fields, &hand, 1e-14, name);
+        // f(x) u without the matrix: the same as the matrix product, to the bit.
+        let u = SVector::<f64, M>::from(random_state::<M>(&mut rng, 5.0));
+        let applied = s.fields_times(&SVector::from(x), &u);
+        let product = fields * u;
+        assert_eq!(applied.map(f64::to_bits), product.map(f64::to_bits), "{name}");
     }
 }
 
@@ -51,6 +57,30 @@ fn every_bracket_agrees_with_automatic_differentiation() {
     check_against_ad(&Unicycle { r: 0.7 }, 3.0, "unicycle");
     check_against_ad(&ChainedForm, 3.0, "chained form");
     check_against_ad(&ThreeInputNilpotent, 3.0, "three-input nilpotent");
+}
+
+#[test]
+fn fields_times_is_the_matrix_product_for_every_model() {
+    fn check<S: ControlAffine<N, M>, const N: usize, const M: usize>(s: &S, name: &str) {
+        let mut rng = StdRng::seed_from_u64(3);
+        for _ in 0..200 {
+            let x = SVector::from(random_state::<N>(&mut rng, 3.0));
+            let u = SVector::from(random_state::<M>(&mut rng, 5.0));
+            let (applied, product) = (s.fields_times(&x, &u), s.fields(&x) * u);
+            assert_eq!(applied.map(f64::to_bits), product.map(f64::to_bits), "{name}");
+            let x32 = x.map(|v| v as f32);
+            let u32 = u.map(|v| v as f32);
+            let (applied, product) = (s.fields_times(&x32, &u32), s.fields(&x32) * u32);
+            assert_eq!(applied.map(f32::to_bits), product.map(f32::to_bits), "{name} in f32");
+        }
+    }
+    check(&FrontWheelCar, "car");
+    check(&UnderwaterVehicle, "underwater vehicle");
+    check(&Unicycle { r: 0.7 }, "unicycle");
+    check(&ChainedForm, "chained form");
+    check(&ThreeInputNilpotent, "three-input nilpotent");
+    check(&Chained5, "chained form of order 5");
+    check(&TwoTrailers { d0: 0.1, d1: 0.05, l1: 0.3, l2: 0.25 }, "two trailers");
 }
 
 #[test]

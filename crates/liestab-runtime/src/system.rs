@@ -78,6 +78,14 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;
 
+    /// `f(x) u`, the fields applied to the inputs: without the matrix where the macro emits
+    /// it (only the products with the fields' nonzero entries, in input order, so equal to
+    /// `fields(x) * u` bit for bit for finite `u`).
+    #[inline]
+    fn fields_times<T: Real>(&self, x: &SVector<T, N>, u: &SVector<T, M>) -> SVector<T, N> {
+        self.fields(x) * u
+    }
+
     /// The frame `F(x)`, columns in declared order.
     fn frame<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, N>;
 

@@ -130,7 +130,7 @@ where
                 // The inputs of a sampled run depend on t alone: every stage is an instant
                 // of the real input signal.
                 self.track_peaks(&u);
-                c.system().fields(x) * (n + u)
+                c.system().fields_times(x, &(n + u))
             }
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
@@ -167,7 +167,7 @@ where
                 v
             }
         });
-        Ok(c.system().fields(x) * clipped)
+        Ok(c.system().fields_times(x, &clipped))
     }
 
     /// Keeps the largest `|u_i|` commanded so far.

@@ -130,7 +130,7 @@ fn route_inputs(sys: &System) -> TokenStream {
 
 /// `f(x) u` as the entries of an `SVector` (terms with a zero field entry dropped); the inputs
 /// are `__u{i}`.
-fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize) -> TokenStream {
+pub(super) fn fields_times_inputs(em: &Emitter<'_>, fields: &[Vec<Id>], n: usize) -> TokenStream {
     let rows: Vec<TokenStream> = (0..n)
         .map(|k| {
             let terms: Vec<TokenStream> = fields

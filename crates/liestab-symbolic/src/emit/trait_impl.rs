@@ -1,12 +1,13 @@
 //! Emission of the `ControlAffine` implementation: the constants that describe the system and
-//! `fields`, `frame` and `fields_and_frame` as straight-line, allocation-free Rust.
+//! `fields`, `fields_times`, `frame` and `fields_and_frame` as straight-line, allocation-free
+//! Rust.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::cse::{schedule, OpCounts};
 use super::emitter::{lit, Emitter};
-use super::fused::emit_fused;
+use super::fused::{emit_fused, fields_times_inputs};
 use crate::expr::print::{formula, Names};
 use crate::expr::Id;
 use crate::solve::{plan, Unsupported};
@@ -93,6 +94,12 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStre
     let (fe, fr, jo) = (ctx(&fields_sched), ctx(&frame_sched), ctx(&joint_sched));
     let fields_body = fe.lets();
     let fields_fill = fe.fill(&quote!(__fields), &field_out);
+    // `f(x) u` needs only the nonzero entries (the zero ones are in the schedule, unused).
+    let applied = fields_times_inputs(&fe, &sys.fields, sys.state.len());
+    let input_vars = (0..sys.fields.len()).map(|i| {
+        let (v, il) = (quote::format_ident!("__u{}", i), lit(i));
+        quote!(let #v: T = u[#il];)
+    });
     let frame_body = fr.lets();
     let frame_fill = fr.fill(&quote!(__frame), &frame_out);
     let joint_body = jo.lets();
@@ -133,6 +140,18 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStre
                 let mut __fields = #na::SMatrix::<T, #n, #m>::zeros();
                 #fields_fill
                 __fields
+            }
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn fields_times<T: ::liestab::Real>(
+                &self,
+                x: &#na::SVector<T, #n>,
+                u: &#na::SVector<T, #m>,
+            ) -> #na::SVector<T, #n> {
+                #fields_body
+                #(#input_vars)*
+                #applied
             }
 
             #[inline]
