@@ -1,8 +1,9 @@
 //! The elementary functions of the control law and of the generated code, in the working
 //! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, `f32.rs`); in
-//! `f64` the libm crate's (musl's) sine, cosine and cube root, within an ulp, the same on
-//! every platform and faster than the platform's (on x86-64 Linux glibc's `sincos` takes
-//! 1.6 times the instructions); `T`'s own (nalgebra's `ComplexField`) for every other type.
+//! `f64` the libm crate's: musl's sine and cosine (within an ulp of glibc's, the same on every
+//! platform and faster: on x86-64 Linux glibc's `sincos` takes 1.6 times the instructions)
+//! and CORE-MATH's correctly rounded cube root; `T`'s own (nalgebra's `ComplexField`) for
+//! every other type.
 //!
 //! The choice is by type (`T` is `f32` or `f64` exactly, through `Any`), made at compile time.
 
@@ -106,9 +107,8 @@ pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
 }
 
 /// The real cube root of `v` (signed), for the amplitude of a degree-3 bracket. In `f64` the
-/// libm crate's (musl's) `cbrt`, within an ulp and faster than the correctly rounded one that
-/// Rust links on x86-64 Linux; in `f32` its own (within 1.2 ulp, no `f64`); other types their
-/// own.
+/// libm crate's (CORE-MATH's, correctly rounded, the same on every platform); in `f32` its own
+/// (within 1.2 ulp, no `f64`); other types their own.
 #[inline]
 pub(crate) fn cbrt<T: Real>(v: T) -> T {
     if let Some(r) = in_f32(v, f32::cbrt) {
