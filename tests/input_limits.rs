@@ -5,20 +5,8 @@
 use liestab::models::{FrontWheelCar, UnderwaterVehicle, Unicycle};
 use liestab::nalgebra::{SMatrix, SVector};
 use liestab::{BuildError, ControlAffine, Controller, ControllerBuilder, Diagnostic};
-
-/// A small deterministic generator (splitmix64), uniform in `[lo, hi)`.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
 
 /// The inputs behind a control part `f(x) u` (the fields have full column rank here).
 fn inputs_behind<S: ControlAffine<N, M>, const N: usize, const M: usize>(
@@ -35,15 +23,15 @@ fn inputs_behind<S: ControlAffine<N, M>, const N: usize, const M: usize>(
 fn worst_ratio<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
     builder: ControllerBuilder<S, N, M>,
     limits: [f64; M],
-    rng: &mut Rng,
+    rng: &mut StdRng,
     scale: f64,
 ) -> f64 {
     let c = builder.input_limits(limits).build().unwrap();
     let eps = c.eps();
     let mut worst: f64 = 0.0;
     for _ in 0..20 {
-        let x = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-scale, scale));
-        let t0 = eps * rng.uniform(0.0, 50.0).floor();
+        let x = SVector::<f64, N>::from_fn(|_, _| rng.random_range(-scale..scale));
+        let t0 = eps * rng.random_range(0.0f64..50.0).floor();
         let s = c.sample(t0, &x).unwrap();
         for k in 0..400 {
             let t = t0 + eps * k as f64 / 400.0;
@@ -63,10 +51,10 @@ fn worst_ratio<S: ControlAffine<N, M> + Clone, const N: usize, const M: usize>(
 
 #[test]
 fn no_input_exceeds_its_limit_at_any_instant() {
-    let mut rng = Rng(7);
+    let mut rng = StdRng::seed_from_u64(7);
     for _ in 0..4 {
-        let gamma = rng.uniform(0.3, 3.0);
-        let eps = rng.uniform(0.02, 0.5);
+        let gamma = rng.random_range(0.3..3.0);
+        let eps = rng.random_range(0.02..0.5);
         let car = Controller::builder(FrontWheelCar).gamma(gamma).eps(eps);
         let w = worst_ratio(car, [0.5, 1.5], &mut rng, 1.0);
         // The bound is reached by the peak to within the sampling of the period.
@@ -118,11 +106,11 @@ fn f32_inputs_stay_within_their_limits() {
         .amplitude_weights([0.5, 1.5])
         .build_in::<f32>()
         .unwrap();
-    let mut rng = Rng(11);
+    let mut rng = StdRng::seed_from_u64(11);
     let mut worst: f32 = 0.0;
     for c in [c, weighted] {
         for _ in 0..50 {
-            let x = SVector::<f32, 4>::from_fn(|_, _| rng.uniform(-1.0, 1.0) as f32);
+            let x = SVector::<f32, 4>::from_fn(|_, _| rng.random_range(-1.0f64..1.0) as f32);
             let s = c.sample(0.0, &x).unwrap();
             for k in 0..200 {
                 let t = 0.1 * k as f32 / 200.0;

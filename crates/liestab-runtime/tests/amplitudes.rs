@@ -12,6 +12,8 @@ use std::f64::consts::PI;
 use liestab_runtime::frequency::ColumnFrequency::{self, Degree4Thrice, Degree4Twice};
 use liestab_runtime::{BuildError, ControlAffine, Controller, FrameColumn, Real};
 use nalgebra::{SMatrix, SVector};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
 
 /// A system with seven frame columns: the two fields, `[f1, f2]`, `[[f1, f2], f1]` and three
 /// degree-4 words; `F(x) = I`.
@@ -282,24 +284,10 @@ fn largest_scale<S: ControlAffine<7, 2>>(
     lo
 }
 
-/// A small deterministic generator (splitmix64), uniform in `[lo, hi)`.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 fn check_scaling<S: ControlAffine<7, 2> + Copy>(s: S) {
     let free = controller(s, None);
     let freqs = *free.frequencies();
-    let mut rng = Rng(21);
+    let mut rng = StdRng::seed_from_u64(21);
     // The same states under limits that bind on f1, on f2, and on either.
     for limits in [[2.0, 80.0], [80.0, 2.0], [30.0, 25.0], [f64::INFINITY, 9.0]] {
         let limited = controller(s, Some(limits));
@@ -309,7 +297,7 @@ fn check_scaling<S: ControlAffine<7, 2> + Copy>(s: S) {
             // Every column active; magnitudes from 1e-24 to 1 (the degree-4 peaks grow like
             // 4e3 |a|^(1/4): only the smallest are within).
             let m = 10f64.powf(-24.0 + 24.0 * (n as f64 / 150.0).sqrt());
-            let x = SVector::<f64, 7>::from_fn(|_, _| m * rng.uniform(-1.0, 1.0));
+            let x = SVector::<f64, 7>::from_fn(|_, _| m * rng.random_range(-1.0..1.0));
             let a = free.coefficients(0.0, &x).unwrap();
             assert_eq!(a, -x);
             let b = limited.coefficients(0.0, &x).unwrap();

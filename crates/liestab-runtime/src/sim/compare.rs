@@ -57,29 +57,8 @@ pub(crate) fn inaccuracy<const N: usize, const M: usize>(
 
 #[cfg(test)]
 mod tests {
-    use nalgebra::SVector;
-
     use super::*;
-
-    /// A one-state trajectory with `x(t) = value(t)` at `times`.
-    fn recorded(times: &[f64], value: impl Fn(f64) -> f64) -> Trajectory<1, 1> {
-        Trajectory::<1, 1> {
-            times: times.to_vec(),
-            states: times.iter().map(|&t| SVector::<f64, 1>::new(value(t))).collect(),
-            inputs: vec![],
-            target: SVector::zeros(),
-            eps: 0.1,
-            state_names: ["x"],
-            input_names: ["u"],
-            steps: 0,
-            rejected_steps: 0,
-            rhs_evals: 0,
-            integrator: Integrator::default(),
-            error_estimate: None,
-            peak_inputs: SVector::zeros(),
-            diagnostics: vec![],
-        }
-    }
+    use crate::sim::trajectory::tests::recorded;
 
     #[test]
     fn error_estimates_pair_records_by_time() {

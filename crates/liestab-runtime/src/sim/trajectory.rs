@@ -210,11 +210,11 @@ pub(crate) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    /// A one-state trajectory with `x(t) = value(t)` at `times`.
-    fn recorded(times: &[f64], value: impl Fn(f64) -> f64) -> Trajectory<1, 1> {
+    /// A one-state trajectory with `x(t) = value(t)` at `times` (also for `compare`'s tests).
+    pub(crate) fn recorded(times: &[f64], value: impl Fn(f64) -> f64) -> Trajectory<1, 1> {
         Trajectory::<1, 1> {
             times: times.to_vec(),
             states: times.iter().map(|&t| SVector::<f64, 1>::new(value(t))).collect(),
