@@ -1,0 +1,75 @@
+//! One of Fig. 1a's RK4 loops alone (the lean continuous loop `rk4_final_state`, 3200 steps, or
+//! the sampled simulation at `eps = 0.02`, 16000 steps, as in `closed_loop_rk4`), so that a
+//! profiler or `valgrind --tool=callgrind` sees nothing else: `bench/peers/ablate.py` builds it
+//! with pieces of the law removed. Prints the median and least wall time of repeated runs, the
+//! evaluations per run and the final state as one JSON line.
+//!
+//! `cargo run --release -p liestab-peers --bin fig1a_loop -- continuous|sampled REPEATS`
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::time::Instant;
+
+use liestab::models::UnderwaterVehicle;
+use liestab::nalgebra::SVector;
+use liestab::{Controller, Feedback, Integrator};
+
+/// Fig. 1a's drift `(0, 2, 5 sin t, 0, 0, 0)`.
+fn drift(t: f64, _x: &SVector<f64, 6>) -> SVector<f64, 6> {
+    SVector::from([0.0, 2.0, 5.0 * t.sin(), 0.0, 0.0, 0.0])
+}
+
+fn controller(eps: f64) -> Controller<UnderwaterVehicle, 6, 4, f64> {
+    Controller::builder(UnderwaterVehicle)
+        .gamma(10.0)
+        .eps(eps)
+        .degree2_frequencies([1, 2])
+        .build()
+        .expect("valid controller")
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let sampled = match args.next().as_deref() {
+        Some("continuous") | None => false,
+        Some("sampled") => true,
+        Some(other) => {
+            eprintln!("unknown loop {other:?}: continuous or sampled");
+            std::process::exit(2);
+        }
+    };
+    let repeats: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(51);
+    let x0 = SVector::<f64, 6>::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI]);
+    let (c, evals) =
+        if sampled { (controller(0.02), 4 * 16_000) } else { (controller(0.1), 4 * 3200) };
+    let run = || {
+        if sampled {
+            let tr = c
+                .simulate(black_box(x0), 10.0)
+                .drift(drift)
+                .feedback(Feedback::Sampled)
+                .integrator(Integrator::rk4())
+                .record_every(10.0)
+                .run()
+                .expect("runs");
+            *tr.states.last().expect("recorded")
+        } else {
+            c.rk4_final_state(black_box(x0), 10.0, 3200, drift, |_| SVector::zeros()).expect("runs")
+        }
+    };
+    let mut times = Vec::with_capacity(repeats.max(1));
+    let mut last = x0;
+    for _ in 0..repeats.max(1) {
+        let start = Instant::now();
+        last = run();
+        times.push(start.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    let xs: Vec<String> = last.iter().map(|v| format!("{v:.15e}")).collect();
+    println!(
+        "{{\"median_s\": {:.6e}, \"min_s\": {:.6e}, \"rhs_evals\": {evals}, \"final\": [{}]}}",
+        times[times.len() / 2],
+        times[0],
+        xs.join(", ")
+    );
+}
