@@ -100,6 +100,41 @@ pub enum Step<const N: usize, E> {
     Underflow(f64),
 }
 
+/// Outcome of [`DormandPrince::step_with`]: [`Step`] with what the caller made of the stages.
+pub(crate) enum Accepted<const N: usize, E, D> {
+    Step(f64, SVector<f64, N>, D),
+    Failed(E),
+    Underflow(f64),
+}
+
+/// An accepted step's start, end and the stages its dense output needs (`k2` is not).
+pub(crate) struct Stages<const N: usize> {
+    t0: f64,
+    h: f64,
+    x: SVector<f64, N>,
+    x1: SVector<f64, N>,
+    /// `k1, k3, k4, k5, k6, k7`.
+    k: [SVector<f64, N>; 6],
+}
+
+impl<const N: usize> Stages<N> {
+    /// The coefficients of the continuous extension (Hairer's `contd5`).
+    pub(crate) fn dense(&self) -> DenseStep<N> {
+        let (h, x) = (self.h, &self.x);
+        let [k1, k3, k4, k5, k6, k7] = &self.k;
+        let ydiff = self.x1 - x;
+        let bspl = k1 * h - ydiff;
+        let r = [
+            *x,
+            ydiff,
+            bspl,
+            ydiff - k7 * h - bspl,
+            (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
+        ];
+        DenseStep { t0: self.t0, h, r }
+    }
+}
+
 impl<const N: usize> DormandPrince<N> {
     /// A new integration with an initial step guess.
     pub fn new(tol: Tolerances, h0: f64) -> Self {
@@ -119,11 +154,30 @@ impl<const N: usize> DormandPrince<N> {
         x: &SVector<f64, N>,
         t_stop: f64,
     ) -> Step<N, E> {
+        match self.step_with(f, t, x, t_stop, |_, stages| stages.dense()) {
+            Accepted::Step(t1, x1, dense) => Step::Accepted(t1, x1, dense),
+            Accepted::Failed(e) => Step::Failed(e),
+            Accepted::Underflow(h) => Step::Underflow(h),
+        }
+    }
+
+    /// [`DormandPrince::step`] with what `dense` makes of the new time and the stages in place
+    /// of the dense output: the simulation builds it only for a step that a recording time
+    /// falls inside (building and moving it out for every step cost 50 instructions a step,
+    /// 0.7% of Fig. 1a's run).
+    pub(crate) fn step_with<E, D>(
+        &mut self,
+        f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+        t: f64,
+        x: &SVector<f64, N>,
+        t_stop: f64,
+        dense: impl FnOnce(f64, &Stages<N>) -> D,
+    ) -> Accepted<N, E, D> {
         let k1 = match self.k1 {
             Some(k) => k,
             None => match f(t, x) {
                 Ok(k) => k,
-                Err(e) => return Step::Failed(e),
+                Err(e) => return Accepted::Failed(e),
             },
         };
         loop {
@@ -133,7 +187,7 @@ impl<const N: usize> DormandPrince<N> {
                 h = t_stop - t;
             }
             if h <= 1e-14 * t.abs().max(1.0) {
-                return Step::Underflow(h);
+                return Accepted::Underflow(h);
             }
             let stages = (|| -> Result<_, E> {
                 let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
@@ -148,7 +202,7 @@ impl<const N: usize> DormandPrince<N> {
             })();
             let (_k2, k3, k4, k5, k6, k7, x1) = match stages {
                 Ok(s) => s,
-                Err(e) => return Step::Failed(e),
+                Err(e) => return Accepted::Failed(e),
             };
             let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
             let mut sum = 0.0;
@@ -171,17 +225,10 @@ impl<const N: usize> DormandPrince<N> {
                 }
                 self.k1 = Some(k7);
                 self.accepted += 1;
-                let ydiff = x1 - x;
-                let bspl = k1 * h - ydiff;
-                let r = [
-                    *x,
-                    ydiff,
-                    bspl,
-                    ydiff - k7 * h - bspl,
-                    (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h,
-                ];
                 let t1 = if last { t_stop } else { t + h };
-                return Step::Accepted(t1, x1, DenseStep { t0: t, h, r });
+                let stages = Stages { t0: t, h, x: *x, x1, k: [k1, k3, k4, k5, k6, k7] };
+                let dense = dense(t1, &stages);
+                return Accepted::Step(t1, x1, dense);
             }
             self.rejected += 1;
             let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.2 };

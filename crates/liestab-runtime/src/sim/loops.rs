@@ -10,7 +10,7 @@ use super::integrator::{rk4_steps, Integrator};
 use super::runner::Runner;
 use crate::control::feedback::Feedback;
 use crate::error::ControlError;
-use crate::integrate::{rk4_step, DormandPrince, Step, TimeGrid, Tolerances};
+use crate::integrate::{rk4_step, Accepted, DormandPrince, Stages, TimeGrid, Tolerances};
 use crate::system::ControlAffine;
 
 impl<S, G, D, const N: usize, const M: usize> Runner<'_, '_, S, G, D, N, M>
@@ -96,18 +96,24 @@ where
                     }
                     while t < t_seg {
                         let step = {
+                            // Dense output only for a step that a recording time falls inside.
+                            let tr = self.record_time();
+                            let dense = |t1: f64, s: &Stages<N>| (tr < t1).then(|| s.dense());
                             let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, held.as_ref());
-                            dp.step(&mut f, t, &x, t_seg)
+                            dp.step_with(&mut f, t, &x, t_seg, dense)
                         };
                         match step {
-                            Step::Accepted(t1, x1, dense) => {
+                            Accepted::Step(t1, x1, dense) => {
                                 self.accept(t, &x, &x1)?;
                                 self.check_steps(dp.accepted + dp.rejected, t, &x)?;
                                 while self.record_time() <= t1 + 1e-12 * t1.abs().max(1.0)
                                     && self.record_time() <= self.sim.t_end + 1e-12
                                 {
                                     let tr = self.record_time().min(t1);
-                                    let xr = if tr >= t1 { x1 } else { dense.at(tr) };
+                                    let xr = match &dense {
+                                        Some(d) if tr < t1 => d.at(tr),
+                                        _ => x1,
+                                    };
                                     self.record(tr, &xr, held.as_ref()).map_err(at(t, x))?;
                                 }
                                 t = t1;
@@ -116,8 +122,8 @@ where
                                 self.traj.steps = dp.accepted;
                                 self.traj.rejected_steps = dp.rejected;
                             }
-                            Step::Failed(e) => return Err(SimError::control(e, t, &x)),
-                            Step::Underflow(h) => {
+                            Accepted::Failed(e) => return Err(SimError::control(e, t, &x)),
+                            Accepted::Underflow(h) => {
                                 return Err(SimError::StepSizeUnderflow { h, t, x })
                             }
                         }
