@@ -102,15 +102,16 @@ where
                             let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, held.as_ref());
                             dp.step_with(&mut f, t, &x, t_seg, dense)
                         };
+                        // By reference: moving the dense output out is a 250-byte copy a step.
                         match step {
-                            Accepted::Step(t1, x1, dense) => {
+                            Accepted::Step(t1, x1, ref dense) => {
                                 self.accept(t, &x, &x1)?;
                                 self.check_steps(dp.accepted + dp.rejected, t, &x)?;
                                 while self.record_time() <= t1 + 1e-12 * t1.abs().max(1.0)
                                     && self.record_time() <= self.sim.t_end + 1e-12
                                 {
                                     let tr = self.record_time().min(t1);
-                                    let xr = match &dense {
+                                    let xr = match dense {
                                         Some(d) if tr < t1 => d.at(tr),
                                         _ => x1,
                                     };
