@@ -47,7 +47,11 @@ fn code(text: &str) -> String {
     while let Some(line) = lines.next() {
         let trimmed = line.trim_start();
         if trimmed.starts_with("#[cfg(test)]")
-            && lines.peek().is_some_and(|l| l.trim_start().starts_with("mod tests {"))
+            && lines.peek().is_some_and(|l| {
+                let l = l.trim_start();
+                // A test module shared with other files' tests is `pub(crate)`.
+                l.strip_prefix("pub(crate) ").unwrap_or(l).starts_with("mod tests {")
+            })
         {
             break;
         }
