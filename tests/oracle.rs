@@ -42,11 +42,6 @@ where
         let fields = s.fields(&SVector::from(x));
         let hand = SMatrix::<f64, N, M>::from_fn(|i, j| s.field(j, &x)[i]);
         assert_close(&fields, &hand, 1e-14, name);
-        // f(x) u without the matrix: the same as the matrix product, to the bit.
-        let u = SVector::<f64, M>::from(random_state::<M>(&mut rng, 5.0));
-        let applied = s.fields_times(&SVector::from(x), &u);
-        let product = fields * u;
-        assert_eq!(applied.map(f64::to_bits), product.map(f64::to_bits), "{name}");
     }
 }
 
@@ -63,15 +58,21 @@ fn every_bracket_agrees_with_automatic_differentiation() {
 fn fields_times_is_the_matrix_product_for_every_model() {
     fn check<S: ControlAffine<N, M>, const N: usize, const M: usize>(s: &S, name: &str) {
         let mut rng = StdRng::seed_from_u64(3);
-        for _ in 0..200 {
+        for k in 0..200 {
             let x = SVector::from(random_state::<N>(&mut rng, 3.0));
-            let u = SVector::from(random_state::<M>(&mut rng, 5.0));
+            let mut u = SVector::from(random_state::<M>(&mut rng, 5.0));
+            if k % 10 == 0 {
+                // Zeros of either sign among the inputs.
+                u[k / 10 % M] = if k % 20 == 0 { 0.0 } else { -0.0 };
+            }
+            // `==`: equal nonzero floats are equal to the bit; zeros may differ in sign (the
+            // product adds `0 * u_j` for the zero entries, and `+0 + -0` is `+0`).
             let (applied, product) = (s.fields_times(&x, &u), s.fields(&x) * u);
-            assert_eq!(applied.map(f64::to_bits), product.map(f64::to_bits), "{name}");
+            assert_eq!(applied, product, "{name}");
             let x32 = x.map(|v| v as f32);
             let u32 = u.map(|v| v as f32);
             let (applied, product) = (s.fields_times(&x32, &u32), s.fields(&x32) * u32);
-            assert_eq!(applied.map(f32::to_bits), product.map(f32::to_bits), "{name} in f32");
+            assert_eq!(applied, product, "{name} in f32");
         }
     }
     check(&FrontWheelCar, "car");

@@ -80,7 +80,7 @@ pub trait ControlAffine<const N: usize, const M: usize> {
 
     /// `f(x) u`, the fields applied to the inputs: without the matrix where the macro emits
     /// it (only the products with the fields' nonzero entries, in input order, so equal to
-    /// `fields(x) * u` bit for bit for finite `u`).
+    /// `fields(x) * u` for finite `u`, to the bit but for the sign of a zero).
     #[inline]
     fn fields_times<T: Real>(&self, x: &SVector<T, N>, u: &SVector<T, M>) -> SVector<T, N> {
         self.fields(x) * u
