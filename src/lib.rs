@@ -97,8 +97,9 @@
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free: the macro,
 //! [`ControlAffine`], the frequency rules, [`Controller`] and [`Sample`], in `f32` or `f64`
-//! (in `f32` the elementary functions are liestab's own `f32` kernels, in `f64` the libm crate's). Simulation, trajectories and sweeps need the
-//! default `std` feature. `examples/embedded` runs a closed loop on a Cortex-M4 in QEMU.
+//! (in `f32` the elementary functions are liestab's own `f32` kernels, in `f64` the libm
+//! crate's). Simulation, trajectories and sweeps need the default `std` feature.
+//! `examples/embedded` runs a closed loop on a Cortex-M4 in QEMU.
 
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]

@@ -37,7 +37,7 @@ ABLATIONS = {
         (CHECKS, "            if self.clearly_regular(&a, hi, lo) {\n                return Ok(self.limited(a));",
          "            if { let _ = (hi, lo); true } {\n                return Ok(self.limited(a));"),
     ],
-    "with the platform's sin and cos (glibc's on Linux)": [
+    "with the platform's sin, cos and cbrt (glibc's on Linux)": [
         (MATH, "    match same::<T, f64>(v) {\n        Some(v) => same(f(v)),\n        None => None,\n    }",
          "    let _ = (v, f);\n    None"),
     ],
@@ -72,6 +72,8 @@ def instructions(cmd):
         r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out.name}"] + cmd,
                            capture_output=True, text=True, check=True)
     m = re.search(r"refs:\s+([\d,]+)", r.stderr)
+    if m is None:
+        raise SystemExit(f"no instruction count in callgrind's output:\n{r.stderr}")
     return int(m.group(1).replace(",", ""))
 
 
@@ -92,10 +94,9 @@ def main():
             if cmd is None:
                 one = [hand] + HAND_ARGS[:3] + ["1"] + HAND_ARGS[4:]
                 three = [hand] + HAND_ARGS[:3] + ["3"] + HAND_ARGS[4:]
-                evals[name] = 4 * 3200
             else:
                 one, three = cmd + ["1"], cmd + ["3"]
-                evals[name] = json.loads(subprocess.check_output(one).decode())["rhs_evals"]
+            evals[name] = json.loads(subprocess.check_output(one).decode())["rhs_evals"]
             if shutil.which("valgrind"):
                 ir[name] = (instructions(three) - instructions(one)) / (2 * evals[name])
         print(f"load average at the start: {os.getloadavg()}")
@@ -107,6 +108,13 @@ def main():
                 finals[name] = r["final"]
         print(f"load average at the end: {os.getloadavg()}")
         ref = best.get("hand-derived closed forms in C (hand_auv.h)")
+        if ref:
+            # The same problem on both sides: the final states agree to rounding.
+            diff = max(abs(a - b) for a, b in zip(finals["liestab"],
+                                                   finals["hand-derived closed forms in C (hand_auv.h)"]))
+            print(f"final states of liestab and the hand-derived C differ by {diff:.1e}")
+            if not diff <= 1e-9:
+                raise SystemExit("the hand-derived C solves another problem")
         print(f"Fig. 1a, {args.loop}, RK4, {args.rev}: least of {args.runs} medians of 51 runs")
         print("| build | instructions per evaluation | ns per evaluation | ms per run |"
               + (" / hand-derived |" if ref else ""))

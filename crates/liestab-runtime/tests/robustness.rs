@@ -93,11 +93,11 @@ fn errors_at_a_huge_scale_do_not_overflow() {
     let tr = c.simulate(SVector::zeros(), 10.0).integrator(Integrator::rk4()).run().unwrap();
     let e0 = tr.errors()[0];
     assert!((e0 / (1e200 * 2f64.sqrt()) - 1.0).abs() < 1e-12, "{e0}");
-    // Finite at every sample, not only at the end. (Whether it converges is not asked: at
-    // this scale the heading winds by ~1e85 rad, which no step resolves, so the error's
-    // course depends on the last bits of every sine.)
+    // The errors' norm does not overflow at any sample, not only at the end (a non-finite
+    // state would have failed the run). Whether it converges is not asked: at this scale the
+    // heading winds by ~1e85 rad, which no step resolves, so the error's course depends on the
+    // last bits of every sine.
     assert!(tr.errors().iter().all(|e| e.is_finite()), "{:?}", tr.errors());
-    assert!(tr.states.iter().all(|x| x.iter().all(|v| v.is_finite())));
 }
 
 #[test]

@@ -39,7 +39,7 @@ fn in_f64<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f64) -> R)
     }
 }
 
-/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
+/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
 #[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     if let Some(r) = in_f32(x, f32::sin_cos) {
@@ -51,7 +51,7 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     }
 }
 
-/// `sin x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
+/// `sin x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
 #[inline]
 pub fn sin<T: Real>(x: T) -> T {
     if let Some(r) = in_f32(x, |v| f32::sin_cos(v).0) {
@@ -63,7 +63,7 @@ pub fn sin<T: Real>(x: T) -> T {
     }
 }
 
-/// `cos x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp.
+/// `cos x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
     if let Some(r) = in_f32(x, |v| f32::sin_cos(v).1) {

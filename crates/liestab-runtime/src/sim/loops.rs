@@ -111,6 +111,8 @@ where
                                     && self.record_time() <= self.sim.t_end + 1e-12
                                 {
                                     let tr = self.record_time().min(t1);
+                                    // Built for every step with a recording time inside it.
+                                    debug_assert!(dense.is_some() || tr >= t1);
                                     let xr = match dense {
                                         Some(d) if tr < t1 => d.at(tr),
                                         _ => x1,

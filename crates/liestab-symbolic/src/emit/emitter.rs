@@ -182,7 +182,8 @@ impl Emitter<'_> {
                 let a = self.expr(*a);
                 // The DSL names are those of nalgebra's `ComplexField` methods; the runtime's
                 // own `sin`, `cos` and `sqrt` take `f32`'s kernels in `f32` (no soft `f64` on a
-                // single-precision FPU) and are `ComplexField`'s for other types.
+                // single-precision FPU), the libm crate's sine and cosine in `f64` and
+                // `ComplexField`'s for other types.
                 let name = format_ident!("{}", f.name());
                 match f {
                     Func::Sin | Func::Cos | Func::Sqrt => {
