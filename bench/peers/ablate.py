@@ -38,8 +38,8 @@ ABLATIONS = {
          "            if { let _ = (hi, lo); true } {\n                return Ok(self.limited(a));"),
     ],
     "with the platform's sin, cos and cbrt (glibc's on Linux)": [
-        (MATH, "    match same::<T, f64>(v) {\n        Some(v) => same(f(v)),\n        None => None,\n    }",
-         "    let _ = (v, f);\n    None"),
+        (MATH, "    match in_type::<T, f64, B, S>(v, in_f64) {\n        Some(r) => r,\n        None => own(v),\n    }",
+         "    let _ = in_f64;\n    own(v)"),
     ],
 }
 

@@ -19,60 +19,62 @@ fn same<T: Any + Copy, U: Any + Copy>(v: T) -> Option<U> {
     (&v as &dyn Any).downcast_ref::<U>().copied()
 }
 
-/// `f(v)` in `f32` when `T` is `f32`, else `None`. The test and the conversions stay at the
-/// call site (no closure of the `Option` combinators between them), so that the optimiser
-/// sees `Some` for `f32` and drops `T`'s own function, whatever it inlines.
+/// `f(v)` in `U` when `T` is `U`, else `None`. The test and the conversions stay at the call
+/// site (no closure of the `Option` combinators between them), so that the optimiser sees
+/// `Some` for `U` and drops `T`'s own function, whatever it inlines.
+#[inline(always)]
+fn in_type<T: Real, U: Any + Copy, R: Any + Copy, S: Any + Copy>(
+    v: T,
+    f: impl FnOnce(U) -> R,
+) -> Option<S> {
+    match same::<T, U>(v) {
+        Some(v) => same(f(v)),
+        None => None,
+    }
+}
+
+/// `f(v)` in `f32` when `T` is `f32`, else `None`.
 #[inline(always)]
 fn in_f32<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f32) -> R) -> Option<S> {
-    match same::<T, f32>(v) {
-        Some(v) => same(f(v)),
-        None => None,
-    }
+    in_type::<T, f32, R, S>(v, f)
 }
 
-/// `f(v)` in `f64` when `T` is `f64`, else `None` (as [`in_f32`]).
+/// `in_f32(v)`, else `in_f64(v)`, else `own(v)`: the kernel of `T`'s type.
 #[inline(always)]
-fn in_f64<T: Real, R: Any + Copy, S: Any + Copy>(v: T, f: impl FnOnce(f64) -> R) -> Option<S> {
-    match same::<T, f64>(v) {
-        Some(v) => same(f(v)),
-        None => None,
+fn by_type<T: Real, A: Any + Copy, B: Any + Copy, S: Any + Copy>(
+    v: T,
+    in_f32: impl FnOnce(f32) -> A,
+    in_f64: impl FnOnce(f64) -> B,
+    own: impl FnOnce(T) -> S,
+) -> S {
+    if let Some(r) = in_type::<T, f32, A, S>(v, in_f32) {
+        return r;
+    }
+    match in_type::<T, f64, B, S>(v, in_f64) {
+        Some(r) => r,
+        None => own(v),
     }
 }
 
-/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
+/// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of
+/// std's (glibc's on Linux).
 #[inline]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
-    if let Some(r) = in_f32(x, f32::sin_cos) {
-        return r;
-    }
-    match in_f64(x, libm::sincos) {
-        Some(r) => r,
-        None => x.sin_cos(),
-    }
+    by_type(x, f32::sin_cos, libm::sincos, |x| x.sin_cos())
 }
 
-/// `sin x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
+/// `sin x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's
+/// (glibc's on Linux).
 #[inline]
 pub fn sin<T: Real>(x: T) -> T {
-    if let Some(r) = in_f32(x, |v| f32::sin_cos(v).0) {
-        return r;
-    }
-    match in_f64(x, libm::sin) {
-        Some(r) => r,
-        None => x.sin(),
-    }
+    by_type(x, |v| f32::sin_cos(v).0, libm::sin, |x| x.sin())
 }
 
-/// `cos x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's (glibc's on Linux).
+/// `cos x`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of std's
+/// (glibc's on Linux).
 #[inline]
 pub fn cos<T: Real>(x: T) -> T {
-    if let Some(r) = in_f32(x, |v| f32::sin_cos(v).1) {
-        return r;
-    }
-    match in_f64(x, libm::cos) {
-        Some(r) => r,
-        None => x.cos(),
-    }
+    by_type(x, |v| f32::sin_cos(v).1, libm::cos, |x| x.cos())
 }
 
 /// `sqrt x`, correctly rounded; in `f32` on an Arm FPU its `vsqrt.f32` (libm's `sqrtf` is
@@ -111,13 +113,7 @@ pub(crate) fn sin_cos_turns<T: Real>(p: T) -> (T, T) {
 /// (within 1.2 ulp, no `f64`); other types their own.
 #[inline]
 pub(crate) fn cbrt<T: Real>(v: T) -> T {
-    if let Some(r) = in_f32(v, f32::cbrt) {
-        return r;
-    }
-    match in_f64(v, libm::cbrt) {
-        Some(r) => r,
-        None => v.cbrt(),
-    }
+    by_type(v, f32::cbrt, libm::cbrt, |v| v.cbrt())
 }
 
 /// The `f32` square root of the FPU where Rust cannot reach it without `std` (Arm's hard-float
