@@ -90,20 +90,14 @@ pub struct DormandPrince<const N: usize> {
     pub rejected: usize,
 }
 
-/// Outcome of [`DormandPrince::step`].
-pub enum Step<const N: usize, E> {
+/// Outcome of [`DormandPrince::step`] (and of the crate's `step_with`, whose `D` is what the
+/// caller made of the stages in place of the dense output).
+pub enum Step<const N: usize, E, D = DenseStep<N>> {
     /// An accepted step: new time, new state, dense output.
-    Accepted(f64, SVector<f64, N>, DenseStep<N>),
+    Accepted(f64, SVector<f64, N>, D),
     /// The right-hand side failed.
     Failed(E),
     /// The step size underflowed.
-    Underflow(f64),
-}
-
-/// Outcome of [`DormandPrince::step_with`]: [`Step`] with what the caller made of the stages.
-pub(crate) enum Accepted<const N: usize, E, D> {
-    Step(f64, SVector<f64, N>, D),
-    Failed(E),
     Underflow(f64),
 }
 
@@ -154,11 +148,7 @@ impl<const N: usize> DormandPrince<N> {
         x: &SVector<f64, N>,
         t_stop: f64,
     ) -> Step<N, E> {
-        match self.step_with(f, t, x, t_stop, |_, stages| stages.dense()) {
-            Accepted::Step(t1, x1, dense) => Step::Accepted(t1, x1, dense),
-            Accepted::Failed(e) => Step::Failed(e),
-            Accepted::Underflow(h) => Step::Underflow(h),
-        }
+        self.step_with(f, t, x, t_stop, |_, stages| stages.dense())
     }
 
     /// [`DormandPrince::step`] with what `dense` makes of the new time and the stages in place
@@ -172,12 +162,12 @@ impl<const N: usize> DormandPrince<N> {
         x: &SVector<f64, N>,
         t_stop: f64,
         dense: impl FnOnce(f64, &Stages<N>) -> D,
-    ) -> Accepted<N, E, D> {
+    ) -> Step<N, E, D> {
         let k1 = match self.k1 {
             Some(k) => k,
             None => match f(t, x) {
                 Ok(k) => k,
-                Err(e) => return Accepted::Failed(e),
+                Err(e) => return Step::Failed(e),
             },
         };
         loop {
@@ -187,7 +177,7 @@ impl<const N: usize> DormandPrince<N> {
                 h = t_stop - t;
             }
             if h <= 1e-14 * t.abs().max(1.0) {
-                return Accepted::Underflow(h);
+                return Step::Underflow(h);
             }
             let stages = (|| -> Result<_, E> {
                 let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
@@ -202,7 +192,7 @@ impl<const N: usize> DormandPrince<N> {
             })();
             let (_k2, k3, k4, k5, k6, k7, x1) = match stages {
                 Ok(s) => s,
-                Err(e) => return Accepted::Failed(e),
+                Err(e) => return Step::Failed(e),
             };
             let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
             let mut sum = 0.0;
@@ -228,7 +218,7 @@ impl<const N: usize> DormandPrince<N> {
                 let t1 = if last { t_stop } else { t + h };
                 let stages = Stages { t0: t, h, x: *x, x1, k: [k1, k3, k4, k5, k6, k7] };
                 let dense = dense(t1, &stages);
-                return Accepted::Step(t1, x1, dense);
+                return Step::Accepted(t1, x1, dense);
             }
             self.rejected += 1;
             let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.2 };

@@ -10,7 +10,7 @@ use super::integrator::{rk4_steps, Integrator};
 use super::runner::Runner;
 use crate::control::feedback::Feedback;
 use crate::error::ControlError;
-use crate::integrate::{rk4_step, Accepted, DormandPrince, Stages, TimeGrid, Tolerances};
+use crate::integrate::{rk4_step, DormandPrince, Stages, Step, TimeGrid, Tolerances};
 use crate::system::ControlAffine;
 
 impl<S, G, D, const N: usize, const M: usize> Runner<'_, '_, S, G, D, N, M>
@@ -104,7 +104,7 @@ where
                         };
                         // By reference: moving the dense output out is a 250-byte copy a step.
                         match step {
-                            Accepted::Step(t1, x1, ref dense) => {
+                            Step::Accepted(t1, x1, ref dense) => {
                                 self.accept(t, &x, &x1)?;
                                 self.check_steps(dp.accepted + dp.rejected, t, &x)?;
                                 while self.record_time() <= t1 + 1e-12 * t1.abs().max(1.0)
@@ -125,8 +125,8 @@ where
                                 self.traj.steps = dp.accepted;
                                 self.traj.rejected_steps = dp.rejected;
                             }
-                            Accepted::Failed(e) => return Err(SimError::control(e, t, &x)),
-                            Accepted::Underflow(h) => {
+                            Step::Failed(e) => return Err(SimError::control(e, t, &x)),
+                            Step::Underflow(h) => {
                                 return Err(SimError::StepSizeUnderflow { h, t, x })
                             }
                         }
