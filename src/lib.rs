@@ -108,7 +108,7 @@
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).
 extern crate self as liestab;
 
-pub use liestab_macros::system;
+pub use liestab_macros::{potential, system};
 pub use liestab_runtime::*;
 pub use nalgebra;
 
@@ -119,7 +119,7 @@ pub mod models;
 /// `describe()`, `fields`, `frame`), [`Controller`], [`Feedback`], `SVector` and, with `std`,
 /// [`SimSettings`], [`Integrator`], [`Sweep`] and [`Trajectory`].
 pub mod prelude {
-    pub use liestab_macros::system;
+    pub use liestab_macros::{potential, system};
     pub use liestab_runtime::prelude::*;
     pub use nalgebra::{SMatrix, SVector};
 }

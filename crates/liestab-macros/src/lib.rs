@@ -1,5 +1,5 @@
-//! The `#[liestab::system]` attribute. Depend on `liestab`, which re-exports it; this crate
-//! only hands the tokens to `liestab-symbolic`.
+//! The `#[liestab::system]` and `#[liestab::potential]` attributes. Depend on `liestab`, which
+//! re-exports them; this crate only hands the tokens to `liestab-symbolic`.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -75,4 +75,32 @@ use proc_macro::TokenStream;
 #[proc_macro_attribute]
 pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
     liestab_symbolic::expand(attr.into(), item.into()).into()
+}
+
+/// Declares a potential (cost) `P(x, t)` on a system's state, differentiated exactly at compile
+/// time; [`ControllerBuilder::potential`](../liestab/struct.ControllerBuilder.html) makes the
+/// controller descend it.
+///
+/// ```text
+/// #[liestab::potential(
+///     state = [x, y, theta],
+///     value = (x * x + y * y + theta * theta) / 2 + w / ((x - cx) * (x - cx) + (y - cy) * (y - cy) - r * r),
+/// )]
+/// pub struct AroundDisc { pub w: f64, pub cx: f64, pub cy: f64, pub r: f64 }
+/// ```
+///
+/// # Keys
+/// - `state = [x1, ..., xn]`: the state variables, in the system's order and with its names.
+/// - `time = t` (optional): the name of the time, for a potential that moves (a path).
+/// - `value = ...`: `P` as one expression, in the syntax of `#[liestab::system]`.
+///
+/// Named `f64` fields of the struct are parameters.
+///
+/// # What it generates
+/// An implementation of `liestab::Potential<N>`: `value(t, x)` and `gradient(t, x)`, generic
+/// over the float type, straight-line and allocation-free, and the formulas as constants.
+/// Malformed potentials are compile errors at the offending tokens.
+#[proc_macro_attribute]
+pub fn potential(attr: TokenStream, item: TokenStream) -> TokenStream {
+    liestab_symbolic::expand_potential(attr.into(), item.into()).into()
 }

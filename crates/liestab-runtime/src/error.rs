@@ -107,6 +107,31 @@ pub enum BuildError {
         /// [`crate::MAX_STATES`].
         max: usize,
     },
+    /// The potential's state variables differ from the system's.
+    #[error(
+        "the potential's state [{}] differs from the system's [{}]; declare both with the \
+         same state variables in the same order",
+        .potential.join(", "),
+        .system.join(", ")
+    )]
+    PotentialState {
+        /// The potential's state names.
+        potential: &'static [&'static str],
+        /// The system's state names.
+        system: &'static [&'static str],
+    },
+    /// The potential's gradient is not finite at the target at `t = 0`.
+    #[error(
+        "the potential's gradient is not finite at the target x* given to `target` (the \
+         origin by default): entry {index} is {value}; P must be finite and differentiable \
+         there"
+    )]
+    NonFiniteGradientAtTarget {
+        /// Entry index.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
     /// A frame description names a field that does not exist (hand-written systems only).
     #[error("column {column} of the frame names a field index out of range, or is a degree-4 word of three or more fields (which has no law)")]
     InvalidFrame {
@@ -139,6 +164,19 @@ pub enum ControlError<const N: usize> {
     /// The state has a non-finite entry.
     #[error("the state is not finite at t = {t}: x = {}", StateFmt(.x.as_slice()))]
     NonFiniteState {
+        /// Time.
+        t: f64,
+        /// State.
+        x: SVector<f64, N>,
+    },
+    /// The potential's gradient is not finite at the state: outside the region where `P` is
+    /// finite (inside an obstacle or beyond a barrier), or overflowing.
+    #[error(
+        "the potential's gradient is not finite at t = {t}, x = {}: the state is outside the \
+         region where P is finite (inside an obstacle or beyond a barrier), or P overflows",
+        StateFmt(.x.as_slice())
+    )]
+    NonFiniteGradient {
         /// Time.
         t: f64,
         /// State.

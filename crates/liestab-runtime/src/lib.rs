@@ -25,6 +25,7 @@ pub mod frequency;
 pub mod integrate;
 mod linalg;
 mod math;
+mod potential;
 mod real;
 mod system;
 
@@ -41,6 +42,7 @@ pub use control::{
 pub use error::{BuildError, ControlError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 pub use integrate::MAX_STEPS;
+pub use potential::{Potential, WithPotential};
 pub use real::Real;
 pub use system::{ColumnLaw, ControlAffine, FrameColumn, MAX_STATES};
 
@@ -50,7 +52,7 @@ pub mod prelude {
     #[cfg(feature = "std")]
     pub use crate::sim::{FrequencyChoice, Integrator, SimSettings, Sweep, Trajectory};
     pub use crate::{
-        ColumnFrequency, ControlAffine, Controller, ControllerBuilder, Feedback, Real,
+        ColumnFrequency, ControlAffine, Controller, ControllerBuilder, Feedback, Potential, Real,
         ResonanceRule,
     };
 }

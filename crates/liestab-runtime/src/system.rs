@@ -74,6 +74,9 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
     /// compile time (empty when `FUSED` is false).
     const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
+    /// The state names of the potential the controller descends (`None`: the distance to the
+    /// target, the paper's law); see [`crate::ControllerBuilder::potential`].
+    const POTENTIAL_STATE_NAMES: Option<[&'static str; N]> = None;
 
     /// The input fields as the columns of an `N x M` matrix.
     fn fields<T: Real>(&self, x: &SVector<T, N>) -> SMatrix<T, N, M>;
@@ -125,6 +128,15 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     ) -> Option<Result<SVector<T, N>, L::Error>> {
         let _ = (x, b, law);
         None
+    }
+
+    /// The right-hand side `b` of `F(x) a = b` that the law solves at `(t, x)`: `x* - x` (the
+    /// paper's law, the gradient flow of `|x - x*|^2 / 2`), or `-grad P(x, t)` for a system
+    /// paired with a potential ([`crate::WithPotential`]).
+    #[inline(always)]
+    fn descent<T: Real>(&self, t: T, x: &SVector<T, N>, target: &SVector<T, N>) -> SVector<T, N> {
+        let _ = t;
+        target - x
     }
 
     /// A readable listing of the state, the fields, the frame as the `frame = [...]` line of

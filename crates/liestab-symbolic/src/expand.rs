@@ -7,9 +7,10 @@
 use proc_macro2::{Span, TokenStream};
 use quote::quote;
 
-use crate::emit::{emit_impl, EmitStats};
+use crate::emit::{emit_impl, emit_potential, EmitStats};
 use crate::front::attr::parse_attr;
 use crate::front::item::struct_info;
+use crate::front::potential::potential_model;
 use crate::system::System;
 
 /// A successful expansion with its measurements.
@@ -68,6 +69,33 @@ pub fn expand_str(attr: &str, item: &str) -> syn::Result<Expansion> {
 pub fn expand(attr: TokenStream, item: TokenStream) -> TokenStream {
     match expand_system(attr, item.clone()) {
         Ok(e) => e.tokens,
+        Err(e) => {
+            let err = e.to_compile_error();
+            quote!(#item #err)
+        }
+    }
+}
+
+/// Parses, validates and expands `#[liestab::potential(attr)] item`: the struct followed by
+/// its `Potential` implementation.
+pub fn expand_potential_system(attr: TokenStream, item: TokenStream) -> syn::Result<TokenStream> {
+    let strukt: syn::ItemStruct = syn::parse2(item).map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            "`#[liestab::potential]` goes on a struct, such as `pub struct Obstacle { pub r: f64 }`",
+        )
+    })?;
+    let info = struct_info(&strukt)?;
+    let model = potential_model(attr, &info, Span::call_site())?;
+    let imp = emit_potential(&model, &strukt);
+    Ok(quote!(#strukt #imp))
+}
+
+/// The potential macro's output: the expansion, or the item unchanged followed by the compile
+/// errors.
+pub fn expand_potential(attr: TokenStream, item: TokenStream) -> TokenStream {
+    match expand_potential_system(attr, item.clone()) {
+        Ok(tokens) => tokens,
         Err(e) => {
             let err = e.to_compile_error();
             quote!(#item #err)

@@ -26,7 +26,9 @@ pub mod lie;
 pub mod solve;
 pub mod system;
 
-pub use expand::{expand, expand_str, expand_system, Expansion};
+pub use expand::{
+    expand, expand_potential, expand_potential_system, expand_str, expand_system, Expansion,
+};
 pub use expr::{Func, Graph, Id, Node};
 pub use lie::bracket::lie_bracket;
 pub use system::{FrameColumn, System};

@@ -17,6 +17,7 @@ use crate::frequency::error::FrequencyError;
 use crate::frequency::rule::ResonanceRule;
 use crate::frequency::validate::check_ranges;
 use crate::linalg::BlockPlan;
+use crate::potential::{Potential, WithPotential};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -139,6 +140,34 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     pub fn gain_shaping(mut self, shaping: GainShaping) -> Self {
         self.shaping = shaping;
         self
+    }
+
+    /// Descends the potential `P(x, t)` instead of the distance to the target:
+    /// `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev, Nonlinear Dynamics
+    /// 111, 2023), so that over one period the state moves by about `-eps Gamma grad P`. Barrier
+    /// terms of `P` keep the sampled states out of obstacles; a `P` that depends on `t` makes
+    /// the robot follow a moving target. `P = |x - x*|^2 / 2` gives the paper's law. The
+    /// target (`target`) still names where the verdicts measure the error.
+    pub fn potential<P: Potential<N>>(
+        self,
+        potential: P,
+    ) -> ControllerBuilder<WithPotential<S, P>, N, M> {
+        ControllerBuilder {
+            system: WithPotential::new(self.system, potential),
+            gamma: self.gamma,
+            gains: self.gains,
+            eps: self.eps,
+            target: self.target,
+            degree2: self.degree2,
+            degree3: self.degree3,
+            degree4: self.degree4,
+            order: self.order,
+            unchecked: self.unchecked,
+            max_condition: self.max_condition,
+            limits: self.limits,
+            weights: self.weights,
+            shaping: self.shaping,
+        }
     }
 
     /// The period `eps > 0` of the oscillations.
@@ -309,6 +338,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
+        self.check_potential(&target)?;
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
@@ -338,6 +368,25 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             limits,
             plan,
         })
+    }
+
+    /// A potential must name the system's state variables, and its gradient must be finite at
+    /// the target (at `t = 0`).
+    fn check_potential<T: Real>(&self, target: &SVector<T, N>) -> Result<(), BuildError> {
+        let Some(names) = S::POTENTIAL_STATE_NAMES else { return Ok(()) };
+        if names != S::STATE_NAMES {
+            return Err(BuildError::PotentialState {
+                potential: S::POTENTIAL_STATE_NAMES.as_ref().map_or(&[], |n| n.as_slice()),
+                system: S::STATE_NAMES.as_slice(),
+            });
+        }
+        let descent = self.system.descent(T::zero(), target, target);
+        match descent.iter().position(|v| !v.is_finite()) {
+            Some(index) => {
+                Err(BuildError::NonFiniteGradientAtTarget { index, value: to_f64(-descent[index]) })
+            }
+            None => Ok(()),
+        }
     }
 
     fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {

@@ -205,7 +205,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         pivots & sum.is_finite()
     }
 
-    /// The exact checks of a solve, in order: a non-finite state, a failed solve, an estimate above
+    /// The exact checks of a solve, in order: a non-finite state, a non-finite gradient of the
+    /// potential (if there is one), a failed solve, an estimate above
     /// `max_condition` (or NaN) or non-finite coefficients are a singular frame; a product
     /// `a_j amplitude_j` that is not finite an overflow (the oscillators' amplitudes grow with
     /// `|a|`, as the square or cube root of that product: an overflow would make infinite or
@@ -220,6 +221,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         solved: Option<(SVector<T, N>, T)>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         self.check_finite(t, x)?;
+        if S::POTENTIAL_STATE_NAMES.is_some()
+            && !all_finite(&self.system.descent(t, x, &self.target))
+        {
+            return Err(ControlError::NonFiniteGradient { t: to_f64(t), x: state_f64(x) });
+        }
         let singular = |condition: f64| ControlError::SingularFrame {
             t: to_f64(t),
             x: state_f64(x),

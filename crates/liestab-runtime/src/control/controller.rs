@@ -133,7 +133,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         frame: &SMatrix<T, N, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         self.check_state(t, x)?;
-        let rhs = self.target - x;
+        let rhs = self.system.descent(t, x, &self.target);
         self.scale_solution(t, x, self.plan.solve(frame, &rhs))
     }
 
@@ -142,7 +142,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
         if S::FUSED {
             self.check_state(t, x)?;
-            let b = self.target - x;
+            let b = self.system.descent(t, x, &self.target);
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
             // the general path is not compiled in beside the emitted one.
             return self.scale_pivoted(t, x, self.system.solve_frame(x, &b));
@@ -168,7 +168,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// pivots, so they agree to rounding.
     pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
         let inf = T::one() / T::zero();
-        let b = self.target - x;
+        let b = self.system.descent(T::zero(), x, &self.target);
         let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
         let fused = self
             .system

@@ -15,6 +15,8 @@ pub(crate) struct Emitter<'a> {
     pub(crate) s: &'a Schedule,
     /// Parameter names (the struct's fields), by index.
     pub(crate) params: &'a [String],
+    /// The variable that stands for the time `t` (a potential's), if any.
+    pub(crate) time: Option<u32>,
 }
 
 const CF: &str = "ComplexField";
@@ -25,6 +27,15 @@ impl Emitter<'_> {
         format_ident!("{}", self.params[k as usize])
     }
 
+    /// State variable `k` read from `x`, or the time `t`.
+    fn var(&self, k: u32) -> TokenStream {
+        if self.time == Some(k) {
+            return quote!(t);
+        }
+        let k = lit(k as usize);
+        quote!(x[#k])
+    }
+
     /// The `let` statements of the schedule, in order.
     pub(crate) fn lets(&self) -> TokenStream {
         let mut out = TokenStream::new();
@@ -32,8 +43,8 @@ impl Emitter<'_> {
             out.extend(match *step {
                 Step::Var(k) => {
                     let v = format_ident!("__x{}", k);
-                    let k = lit(k as usize);
-                    quote!(let #v: T = x[#k];)
+                    let e = self.var(k);
+                    quote!(let #v: T = #e;)
                 }
                 Step::Param(k) => {
                     let v = format_ident!("__p{}", k);
@@ -109,10 +120,7 @@ impl Emitter<'_> {
         match self.g.node(id) {
             Node::Const(c) => constant(c.get()),
             Node::Pi => quote!(<T as ::liestab::__private::RealField>::pi()),
-            Node::Var(k) => {
-                let k = lit(*k as usize);
-                quote!(x[#k])
-            }
+            Node::Var(k) => self.var(*k),
             Node::Param(k) => {
                 let field = self.param(*k);
                 quote!(::liestab::__private::c::<T>(self.#field))

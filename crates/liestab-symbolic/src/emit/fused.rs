@@ -34,7 +34,7 @@ pub(crate) fn emit_fused(
         .chain(solve_out.iter().copied())
         .collect();
     let fused_sched = schedule(g, &fused_ids);
-    let em = |s| Emitter { g, s, params: &sys.params };
+    let em = |s| Emitter { g, s, params: &sys.params, time: None };
     let (se, fe) = (em(&solve_sched), em(&fused_sched));
     let solve_lets = se.lets();
     let solve_body = solve_code(&se, p, columns);

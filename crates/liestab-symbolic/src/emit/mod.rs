@@ -5,15 +5,18 @@
 //! * [`trait_impl`]: the `ControlAffine` implementation (constants, `fields`, `frame`,
 //!   `fields_and_frame`);
 //! * `solve`: the numeric part of the specialised solve of `F(x) a = b`;
-//! * `fused`: `solve_frame` and the fused closed loop `fused_rhs`.
+//! * `fused`: `solve_frame` and the fused closed loop `fused_rhs`;
+//! * [`potential`]: the `Potential` implementation (the value and its gradient).
 //!
 //! `trait_impl` uses `fused`, which uses `solve`; all three use `emitter`.
 
 pub mod cse;
+pub mod potential;
 pub mod trait_impl;
 
 mod emitter;
 mod fused;
 mod solve;
 
+pub use potential::emit_potential;
 pub use trait_impl::{emit_impl, EmitStats};

@@ -90,7 +90,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStre
     let joint_ids: Vec<Id> = ids(&field_out).into_iter().chain(ids(&frame_out)).collect();
     let joint_sched = schedule(g, &joint_ids);
 
-    let ctx = |s| Emitter { g, s, params: &sys.params };
+    let ctx = |s| Emitter { g, s, params: &sys.params, time: None };
     let (fe, fr, jo) = (ctx(&fields_sched), ctx(&frame_sched), ctx(&joint_sched));
     let fields_body = fe.lets();
     let fields_fill = fe.fill(&quote!(__fields), &field_out);

@@ -6,6 +6,7 @@
 //! * [`validate`]: every key present, the declared names valid;
 //! * [`lower`]: one expression into the graph; [`fields`]: every field's formulas;
 //! * [`frame`]: a written frame's columns as bracket words;
+//! * [`potential`]: `#[liestab::potential]`'s attribute, lowered with its gradient;
 //! * [`errors`]: collecting several errors, and "did you mean" hints.
 
 pub mod attr;
@@ -14,4 +15,5 @@ pub mod fields;
 pub mod frame;
 pub mod item;
 pub mod lower;
+pub mod potential;
 pub mod validate;

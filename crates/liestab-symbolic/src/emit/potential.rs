@@ -1,0 +1,57 @@
+//! Emission of the `Potential` implementation: the value and its exact gradient as
+//! straight-line, allocation-free Rust, generic over the float type.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use super::cse::schedule;
+use super::emitter::{lit, Emitter};
+use crate::expr::print::{formula, Names};
+use crate::front::potential::PotentialModel;
+
+/// The `impl ::liestab::Potential<N>` block for `item`.
+pub fn emit_potential(model: &PotentialModel, item: &syn::ItemStruct) -> TokenStream {
+    let n = lit(model.state.len());
+    let name = &item.ident;
+    let (impl_generics, ty_generics, where_clause) = item.generics.split_for_impl();
+    let g = &model.graph;
+    let mut names_with_time = model.state.clone();
+    names_with_time.extend(model.time.iter().cloned());
+    let names = Names { state: &names_with_time, params: &model.params };
+    let state_names = &model.state;
+    let value_formula = formula(g, model.value, names);
+    let gradient_formulas = model.gradient.iter().map(|&d| formula(g, d, names));
+    let time = model.time.as_ref().map(|_| model.state.len() as u32);
+
+    let value_sched = schedule(g, &[model.value]);
+    let value_em = Emitter { g, s: &value_sched, params: &model.params, time };
+    let value_lets = value_em.lets();
+    let value_expr = value_em.expr(model.value);
+    let grad_sched = schedule(g, &model.gradient);
+    let grad_em = Emitter { g, s: &grad_sched, params: &model.params, time };
+    let grad_lets = grad_em.lets();
+    let grad_exprs = model.gradient.iter().map(|&d| grad_em.expr(d));
+    let na = quote!(::liestab::nalgebra);
+    quote! {
+        #[automatically_derived]
+        impl #impl_generics ::liestab::Potential<#n> for #name #ty_generics #where_clause {
+            const STATE_NAMES: [&'static str; #n] = [#(#state_names),*];
+            const VALUE_FORMULA: &'static str = #value_formula;
+            const GRADIENT_FORMULAS: [&'static str; #n] = [#(#gradient_formulas),*];
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn value<T: ::liestab::Real>(&self, t: T, x: &#na::SVector<T, #n>) -> T {
+                #value_lets
+                #value_expr
+            }
+
+            #[inline]
+            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+            fn gradient<T: ::liestab::Real>(&self, t: T, x: &#na::SVector<T, #n>) -> #na::SVector<T, #n> {
+                #grad_lets
+                #na::SVector::<T, #n>::from([#(#grad_exprs),*])
+            }
+        }
+    }
+}
