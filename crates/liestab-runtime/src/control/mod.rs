@@ -8,6 +8,7 @@
 //!   where it can fail;
 //! - `law.rs`: the oscillating inputs for given coefficients;
 //! - `limits.rs`: the peak of each input and the scaling of `a(x)` to the input limits;
+//! - `excursion.rs`: how far each input's integral and each state move within one period;
 //! - `shaping.rs`: the state-dependent gain factor `h(x)` of the hardware experiments;
 //! - `weights.rs`: how a bracket's oscillations are shared among its fields;
 //! - `sample.rs`: the sampled feedback as a control task runs it;
@@ -18,6 +19,7 @@
 pub(crate) mod builder;
 pub(crate) mod checks;
 pub(crate) mod controller;
+mod excursion;
 pub(crate) mod feedback;
 pub(crate) mod law;
 mod lean;
