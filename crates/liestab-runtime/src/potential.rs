@@ -24,7 +24,9 @@ pub trait Potential<const N: usize> {
     /// `P(x, t)`.
     fn value<T: Real>(&self, t: T, x: &SVector<T, N>) -> T;
 
-    /// `grad P(x, t)`, the derivatives by the state variables.
+    /// `grad P(x, t)`, the derivatives by the state variables; NaN wherever `P` is not
+    /// finite (the controller refuses such states with
+    /// [`crate::ControlError::NonFiniteGradient`]).
     fn gradient<T: Real>(&self, t: T, x: &SVector<T, N>) -> SVector<T, N>;
 }
 

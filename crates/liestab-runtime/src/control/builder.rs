@@ -51,6 +51,7 @@ pub struct ControllerBuilder<S, const N: usize, const M: usize> {
     pub(crate) limits: Option<[f64; M]>,
     pub(crate) weights: Option<[f64; M]>,
     pub(crate) shaping: GainShaping,
+    pub(crate) descent_limit: Option<f64>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M> {
@@ -71,6 +72,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> Controller<S, N, M>
             limits: None,
             weights: None,
             shaping: GainShaping::Constant,
+            descent_limit: None,
         }
     }
 }
@@ -142,6 +144,15 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         self
     }
 
+    /// Shortens the descent direction (`x* - x`, or `-grad P`) to length `limit` where it is
+    /// longer, keeping its direction: over one period the averaged state then moves by at most
+    /// about `eps gamma limit`, so that the steep gradient near a barrier does not throw a
+    /// sampled state across it.
+    pub fn descent_limit(mut self, limit: f64) -> Self {
+        self.descent_limit = Some(limit);
+        self
+    }
+
     /// Descends the potential `P(x, t)` instead of the distance to the target:
     /// `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev, Nonlinear Dynamics
     /// 111, 2023), so that over one period the state moves by about `-eps Gamma grad P`. Barrier
@@ -167,6 +178,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             limits: self.limits,
             weights: self.weights,
             shaping: self.shaping,
+            descent_limit: self.descent_limit,
         }
     }
 
@@ -338,6 +350,13 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
+        let descent_limit = match self.descent_limit {
+            Some(v) if !(v > 0.0 && v.is_finite()) => {
+                return Err(BuildError::InvalidParameter { name: "descent_limit", value: v });
+            }
+            Some(v) => Some(representable("descent_limit", v, true)?),
+            None => None,
+        };
         self.check_potential(&target)?;
         let at_target = self.system.frame(&target);
         let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
@@ -364,6 +383,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             amplitude: amplitude_t,
             term_weights,
             shaping,
+            descent_limit,
             max_condition: nalgebra::convert(max_condition),
             limits,
             plan,

@@ -45,6 +45,8 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     pub(super) max_condition: T,
     /// The factor `h(x)` of the gains.
     pub(super) shaping: Shaping<T>,
+    /// The longest descent direction (see [`crate::ControllerBuilder::descent_limit`]).
+    pub(super) descent_limit: Option<T>,
     /// The largest `|u_i|` the law may command (see [`crate::ControllerBuilder::input_limits`]).
     pub(super) limits: Option<[T; M]>,
     /// How `F(x) a = b` splits into blocks.
@@ -124,6 +126,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.max_gain() * self.eps >= T::one()
     }
 
+    /// The right-hand side `b` of `F(x) a = b`: `x* - x` or `-grad P(x, t)`, shortened to the
+    /// descent limit if there is one.
+    #[inline(always)]
+    pub(crate) fn descent(&self, t: T, x: &SVector<T, N>) -> SVector<T, N> {
+        let b = self.system.descent(t, x, &self.target);
+        match self.descent_limit {
+            Some(limit) => shortened(b, limit),
+            None => b,
+        }
+    }
+
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
     /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
@@ -133,7 +146,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         frame: &SMatrix<T, N, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
         self.check_state(t, x)?;
-        let rhs = self.system.descent(t, x, &self.target);
+        let rhs = self.descent(t, x);
         self.scale_solution(t, x, self.plan.solve(frame, &rhs))
     }
 
@@ -142,7 +155,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn coefficients(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, N>, ControlError<N>> {
         if S::FUSED {
             self.check_state(t, x)?;
-            let b = self.system.descent(t, x, &self.target);
+            let b = self.descent(t, x);
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular, and
             // the general path is not compiled in beside the emitted one.
             return self.scale_pivoted(t, x, self.system.solve_frame(x, &b));
@@ -168,7 +181,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// pivots, so they agree to rounding.
     pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
         let inf = T::one() / T::zero();
-        let b = self.system.descent(T::zero(), x, &self.target);
+        let b = self.descent(T::zero(), x);
         let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
         let fused = self
             .system
@@ -185,5 +198,16 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
         self.finite_output(t, x, self.inputs_from_coefficients(t, &a))
+    }
+}
+
+/// `b` scaled to length `limit` where it is longer (NaN stays NaN).
+#[inline(never)]
+fn shortened<T: Real, const N: usize>(b: SVector<T, N>, limit: T) -> SVector<T, N> {
+    let norm = b.norm();
+    if norm > limit {
+        b * (limit / norm)
+    } else {
+        b
     }
 }

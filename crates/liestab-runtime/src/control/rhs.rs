@@ -113,7 +113,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             // path's in `coefficients_with_frame`.
             self.check_unchecked(t, checked)?;
             let law = Law { controller: self, t, x, base, offset: *n };
-            let b = self.system().descent(t, x, self.target());
+            let b = self.descent(t, x);
             // `FUSED` promises `Some`; an implementation that breaks it reads as singular.
             return match self.system().fused_rhs(x, &b, &law) {
                 Some(r) => r,

@@ -27,10 +27,15 @@ pub fn emit_potential(model: &PotentialModel, item: &syn::ItemStruct) -> TokenSt
     let value_em = Emitter { g, s: &value_sched, params: &model.params, time };
     let value_lets = value_em.lets();
     let value_expr = value_em.expr(model.value);
-    let grad_sched = schedule(g, &model.gradient);
+    // The value too: the gradient is refused (NaN) wherever P is not finite, though the
+    // derivative's own formula may be defined there (that of `ln(u)` is `u' / u` for u < 0).
+    let mut grad_outputs = model.gradient.clone();
+    grad_outputs.push(model.value);
+    let grad_sched = schedule(g, &grad_outputs);
     let grad_em = Emitter { g, s: &grad_sched, params: &model.params, time };
     let grad_lets = grad_em.lets();
     let grad_exprs = model.gradient.iter().map(|&d| grad_em.expr(d));
+    let grad_value = grad_em.expr(model.value);
     let na = quote!(::liestab::nalgebra);
     quote! {
         #[automatically_derived]
@@ -50,7 +55,13 @@ pub fn emit_potential(model: &PotentialModel, item: &syn::ItemStruct) -> TokenSt
             #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
             fn gradient<T: ::liestab::Real>(&self, t: T, x: &#na::SVector<T, #n>) -> #na::SVector<T, #n> {
                 #grad_lets
-                #na::SVector::<T, #n>::from([#(#grad_exprs),*])
+                let __value: T = #grad_value;
+                let __gradient = #na::SVector::<T, #n>::from([#(#grad_exprs),*]);
+                if __value.is_finite() {
+                    __gradient
+                } else {
+                    __gradient.map(|_| T::zero() / T::zero())
+                }
             }
         }
     }
