@@ -93,6 +93,40 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! # Potentials and obstacles
+//!
+//! [`potential`] declares a cost `P(x, t)`, differentiated at compile time;
+//! [`ControllerBuilder::potential`] makes the controller descend it,
+//! `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev's gradient-flow law), so
+//! that barrier terms keep the robot out of obstacles:
+//!
+//! ```
+//! use liestab::models::Unicycle;
+//! use liestab::nalgebra::SVector;
+//! use liestab::Controller;
+//!
+//! /// The distance to the origin, with a barrier at the edge of the disc `|p - c| = r`.
+//! #[liestab::potential(
+//!     state = [x, y, theta],
+//!     value = ((x * x + y * y) * (1 + w / ((x - cx) * (x - cx) + (y - cy) * (y - cy) - r * r))
+//!         + theta * theta) / 2,
+//! )]
+//! #[derive(Clone, Copy)]
+//! struct AroundDisc { w: f64, cx: f64, cy: f64, r: f64 }
+//!
+//! let disc = AroundDisc { w: 0.2, cx: -1.0, cy: 0.0, r: 0.3 };
+//! let controller = Controller::builder(Unicycle { r: 1.0 })
+//!     .eps(0.5)
+//!     .input_limits([0.5, 2.0])
+//!     .potential(disc)
+//!     .build()?;
+//! let run = controller.simulate(SVector::from([-2.0, 0.3, 0.0]), 200.0).run()?;
+//! assert!(run.final_error() < 1e-6);
+//! let closest = run.states.iter().map(|s| (s[0] + 1.0).hypot(s[1])).fold(f64::MAX, f64::min);
+//! assert!(closest > 0.3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! # Without `std`
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free: the macro,

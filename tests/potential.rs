@@ -139,7 +139,7 @@ fn the_quadratic_potential_is_the_papers_law_to_the_bit() {
     same_runs(&unicycle.clone().gamma(3.0).eps(0.2).input_limits([0.3, 1.0]), quadratic, x0);
     same_runs(&unicycle.clone().column_gains([1.0, 2.0, 0.5]), quadratic, x0);
     // The car's frame is solved by the emitted straight-line code (the fused path).
-    assert!(<FrontWheelCar as ControlAffine<4, 2>>::FUSED);
+    const { assert!(<FrontWheelCar as ControlAffine<4, 2>>::FUSED) };
     let car = Controller::builder(FrontWheelCar).target(SVector::from([0.1, 0.2, -0.1, 0.05]));
     same_runs(&car, Quadratic4 { a: 0.1, b: 0.2, c: -0.1, d: 0.05 }, SVector::from([0.5; 4]));
     // In f32, through `Sample`.
