@@ -14,10 +14,10 @@ use crate::error::BuildError;
 use crate::frequency::choose::{complete, complete_unchecked};
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::error::FrequencyError;
+use crate::frequency::given::Given;
 use crate::frequency::rule::ResonanceRule;
 use crate::frequency::validate::check_ranges;
 use crate::linalg::BlockPlan;
-use crate::potential::{Potential, WithPotential};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -142,44 +142,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     pub fn gain_shaping(mut self, shaping: GainShaping) -> Self {
         self.shaping = shaping;
         self
-    }
-
-    /// Shortens the descent direction (`x* - x`, or `-grad P`) to length `limit` where it is
-    /// longer, keeping its direction: over one period the averaged state then moves by at most
-    /// about `eps gamma limit`, so that the steep gradient near a barrier does not throw a
-    /// sampled state across it.
-    pub fn descent_limit(mut self, limit: f64) -> Self {
-        self.descent_limit = Some(limit);
-        self
-    }
-
-    /// Descends the potential `P(x, t)` instead of the distance to the target:
-    /// `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev, Nonlinear Dynamics
-    /// 111, 2023), so that over one period the state moves by about `-eps Gamma grad P`. Barrier
-    /// terms of `P` keep the sampled states out of obstacles; a `P` that depends on `t` makes
-    /// the robot follow a moving target. `P = |x - x*|^2 / 2` gives the paper's law. The
-    /// target (`target`) still names where the verdicts measure the error.
-    pub fn potential<P: Potential<N>>(
-        self,
-        potential: P,
-    ) -> ControllerBuilder<WithPotential<S, P>, N, M> {
-        ControllerBuilder {
-            system: WithPotential::new(self.system, potential),
-            gamma: self.gamma,
-            gains: self.gains,
-            eps: self.eps,
-            target: self.target,
-            degree2: self.degree2,
-            degree3: self.degree3,
-            degree4: self.degree4,
-            order: self.order,
-            unchecked: self.unchecked,
-            max_condition: self.max_condition,
-            limits: self.limits,
-            weights: self.weights,
-            shaping: self.shaping,
-            descent_limit: self.descent_limit,
-        }
     }
 
     /// The period `eps > 0` of the oscillations.
@@ -350,16 +312,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
-        let descent_limit = match self.descent_limit {
-            Some(v) if !(v > 0.0 && v.is_finite()) => {
-                return Err(BuildError::InvalidParameter { name: "descent_limit", value: v });
-            }
-            Some(v) => Some(representable("descent_limit", v, true)?),
-            None => None,
-        };
-        self.check_potential(&target)?;
-        let at_target = self.system.frame(&target);
-        let solved = plan.solve(&at_target, &SVector::repeat(T::one()));
+        let solved = plan.solve(&self.system.frame(&target), &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
         // A zero pivot is singular whatever the bound (even an infinite one).
         if solved.is_none() || condition.is_nan() || condition > max_condition {
@@ -371,6 +324,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 suggestion: S::ORIGIN_SUGGESTION.filter(|_| at_origin),
             });
         }
+        let descent_limit = self.checked_descent(&target)?;
         Ok(Controller {
             system: self.system,
             gains: gains_t,
@@ -388,25 +342,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             limits,
             plan,
         })
-    }
-
-    /// A potential must name the system's state variables, and its gradient must be finite at
-    /// the target (at `t = 0`).
-    fn check_potential<T: Real>(&self, target: &SVector<T, N>) -> Result<(), BuildError> {
-        let Some(names) = S::POTENTIAL_STATE_NAMES else { return Ok(()) };
-        if names != S::STATE_NAMES {
-            return Err(BuildError::PotentialState {
-                potential: S::POTENTIAL_STATE_NAMES.as_ref().map_or(&[], |n| n.as_slice()),
-                system: S::STATE_NAMES.as_slice(),
-            });
-        }
-        let descent = self.system.descent(T::zero(), target, target);
-        match descent.iter().position(|v| !v.is_finite()) {
-            Some(index) => {
-                Err(BuildError::NonFiniteGradientAtTarget { index, value: to_f64(-descent[index]) })
-            }
-            None => Ok(()),
-        }
     }
 
     fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {
@@ -494,24 +429,5 @@ impl<S, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
     /// The given frequencies of the degree-4 columns, if any.
     pub(crate) fn given_degree4(&self) -> Option<&[ColumnFrequency]> {
         self.degree4.as_ref().map(|g| g.values.as_slice())
-    }
-}
-
-/// Frequencies given to the builder: the first [`MAX_STATES`] values and how many were given.
-#[derive(Clone, Debug)]
-pub(crate) struct Given<V> {
-    pub(crate) values: heapless::Vec<V, MAX_STATES>,
-    given: usize,
-}
-
-impl<V> Given<V> {
-    fn new(values: impl IntoIterator<Item = V>) -> Self {
-        let mut out = Given { values: heapless::Vec::new(), given: 0 };
-        for v in values {
-            // More values than columns is reported by the count alone.
-            let _ = out.values.push(v);
-            out.given += 1;
-        }
-        out
     }
 }

@@ -126,17 +126,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.max_gain() * self.eps >= T::one()
     }
 
-    /// The right-hand side `b` of `F(x) a = b`: `x* - x` or `-grad P(x, t)`, shortened to the
-    /// descent limit if there is one.
-    #[inline(always)]
-    pub(crate) fn descent(&self, t: T, x: &SVector<T, N>) -> SVector<T, N> {
-        let b = self.system.descent(t, x, &self.target);
-        match self.descent_limit {
-            Some(limit) => shortened(b, limit),
-            None => b,
-        }
-    }
-
     /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
     /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
@@ -198,16 +187,5 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn inputs(&self, t: T, x: &SVector<T, N>) -> Result<SVector<T, M>, ControlError<N>> {
         let a = self.coefficients(t, x)?;
         self.finite_output(t, x, self.inputs_from_coefficients(t, &a))
-    }
-}
-
-/// `b` scaled to length `limit` where it is longer (NaN stays NaN).
-#[inline(never)]
-fn shortened<T: Real, const N: usize>(b: SVector<T, N>, limit: T) -> SVector<T, N> {
-    let norm = b.norm();
-    if norm > limit {
-        b * (limit / norm)
-    } else {
-        b
     }
 }

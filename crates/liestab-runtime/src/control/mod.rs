@@ -4,6 +4,7 @@
 //!
 //! - `builder.rs`: the parameters, checked once ([`ControllerBuilder::build`]);
 //! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
+//! - `descent.rs`: the direction the law descends, `x* - x` or `-grad P`, and its limit;
 //! - `checks.rs`: what the law refuses (time, state, singular frame, overflow), checked
 //!   where it can fail;
 //! - `law.rs`: the oscillating inputs for given coefficients;
@@ -19,6 +20,7 @@
 pub(crate) mod builder;
 pub(crate) mod checks;
 pub(crate) mod controller;
+mod descent;
 mod excursion;
 pub(crate) mod feedback;
 pub(crate) mod law;

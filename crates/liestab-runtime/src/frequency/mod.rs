@@ -6,12 +6,14 @@
 //! - `rule.rs`: which resonances are rejected ([`ResonanceRule`]);
 //! - `validate.rs`: the checks ([`validate`]) and the search for resonances;
 //! - `error.rs`: the error that names the offending relation ([`FrequencyError`]);
+//! - `given.rs`: the frequencies as given to the builder, before they are checked;
 //! - `choose.rs`: the automatic choice of the smallest valid integers ([`choose`],
 //!   [`complete`]) and the nearest valid choice an error suggests.
 
 pub(crate) mod choose;
 pub(crate) mod column;
 pub(crate) mod error;
+pub(crate) mod given;
 pub(crate) mod list;
 pub(crate) mod rule;
 pub(crate) mod validate;

@@ -103,29 +103,43 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
                     let (spec, span) = parse_frame(input)?;
                     attr.frame = Some((key, spec, span));
                 }
-                other => {
-                    errors.push(
-                        key.span(),
-                        format!(
-                            "unknown key `{other}`{}; the keys are `state`, `fields` and `frame`",
-                            did_you_mean(other, KEYS)
-                        ),
-                    );
-                    // Skip the value so that the remaining keys are still checked.
-                    while !input.is_empty() && !input.peek(Token![,]) {
-                        input.parse::<proc_macro2::TokenTree>()?;
-                    }
-                }
+                _ => unknown_key(input, &key, &KEYS, "`state`, `fields` and `frame`", &mut errors)?,
             }
-            if input.is_empty() {
+            if !next_entry(input)? {
                 break;
             }
-            input.parse::<Token![,]>()?;
         }
         errors.finish()?;
         Ok(attr)
     };
     parser.parse2(tokens)
+}
+
+/// Records an unknown key (with a hint among `keys`, listed as `listed`) and skips its value,
+/// so that the remaining keys are still checked.
+pub(crate) fn unknown_key(
+    input: ParseStream,
+    key: &Ident,
+    keys: &[&str],
+    listed: &str,
+    errors: &mut Errors,
+) -> syn::Result<()> {
+    let name = key.to_string();
+    let hint = did_you_mean(&name, keys.iter().copied());
+    errors.push(key.span(), format!("unknown key `{name}`{hint}; the keys are {listed}"));
+    while !input.is_empty() && !input.peek(Token![,]) {
+        input.parse::<proc_macro2::TokenTree>()?;
+    }
+    Ok(())
+}
+
+/// After a `key = value` entry: false at the end of the arguments, else the comma consumed.
+pub(crate) fn next_entry(input: ParseStream) -> syn::Result<bool> {
+    if input.is_empty() {
+        return Ok(false);
+    }
+    input.parse::<Token![,]>()?;
+    Ok(true)
 }
 
 /// Items separated by commas (a trailing comma allowed), with a message naming what is listed.

@@ -6,7 +6,8 @@ use syn::parse::{ParseStream, Parser};
 use syn::spanned::Spanned;
 use syn::{bracketed, Expr, Ident, Token};
 
-use super::errors::{did_you_mean, Errors};
+use super::attr::{next_entry, unknown_key};
+use super::errors::Errors;
 use super::item::StructInfo;
 use super::lower::{lower, Scope};
 use crate::expr::{Graph, Id};
@@ -152,23 +153,17 @@ fn parse_potential_attr(tokens: proc_macro2::TokenStream) -> syn::Result<Potenti
                     attr.time = Some(t);
                 }
                 "value" => attr.value = Some((key, input.parse()?)),
-                other => {
-                    errors.push(
-                        key.span(),
-                        format!(
-                            "unknown key `{other}`{}; the keys are `state`, `time` (optional) and `value`",
-                            did_you_mean(other, POTENTIAL_KEYS)
-                        ),
-                    );
-                    while !input.is_empty() && !input.peek(Token![,]) {
-                        input.parse::<proc_macro2::TokenTree>()?;
-                    }
-                }
+                _ => unknown_key(
+                    input,
+                    &key,
+                    &POTENTIAL_KEYS,
+                    "`state`, `time` (optional) and `value`",
+                    &mut errors,
+                )?,
             }
-            if input.is_empty() {
+            if !next_entry(input)? {
                 break;
             }
-            input.parse::<Token![,]>()?;
         }
         errors.finish()?;
         Ok(attr)
