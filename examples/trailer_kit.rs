@@ -1,0 +1,162 @@
+//! The trailer kit of issue 29: a TurtleBot3 Burger (`|v| <= 0.22 m/s`, `|omega| <= 2.84 rad/s`)
+//! pulling two off-hooked trailers with the geometry of the public thesis code
+//! (`d0 = 0.115`, `d1 = 0.084`, `l1 = 0.082`, `l2 = 0.089` m), parked by the gradient-flow law
+//! within its input limits and without jackknifing (hitch angles below 80 degrees at every
+//! recorded instant). The potential weights the hitch angles, has a logarithmic barrier at 70
+//! degrees and a 5 mm dead zone on the position (inside the parking box the law rests).
+//!
+//! `cargo run --release --example trailer_kit -- --help`
+
+use std::io::Write;
+
+use clap::Parser;
+use liestab::models::TwoTrailers;
+use liestab::nalgebra::SVector;
+use liestab::{ColumnFrequency, Controller, Integrator, ResonanceRule, Trajectory};
+
+const KIT: TwoTrailers = TwoTrailers { d0: 0.115, d1: 0.084, l1: 0.082, l2: 0.089 };
+const LIMITS: [f64; 2] = [0.22, 2.84];
+const DEG: f64 = std::f64::consts::PI / 180.0;
+const HITCH_BOUND: f64 = 80.0 * DEG;
+/// The thesis start and the two others of issue 29 (angles in radians).
+const STARTS: [[f64; 5]; 3] = [
+    [-0.2, -0.2, 45.0 * DEG, 45.0 * DEG, 45.0 * DEG],
+    [0.15, -0.1, -0.3, -0.2, -0.1],
+    [0.0, 0.2, 0.5, 0.4, 0.6],
+];
+
+/// `P = (dz(x1)^2 + dz(x2)^2 + x3^2 + x4^2 + x5^2) / 2 + wh (h1^2 + h2^2) / 2 + wb (B(h1) + B(h2))`
+/// with the hitch angles `h1 = x3 - x4`, `h2 = x4 - x5`, the dead zone
+/// `dz(u) = max(|u| - d, 0)` and the barrier `B(h) = -ln(1 - (h / hb)^2)`, continued beyond
+/// `|h| = hc` by its second-order Taylor polynomial (so that a state past the cap is pushed back
+/// instead of refused). `max(u, 0) = (u + |u|) / 2`, `min(|h|, hc) = (|h| + hc - ||h| - hc|) / 2`.
+#[liestab::potential(
+    state = [x1, x2, x3, x4, x5],
+    value = (powi((abs(x1) - d + abs(abs(x1) - d)) / 2, 2)
+            + powi((abs(x2) - d + abs(abs(x2) - d)) / 2, 2)
+            + x3 * x3 + x4 * x4 + x5 * x5) / 2
+        + wh * (powi(x3 - x4, 2) + powi(x4 - x5, 2)) / 2
+        + wb * (-ln(1 - powi((abs(x3 - x4) + hc - abs(abs(x3 - x4) - hc)) / (2 * hb), 2))
+            + 2 * hc / (hb * hb - hc * hc) * (abs(x3 - x4) - hc + abs(abs(x3 - x4) - hc)) / 2
+            + (hb * hb + hc * hc) / powi(hb * hb - hc * hc, 2)
+                * powi((abs(x3 - x4) - hc + abs(abs(x3 - x4) - hc)) / 2, 2))
+        + wb * (-ln(1 - powi((abs(x4 - x5) + hc - abs(abs(x4 - x5) - hc)) / (2 * hb), 2))
+            + 2 * hc / (hb * hb - hc * hc) * (abs(x4 - x5) - hc + abs(abs(x4 - x5) - hc)) / 2
+            + (hb * hb + hc * hc) / powi(hb * hb - hc * hc, 2)
+                * powi((abs(x4 - x5) - hc + abs(abs(x4 - x5) - hc)) / 2, 2)),
+)]
+#[derive(Clone, Copy, Debug)]
+pub struct KitPotential {
+    /// The position's dead zone (m).
+    pub d: f64,
+    /// The weight of the hitch angles.
+    pub wh: f64,
+    /// The barrier's weight.
+    pub wb: f64,
+    /// The barrier's angle (rad).
+    pub hb: f64,
+    /// Where the barrier is continued by its Taylor polynomial (rad).
+    pub hc: f64,
+}
+
+/// The design: weights, the barrier at 70 degrees, capped at 95% of it.
+pub const DESIGN: KitPotential =
+    KitPotential { d: 0.005, wh: 3.0, wb: 0.3, hb: 70.0 * DEG, hc: 0.95 * 70.0 * DEG };
+
+#[derive(Parser)]
+#[command(about = "Parks the trailer kit within its limits and its hitch bound")]
+struct Cli {
+    /// The start: x, y (m), heading, trailer 1 and trailer 2 headings (rad), comma-separated;
+    /// by default the three starts of issue 29 one after the other.
+    #[arg(long, value_delimiter = ',', num_args = 5, allow_hyphen_values = true)]
+    x0: Option<Vec<f64>>,
+    /// Simulated seconds.
+    #[arg(long, default_value_t = 7200.0)]
+    t_end: f64,
+    /// Writes `t, x1..x5, u1, u2` (16 rows per shortest oscillation period); with the three
+    /// starts, `PATH` gets the start's index before its extension.
+    #[arg(long)]
+    csv: Option<std::path::PathBuf>,
+    /// Dormand-Prince's relative tolerance (absolute: 1e-2 of it).
+    #[arg(long, default_value_t = 1e-10)]
+    rtol: f64,
+}
+
+/// The kit's controller: eps 7 s, `gamma eps / lambda_max(Hess P) = 0.6`, frequencies
+/// `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning input.
+pub fn controller(
+) -> Result<Controller<liestab::WithPotential<TwoTrailers, KitPotential>, 5, 2>, liestab::BuildError>
+{
+    Controller::builder(KIT)
+        .eps(7.0)
+        .gamma(0.00814)
+        .degree2_frequencies([17])
+        .degree3_frequencies([(9, 10)])
+        .degree4_frequencies([ColumnFrequency::Degree4Thrice(4)])
+        .resonance_rule(ResonanceRule::Order3)
+        .input_limits(LIMITS)
+        .amplitude_weights([0.6, 2.84])
+        .potential(DESIGN)
+        .build()
+}
+
+/// In the parking box: the robot within 1 cm, every heading within 1 degree.
+fn parked(x: &SVector<f64, 5>) -> bool {
+    x[0].hypot(x[1]) <= 0.01 && (2..5).all(|k| x[k].abs() <= DEG)
+}
+
+/// The first recorded time after which every recorded state is in the box.
+pub fn time_to_park(run: &Trajectory<5, 2>) -> Option<f64> {
+    let last_out = run.states.iter().rposition(|x| !parked(x));
+    match last_out {
+        None => run.times.first().copied(),
+        Some(k) => run.times.get(k + 1).copied(),
+    }
+}
+
+/// The largest hitch angle `max(|x3 - x4|, |x4 - x5|)` over the recorded states.
+pub fn largest_hitch(run: &Trajectory<5, 2>) -> f64 {
+    run.states.iter().map(|x| (x[2] - x[3]).abs().max((x[3] - x[4]).abs())).fold(0.0, f64::max)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let cli = Cli::parse();
+    let c = controller()?;
+    let starts: Vec<[f64; 5]> = match &cli.x0 {
+        Some(v) => vec![[v[0], v[1], v[2], v[3], v[4]]],
+        None => STARTS.to_vec(),
+    };
+    let shortest = c.eps() / f64::from(c.max_kappa());
+    for (i, x0) in starts.iter().enumerate() {
+        let run = c
+            .simulate(SVector::from(*x0), cli.t_end)
+            .record_every(shortest / 16.0)
+            .record_inputs(true)
+            .integrator(Integrator::dormand_prince(cli.rtol, 1e-2 * cli.rtol))
+            .run()?;
+        let park = time_to_park(&run).map_or("not parked".to_string(), |t| format!("{t:.1} s"));
+        let hitch = largest_hitch(&run);
+        let u: Vec<String> =
+            (0..2).map(|k| format!("{:.3}", run.peak_inputs[k] / LIMITS[k])).collect();
+        println!(
+            "from {x0:?}: parked after {park}; largest hitch {:.1} deg (bound {:.0}); largest |u_i| / limit_i [{}]",
+            hitch / DEG,
+            HITCH_BOUND / DEG,
+            u.join(", ")
+        );
+        if let Some(path) = &cli.csv {
+            let path = if starts.len() > 1 {
+                path.with_extension(format!("{i}.csv"))
+            } else {
+                path.clone()
+            };
+            let mut w = std::io::BufWriter::new(std::fs::File::create(&path)?);
+            writeln!(w, "t,x1,x2,x3,x4,x5,u1,u2")?;
+            for ((t, x), u) in run.times.iter().zip(&run.states).zip(&run.inputs) {
+                writeln!(w, "{t},{},{},{},{},{},{},{}", x[0], x[1], x[2], x[3], x[4], u[0], u[1])?;
+            }
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}
