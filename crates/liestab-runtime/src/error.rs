@@ -28,6 +28,21 @@ impl fmt::Display for StateFmt<'_> {
     }
 }
 
+/// Shows names as `x, y, theta` in messages (without allocating).
+struct NamesFmt<'a>(&'a [&'static str]);
+
+impl fmt::Display for NamesFmt<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (k, name) in self.0.iter().enumerate() {
+            if k > 0 {
+                write!(f, ", ")?;
+            }
+            write!(f, "{name}")?;
+        }
+        Ok(())
+    }
+}
+
 /// The suggestion a [`BuildError::SingularAtTarget`] ends with, if any.
 struct Suggestion(Option<&'static str>);
 
@@ -111,8 +126,8 @@ pub enum BuildError {
     #[error(
         "the potential's state [{}] differs from the system's [{}]; declare both with the \
          same state variables in the same order",
-        .potential.join(", "),
-        .system.join(", ")
+        NamesFmt(.potential),
+        NamesFmt(.system)
     )]
     PotentialState {
         /// The potential's state names.
