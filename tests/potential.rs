@@ -338,3 +338,25 @@ fn bad_potentials_are_typed_errors() {
     assert!(matches!(err, BuildError::NonFiniteGradientAtTarget { index: 0, .. }), "{err:?}");
     assert!(err.to_string().starts_with("the potential's gradient is not finite at the target"));
 }
+
+#[test]
+fn the_descent_limit_shortens_the_descent_and_nothing_else() {
+    let unicycle = Controller::builder(Unicycle { r: 0.5 });
+    let plain = unicycle.clone().build().expect("builds");
+    let limited = unicycle.clone().descent_limit(0.25).build().expect("builds");
+    // a is linear in the descent direction without limits or shaping: a longer direction is
+    // scaled to length 0.25, a shorter one is kept.
+    let far = SVector::from([1.0, -2.0, 0.5]);
+    let scale = 0.25 / far.norm();
+    let (a, b) = (plain.coefficients(0.0, &far).unwrap(), limited.coefficients(0.0, &far).unwrap());
+    assert!((b - a * scale).norm() <= 1e-12 * a.norm(), "{a} {b}");
+    let near = SVector::from([0.1, -0.05, 0.02]);
+    assert_eq!(plain.coefficients(0.0, &near), limited.coefficients(0.0, &near));
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let err = unicycle.clone().descent_limit(bad).build().expect_err("refused");
+        assert!(
+            matches!(err, BuildError::InvalidParameter { name: "descent_limit", .. }),
+            "{err:?}"
+        );
+    }
+}
