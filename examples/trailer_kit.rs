@@ -12,7 +12,10 @@ use std::io::Write;
 use clap::Parser;
 use liestab::models::TwoTrailers;
 use liestab::nalgebra::SVector;
-use liestab::{ColumnFrequency, Controller, Integrator, ResonanceRule, Trajectory};
+use liestab::{
+    BuildError, ColumnFrequency, Controller, ControllerBuilder, Integrator, ResonanceRule, Sweep,
+    Trajectory, WithPotential,
+};
 
 const KIT: TwoTrailers = TwoTrailers { d0: 0.115, d1: 0.084, l1: 0.082, l2: 0.089 };
 const LIMITS: [f64; 2] = [0.22, 2.84];
@@ -80,13 +83,20 @@ struct Cli {
     /// Dormand-Prince's relative tolerance (absolute: 1e-2 of it).
     #[arg(long, default_value_t = 1e-10)]
     rtol: f64,
+    /// Instead: the design helper's view, a sweep over `eps` and `gamma eps` from the three
+    /// starts with the hitch bound as the domain, ranked within the limits.
+    #[arg(long)]
+    sweep: bool,
+    /// Overrides the design's period `eps` (s).
+    #[arg(long)]
+    eps: Option<f64>,
+    /// Overrides the design's gain `gamma`.
+    #[arg(long)]
+    gamma: Option<f64>,
 }
 
-/// The kit's controller: eps 7 s, `gamma eps / lambda_max(Hess P) = 0.6`, frequencies
-/// `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning input.
-pub fn controller(
-) -> Result<Controller<liestab::WithPotential<TwoTrailers, KitPotential>, 5, 2>, liestab::BuildError>
-{
+/// The builder of the kit's controller (see [`controller`]).
+pub fn builder() -> ControllerBuilder<WithPotential<TwoTrailers, KitPotential>, 5, 2> {
     Controller::builder(KIT)
         .eps(7.0)
         .gamma(0.00814)
@@ -97,7 +107,49 @@ pub fn controller(
         .input_limits(LIMITS)
         .amplitude_weights([0.6, 2.84])
         .potential(DESIGN)
-        .build()
+}
+
+/// True while both hitch angles are below the bound.
+pub fn within_hitch_bound(x: &SVector<f64, 5>) -> bool {
+    (x[2] - x[3]).abs() < HITCH_BOUND && (x[3] - x[4]).abs() < HITCH_BOUND
+}
+
+/// Ranks `eps` and `gamma eps` around the design: every run must keep the hitch bound (the
+/// domain) and the limits; the best cell ends closest to the target after `t_end`.
+fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
+    let domain = within_hitch_bound;
+    let table = Sweep::new(builder(), t_end)
+        .eps([5.0, 6.0, 7.0, 8.0])
+        .gamma_times_eps([0.03, 0.057, 0.1])
+        .initial_states(STARTS.map(SVector::from))
+        .domain(&domain)
+        .run()?;
+    println!("eps  gamma     worst final error  worst |u| / limit  (ranked, within limits)");
+    for cell in table.ranked_cells(Some(&LIMITS)) {
+        let u: Vec<String> = cell
+            .worst_peak_inputs
+            .iter()
+            .zip(LIMITS)
+            .map(|(p, l)| format!("{:.2}", p / l))
+            .collect();
+        println!(
+            "{:<4} {:<9.5} {:<18.2e} [{}]",
+            cell.eps,
+            cell.gamma,
+            cell.worst_final_error,
+            u.join(", ")
+        );
+    }
+    let failed = table.cells().iter().filter(|c| c.fraction_failed > 0.0).count();
+    println!("{failed} cells had a run that left the hitch bound or failed");
+    Ok(())
+}
+
+/// The kit's controller: eps 7 s, `gamma eps / lambda_max(Hess P) = 0.6`, frequencies
+/// `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning input.
+pub fn controller() -> Result<Controller<WithPotential<TwoTrailers, KitPotential>, 5, 2>, BuildError>
+{
+    builder().build()
 }
 
 /// In the parking box: the robot within 1 cm, every heading within 1 degree.
@@ -121,7 +173,17 @@ pub fn largest_hitch(run: &Trajectory<5, 2>) -> f64 {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
-    let c = controller()?;
+    if cli.sweep {
+        return sweep(cli.t_end);
+    }
+    let mut b = builder();
+    if let Some(eps) = cli.eps {
+        b = b.eps(eps);
+    }
+    if let Some(gamma) = cli.gamma {
+        b = b.gamma(gamma);
+    }
+    let c = b.build()?;
     let starts: Vec<[f64; 5]> = match &cli.x0 {
         Some(v) => vec![[v[0], v[1], v[2], v[3], v[4]]],
         None => STARTS.to_vec(),
