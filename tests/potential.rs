@@ -350,6 +350,11 @@ fn the_descent_limit_shortens_the_descent_and_nothing_else() {
     let scale = 0.25 / far.norm();
     let (a, b) = (plain.coefficients(0.0, &far).unwrap(), limited.coefficients(0.0, &far).unwrap());
     assert!((b - a * scale).norm() <= 1e-12 * a.norm(), "{a} {b}");
+    // The closed loop's fused right-hand side applies the same limit as `inputs`.
+    let u = limited.inputs(0.03, &far).unwrap();
+    let rhs = limited.control_rhs(0.03, &far).unwrap();
+    let expected = limited.system().fields(&far) * u;
+    assert!((rhs - expected).norm() <= 1e-12 * expected.norm(), "{rhs} {expected}");
     let near = SVector::from([0.1, -0.05, 0.02]);
     assert_eq!(plain.coefficients(0.0, &near), limited.coefficients(0.0, &near));
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
