@@ -2,8 +2,9 @@
 //! pulling two off-hooked trailers with the geometry of the public thesis code
 //! (`d0 = 0.115`, `d1 = 0.084`, `l1 = 0.082`, `l2 = 0.089` m), parked by the gradient-flow law
 //! within its input limits and without jackknifing (hitch angles below 80 degrees at every
-//! recorded instant). The potential weights the hitch angles, has a logarithmic barrier at 70
-//! degrees and a 5 mm dead zone on the position (inside the parking box the law rests).
+//! recorded instant, measured). The potential weights the hitch angles, has a logarithmic
+//! penalty towards 70 degrees (continued by its Taylor polynomial beyond 66.5 degrees) and a
+//! 5 mm dead zone on the position (inside the parking box the law rests).
 //!
 //! `cargo run --release --example trailer_kit -- --help`
 
@@ -145,7 +146,7 @@ fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// The kit's controller: eps 7 s, `gamma eps / lambda_max(Hess P) = 0.6`, frequencies
+/// The kit's controller: eps 7 s, `gamma eps lambda_max(Hess P) = 0.64` at the target, frequencies
 /// `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning input.
 pub fn controller() -> Result<Controller<WithPotential<TwoTrailers, KitPotential>, 5, 2>, BuildError>
 {

@@ -152,10 +152,9 @@ fn the_quadratic_potential_is_the_papers_law_to_the_bit() {
 }
 
 /// `P = (|p|^2 (1 + w / (|p - c|^2 - r^2)) + theta^2) / 2` for the position `p`: the distance
-/// to the origin, with a barrier that grows without bound at the disc's edge (steeply enough,
-/// as the inverse square distance, that a sampled step does not cross it here; a barrier
-/// `w / sqrt(..)` is crossed by the unicycle below) and vanishes at the target (the factor
-/// `|p|^2`), so that the target stays the minimum.
+/// to the origin, with a barrier that grows without bound at the disc's edge (finite inside:
+/// a sampled state must not step across) and vanishes at the target (the factor `|p|^2`), so
+/// that the target stays the minimum.
 #[liestab::potential(
     state = [x, y, theta],
     value = ((x * x + y * y) * (1 + w / ((x - cx) * (x - cx) + (y - cy) * (y - cy) - r * r))
@@ -199,7 +198,9 @@ fn a_unicycle_passes_a_disc_without_entering_it() {
     let avoiding = template.clone().potential(disc).build().expect("builds");
     let plain = template.potential(AroundDisc { w: 0.0, ..disc }).build().expect("builds");
     let mut entered = 0;
-    for x0 in STARTS {
+    // README: the paper's law comes within these distances of the centre (to 10%).
+    let plain_closest = [0.168, 0.158, 0.337, 0.031];
+    for (x0, expected) in STARTS.into_iter().zip(plain_closest) {
         let simulate = |c: &Controller<_, 3, 2>| {
             c.simulate(SVector::from(x0), 200.0)
                 .integrator(Integrator::rk4())
@@ -214,7 +215,10 @@ fn a_unicycle_passes_a_disc_without_entering_it() {
         // (measured: 0.66 to 0.71 m from the centre), parked to 1e-5 (1.9e-6 at worst).
         assert!(gap > disc.r + 0.05, "from {x0:?}: came within {gap} of the centre");
         assert!(run.final_error() < 1e-5, "from {x0:?}: {}", run.final_error());
-        if closest(&simulate(&plain), disc.cx, disc.cy) < disc.r {
+        assert!((0.66..0.72).contains(&gap), "README: 0.66 to 0.71 m, from {x0:?}: {gap}");
+        let plain_gap = closest(&simulate(&plain), disc.cx, disc.cy);
+        assert!((plain_gap / expected - 1.0).abs() < 0.1, "from {x0:?}: {plain_gap}");
+        if plain_gap < disc.r {
             entered += 1;
         }
     }
@@ -258,6 +262,30 @@ struct Circle {
     omega: f64,
 }
 
+#[test]
+fn a_moving_potential_reads_the_time_on_every_path() {
+    // At t = 1.3 the circle's potential is the quadratic around x*(1.3): the emitted solve, the
+    // general LU, the fused right-hand side and the general one all read the same time.
+    let (circle, t) = (Circle { rho: 1.0, omega: 0.5 }, 1.3);
+    let w = circle.omega * t;
+    let around = Quadratic3 { a: w.cos(), b: w.sin(), c: w + std::f64::consts::FRAC_PI_2 };
+    let unicycle = Controller::builder(Unicycle { r: 1.0 });
+    let moving = unicycle.clone().potential(circle).build().expect("builds");
+    let frozen = unicycle.potential(around).build().expect("builds");
+    let x = SVector::from([0.4, -0.3, 0.9]);
+    let close = |a: SVector<f64, 3>, b: SVector<f64, 3>| {
+        assert!((a - b).norm() <= 1e-13 * b.norm().max(1.0), "{a} against {b}");
+    };
+    close(moving.coefficients(t, &x).unwrap(), frozen.coefficients(t, &x).unwrap());
+    close(moving.coefficients_general(t, &x).unwrap(), frozen.coefficients(t, &x).unwrap());
+    close(moving.control_rhs(t, &x).unwrap(), frozen.control_rhs(t, &x).unwrap());
+    let n = SVector::zeros();
+    close(moving.control_rhs_general(t, &x, &n).unwrap(), frozen.control_rhs(t, &x).unwrap());
+    // And the time matters: at t = 0 the target is elsewhere.
+    let at_zero = moving.coefficients(0.0, &x).unwrap();
+    assert!((at_zero - frozen.coefficients(t, &x).unwrap()).norm() > 0.1);
+}
+
 /// The largest distance to the moving target over `t in [5, 10]`.
 fn tracking_error(eps: f64) -> f64 {
     let circle = Circle { rho: 1.0, omega: 0.5 };
@@ -293,7 +321,10 @@ fn a_moving_target_is_followed_with_an_error_that_shrinks_with_eps() {
         let ratio = pair[1] / pair[0];
         assert!((0.35..0.7).contains(&ratio), "errors {errors:?}: ratio {ratio}");
     }
-    assert!(errors[2] < 0.2, "{errors:?}");
+    // README's figures, to 10%.
+    for (e, readme) in errors.iter().zip([0.29, 0.15, 0.073]) {
+        assert!((e / readme - 1.0).abs() < 0.1, "{errors:?}");
+    }
 }
 
 /// A logarithmic barrier: `P` is not defined inside the disc, so the gradient is NaN there.
@@ -324,7 +355,8 @@ fn bad_potentials_are_typed_errors() {
     assert_eq!(
         err.to_string(),
         "the potential's gradient is not finite at t = 0, x = (2.1, 0, 0): the state is outside \
-         the region where P is finite (inside an obstacle or beyond a barrier), or P overflows"
+         the region where P is finite (inside an obstacle or beyond a barrier), P is not \
+         differentiable there, or P overflows"
     );
     assert!(matches!(c.inputs(0.0, &inside), Err(ControlError::NonFiniteGradient { .. })));
     assert!(matches!(c.control_rhs(0.0, &inside), Err(ControlError::NonFiniteGradient { .. })));
@@ -363,5 +395,63 @@ fn the_descent_limit_shortens_the_descent_and_nothing_else() {
             matches!(err, BuildError::InvalidParameter { name: "descent_limit", .. }),
             "{err:?}"
         );
+    }
+}
+
+/// A steep slope: `grad P = (s, 0, 0)` everywhere.
+#[liestab::potential(state = [x, y, theta], value = s * x)]
+#[derive(Clone, Copy, Debug)]
+struct Slope {
+    s: f64,
+}
+
+#[test]
+fn a_descent_too_long_for_its_norm_is_still_shortened() {
+    // In f32 the norm of (1e20, 0, 0) overflows; the shortened direction must not become zero.
+    let c = Controller::builder(Unicycle { r: 1.0 })
+        .target(SVector::from([1.0, 0.0, 0.0]))
+        .descent_limit(0.5)
+        .potential(Slope { s: 1e20 })
+        .build_in::<f32>()
+        .expect("builds");
+    let reference = Controller::builder(Unicycle { r: 1.0 })
+        .target(SVector::from([1.0, 0.0, 0.0]))
+        .build_in::<f32>()
+        .expect("builds");
+    // At the origin heading 0, x* - x = (1, 0, 0): the reference descends (0.5, 0, 0) scaled
+    // by two.
+    let x = SVector::<f32, 3>::zeros();
+    let a = c.coefficients(0.0, &x).expect("finite");
+    let expected = reference.coefficients(0.0, &x).expect("finite") * -0.5;
+    assert!((a - expected).norm() <= 1e-6, "{a} against {expected}");
+}
+
+#[test]
+fn a_descent_limit_keeps_steep_barrier_steps_short() {
+    // Without input limits the gradient near the barrier makes long sampled steps: from some
+    // starts the unicycle is thrown away (final errors 92 and 310 at eps 0.5) or across the
+    // edge (0.24 m from the centre at eps 0.2). With the descent shortened to 0.5 every run
+    // parks and stays 0.45 m or more from the centre (measured).
+    let disc = AroundDisc { w: 0.2, cx: -1.0, cy: 0.0, r: 0.3 };
+    for (eps, gamma) in [(0.5, 1.0), (0.2, 2.0)] {
+        let template = Controller::builder(Unicycle { r: 1.0 }).eps(eps).gamma(gamma);
+        let free = template.clone().potential(disc).build().expect("builds");
+        let short = template.descent_limit(0.5).potential(disc).build().expect("builds");
+        let mut failures = 0;
+        for x0 in STARTS {
+            let simulate = |c: &Controller<_, 3, 2>| {
+                let run = c.simulate(SVector::from(x0), 100.0).integrator(Integrator::rk4());
+                run.record_every(eps / 64.0).run().expect("runs")
+            };
+            let run = simulate(&free);
+            if closest(&run, disc.cx, disc.cy) < disc.r || run.final_error() > 1e-6 {
+                failures += 1;
+            }
+            let run = simulate(&short);
+            let gap = closest(&run, disc.cx, disc.cy);
+            assert!(gap > disc.r + 0.1, "eps {eps}, from {x0:?}: within {gap} of the centre");
+            assert!(run.final_error() < 1e-6, "eps {eps}, from {x0:?}: {}", run.final_error());
+        }
+        assert!(failures >= 1, "eps {eps}: every run without the limit parked outside the disc");
     }
 }

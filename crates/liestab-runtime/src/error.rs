@@ -188,7 +188,8 @@ pub enum ControlError<const N: usize> {
     /// finite (inside an obstacle or beyond a barrier), or overflowing.
     #[error(
         "the potential's gradient is not finite at t = {t}, x = {}: the state is outside the \
-         region where P is finite (inside an obstacle or beyond a barrier), or P overflows",
+         region where P is finite (inside an obstacle or beyond a barrier), P is not \
+         differentiable there, or P overflows",
         StateFmt(.x.as_slice())
     )]
     NonFiniteGradient {

@@ -75,7 +75,9 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// compile time (empty when `FUSED` is false).
     const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
     /// The state names of the potential the controller descends (`None`: the distance to the
-    /// target, the paper's law); see [`crate::ControllerBuilder::potential`].
+    /// target, the paper's law); see [`crate::ControllerBuilder::potential`]. Set by
+    /// [`crate::WithPotential`] alone: keep the default elsewhere.
+    #[doc(hidden)]
     const POTENTIAL_STATE_NAMES: Option<[&'static str; N]> = None;
 
     /// The input fields as the columns of an `N x M` matrix.
@@ -132,7 +134,9 @@ pub trait ControlAffine<const N: usize, const M: usize> {
 
     /// The right-hand side `b` of `F(x) a = b` that the law solves at `(t, x)`: `x* - x` (the
     /// paper's law, the gradient flow of `|x - x*|^2 / 2`), or `-grad P(x, t)` for a system
-    /// paired with a potential ([`crate::WithPotential`]).
+    /// paired with a potential ([`crate::WithPotential`]). Overridden by `WithPotential` alone
+    /// (whose potential the controller's checks know): keep the default elsewhere.
+    #[doc(hidden)]
     #[inline(always)]
     fn descent<T: Real>(&self, t: T, x: &SVector<T, N>, target: &SVector<T, N>) -> SVector<T, N> {
         let _ = t;

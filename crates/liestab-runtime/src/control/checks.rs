@@ -127,7 +127,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// The control law's half of the coefficients, shared by the general and the emitted
-    /// solve: `a = Gamma F^{-1} (x* - x)` from the solution and its condition estimate (the
+    /// solve: `a = Gamma F^{-1} b` (`b = x* - x` or `-grad P`) from the solution and its condition estimate (the
     /// ratio of the largest to the smallest LU pivot), refusing a failed solve, an estimate
     /// above `max_condition` (or NaN) and non-finite coefficients, then scaled down to the
     /// input limits if there are any.

@@ -1,5 +1,6 @@
 //! The controller: its parameters, their accessors, and the coefficients
-//! `a(x) = -Gamma F(x)^{-1} (x - x*)` with the singular-frame check.
+//! `a(x) = -Gamma F(x)^{-1} b(x, t)` with `b = x* - x` or `-grad P` (see `descent.rs`) and the
+//! singular-frame check.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -126,7 +127,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.max_gain() * self.eps >= T::one()
     }
 
-    /// `a(x) = -Gamma F(x)^{-1} (x - x*)` by an LU solve of the given frame (block by block
+    /// `a(x) = Gamma F(x)^{-1} b` (`b = x* - x`, or `-grad P`) by an LU solve of the given frame (block by block
     /// along its structural zeros, partial pivoting within each block).
     pub fn coefficients_with_frame(
         &self,
@@ -170,7 +171,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// pivots, so they agree to rounding.
     pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
         let inf = T::one() / T::zero();
-        let b = self.descent(T::zero(), x);
+        let b = SVector::repeat(T::one());
         let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
         let fused = self
             .system

@@ -14,9 +14,9 @@ use crate::system::ControlAffine;
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
     /// Shortens the descent direction (`x* - x`, or `-grad P`) to length `limit` where it is
-    /// longer, keeping its direction: over one period the averaged state then moves by at most
-    /// about `eps gamma limit`, so that the steep gradient near a barrier does not throw a
-    /// sampled state across it.
+    /// longer, keeping its direction: with a scalar gain, over one period the averaged state
+    /// then moves by at most about `eps gamma limit`, so that the steep gradient near a barrier
+    /// does not throw a sampled state far across it.
     pub fn descent_limit(mut self, limit: f64) -> Self {
         self.descent_limit = Some(limit);
         self
@@ -24,10 +24,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
 
     /// Descends the potential `P(x, t)` instead of the distance to the target:
     /// `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev, Nonlinear Dynamics
-    /// 111, 2023), so that over one period the state moves by about `-eps Gamma grad P`. Barrier
-    /// terms of `P` keep the sampled states out of obstacles; a `P` that depends on `t` makes
-    /// the robot follow a moving target. `P = |x - x*|^2 / 2` gives the paper's law. The
-    /// target (`target`) still names where the verdicts measure the error.
+    /// 111, 2023). With a scalar gain the state moves over one period by about
+    /// `-eps gamma grad P`, so that `P` decreases from sample to sample for `eps` small against
+    /// the curvature of `P` (`gamma eps lambda_max(Hess P) < 1` plays the role of the paper's
+    /// `gamma eps < 1`); with column gains the step is `-eps F Gamma F^{-1} grad P`, not always
+    /// a descent. `P = |x - x*|^2 / 2` gives the paper's law.
+    ///
+    /// Barrier terms of `P` keep the sampled states out of obstacles as long as no step
+    /// crosses them: a term that is not defined beyond the boundary (a logarithm) makes a state
+    /// there a [`crate::ControlError::NonFiniteGradient`], while a rational one (`w / (d - r)`)
+    /// is finite, and attracting, inside; [`ControllerBuilder::descent_limit`] shortens the
+    /// steps. A `P` that depends on `t` makes the robot follow a moving target.
+    ///
+    /// The target (`target`) still names where the verdicts and `final_error` measure the error
+    /// and where the frame must be regular, and a gain shaping still reads `|x - x*|`. A second
+    /// call replaces the first potential.
     pub fn potential<P: Potential<N>>(
         self,
         potential: P,
@@ -100,12 +111,19 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 }
 
-/// `b` scaled to length `limit` where it is longer (NaN stays NaN).
+/// `b` scaled to length `limit` where it is longer (NaN stays NaN). The norm is taken of `b`
+/// divided by its largest entry, so that a long `b` (near a barrier, in `f32` from `1e19`)
+/// is shortened instead of overflowing to a zero direction.
 #[inline(never)]
 fn shortened<T: Real, const N: usize>(b: SVector<T, N>, limit: T) -> SVector<T, N> {
-    let norm = b.norm();
+    let largest = b.amax();
+    if !(largest > T::zero() && largest.is_finite()) {
+        return b;
+    }
+    let unit = b / largest;
+    let norm = unit.norm() * largest;
     if norm > limit {
-        b * (limit / norm)
+        unit * (limit / unit.norm())
     } else {
         b
     }
