@@ -4,7 +4,7 @@
 
 use std::str::FromStr;
 
-use liestab_symbolic::expand_system;
+use liestab_symbolic::{expand_potential_system, expand_system};
 use proc_macro2::TokenStream;
 use proptest::prelude::*;
 
@@ -19,6 +19,24 @@ const CAR_AUTO: &str = "state = [x, y, theta, phi], fields = { drive: [cos(theta
 const CHAINED5: &str = "state = [x1, x2, x3, x4, x5], fields = { f1: [1, 0, x2, x3, x4], \
     f2: [0, 1, 0, 0, 0] }, frame = [f1, f2, [f1, f2], [[f1, f2], f1], [[[f1, f2], f1], f1]]";
 
+/// Potentials, with and without the time.
+const POTENTIALS: [&str; 2] = [
+    "state = [x, y, theta], time = t, value = (x - r) * (x - r) + ln(1 + y * y) / (1 + t * t) + theta",
+    "state = [x, y], value = powi(x, 2) / 2 + 1 / sqrt(x * x + y * y - r * r)",
+];
+
+/// The potential macro's `Result` for `attr` on `item`: never a panic.
+fn check_potential(attr: &str, item: &str) -> Result<(), TestCaseError> {
+    let (Ok(attr), Ok(item)) = (TokenStream::from_str(attr), TokenStream::from_str(item)) else {
+        return Ok(());
+    };
+    match expand_potential_system(attr, item) {
+        Ok(tokens) => prop_assert!(!tokens.is_empty()),
+        Err(e) => prop_assert!(!e.to_compile_error().is_empty()),
+    }
+    Ok(())
+}
+
 const UNICYCLE_ITEM: &str = "pub struct Unicycle { pub r: f64, k: u8 }";
 
 /// Tokens that the DSL uses, and some that it does not.
@@ -27,7 +45,7 @@ const ALPHABET: &[&str] = &[
     "phi", "r", "k", "pi", "drive", "steer", "sin", "cos", "tan", "sec", "powi", "powf", "pow",
     "atan2", "sqrt", "ln", "exp", "abs", "+", "-", "*", "/", "^", "%", "0", "1", "2", "-1", "1.5",
     "1e400", "0.0", "\"s\"", "'c'", ".", ";", "::", "r#type", "if", "fn", "#", "!", "&", "1_000",
-    "2f64", "3u8", "x.sin()", "1/0", "ln(0)", "auto",
+    "2f64", "3u8", "x.sin()", "1/0", "ln(0)", "auto", "time", "value", "t",
 ];
 
 fn check(attr: &str, item: &str) -> Result<(), TestCaseError> {
@@ -120,4 +138,38 @@ proptest! {
         check(CAR, &balance(&tokens))?;
         check(CAR, &format!("struct S {{ {} }}", balance(&tokens)))?;
     }
+
+    #[test]
+    fn mutated_potentials_never_panic(
+        edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6),
+        base in 0usize..2,
+    ) {
+        let mut tokens: Vec<String> = TokenStream::from_str(POTENTIALS[base])
+            .unwrap()
+            .to_string()
+            .split_whitespace()
+            .map(String::from)
+            .collect();
+        for (pos, sym, op) in edits {
+            let pos = pos % (tokens.len() + 1);
+            match op {
+                0 if pos < tokens.len() => { tokens.remove(pos); }
+                1 => tokens.insert(pos, ALPHABET[sym].to_string()),
+                _ if pos < tokens.len() => tokens[pos] = ALPHABET[sym].to_string(),
+                _ => {}
+            }
+        }
+        let refs: Vec<&str> = tokens.iter().map(String::as_str).collect();
+        check_potential(&balance(&refs), UNICYCLE_ITEM)?;
+        check_potential(&refs.join(" "), "struct S;")?;
+    }
+}
+
+/// Found by the UI test: the time used but not declared once reached the printer.
+#[test]
+fn an_undeclared_time_is_an_error() {
+    let attr = TokenStream::from_str("state = [x], value = x * t").unwrap();
+    let item = TokenStream::from_str("struct S;").unwrap();
+    let err = expand_potential_system(attr, item).expect_err("`t` is not declared");
+    assert!(err.to_string().starts_with("`t` is not declared"), "{err}");
 }

@@ -61,8 +61,15 @@ fn write(g: &Graph, id: Id, names: Names<'_>, ctx: Prec, out: &mut String) -> bo
             }
         }
         Node::Pi => out.push_str("pi"),
-        Node::Var(i) => out.push_str(&names.state[*i as usize]),
-        Node::Param(i) => out.push_str(&names.params[*i as usize]),
+        // A name missing from `names` is a bug upstream; printed by index rather than panic.
+        Node::Var(i) => match names.state.get(*i as usize) {
+            Some(name) => out.push_str(name),
+            None => out.push_str(&format!("x[{i}]")),
+        },
+        Node::Param(i) => match names.params.get(*i as usize) {
+            Some(name) => out.push_str(name),
+            None => out.push_str(&format!("p[{i}]")),
+        },
         Node::Sum(k, ts) => {
             let paren = ctx > Prec::Sum;
             if paren {

@@ -80,19 +80,7 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
                 errors.push(key.span(), format!("`{name}` is given twice"));
             }
             match name.as_str() {
-                "state" => {
-                    let content;
-                    bracketed!(content in input);
-                    let names = separated(&content, "state variables", |c| {
-                        c.parse::<Ident>().map_err(|e| {
-                            syn::Error::new(
-                                e.span(),
-                                "a state variable is a plain name such as `theta`",
-                            )
-                        })
-                    })?;
-                    attr.state = Some((key, names));
-                }
+                "state" => attr.state = Some((key, state_list(input)?)),
                 "fields" => {
                     let content;
                     braced!(content in input);
@@ -113,6 +101,17 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
         Ok(attr)
     };
     parser.parse2(tokens)
+}
+
+/// The value of `state = [x, y, ...]`: the variables' names.
+pub(crate) fn state_list(input: ParseStream) -> syn::Result<Vec<Ident>> {
+    let content;
+    bracketed!(content in input);
+    separated(&content, "state variables", |c| {
+        c.parse::<Ident>().map_err(|e| {
+            syn::Error::new(e.span(), "a state variable is a plain name such as `theta`")
+        })
+    })
 }
 
 /// Records an unknown key (with a hint among `keys`, listed as `listed`) and skips its value,

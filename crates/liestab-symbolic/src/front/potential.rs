@@ -2,14 +2,16 @@
 //! names validated and its value lowered into the graph with its exact gradient.
 
 use proc_macro2::Span;
+use quote::ToTokens;
 use syn::parse::{ParseStream, Parser};
 use syn::spanned::Spanned;
-use syn::{bracketed, Expr, Ident, Token};
+use syn::{Expr, Ident, Token};
 
-use super::attr::{next_entry, unknown_key};
+use super::attr::{next_entry, state_list, unknown_key};
 use super::errors::Errors;
 use super::item::StructInfo;
 use super::lower::{lower, Scope};
+use super::validate::state_names;
 use crate::expr::{Graph, Id};
 
 /// The keys of the attribute, in the order the docs present them.
@@ -57,21 +59,7 @@ pub fn potential_model(
         let missing = syn::Error::new(call_site, "missing keys in `#[liestab::potential(...)]`");
         return Err(errors.finish().err().unwrap_or(missing));
     };
-    let mut names: Vec<String> = Vec::new();
-    for id in state {
-        let name = id.to_string();
-        if names.contains(&name) {
-            errors.push(id.span(), format!("state variable `{name}` is declared twice"));
-        } else if info.params.contains(&name) {
-            errors.push(id.span(), format!("state variable `{name}` has the name of a parameter (a field of the struct); rename one of them"));
-        } else if name == "pi" {
-            errors.push(id.span(), "`pi` is the constant; choose another state name");
-        }
-        names.push(name);
-    }
-    if state.is_empty() {
-        errors.push(state_key.span(), "the state is empty; name at least one state variable");
-    }
+    let names = state_names(state, state_key, info, &mut errors);
     let time = attr.time.as_ref().map(|t| t.to_string());
     if let (Some(t), Some(id)) = (&time, &attr.time) {
         if names.contains(t) || info.params.contains(t) || t == "pi" {
@@ -96,6 +84,13 @@ fn lower_value(
     }
     let mut scope_names = state.clone();
     scope_names.extend(time.iter().cloned());
+    if time.is_none() && !state.iter().chain(&info.params).any(|n| n == "t") {
+        if let Some(span) = find_ident(value.to_token_stream(), "t") {
+            errors.push(span, "`t` is not declared: a potential that depends on the time names it with `time = t`");
+            // Lowered as a variable, so that `t` is reported once.
+            scope_names.push("t".to_string());
+        }
+    }
     let scope =
         Scope { state: &scope_names, params: &info.params, other_fields: &info.other_fields };
     let mut graph = Graph::new();
@@ -103,6 +98,7 @@ fn lower_value(
         errors.finish()?;
         return Err(syn::Error::new(value.span(), "invalid potential"));
     };
+    errors.finish()?;
     let gradient: Vec<Id> = (0..state.len() as u32).map(|k| graph.diff(p, k)).collect();
     let mut outputs = gradient.clone();
     outputs.push(p);
@@ -133,19 +129,7 @@ fn parse_potential_attr(tokens: proc_macro2::TokenStream) -> syn::Result<Potenti
                 errors.push(key.span(), format!("`{name}` is given twice"));
             }
             match name.as_str() {
-                "state" => {
-                    let content;
-                    bracketed!(content in input);
-                    let names =
-                        syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(&content)
-                            .map_err(|e| {
-                                syn::Error::new(
-                                    e.span(),
-                                    "a state variable is a plain name such as `theta`",
-                                )
-                            })?;
-                    attr.state = Some((key, names.into_iter().collect()));
-                }
+                "state" => attr.state = Some((key, state_list(input)?)),
                 "time" => {
                     let t: Ident = input.parse().map_err(|e| {
                         syn::Error::new(e.span(), "the time is a plain name such as `t`")
@@ -169,4 +153,13 @@ fn parse_potential_attr(tokens: proc_macro2::TokenStream) -> syn::Result<Potenti
         Ok(attr)
     };
     parser.parse2(tokens)
+}
+
+/// The span of the first identifier `name` in `tokens`, looking inside groups.
+fn find_ident(tokens: proc_macro2::TokenStream, name: &str) -> Option<Span> {
+    tokens.into_iter().find_map(|tree| match tree {
+        proc_macro2::TokenTree::Ident(id) if id == name => Some(id.span()),
+        proc_macro2::TokenTree::Group(g) => find_ident(g.stream(), name),
+        _ => None,
+    })
 }

@@ -68,24 +68,7 @@ pub fn validate_names(
     call_site: Span,
     errors: &mut Errors,
 ) -> Declared {
-    let state = &keys.state;
-    let state_names: Vec<String> = state.iter().map(|i| i.to_string()).collect();
-    if state.is_empty() {
-        errors.push(keys.state_key.span(), "the state is empty; name at least one state variable");
-    }
-    for (i, id) in state.iter().enumerate() {
-        let name = &state_names[i];
-        if state_names[..i].contains(name) {
-            errors.push(id.span(), format!("state variable `{name}` is declared twice"));
-        } else if info.params.contains(name) {
-            errors.push(
-                id.span(),
-                format!("state variable `{name}` has the name of a parameter (a field of the struct); rename one of them"),
-            );
-        } else if name == "pi" {
-            errors.push(id.span(), "`pi` is the constant; choose another state name");
-        }
-    }
+    let state_names = state_names(&keys.state, &keys.state_key, info, errors);
     let field_defs = &keys.fields;
     let field_names: Vec<String> = field_defs.iter().map(|f| f.name.to_string()).collect();
     if field_defs.is_empty() {
@@ -97,4 +80,32 @@ pub fn validate_names(
         }
     }
     Declared { state: state_names, fields: field_names }
+}
+
+/// The state variables' names, recording an error for an empty list, a name declared twice,
+/// and a state variable named as a parameter or `pi` (shared with `#[liestab::potential]`).
+pub fn state_names(
+    state: &[Ident],
+    key: &Ident,
+    info: &StructInfo,
+    errors: &mut Errors,
+) -> Vec<String> {
+    let names: Vec<String> = state.iter().map(|i| i.to_string()).collect();
+    if state.is_empty() {
+        errors.push(key.span(), "the state is empty; name at least one state variable");
+    }
+    for (i, id) in state.iter().enumerate() {
+        let name = &names[i];
+        if names[..i].contains(name) {
+            errors.push(id.span(), format!("state variable `{name}` is declared twice"));
+        } else if info.params.contains(name) {
+            errors.push(
+                id.span(),
+                format!("state variable `{name}` has the name of a parameter (a field of the struct); rename one of them"),
+            );
+        } else if name == "pi" {
+            errors.push(id.span(), "`pi` is the constant; choose another state name");
+        }
+    }
+    names
 }
