@@ -420,7 +420,7 @@ fn first_order_ratios<S: ControlAffine<N, M> + Copy, const N: usize, const M: us
 }
 
 #[test]
-fn the_first_order_state_bound_holds_in_norm_for_small_amplitudes() {
+fn the_first_order_state_estimate_holds_in_norm_for_small_amplitudes() {
     // Fixed before measuring: within 10% for eps P <= 1e-2, where the neglected terms are
     // about eps P |Df| / |f| of the bound. Larger amplitudes are measured, not asserted.
     for rho in [1e-2, 1e-1, 1.0] {
@@ -441,7 +441,7 @@ fn the_first_order_state_bound_holds_in_norm_for_small_amplitudes() {
 }
 
 #[test]
-fn the_first_order_state_bound_misses_the_brackets_motion() {
+fn the_first_order_state_estimate_misses_the_brackets_motion() {
     // The unicycle at heading 0 moves y only through [roll, turn]: E_y = 0, while y moves by
     // about eps |a|, what the bound with field bounds covers.
     let c = Controller::builder(Unicycle).eps(0.1).build().unwrap();

@@ -86,10 +86,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// about `eps sum_il |(Df_i f_l)_k| P_l B_i` (`P` the [`Controller::input_peaks`]), and
     /// these are the brackets' motion. Where the fields' own first-order motion vanishes, they
     /// are all there is: the unicycle's `y` at heading 0, the chained form's bracket states
-    /// at 0. [`Controller::state_excursions_with_field_bounds`] is a bound. Measured
-    /// (`tests/excursion.rs`, unicycle, car, chained form): `|x(t) - x(t_j)| <= |E|` in the
-    /// Euclidean norm for `eps P` up to 1, but a component up to 5 times its `E_k` at
-    /// `eps P <= 1e-2`.
+    /// at 0. [`Controller::state_excursions_with_field_bounds`] is a bound. Asserted
+    /// (`tests/excursion.rs`, unicycle, car, chained form, `eps P <= 1e-2`):
+    /// `|x(t) - x(t_j)| <= 1.1 |E|` in the Euclidean norm; a single component can exceed its
+    /// `E_k` several times.
     pub fn state_excursions(&self, x: &SVector<T, N>, a: &SVector<T, N>) -> SVector<T, N> {
         let f = self.system.fields(x);
         let b = self.input_excursions(a);
