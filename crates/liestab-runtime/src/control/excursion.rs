@@ -11,6 +11,7 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
+use super::terms::Wave;
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -20,62 +21,30 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// that is a multiple of `eps`: the sum of the bounds of input `i`'s terms (reached, up to
     /// rounding, when the input has a single sine, cosine or constant).
     pub fn input_excursions(&self, a: &SVector<T, N>) -> SVector<T, M> {
+        let mut out = SVector::<T, M>::zeros();
+        for j in 0..N {
+            for term in self.column_terms(j, self.column_amplitude(j, a[j]).0) {
+                out[term.input] += term.size * self.wave_integral(term.wave);
+            }
+        }
+        out
+    }
+
+    /// The largest `|integral_0^tau wave(s) ds|` over `tau` in `[0, eps]`, for phases that
+    /// start at 0 (a harmonic 0, which no valid frequency has, as a constant or zero).
+    fn wave_integral(&self, wave: Wave) -> T {
         let two = T::one() + T::one();
         // 1 / (k w) = unit / k.
         let unit = self.eps / T::two_pi();
         let k = |v: u32| -> T { nalgebra::convert(f64::from(v)) };
-        let cos = |amp: T, h: u32| if h == 0 { amp * self.eps } else { amp * unit / k(h) };
-        let sin = |amp: T, h: u32| if h == 0 { T::zero() } else { two * amp * unit / k(h) };
-        let cos_sin = |amp: T, h1: u32, h2: u32| {
-            if h2 == 0 {
-                return T::zero();
-            }
-            let sum = amp * unit / k(h1 + h2);
-            if h1 == h2 {
-                sum
-            } else {
-                sum + amp * unit / k(h1.abs_diff(h2))
-            }
-        };
-        let mut out = SVector::<T, M>::zeros();
-        for (j, column) in S::FRAME.iter().enumerate() {
-            // The law's own factor of the column's terms (the degree-3 one signed).
-            let c = self.column_amplitude(j, a[j]).0.abs();
-            let [w0, w1, w2] = self.term_weights[j];
-            let [k1, k2, k3] = self.kappa[j];
-            match *column.letters() {
-                [i] => out[i] += c * self.eps,
-                [l0, l1] => {
-                    out[l0] += cos(w0 * c, k1);
-                    out[l1] += sin(w1 * c, k1);
-                }
-                [l0, l1, l2] => {
-                    out[l0] += cos(w0 * c, k1);
-                    out[l1] += sin(w1 * c, k2);
-                    out[l2] += cos_sin(w2 * c, k1, k2);
-                }
-                [l0, l1, l2, l3] => {
-                    let six = two + two + two;
-                    let (p, q) = if l2 == l3 {
-                        // A field thrice: 2 c cos(kappa) on it, 6 c sin(3 kappa) on the other.
-                        let (thrice, other) = (cos(two * c, k1), sin(six * c, k2));
-                        if l2 == l0 {
-                            (thrice, other)
-                        } else {
-                            (other, thrice)
-                        }
-                    } else {
-                        // Both twice: c cos(kappa1), and c cos(kappa2) + s c sin(kappa').
-                        (cos(c, k1), cos(c, k2) + sin(c, k3))
-                    };
-                    out[l0] += w0 * p;
-                    out[l1] += w1 * q;
-                }
-                // `build` refuses other degrees.
-                _ => {}
-            }
+        match wave {
+            Wave::Constant | Wave::Cos(0) => self.eps,
+            Wave::Cos(h) => unit / k(h),
+            Wave::Sin(0) | Wave::CosSin(_, 0) => T::zero(),
+            Wave::Sin(h) => two * unit / k(h),
+            Wave::CosSin(h1, h2) if h1 == h2 => unit / k(h1 + h2),
+            Wave::CosSin(h1, h2) => unit / k(h1 + h2) + unit / k(h1.abs_diff(h2)),
         }
-        out
     }
 
     /// `E_k = sum_i |f_ik(x)| B_i` with `B` the [`Controller::input_excursions`] of `a`: the

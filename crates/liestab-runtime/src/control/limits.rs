@@ -36,36 +36,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     fn split_peaks(&self, a: &SVector<T, N>) -> [Split<T>; M] {
-        let two = T::one() + T::one();
         let mut out = [[T::zero(); 4]; M];
         for (j, column) in S::FRAME.iter().enumerate() {
-            // The law's own factor of the column's terms (the degree-3 one signed).
-            let c = self.column_amplitude(j, a[j]).0.abs();
-            let [w0, w1, w2] = self.term_weights[j];
-            match *column.letters() {
-                [i] => out[i][0] += c,
-                [l0, l1] => {
-                    out[l0][1] += w0 * c;
-                    out[l1][1] += w1 * c;
-                }
-                [l0, l1, l2] => {
-                    out[l0][2] += w0 * c;
-                    out[l1][2] += w1 * c;
-                    out[l2][2] += w2 * c;
-                }
-                [l0, l1, l2, l3] => {
-                    let six = two + two + two;
-                    // A field thrice: 2 c on it, 6 c on the other; both twice: c and 2 c.
-                    let (p, q) = match (l2 == l3, l2 == l0) {
-                        (true, true) => (two * c, six * c),
-                        (true, false) => (six * c, two * c),
-                        (false, _) => (c, two * c),
-                    };
-                    out[l0][3] += w0 * p;
-                    out[l1][3] += w1 * q;
-                }
-                // `build` refuses other degrees.
-                _ => {}
+            let degree = column.degree().clamp(1, 4);
+            for term in self.column_terms(j, self.column_amplitude(j, a[j]).0) {
+                out[term.input][degree - 1] += term.size;
             }
         }
         out

@@ -10,6 +10,7 @@
 //! - `law.rs`: the oscillating inputs for given coefficients;
 //! - `limits.rs`: the peak of each input and the scaling of `a(x)` to the input limits;
 //! - `excursion.rs`: how far each input's integral and each state move within one period;
+//! - `terms.rs`: each column's terms as data (input, size, wave), for the closed forms;
 //! - `shaping.rs`: the state-dependent gain factor `h(x)` of the hardware experiments;
 //! - `weights.rs`: how a bracket's oscillations are shared among its fields;
 //! - `sample.rs`: the sampled feedback as a control task runs it;
@@ -30,6 +31,7 @@ pub(crate) mod numerics;
 mod rhs;
 pub(crate) mod sample;
 mod shaping;
+mod terms;
 mod weights;
 
 pub use builder::{ControllerBuilder, DEFAULT_MAX_CONDITION};
