@@ -2,9 +2,10 @@
 //! pulling two off-hooked trailers with the geometry of the public thesis code
 //! (`d0 = 0.115`, `d1 = 0.084`, `l1 = 0.082`, `l2 = 0.089` m), parked by the gradient-flow law
 //! within its input limits and without jackknifing (hitch angles below 80 degrees at every
-//! recorded instant, measured). The potential weights the hitch angles, has a logarithmic
-//! penalty towards 70 degrees (continued by its Taylor polynomial beyond 66.5 degrees) and a
-//! 5 mm dead zone on the position (inside the parking box the law rests).
+//! recorded instant, measured). The potential weights the hitch angles beyond a 3-degree dead
+//! zone, has a logarithmic penalty towards 70 degrees (continued by its Taylor polynomial
+//! beyond 66.65 degrees) and a 5 mm dead zone on the position (inside the parking box the law
+//! rests).
 //!
 //! `cargo run --release --example trailer_kit -- --help`
 
@@ -23,49 +24,65 @@ const LIMITS: [f64; 2] = [0.22, 2.84];
 const DEG: f64 = std::f64::consts::PI / 180.0;
 const HITCH_BOUND: f64 = 80.0 * DEG;
 /// The thesis start and the two others of issue 29 (angles in radians).
-const STARTS: [[f64; 5]; 3] = [
+pub const STARTS: [[f64; 5]; 3] = [
     [-0.2, -0.2, 45.0 * DEG, 45.0 * DEG, 45.0 * DEG],
     [0.15, -0.1, -0.3, -0.2, -0.1],
     [0.0, 0.2, 0.5, 0.4, 0.6],
 ];
 
-/// `P = (dz(x1)^2 + dz(x2)^2 + x3^2 + x4^2 + x5^2) / 2 + wh (h1^2 + h2^2) / 2 + wb (B(h1) + B(h2))`
-/// with the hitch angles `h1 = x3 - x4`, `h2 = x4 - x5`, the dead zone
-/// `dz(u) = max(|u| - d, 0)` and the barrier `B(h) = -ln(1 - (h / hb)^2)`, continued beyond
-/// `|h| = hc` by its second-order Taylor polynomial (so that a state past the cap is pushed back
-/// instead of refused). `max(u, 0) = (u + |u|) / 2`, `min(|h|, hc) = (|h| + hc - ||h| - hc|) / 2`.
+/// `P = qp (dz(x1)^2 + dz(x2)^2) / 2 + (x3^2 + x4^2 + q5 x5^2) / 2 + wh (g1^2 + g2^2) / 2
+/// + wb (B(g1) + B(g2))` with the hitch angles `h1 = x3 - x4`, `h2 = x4 - x5` seen through a
+/// dead zone, `g = max(|h| - eh, 0)`, the position's dead zone `dz(u) = max(|u| - d, 0)`, and
+/// the penalty `B(g) = -ln(1 - (g / hb)^2)`, continued beyond `g = hc` by its second-order Taylor
+/// polynomial (so that a state past the cap is pushed back instead of refused). Written with
+/// `max(u, 0) = (u + |u|) / 2` and `min(g, hc) = (g + hc - |g - hc|) / 2`. The dead zones keep
+/// the Hessian at the target `diag(qp, qp, 1, 1, q5)`, so that the gain can be large near it.
 #[liestab::potential(
     state = [x1, x2, x3, x4, x5],
-    value = (powi((abs(x1) - d + abs(abs(x1) - d)) / 2, 2)
-            + powi((abs(x2) - d + abs(abs(x2) - d)) / 2, 2)
-            + x3 * x3 + x4 * x4 + x5 * x5) / 2
-        + wh * (powi(x3 - x4, 2) + powi(x4 - x5, 2)) / 2
-        + wb * (-ln(1 - powi((abs(x3 - x4) + hc - abs(abs(x3 - x4) - hc)) / (2 * hb), 2))
-            + 2 * hc / (hb * hb - hc * hc) * (abs(x3 - x4) - hc + abs(abs(x3 - x4) - hc)) / 2
+    value = qp * (powi((abs(x1) - d + abs(abs(x1) - d)) / 2, 2)
+            + powi((abs(x2) - d + abs(abs(x2) - d)) / 2, 2)) / 2
+        + (x3 * x3 + x4 * x4 + q5 * x5 * x5) / 2
+        + wh * (powi((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2, 2)
+            + powi((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2, 2)) / 2
+        + wb * ((-ln(1 - powi((((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) + hc - abs(((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) - hc)) / (2 * hb), 2))
+            + 2 * hc / (hb * hb - hc * hc) * (((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) - hc + abs(((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) - hc)) / 2
             + (hb * hb + hc * hc) / powi(hb * hb - hc * hc, 2)
-                * powi((abs(x3 - x4) - hc + abs(abs(x3 - x4) - hc)) / 2, 2))
-        + wb * (-ln(1 - powi((abs(x4 - x5) + hc - abs(abs(x4 - x5) - hc)) / (2 * hb), 2))
-            + 2 * hc / (hb * hb - hc * hc) * (abs(x4 - x5) - hc + abs(abs(x4 - x5) - hc)) / 2
+                * powi((((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) - hc + abs(((abs(x3 - x4) - eh + abs(abs(x3 - x4) - eh)) / 2) - hc)) / 2, 2)) + (-ln(1 - powi((((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) + hc - abs(((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) - hc)) / (2 * hb), 2))
+            + 2 * hc / (hb * hb - hc * hc) * (((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) - hc + abs(((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) - hc)) / 2
             + (hb * hb + hc * hc) / powi(hb * hb - hc * hc, 2)
-                * powi((abs(x4 - x5) - hc + abs(abs(x4 - x5) - hc)) / 2, 2)),
+                * powi((((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) - hc + abs(((abs(x4 - x5) - eh + abs(abs(x4 - x5) - eh)) / 2) - hc)) / 2, 2))),
 )]
 #[derive(Clone, Copy, Debug)]
 pub struct KitPotential {
+    /// The position's weight.
+    pub qp: f64,
     /// The position's dead zone (m).
     pub d: f64,
+    /// The second trailer's heading weight.
+    pub q5: f64,
     /// The weight of the hitch angles.
     pub wh: f64,
-    /// The barrier's weight.
+    /// The hitch angles' dead zone (rad).
+    pub eh: f64,
+    /// The penalty's weight.
     pub wb: f64,
-    /// The barrier's angle (rad).
+    /// Where the penalty would be infinite, beyond the dead zone (rad).
     pub hb: f64,
-    /// Where the barrier is continued by its Taylor polynomial (rad).
+    /// Where the penalty is continued by its Taylor polynomial, beyond the dead zone (rad).
     pub hc: f64,
 }
 
-/// The design: weights, the barrier at 70 degrees, capped at 95% of it.
-pub const DESIGN: KitPotential =
-    KitPotential { d: 0.005, wh: 3.0, wb: 0.3, hb: 70.0 * DEG, hc: 0.95 * 70.0 * DEG };
+/// The design: the hitch angles flat within 3 degrees, the penalty towards 70 degrees.
+pub const DESIGN: KitPotential = KitPotential {
+    qp: 1.5,
+    d: 0.005,
+    q5: 0.7,
+    wh: 4.0,
+    eh: 3.0 * DEG,
+    wb: 1.0,
+    hb: 67.0 * DEG,
+    hc: 0.95 * 67.0 * DEG,
+};
 
 #[derive(Parser)]
 #[command(about = "Parks the trailer kit within its limits and its hitch bound")]
@@ -96,17 +113,20 @@ struct Cli {
     gamma: Option<f64>,
 }
 
+/// `gamma eps lambda_max(Hess P) = 1` at the target (`lambda_max = qp = 1.5`).
+const GAMMA: f64 = 1.0 / (7.5 * 1.5);
+
 /// The builder of the kit's controller (see [`controller`]).
 pub fn builder() -> ControllerBuilder<WithPotential<TwoTrailers, KitPotential>, 5, 2> {
     Controller::builder(KIT)
-        .eps(7.0)
-        .gamma(0.00814)
+        .eps(7.5)
+        .gamma(GAMMA)
         .degree2_frequencies([17])
         .degree3_frequencies([(9, 10)])
         .degree4_frequencies([ColumnFrequency::Degree4Thrice(4)])
         .resonance_rule(ResonanceRule::Order3)
         .input_limits(LIMITS)
-        .amplitude_weights([0.6, 2.84])
+        .amplitude_weights([0.65, 2.84])
         .potential(DESIGN)
 }
 
@@ -120,8 +140,8 @@ pub fn within_hitch_bound(x: &SVector<f64, 5>) -> bool {
 fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
     let domain = within_hitch_bound;
     let table = Sweep::new(builder(), t_end)
-        .eps([5.0, 6.0, 7.0, 8.0])
-        .gamma_times_eps([0.03, 0.057, 0.1])
+        .eps([6.5, 7.5, 8.5])
+        .gamma_times_eps([0.33, 0.67, 1.0])
         .initial_states(STARTS.map(SVector::from))
         .domain(&domain)
         .run()?;
@@ -146,8 +166,9 @@ fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// The kit's controller: eps 7 s, `gamma eps lambda_max(Hess P) = 0.64` at the target, frequencies
-/// `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning input.
+/// The kit's controller: eps 7.5 s, `gamma eps lambda_max(Hess P) = 1` at the target,
+/// frequencies `(17; 9, 10; 4)` (valid under the order-3 rule), weights favouring the turning
+/// input.
 pub fn controller() -> Result<Controller<WithPotential<TwoTrailers, KitPotential>, 5, 2>, BuildError>
 {
     builder().build()
