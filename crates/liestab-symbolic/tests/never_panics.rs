@@ -65,6 +65,29 @@ fn check(attr: &str, item: &str) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// `base`'s tokens with `edits` applied: `(position, alphabet index, 0 remove / 1 insert /
+/// 2 replace)`.
+fn mutated(base: &str, edits: &[(usize, usize, u8)]) -> Vec<String> {
+    let mut tokens: Vec<String> = TokenStream::from_str(base)
+        .unwrap()
+        .to_string()
+        .split_whitespace()
+        .map(String::from)
+        .collect();
+    for &(pos, sym, op) in edits {
+        let pos = pos % (tokens.len() + 1);
+        match op {
+            0 if pos < tokens.len() => {
+                tokens.remove(pos);
+            }
+            1 => tokens.insert(pos, ALPHABET[sym].to_string()),
+            _ if pos < tokens.len() => tokens[pos] = ALPHABET[sym].to_string(),
+            _ => {}
+        }
+    }
+    tokens
+}
+
 /// Balances brackets so that most random sequences lex.
 fn balance(tokens: &[&str]) -> String {
     let mut out = String::new();
@@ -112,21 +135,7 @@ proptest! {
         edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6),
         base in 0usize..3,
     ) {
-        let mut tokens: Vec<String> = TokenStream::from_str([CAR, CAR_AUTO, CHAINED5][base])
-            .unwrap()
-            .to_string()
-            .split_whitespace()
-            .map(String::from)
-            .collect();
-        for (pos, sym, op) in edits {
-            let pos = pos % (tokens.len() + 1);
-            match op {
-                0 if pos < tokens.len() => { tokens.remove(pos); }
-                1 => tokens.insert(pos, ALPHABET[sym].to_string()),
-                _ if pos < tokens.len() => tokens[pos] = ALPHABET[sym].to_string(),
-                _ => {}
-            }
-        }
+        let tokens = mutated([CAR, CAR_AUTO, CHAINED5][base], &edits);
         let refs: Vec<&str> = tokens.iter().map(String::as_str).collect();
         check(&balance(&refs), UNICYCLE_ITEM)?;
         check(&refs.join(" "), "struct S;")?;
@@ -144,21 +153,7 @@ proptest! {
         edits in prop::collection::vec((0usize..200, 0..ALPHABET.len(), 0u8..3), 1..6),
         base in 0usize..2,
     ) {
-        let mut tokens: Vec<String> = TokenStream::from_str(POTENTIALS[base])
-            .unwrap()
-            .to_string()
-            .split_whitespace()
-            .map(String::from)
-            .collect();
-        for (pos, sym, op) in edits {
-            let pos = pos % (tokens.len() + 1);
-            match op {
-                0 if pos < tokens.len() => { tokens.remove(pos); }
-                1 => tokens.insert(pos, ALPHABET[sym].to_string()),
-                _ if pos < tokens.len() => tokens[pos] = ALPHABET[sym].to_string(),
-                _ => {}
-            }
-        }
+        let tokens = mutated(POTENTIALS[base], &edits);
         let refs: Vec<&str> = tokens.iter().map(String::as_str).collect();
         check_potential(&balance(&refs), UNICYCLE_ITEM)?;
         check_potential(&refs.join(" "), "struct S;")?;
