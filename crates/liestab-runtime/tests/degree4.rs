@@ -439,3 +439,108 @@ fn the_chained_form_of_order_5_parks_with_the_default_sampled_controller() {
         assert!(tr.verdict().to_string().starts_with("converged"), "{}", tr.verdict());
     }
 }
+
+/// The extreme frequencies of every degree, unchecked and checked: a typed error naming the
+/// column and the frequency, never an overflow of the derived ones (`kappa3 = kappa1 +
+/// kappa2`, `kappa' = 3 kappa`, `kappa' = 2 kappa1 - kappa2`; issue 33). The test profile
+/// checks integer overflow, so an unchecked `2 * kappa1` would panic here.
+#[test]
+fn extreme_frequencies_of_every_degree_are_typed_errors() {
+    const MAX: u32 = u32::MAX;
+    let (d2, d3) = ([5u32], [(1u32, 3u32), (2, 7)]);
+    let d4 = [THRICE, ColumnFrequency::Degree4Twice(5, 3), ColumnFrequency::Degree4Thrice(11)];
+    let cases: Vec<([u32; 1], [(u32, u32); 2], [ColumnFrequency; 3], &str)> = vec![
+        ([MAX], d3, d4, "kappa = 4294967295 of column [f1, f2]"),
+        (d2, [(MAX, MAX - 1), (2, 7)], d4, "kappa1 = 4294967295 of column c3"),
+        (d2, [(1, MAX), (2, 7)], d4, "kappa2 = 4294967295 of column c3"),
+        (
+            d2,
+            d3,
+            [ColumnFrequency::Degree4Thrice(MAX), d4[1], d4[2]],
+            "kappa = 4294967295 of column c5",
+        ),
+        (
+            d2,
+            d3,
+            [THRICE, d4[1], ColumnFrequency::Degree4Thrice(MAX / 3 + 1)],
+            "kappa = 1431655766 of column c7",
+        ),
+        (
+            d2,
+            d3,
+            [THRICE, ColumnFrequency::Degree4Twice(MAX, MAX - 1), d4[2]],
+            "kappa1 = 4294967295 of column c6",
+        ),
+        (
+            d2,
+            d3,
+            [THRICE, ColumnFrequency::Degree4Twice(1 << 31, 1), d4[2]],
+            "kappa1 = 2147483648 of column c6",
+        ),
+        (
+            d2,
+            d3,
+            [THRICE, ColumnFrequency::Degree4Twice(MAX, 1), d4[2]],
+            "kappa1 = 4294967295 of column c6",
+        ),
+        // kappa' = 2 kappa1 - kappa2 alone too large: kappa1 and kappa2 within range.
+        (
+            d2,
+            d3,
+            [THRICE, ColumnFrequency::Degree4Twice(9_000, 7_000), d4[2]],
+            "kappa' = 11000 of column c6",
+        ),
+        (
+            d2,
+            d3,
+            [THRICE, d4[1], ColumnFrequency::Degree4Thrice(3_334)],
+            "kappa' = 10002 of column c7",
+        ),
+    ];
+    for (two, three, four, want) in cases {
+        for unchecked in [true, false] {
+            let mut b = Controller::builder(Nil)
+                .degree2_frequencies(two)
+                .degree3_frequencies(three)
+                .degree4_frequencies(four);
+            if unchecked {
+                b = b.unchecked_frequencies();
+            }
+            let err = b.build().unwrap_err();
+            assert!(
+                matches!(err, BuildError::Frequency(FrequencyError::TooLarge { max: 10_000, .. })),
+                "{four:?} unchecked {unchecked}: {err:?}"
+            );
+            let msg = err.to_string();
+            let full = format!("{want} exceeds the largest accepted value 10000");
+            assert!(msg.starts_with(&full), "{four:?} unchecked {unchecked}: {msg}");
+            if unchecked {
+                assert_eq!(msg, full, "unchecked: no hint");
+            }
+        }
+    }
+    // kappa2 >= 2 kappa1 (kappa' <= 0) at the extremes: degenerate, named by column.
+    for twice in [(1, MAX), ((1 << 31) - 1, MAX), (MAX / 2, MAX - 1)] {
+        let four = [THRICE, ColumnFrequency::Degree4Twice(twice.0, twice.1), d4[2]];
+        let err = Controller::builder(Nil)
+            .degree2_frequencies(d2)
+            .degree3_frequencies(d3)
+            .degree4_frequencies(four)
+            .unchecked_frequencies()
+            .build()
+            .unwrap_err();
+        assert_eq!(err, BuildError::DegenerateFrequency { column: "c6" }, "{twice:?}");
+        assert_eq!(
+            err.to_string(),
+            "column c6: the oscillation is undefined (kappa = 0, kappa1 = kappa2, or kappa' = 2 \
+             kappa1 - kappa2 <= 0)"
+        );
+    }
+    // In f32 the same errors (the frequencies are checked before any float).
+    let err = Controller::builder(Nil)
+        .degree4_frequencies([THRICE, ColumnFrequency::Degree4Twice(MAX, MAX - 1), d4[2]])
+        .unchecked_frequencies()
+        .build_in::<f32>()
+        .unwrap_err();
+    assert!(err.to_string().starts_with("kappa1 = 4294967295 of column c6 exceeds"), "{err}");
+}

@@ -248,6 +248,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             }
         }
         let frequencies = self.frequencies(&frame)?;
+        // A derived frequency (kappa' of a degree-4 column) that does not fit a u32: refused by
+        // the ranges before it is formed, so this only guards the arithmetic.
+        let derived = |j: usize, v: Option<u32>| {
+            v.ok_or(BuildError::DegenerateFrequency { column: S::COLUMN_NAMES[j] })
+        };
         let mut kappa = [[0u32; 3]; N];
         let mut amplitude = [0.0; N];
         for j in 0..N {
@@ -263,14 +268,14 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                     amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
                 }
                 ColumnFrequency::Degree4Thrice(k) => {
-                    // Checked by the ranges: 3 k <= MAX_KAPPA.
-                    kappa[j] = [k, 3 * k, 0];
+                    // Checked by the ranges: 3 k <= MAX_KAPPA (and checked again here).
+                    kappa[j] = [k, derived(j, k.checked_mul(3))?, 0];
                     let w = 2.0 * PI * k as f64 / self.eps;
                     amplitude[j] = w * w * w;
                 }
                 ColumnFrequency::Degree4Twice(k1, k2) => {
                     // Checked: 0 < kappa' = 2 kappa1 - kappa2 <= MAX_KAPPA.
-                    let prime = 2 * k1 - k2;
+                    let prime = derived(j, k1.checked_mul(2).and_then(|d| d.checked_sub(k2)))?;
                     kappa[j] = [k1, k2, prime];
                     let product = k1 as f64 * k2 as f64 * prime as f64;
                     let w = 2.0 * PI / self.eps;
@@ -402,7 +407,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             ColumnFrequency::Degree2(k) => *k == 0,
             ColumnFrequency::Degree3(a, b) => *a == 0 || *b == 0 || a == b,
             ColumnFrequency::Degree4Thrice(k) => *k == 0,
-            ColumnFrequency::Degree4Twice(a, b) => *a == 0 || *b == 0 || a == b || *b >= 2 * *a,
+            // In u64: 2 kappa1 overflows u32 for kappa1 > 2^31 (check_ranges then refuses it).
+            ColumnFrequency::Degree4Twice(a, b) => {
+                *a == 0 || *b == 0 || a == b || u64::from(*b) >= 2 * u64::from(*a)
+            }
             ColumnFrequency::None => false,
         });
         if let Some((_, column)) = bad {

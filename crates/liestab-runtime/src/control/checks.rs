@@ -175,9 +175,16 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// stage a tenth of its time.
     #[inline(never)]
     fn shaped(&self, x: &SVector<T, N>, mut a: SVector<T, N>) -> SVector<T, N> {
-        let h = self.shaping.factor(&(x - self.target));
+        // h = h1 h2; h2 is 1 except for a rational shaping far from the target, where h alone
+        // would underflow (see `Shaping::factor`).
+        let (h1, h2) = self.shaping.factor(&(x - self.target));
         for (aj, g) in a.iter_mut().zip(&self.gains) {
-            *aj *= *g * h;
+            *aj *= *g * h1;
+        }
+        if h2 != T::one() {
+            for aj in a.iter_mut() {
+                *aj *= h2;
+            }
         }
         a
     }

@@ -113,9 +113,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             .map(|f| match *f {
                 ColumnFrequency::None => 1,
                 ColumnFrequency::Degree2(k) => k,
-                ColumnFrequency::Degree3(a, b) => a + b,
-                ColumnFrequency::Degree4Thrice(k) => 3 * k,
-                ColumnFrequency::Degree4Twice(a, b) => a.max(b).max((2 * a).saturating_sub(b)),
+                // At most 2 MAX_KAPPA when built; saturating all the same.
+                ColumnFrequency::Degree3(a, b) => a.saturating_add(b),
+                ColumnFrequency::Degree4Thrice(k) => k.saturating_mul(3),
+                ColumnFrequency::Degree4Twice(a, b) => {
+                    a.max(b).max(a.saturating_mul(2).saturating_sub(b))
+                }
             })
             .max()
             .unwrap_or(1)

@@ -164,10 +164,11 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
             }
             // kappa2 breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix
             // it), so the keys are distinct and an unstable sort is exact.
+            // Every value is at most MAX_KAPPA (`pos`); saturating all the same.
             out.sort_unstable_by_key(|f| match *f {
-                ColumnFrequency::Degree3(x, y) => (x + y, x, y),
+                ColumnFrequency::Degree3(x, y) => (x.saturating_add(y), x, y),
                 ColumnFrequency::Degree4Twice(x, y) => {
-                    ((2 * x).saturating_sub(y).max(x).max(y), x, y)
+                    (x.saturating_mul(2).saturating_sub(y).max(x).max(y), x, y)
                 }
                 _ => (0, 0, 0),
             });
