@@ -28,6 +28,20 @@ impl fmt::Display for StateFmt<'_> {
     }
 }
 
+/// Shows a number as [`StateFmt`] shows an entry (`1e308`, not 309 digits).
+pub(crate) struct NumFmt(pub(crate) f64);
+
+impl fmt::Display for NumFmt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (v, a) = (self.0, self.0.abs());
+        if a != 0.0 && a.is_finite() && !(1e-4..1e6).contains(&a) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
 /// Shows names as `x, y, theta` in messages (without allocating).
 struct NamesFmt<'a>(&'a [&'static str]);
 
@@ -51,6 +65,28 @@ impl fmt::Display for Suggestion {
         match self.0 {
             Some(line) => write!(f, "; `frame = auto` would choose `{line}`"),
             None => Ok(()),
+        }
+    }
+}
+
+/// The likely cause a [`BuildError::NonFiniteFrameAtTarget`] ends with.
+struct ParamsFmt<'a>(&'a [&'static str]);
+
+impl fmt::Display for ParamsFmt<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            [] => write!(f, "the system's formulas overflow or divide by zero there"),
+            [one] => write!(
+                f,
+                "is the parameter {one} NaN or infinite? (else the system's formulas overflow \
+                 or divide by zero there)"
+            ),
+            names => write!(
+                f,
+                "is one of the parameters {} NaN or infinite? (else the system's formulas \
+                 overflow or divide by zero there)",
+                NamesFmt(names)
+            ),
         }
     }
 }
@@ -113,6 +149,26 @@ pub enum BuildError {
         /// At the origin, for a written frame: the `frame = [...]` line that `frame = auto`
         /// would choose there.
         suggestion: Option<&'static str>,
+    },
+    /// `F(x*)` has a non-finite entry: most likely a parameter of the system is NaN or
+    /// infinite (the runtime cannot read parameter values, so the message names them all).
+    #[error(
+        "the frame F(x) is not finite at the target x* {}: column {column} has {value} in \
+         state {state}; {}",
+        if *.at_origin { "= 0" } else { "given to `target`" },
+        ParamsFmt(.params)
+    )]
+    NonFiniteFrameAtTarget {
+        /// The target is the origin (the default).
+        at_origin: bool,
+        /// The first column with a non-finite entry.
+        column: &'static str,
+        /// The state (row) of that entry.
+        state: &'static str,
+        /// The entry.
+        value: f64,
+        /// The system's parameters (`ControlAffine::PARAM_NAMES`), the likely cause.
+        params: &'static [&'static str],
     },
     /// The system has more states than the controller's fixed-size storage holds.
     #[error("the system has {states} states; the controller supports at most {max}")]
@@ -201,8 +257,9 @@ pub enum ControlError<const N: usize> {
     /// The time is not finite, or so large that the oscillators' phase `t / eps` (modulo 1)
     /// is lost in the controller's float type.
     #[error(
-        "the time t = {t} is not finite or too large for the period eps = {eps}: the phase \
-         t / eps is lost; pass the time since the last sample (the law is eps-periodic in t)"
+        "the time t = {} is not finite or too large for the period eps = {eps}: the phase \
+         t / eps is lost; pass the time since the last sample (the law is eps-periodic in t)",
+        NumFmt(*.t)
     )]
     InvalidTime {
         /// The time.

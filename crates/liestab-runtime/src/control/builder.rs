@@ -203,7 +203,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// # Errors
     /// A [`BuildError`] for a non-positive or non-finite `gamma`, `eps` or target entry, for
     /// frequencies that break the rules (the message names the nearest valid choice), and for
-    /// a frame that is singular at the target (condition estimate above `max_condition`).
+    /// a frame that is singular at the target (condition estimate above `max_condition`) or not
+    /// finite there ([`BuildError::NonFiniteFrameAtTarget`], most often a NaN parameter).
     pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
         self.build_in::<f64>()
     }
@@ -317,7 +318,18 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
         for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
             *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
         }
-        let solved = plan.solve(&self.system.frame(&target), &SVector::repeat(T::one()));
+        let frame_at_target = self.system.frame(&target);
+        // A NaN or infinite parameter makes the frame non-finite, not singular: say so.
+        if let Some(k) = frame_at_target.iter().position(|v| !v.is_finite()) {
+            return Err(BuildError::NonFiniteFrameAtTarget {
+                at_origin: self.target.iter().all(|v| *v == 0.0),
+                column: S::COLUMN_NAMES[k / N],
+                state: S::STATE_NAMES[k % N],
+                value: to_f64(frame_at_target[k]),
+                params: S::PARAM_NAMES,
+            });
+        }
+        let solved = plan.solve(&frame_at_target, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
         // A zero pivot is singular whatever the bound (even an infinite one).
         if solved.is_none() || condition.is_nan() || condition > max_condition {

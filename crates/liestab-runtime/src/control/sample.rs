@@ -19,7 +19,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         t: T,
         x: &SVector<T, N>,
     ) -> Result<Sample<'_, S, N, M, T>, ControlError<N>> {
-        Ok(Sample { controller: self, t, a: self.coefficients(t, x)? })
+        Ok(Sample { controller: self, t, x: *x, a: self.coefficients(t, x)? })
     }
 }
 
@@ -38,15 +38,36 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 pub struct Sample<'c, S, const N: usize, const M: usize, T = f64> {
     controller: &'c Controller<S, N, M, T>,
     t: T,
+    /// The sampled state (named by [`Sample::try_inputs`]'s errors).
+    x: SVector<T, N>,
     a: SVector<T, N>,
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Sample<'_, S, N, M, T> {
     /// The inputs `u(t)` of equations (3)-(5) with the held coefficients; meant for
-    /// `t` in `[t_j, t_j + eps)`.
+    /// `t` in `[t_j, t_j + eps)`, or the time `tau` since `t_j`.
+    ///
+    /// Unchecked, for the actuator loop: the time is not reduced exactly, so where the phase
+    /// `t / eps` modulo 1 is lost (`|t / eps| >= 1 / epsilon` of `T`: `4.5e14 s` in `f64`,
+    /// `8.4e5 s` in `f32` at `eps = 0.1`) the inputs are finite but meaningless, and where
+    /// `t / eps` overflows or `t` is not finite (`t = 1e308` at `eps = 0.1`) they are NaN.
+    /// [`Sample::try_inputs`] refuses those times instead.
     #[inline]
     pub fn inputs(&self, t: T) -> SVector<T, M> {
         self.controller.inputs_from_coefficients(t, &self.a)
+    }
+
+    /// [`Sample::inputs`], checked: the same inputs where the phase is kept, never NaN.
+    ///
+    /// # Errors
+    /// [`ControlError::InvalidTime`] for a time whose phase is lost (as
+    /// [`Controller::inputs`] refuses it: pass the time since `t_j`), and
+    /// [`ControlError::Overflow`] (naming the sampled time and state) if an input is not
+    /// finite.
+    #[inline]
+    pub fn try_inputs(&self, t: T) -> Result<SVector<T, M>, ControlError<N>> {
+        self.controller.check_time(t)?;
+        self.controller.finite_output(self.t, &self.x, self.inputs(t))
     }
 
     /// The held coefficients `a(x(t_j))`.
