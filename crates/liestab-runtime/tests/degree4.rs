@@ -449,7 +449,8 @@ fn extreme_frequencies_of_every_degree_are_typed_errors() {
     const MAX: u32 = u32::MAX;
     let (d2, d3) = ([5u32], [(1u32, 3u32), (2, 7)]);
     let d4 = [THRICE, ColumnFrequency::Degree4Twice(5, 3), ColumnFrequency::Degree4Thrice(11)];
-    let cases: Vec<([u32; 1], [(u32, u32); 2], [ColumnFrequency; 3], &str)> = vec![
+    type Case = ([u32; 1], [(u32, u32); 2], [ColumnFrequency; 3], &'static str);
+    let cases: Vec<Case> = vec![
         ([MAX], d3, d4, "kappa = 4294967295 of column [f1, f2]"),
         (d2, [(MAX, MAX - 1), (2, 7)], d4, "kappa1 = 4294967295 of column c3"),
         (d2, [(1, MAX), (2, 7)], d4, "kappa2 = 4294967295 of column c3"),

@@ -118,6 +118,15 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// and near it the law is the unlimited one (the same bits), and the local exponential
     /// stability of Theorem 1 is untouched. Far from the target the rate is lower (only
     /// checked numerically: `tests/input_limits.rs`, `examples/turtlebot.rs`).
+    ///
+    /// Choosing `eps` under limits: a bracket column's inputs grow as `eps^(1/degree - 1)` for
+    /// the same motion per period (`2 sqrt(pi kappa |a| / eps)` for degree 2), so a short
+    /// period spends the limits on oscillation and leaves the law a small scale `s`: with the
+    /// default `eps = 0.1`, a unicycle with limits `[0.22, 2.84]` does not park from 0.7 m in
+    /// 300 s, where `eps = 1` (`examples/turtlebot.rs`) does.
+    /// Lengthen `eps` until the limited law moves a useful fraction of `|x - x*|` per period
+    /// (keeping `gamma eps < 1` for sampled feedback), or give the limited input's columns
+    /// more room with [`ControllerBuilder::amplitude_weights`].
     pub fn input_limits(mut self, limits: [f64; M]) -> Self {
         self.limits = Some(limits);
         self
