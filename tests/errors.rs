@@ -332,3 +332,14 @@ fn parameters_must_survive_the_conversion_to_the_float_type() {
     assert!(b().eps(1e-39).build().is_ok());
     assert!(b().target(far).max_condition(f64::INFINITY).build().is_ok());
 }
+
+#[test]
+fn a_nan_parameter_is_named_not_called_a_singular_frame() {
+    let err = Controller::builder(liestab::models::Unicycle { r: f64::NAN }).build().unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "the frame F(x) is not finite at the target x* = 0: column roll has NaN in state x; is \
+         the parameter r NaN or infinite? (else the system's formulas overflow or divide by \
+         zero there)"
+    );
+}
