@@ -201,7 +201,12 @@ pub fn print_table(rows: &[Row]) {
     for r in rows {
         let rate = r.rate.map_or("-".to_string(), |l| format!("{l:.2}"));
         let dev = r.deviation.map_or("-".to_string(), |d| format!("{d:.1e}"));
-        let peaks: Vec<String> = r.peaks.iter().map(|p| format!("{p:.3}")).collect();
+        // NaN: not recorded (continuous feedback without `record_inputs`).
+        let peaks: Vec<String> = r
+            .peaks
+            .iter()
+            .map(|p| if p.is_nan() { "-".to_string() } else { format!("{p:.3}") })
+            .collect();
         println!(
             "{:<38} {:>10.3e} {:>10.3e} {:>10.3e} {:>6} {:<18} {:>7} {:>7.1}ms {:>8}  {}",
             r.name,

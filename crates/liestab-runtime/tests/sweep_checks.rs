@@ -35,7 +35,8 @@ fn with_header(text: &str, header: &str) -> String {
 }
 
 const HEADER: &str = "index,shard,shards,runs,eps,gamma,frequencies,x_0,y_0,theta_0,\
-                      initial_error,final_error,decay_rate,practical_radius,peak_inputs,steps,outcome,message";
+                      initial_error,final_error,decay_rate,practical_radius,peak_inputs,steps,outcome,message,\
+                      settling_tolerance,settling_time";
 
 #[test]
 fn the_header_must_name_every_column_in_order() {
@@ -62,7 +63,7 @@ fn the_header_must_name_every_column_in_order() {
 
     let short = with_header(&text, &HEADER.replace(",message", ""));
     let e = SweepTable::<3>::read_csv(short.as_bytes()).unwrap_err();
-    assert_eq!(e.to_string(), "the header has 17 columns, expected 18");
+    assert_eq!(e.to_string(), "the header has 19 columns, expected 20");
 }
 
 #[test]

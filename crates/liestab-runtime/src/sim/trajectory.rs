@@ -89,7 +89,20 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
         }
     }
 
-    /// The practical radius: the largest `|x - x*|` over the last half of the run.
+    /// The first recorded time after which `|x - x*|` stays below `tolerance` at every
+    /// recorded time (the first time if it always does); `None` when the last recorded error
+    /// is not below it (or nothing was recorded). Between recordings the error is not seen.
+    pub fn settling_time(&self, tolerance: f64) -> Option<f64> {
+        let errors = self.errors();
+        let k = match errors.iter().rposition(|e| e.is_nan() || *e >= tolerance) {
+            Some(k) => k + 1,
+            None => 0,
+        };
+        self.times.get(k).copied()
+    }
+
+    /// The practical radius: the largest `|x - x*|` over the last half of the run (for a run
+    /// that converges late, about the error at half time).
     pub fn practical_radius(&self) -> f64 {
         let t_end = self.times.last().copied().unwrap_or(0.0);
         self.max_error_after(0.5 * t_end)
@@ -105,7 +118,10 @@ impl<const N: usize, const M: usize> Trajectory<N, M> {
     /// `k eps` over the recorded boundaries (times within `1e-6` periods of a multiple of
     /// `eps`: the default recording has every one, a `record_every` that does not divide `eps`
     /// fewer) whose error is above twice the largest boundary error over the last half of the
-    /// run, so that the plateau of practical stability does not flatten the fit. An error
+    /// run, so that the plateau of practical stability does not flatten the fit. For a run
+    /// still far from the target at half time (one that drives at its input limits, say) that
+    /// leaves only the early boundaries: the rate is the early approach's, not the final
+    /// convergence's. An error
     /// `C e^{-r t} p(t / eps)` with `p` periodic gives `r` exactly; the averaged map of a scalar
     /// gain, `x - gamma eps (x - x*)` per period, gives `-ln(1 - gamma eps) / eps`. `None` when
     /// fewer than three boundaries qualify (or `eps` is not positive and finite).

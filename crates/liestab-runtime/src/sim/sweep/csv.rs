@@ -12,7 +12,7 @@ use crate::sim::verdict::Verdict;
 const LEADING: [&str; 7] = ["index", "shard", "shards", "runs", "eps", "gamma", "frequencies"];
 
 /// The columns after the initial state.
-const TRAILING: [&str; 8] = [
+const TRAILING: [&str; 10] = [
     "initial_error",
     "final_error",
     "decay_rate",
@@ -21,7 +21,30 @@ const TRAILING: [&str; 8] = [
     "steps",
     "outcome",
     "message",
+    "settling_tolerance",
+    "settling_time",
 ];
+
+/// The trailing columns of files written before the settling time (read without it).
+const OLD_TRAILING: usize = 8;
+
+/// A number, with `-` for NaN (unknown: not recorded, or an invalid run).
+fn number(v: f64) -> String {
+    if v.is_nan() {
+        "-".to_string()
+    } else {
+        v.to_string()
+    }
+}
+
+/// Reads [`number`]'s text (and `NaN`, as older files wrote it).
+fn parse_number(text: &str) -> Option<f64> {
+    if text == "-" {
+        Some(f64::NAN)
+    } else {
+        text.parse().ok()
+    }
+}
 
 /// Why a sweep CSV could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -89,7 +112,8 @@ impl<const N: usize> SweepTable<N> {
     }
 
     /// Writes one row per run as CSV (shortest round-trip numbers, so that reading it back and
-    /// writing it again gives the same text). Every row names its [`Shard`] (columns `shard`,
+    /// writing it again gives the same text; `-` for an unknown number, an empty field for
+    /// none, e.g. no decay rate or no settling time). Every row names its [`Shard`] (columns `shard`,
     /// `shards` and `runs`; a table of unknown shard writes them empty).
     pub fn write_csv(&self, w: impl Write) -> Result<(), csv::Error> {
         let mut out = csv::Writer::from_writer(w);
@@ -114,14 +138,16 @@ impl<const N: usize> SweepTable<N> {
                 RunOutcome::Stopped(m) | RunOutcome::Invalid(m) => m.clone(),
             };
             rec.extend([
-                r.initial_error.to_string(),
-                r.final_error.to_string(),
-                r.decay_rate.map_or(String::new(), |d| d.to_string()),
-                r.practical_radius.to_string(),
-                r.peak_inputs.iter().map(f64::to_string).collect::<Vec<_>>().join(" "),
+                number(r.initial_error),
+                number(r.final_error),
+                r.decay_rate.map_or(String::new(), number),
+                number(r.practical_radius),
+                r.peak_inputs.iter().copied().map(number).collect::<Vec<_>>().join(" "),
                 r.steps.to_string(),
                 r.outcome.kind().to_string(),
                 message,
+                r.settling_tolerance.map_or(String::new(), number),
+                r.settling_time.map_or(String::new(), number),
             ]);
             out.write_record(rec)?;
         }
@@ -131,7 +157,9 @@ impl<const N: usize> SweepTable<N> {
 
     /// Reads a table written by [`SweepTable::write_csv`]: the header must name the columns
     /// in their order, and every row the same shard. The shard is `None` for a file without
-    /// rows or with empty shard columns.
+    /// rows or with empty shard columns. A file without the last two columns
+    /// (`settling_tolerance`, `settling_time`: written before they existed; the files have no
+    /// version field) is read with neither.
     ///
     /// # Errors
     /// [`SweepCsvError::Header`] for a wrong number of columns, [`SweepCsvError::Column`] for
@@ -142,7 +170,7 @@ impl<const N: usize> SweepTable<N> {
     pub fn read_csv(r: impl Read) -> Result<Self, SweepCsvError> {
         let mut reader = csv::Reader::from_reader(r);
         let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
-        let state_names = check_header(&header, N)?;
+        let (state_names, settling) = check_header(&header, N)?;
         let (l, c) = (LEADING.len(), LEADING.len() + N);
         let mut rows = Vec::new();
         // The first row's shard (`Some(None)`: unknown).
@@ -156,7 +184,8 @@ impl<const N: usize> SweepTable<N> {
                 column: header[c].clone(),
                 value: field(c).to_string(),
             };
-            let num = |c: usize| field(c).parse::<f64>().map_err(|_| bad(c));
+            let num = |c: usize| parse_number(field(c)).ok_or_else(|| bad(c));
+            let optional = |c: usize| if field(c).is_empty() { Ok(None) } else { num(c).map(Some) };
             let int = |c: usize| field(c).parse::<usize>().map_err(|_| bad(c));
             let index = int(0)?;
             // Empty shard columns: a table of unknown shard (written so).
@@ -182,11 +211,11 @@ impl<const N: usize> SweepTable<N> {
             }
             let initial_error = num(c)?;
             let final_error = num(c + 1)?;
-            let decay_rate = if field(c + 2).is_empty() { None } else { Some(num(c + 2)?) };
+            let decay_rate = optional(c + 2)?;
             let practical_radius = num(c + 3)?;
             let peak_inputs = field(c + 4)
                 .split_whitespace()
-                .map(|v| v.parse::<f64>().map_err(|_| bad(c + 4)))
+                .map(|v| parse_number(v).ok_or_else(|| bad(c + 4)))
                 .collect::<Result<Vec<f64>, _>>()?;
             let message = field(c + 7).to_string();
             let outcome = match field(c + 6) {
@@ -204,6 +233,8 @@ impl<const N: usize> SweepTable<N> {
                 "invalid" => RunOutcome::Invalid(message),
                 _ => return Err(bad(c + 6)),
             };
+            let (settling_tolerance, settling_time) =
+                if settling { (optional(c + 8)?, optional(c + 9)?) } else { (None, None) };
             rows.push(SweepRow {
                 index,
                 eps: num(4)?,
@@ -215,6 +246,8 @@ impl<const N: usize> SweepTable<N> {
                 decay_rate,
                 practical_radius,
                 peak_inputs,
+                settling_tolerance,
+                settling_time,
                 steps: int(c + 5)?,
                 outcome,
             });
@@ -224,12 +257,14 @@ impl<const N: usize> SweepTable<N> {
 }
 
 /// Checks every column's name and returns the state names (the initial state's columns
-/// without their `_0`).
-fn check_header(header: &[String], n: usize) -> Result<Vec<String>, SweepCsvError> {
+/// without their `_0`) and whether the file has the settling columns.
+fn check_header(header: &[String], n: usize) -> Result<(Vec<String>, bool), SweepCsvError> {
     let expected = LEADING.len() + n + TRAILING.len();
-    if header.len() != expected {
+    let settling = header.len() == expected;
+    if !settling && header.len() != expected - (TRAILING.len() - OLD_TRAILING) {
         return Err(SweepCsvError::Header { found: header.len(), expected });
     }
+    let trailing = if settling { &TRAILING[..] } else { &TRAILING[..OLD_TRAILING] };
     let wrong = |k: usize, expected: &str| SweepCsvError::Column {
         position: k + 1,
         expected: expected.to_string(),
@@ -238,7 +273,7 @@ fn check_header(header: &[String], n: usize) -> Result<Vec<String>, SweepCsvErro
     let fixed = LEADING
         .iter()
         .enumerate()
-        .chain(TRAILING.iter().enumerate().map(|(k, name)| (LEADING.len() + n + k, name)));
+        .chain(trailing.iter().enumerate().map(|(k, name)| (LEADING.len() + n + k, name)));
     for (k, name) in fixed {
         if header[k] != *name {
             return Err(wrong(k, name));
@@ -252,5 +287,6 @@ fn check_header(header: &[String], n: usize) -> Result<Vec<String>, SweepCsvErro
             Some(name) if !name.is_empty() => Ok(name.to_string()),
             _ => Err(wrong(LEADING.len() + i, "<state>_0")),
         })
-        .collect()
+        .collect::<Result<_, _>>()
+        .map(|names| (names, settling))
 }

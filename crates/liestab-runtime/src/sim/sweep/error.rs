@@ -82,6 +82,29 @@ pub enum SweepError {
         /// The number of shards.
         count: usize,
     },
+    /// The settling tolerance is not positive and finite.
+    #[error("settling tolerance {value}: it must be positive and finite")]
+    InvalidSettlingTolerance {
+        /// The value given, as text.
+        value: String,
+    },
+    /// A ranking by settling time of a table with a row run without a settling tolerance.
+    #[error(
+        "run {index} has no settling time: give the sweep a tolerance with \
+         Sweep::settling_tolerance"
+    )]
+    NoSettlingTolerance {
+        /// The row's run.
+        index: usize,
+    },
+    /// A ranking by settling time of rows run with different tolerances.
+    #[error("runs {first} and {other} measured their settling times at different tolerances")]
+    DifferentTolerances {
+        /// A run with one tolerance.
+        first: usize,
+        /// A run with another.
+        other: usize,
+    },
 }
 
 /// Where a NaN parameter was given.

@@ -51,6 +51,8 @@ pub(super) struct Grid<'p, S, const N: usize, const M: usize> {
     pub(super) threads: Option<usize>,
     pub(super) shard: (usize, usize),
     pub(super) progress: Option<&'p (dyn Fn(usize, usize) + Sync)>,
+    /// The tolerance of every row's settling time ([`Sweep::settling_tolerance`]).
+    pub(super) settling_tolerance: Option<f64>,
 }
 
 impl<'p, S, const N: usize, const M: usize> Sweep<'p, S, NoDrift, N, M>
@@ -76,6 +78,7 @@ where
             threads: None,
             shard: (0, 1),
             progress: None,
+            settling_tolerance: None,
         };
         Sweep { grid, drift: NoDrift }
     }
@@ -86,6 +89,15 @@ where
     S: ControlAffine<N, M> + Clone + Sync,
     G: Drift<N> + Sync,
 {
+    /// Records in every row the first time after which `|x - x*|` stays below `tolerance`
+    /// ([`crate::SweepRow::settling_time`]), for
+    /// [`crate::SweepTable::ranked_cells_by_settling_time`]; [`Sweep::run`] refuses a
+    /// tolerance that is not positive and finite.
+    pub fn settling_tolerance(mut self, tolerance: f64) -> Self {
+        self.grid.settling_tolerance = Some(tolerance);
+        self
+    }
+
     /// The simulation settings of every run (feedback, integrator, norm bound, step limit,
     /// recording, error estimate): the template of the runs' [`crate::Simulation`]s.
     pub fn settings(mut self, settings: SimSettings) -> Self {

@@ -109,6 +109,8 @@ where
             decay_rate: None,
             practical_radius: f64::NAN,
             peak_inputs: Vec::new(),
+            settling_tolerance: grid.settling_tolerance,
+            settling_time: None,
             steps: 0,
             outcome: RunOutcome::Invalid(String::new()),
         };
@@ -133,6 +135,7 @@ where
             Ok(t) => {
                 tr = Some(t);
                 outcome = RunOutcome::Finished(t.verdict());
+                row.settling_time = grid.settling_tolerance.and_then(|tol| t.settling_time(tol));
             }
             Err(e) => {
                 tr = e.trajectory();
@@ -178,6 +181,9 @@ where
             };
             return Err(SweepError::NotANumber { parameter, position });
         }
+        if let Some(tol) = grid.settling_tolerance.filter(|t| !(*t > 0.0 && t.is_finite())) {
+            return Err(SweepError::InvalidSettlingTolerance { value: tol.to_string() });
+        }
         Ok(())
     }
 
@@ -186,7 +192,8 @@ where
     /// # Errors
     /// [`SweepError::InvalidShard`] unless `0 <= k < n`; [`SweepError::NoRuns`] when a list
     /// the sweep crosses is empty (no initial states, say); [`SweepError::NotANumber`] for a
-    /// NaN `eps` or `gamma`. Other invalid values (a negative `eps`, say) are rows whose
+    /// NaN `eps` or `gamma`; [`SweepError::InvalidSettlingTolerance`] for a settling
+    /// tolerance that is not positive and finite. Other invalid values (a negative `eps`, say) are rows whose
     /// outcome is [`RunOutcome::Invalid`].
     pub fn run(&self) -> Result<SweepTable<N>, SweepError> {
         let (k, n) = self.grid.shard;

@@ -2,6 +2,7 @@
 
 use nalgebra::SVector;
 
+use super::error::SweepError;
 use super::shard::Shard;
 use crate::sim::verdict::Verdict;
 
@@ -47,13 +48,25 @@ pub struct SweepRow<const N: usize> {
     /// `|x - x*|` at the end (of what was recorded, for a stopped run; NaN if invalid).
     pub final_error: f64,
     /// The decay rate fitted at the period boundaries ([`crate::Trajectory::decay_rate`]), if
-    /// enough boundaries qualified.
+    /// enough boundaries qualified. It fits only the boundaries whose error is above twice the
+    /// largest boundary error over the last half, so for a run that is still far from the
+    /// target at half time (one that drives at its input limits, say) it is the rate of the
+    /// early approach, not of the final convergence.
     pub decay_rate: Option<f64>,
-    /// The largest `|x - x*|` over the last half.
+    /// The largest `|x - x*|` over the last half ([`crate::Trajectory::practical_radius`]): for
+    /// a run that converges late it is about the error at half time, not a neighbourhood that
+    /// the run settles in (NaN if invalid).
     pub practical_radius: f64,
     /// The largest `|u_i|` the controller commanded, per input (see
-    /// [`crate::Trajectory::peak_inputs`]; empty when the run did not start).
+    /// [`crate::Trajectory::peak_inputs`]): NaN when not recorded (continuous feedback without
+    /// `record_inputs`), empty when the run did not start.
     pub peak_inputs: Vec<f64>,
+    /// The sweep's settling tolerance ([`crate::Sweep::settling_tolerance`]), if it had one.
+    pub settling_tolerance: Option<f64>,
+    /// The first recorded time after which `|x - x*|` stays below the settling tolerance at
+    /// every recorded time ([`crate::Trajectory::settling_time`]); `None` without a tolerance,
+    /// for a run that did not finish, or one whose last recorded error is not below it.
+    pub settling_time: Option<f64>,
     /// Integrator steps.
     pub steps: usize,
     /// How it ended.
@@ -83,8 +96,12 @@ pub struct CellSummary {
     /// none).
     pub median_decay_rate: f64,
     /// The largest `|u_i|` commanded over the cell's runs, per input (to tell which
-    /// `(eps, gamma)` respect given limits).
+    /// `(eps, gamma)` respect given limits): NaN (unknown) when a run of the cell did not
+    /// record it or has no peaks.
     pub worst_peak_inputs: Vec<f64>,
+    /// The largest settling time over the cell's runs ([`SweepRow::settling_time`]); `None`
+    /// when a run has none (it did not get within the tolerance, or there was none).
+    pub worst_settling_time: Option<f64>,
 }
 
 /// The results of a sweep, one row per run, ordered by index.
@@ -154,6 +171,10 @@ impl<const N: usize> SweepTable<N> {
                     fraction_failed: failed as f64 / rows.len() as f64,
                     median_decay_rate: median(&rates),
                     worst_peak_inputs: worst_peaks(&rows),
+                    worst_settling_time: rows
+                        .iter()
+                        .map(|r| r.settling_time)
+                        .try_fold(f64::NEG_INFINITY, |w, t| t.map(|t| w.max(t))),
                 }
             })
             .collect()
@@ -162,34 +183,78 @@ impl<const N: usize> SweepTable<N> {
 
 impl<const N: usize> SweepTable<N> {
     /// The design helper's answer: the cells in which every run converged or settled (and,
-    /// given `limits`, whose worst peak inputs are known, one per limit, and within them),
-    /// best first: by the worst final error, then the median. With a limited template and a
-    /// time budget as `t_end`, the first cell is the `(eps, gamma)` that ends closest to the
-    /// target from every start.
+    /// given `limits`, whose worst peak inputs are known, one per limit, and within them; a
+    /// cell with an unknown peak is never within limits), best first: by the worst final
+    /// error, then the median. With a limited template and a time budget as `t_end`, the
+    /// first cell is the `(eps, gamma)` that ends closest to the target from every start.
     pub fn ranked_cells(&self, limits: Option<&[f64]>) -> Vec<CellSummary> {
+        let mut cells = self.feasible_cells(limits);
+        cells.sort_by(by_final_error);
+        cells
+    }
+
+    /// The cells of [`SweepTable::ranked_cells`], best first by the worst settling time
+    /// (the time from which every run stays within the sweep's settling tolerance; cells
+    /// with a run that never does last), then by the worst and the median final error.
+    ///
+    /// # Errors
+    /// [`SweepError::NoSettlingTolerance`] when a row was run without a tolerance
+    /// ([`crate::Sweep::settling_tolerance`]), [`SweepError::DifferentTolerances`] when two
+    /// rows were run with different ones.
+    pub fn ranked_cells_by_settling_time(
+        &self,
+        limits: Option<&[f64]>,
+    ) -> Result<Vec<CellSummary>, SweepError> {
+        let mut first: Option<(usize, f64)> = None;
+        for r in &self.rows {
+            let Some(tol) = r.settling_tolerance else {
+                return Err(SweepError::NoSettlingTolerance { index: r.index });
+            };
+            match first {
+                None => first = Some((r.index, tol)),
+                Some((i, t)) if t.to_bits() != tol.to_bits() => {
+                    return Err(SweepError::DifferentTolerances { first: i, other: r.index });
+                }
+                Some(_) => {}
+            }
+        }
+        let mut cells = self.feasible_cells(limits);
+        let time = |c: &CellSummary| c.worst_settling_time.unwrap_or(f64::INFINITY);
+        cells.sort_by(|a, b| time(a).total_cmp(&time(b)).then(by_final_error(a, b)));
+        Ok(cells)
+    }
+
+    /// The cells without failed runs whose worst peaks are known and within `limits`.
+    fn feasible_cells(&self, limits: Option<&[f64]>) -> Vec<CellSummary> {
         let within = |c: &CellSummary| match limits {
             None => true,
+            // `p <= l` is false for an unknown (NaN) peak.
             Some(l) => {
                 c.worst_peak_inputs.len() == l.len()
                     && c.worst_peak_inputs.iter().zip(l).all(|(p, l)| *p <= *l)
             }
         };
-        let mut cells: Vec<CellSummary> =
-            self.cells().into_iter().filter(|c| c.fraction_failed == 0.0 && within(c)).collect();
-        cells.sort_by(|a, b| {
-            a.worst_final_error
-                .total_cmp(&b.worst_final_error)
-                .then(a.median_final_error.total_cmp(&b.median_final_error))
-        });
-        cells
+        self.cells().into_iter().filter(|c| c.fraction_failed == 0.0 && within(c)).collect()
     }
 }
 
-/// The largest entry per input over the rows that have peaks.
+/// By the worst final error, then the median.
+fn by_final_error(a: &CellSummary, b: &CellSummary) -> std::cmp::Ordering {
+    a.worst_final_error
+        .total_cmp(&b.worst_final_error)
+        .then(a.median_final_error.total_cmp(&b.median_final_error))
+}
+
+/// The largest entry per input over the rows; NaN (unknown) for an input that a row did not
+/// record (NaN) or lacks (a run that did not start).
 fn worst_peaks<const N: usize>(rows: &[&SweepRow<N>]) -> Vec<f64> {
     let m = rows.iter().map(|r| r.peak_inputs.len()).max().unwrap_or(0);
     (0..m)
-        .map(|i| rows.iter().filter_map(|r| r.peak_inputs.get(i)).fold(0.0, |a: f64, b| a.max(*b)))
+        .map(|i| {
+            rows.iter()
+                .map(|r| r.peak_inputs.get(i).copied().unwrap_or(f64::NAN))
+                .fold(0.0, |a: f64, b| if a.is_nan() || b.is_nan() { f64::NAN } else { a.max(b) })
+        })
         .collect()
 }
 
