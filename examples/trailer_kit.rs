@@ -136,7 +136,8 @@ pub fn within_hitch_bound(x: &SVector<f64, 5>) -> bool {
 }
 
 /// Ranks `eps` and `gamma eps` around the design: every run must keep the hitch bound (the
-/// domain) and the limits; the best cell ends closest to the target after `t_end`.
+/// domain) and the limits; the best cell gets soonest within 2e-2 of the target (`|x|`, in
+/// metres and radians) and stays there.
 fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
     let domain = within_hitch_bound;
     let table = Sweep::new(builder(), t_end)
@@ -144,22 +145,18 @@ fn sweep(t_end: f64) -> Result<(), Box<dyn std::error::Error>> {
         .gamma_times_eps([0.33, 0.67, 1.0])
         .initial_states(STARTS.map(SVector::from))
         .domain(&domain)
+        .settling_tolerance(2e-2)
         .run()?;
-    println!("eps  gamma     worst final error  worst |u| / limit  (ranked, within limits)");
-    for cell in table.ranked_cells(Some(&LIMITS)) {
+    println!("eps  gamma     worst time to |x| < 2e-2  worst |u| / limit  (ranked, within limits)");
+    for cell in table.ranked_cells_by_settling_time(Some(&LIMITS))? {
         let u: Vec<String> = cell
             .worst_peak_inputs
             .iter()
             .zip(LIMITS)
             .map(|(p, l)| format!("{:.2}", p / l))
             .collect();
-        println!(
-            "{:<4} {:<9.5} {:<18.2e} [{}]",
-            cell.eps,
-            cell.gamma,
-            cell.worst_final_error,
-            u.join(", ")
-        );
+        let time = cell.worst_settling_time.map_or("-".to_string(), |t| format!("{t:.0} s"));
+        println!("{:<4} {:<9.5} {:<26} [{}]", cell.eps, cell.gamma, time, u.join(", "));
     }
     let failed = table.cells().iter().filter(|c| c.fraction_failed > 0.0).count();
     println!("{failed} cells had a run that left the hitch bound or failed");
