@@ -280,6 +280,20 @@ pub enum ControlError<const N: usize> {
         /// State.
         x: SVector<f64, N>,
     },
+    /// No positive scale of the coefficients keeps the inputs within the input limits in
+    /// the controller's float type: every scaled coefficient underflows to zero.
+    #[error(
+        "the input limits cannot be met at t = {t}, x = {}: every positive scale of a(x) \
+         small enough underflows to zero in the controller's float type; raise the limits, \
+         lower the gains or use f64",
+        StateFmt(.x.as_slice())
+    )]
+    LimitsUnreachable {
+        /// Time.
+        t: f64,
+        /// State.
+        x: SVector<f64, N>,
+    },
     /// A fixed-step loop was asked for no step or for more than [`crate::MAX_STEPS`].
     #[error("{steps} RK4 steps: at least one and at most {max:e} are allowed")]
     InvalidSteps {

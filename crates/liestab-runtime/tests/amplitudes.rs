@@ -355,7 +355,8 @@ fn f32_coefficients_are_scaled_within_the_limits() {
     let b = c.coefficients(0.0, &x).unwrap();
     let peaks = c.input_peaks(&b);
     let binding = (peaks[0] / limits[0]).max(peaks[1] / limits[1]);
-    assert!((1.0 - 1e-5..=1.0).contains(&binding), "{peaks:?}");
+    // Within the margin the scale leaves for the law's roundings (about 1e-5 in f32 here).
+    assert!((1.0 - 1e-4..=1.0).contains(&binding), "{peaks:?}");
     let s = b[0] / -x[0];
     assert!((0.0..1.0).contains(&s) && (b + x * s).norm() < 1e-6, "{b:?}");
 }
@@ -376,7 +377,7 @@ fn invalid_limits_are_refused_with_their_value() {
     }
     // The smallest positive values and no limit at all are accepted.
     assert_eq!(build([f64::MIN_POSITIVE, f64::INFINITY]), Ok(()));
-    // f32: a limit that underflows to zero is refused, one that overflows is no limit.
+    // f32: a limit that is subnormal or zero in f32 is refused, one that overflows is no limit.
     let f32_build = |l: [f64; 2]| Controller::builder(Hall).eps(EPS).input_limits(l).build_in();
     let err: BuildError =
         f32_build([1.0, 1e-50]).map(|c: Controller<Hall, 7, 2, f32>| c).unwrap_err();
@@ -385,7 +386,8 @@ fn invalid_limits_are_refused_with_their_value() {
         BuildError::InvalidSetting {
             name: "input_limits",
             value: 1e-50,
-            reason: "it is zero in the controller's float type",
+            reason: "it is subnormal or zero in the controller's float type (below 2.2e-308 \
+                     in f64, 1.2e-38 in f32)",
         }
     );
     let c: Controller<Hall, 7, 2, f32> = f32_build([1e300, 0.25]).unwrap();

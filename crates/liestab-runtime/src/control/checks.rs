@@ -119,7 +119,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if let Some((a, hi, lo)) = solved {
             let a = self.scaled(x, a);
             if self.clearly_regular(&a, hi, lo) {
-                return Ok(self.limited(a));
+                return self.limited(t, x, a);
             }
         }
         let solved = solved.and_then(|(a, hi, lo)| solved_with_condition(a, hi, lo));
@@ -141,7 +141,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if let Some((a, condition)) = solved {
             let a = self.scaled(x, a);
             if self.clearly_regular(&a, condition, T::one()) {
-                return Ok(self.limited(a));
+                return self.limited(t, x, a);
             }
         }
         self.checked_solution(t, x, solved)
@@ -150,11 +150,16 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// `a` scaled down to the input limits ([`Controller::limit_coefficients`]); the call,
     /// which is not inlined, only where there are limits.
     #[inline(always)]
-    fn limited(&self, a: SVector<T, N>) -> SVector<T, N> {
+    fn limited(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        a: SVector<T, N>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
         if self.limits.is_some() {
-            self.limit_coefficients(a)
+            self.limit_coefficients(t, x, a)
         } else {
-            a
+            Ok(a)
         }
     }
 
@@ -217,8 +222,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// `max_condition` (or NaN) or non-finite coefficients are a singular frame; a product
     /// `a_j amplitude_j` that is not finite an overflow (the oscillators' amplitudes grow with
     /// `|a|`, as the square or cube root of that product: an overflow would make infinite or
-    /// NaN inputs from a finite `a`). Then `Gamma a`, scaled down to the input limits if there
-    /// are any.
+    /// NaN inputs from a finite `a`), unless every input has a finite limit. Then `Gamma a`,
+    /// scaled down to the input limits if there are any.
     #[cold]
     #[inline(never)]
     fn checked_solution(
@@ -248,9 +253,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         if !within || a.iter().any(|v| !v.is_finite()) {
             return Err(singular(to_f64(condition)));
         }
-        if a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
+        // Finite limits on every input scale such a product down to where the law is finite.
+        let bounded = self.limits.is_some_and(|l| l.iter().all(|v| v.is_finite()));
+        if !bounded && a.iter().zip(&self.amplitude).any(|(aj, c)| !(*aj * *c).is_finite()) {
             return Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) });
         }
-        Ok(self.limited(a))
+        self.limited(t, x, a)
     }
 }

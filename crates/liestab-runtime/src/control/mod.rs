@@ -26,7 +26,7 @@ mod excursion;
 pub(crate) mod feedback;
 pub(crate) mod law;
 mod lean;
-mod limits;
+pub(crate) mod limits;
 pub(crate) mod numerics;
 mod rhs;
 pub(crate) mod sample;

@@ -11,6 +11,7 @@
 
 use liestab_core::FrameColumn;
 
+use super::limits::checked_positive;
 use crate::error::BuildError;
 use crate::real::Real;
 
@@ -23,13 +24,13 @@ pub(crate) fn term_weights<T: Real, const N: usize, const M: usize>(
 ) -> Result<[[T; 3]; N], BuildError> {
     let mut out = [[T::one(); 3]; N];
     let Some(w) = weights else { return Ok(out) };
-    if let Some(&v) = w.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-        return Err(BuildError::InvalidSetting {
-            name: "amplitude_weights",
-            value: v,
-            reason: "each weight must be positive and finite",
-        });
-    }
+    // In f64, where the ratios are computed.
+    checked_positive::<f64, M>(
+        "amplitude_weights",
+        w,
+        "each weight must be positive and finite",
+        false,
+    )?;
     for (column, factors) in frame.iter().zip(out.iter_mut()) {
         let letters = column.letters();
         let terms: &[usize] = match *letters {

@@ -10,6 +10,7 @@ use super::runner::Runner;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
 use crate::control::feedback::Feedback;
+use crate::control::limits::checked_positive;
 use crate::system::ControlAffine;
 
 impl<S, G, D, const N: usize, const M: usize> Simulation<'_, S, G, D, N, M>
@@ -55,13 +56,22 @@ where
     /// settled in a neighbourhood, or diverged.
     ///
     /// # Errors
-    /// [`RunError::Invalid`] for invalid settings before anything runs;
+    /// [`RunError::Invalid`] for invalid settings before anything runs (among them a
+    /// saturation limit that is not positive, NaN or subnormal);
     /// [`RunError::Interrupted`], with the last accepted state and the trajectory so far, when
     /// the state stops being finite, leaves the domain or the norm bound, or the frame becomes
     /// singular.
     pub fn run(self) -> Result<Trajectory<N, M>, RunError<N, M>> {
         let (c, settings) = (self.controller, self.settings);
         settings.check(self.t_end, c.eps(), c.max_kappa())?;
+        if let Some(limits) = self.saturation {
+            checked_positive::<f64, M>(
+                "saturation",
+                limits,
+                "each limit must be positive (f64::INFINITY for none)",
+                true,
+            )?;
+        }
         let record_dt = settings.record_dt(settings.integrator, c.eps(), c.max_kappa());
         let mut traj = Runner::new(&self, settings.integrator, record_dt, true).run()?;
         if settings.estimate_error {
