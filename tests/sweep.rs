@@ -199,7 +199,7 @@ fn sampled_states_lie_in_the_ball_or_on_the_sphere_and_repeat_with_the_seed() {
 #[test]
 fn unreadable_csv_is_a_typed_error() {
     let e = SweepTable::<3>::read_csv("index,eps\n0,0.1\n".as_bytes()).unwrap_err();
-    assert_eq!(e.to_string(), "the header has 2 columns, expected 18");
+    assert_eq!(e.to_string(), "the header has 2 columns, expected 20");
     let table = Sweep::new(Controller::builder(Hovercraft), 1.0)
         .initial_states([V3::new(0.3, 0.0, 0.0)])
         .run()
