@@ -1,10 +1,9 @@
 //! [`ControllerBuilder`]: the parameters of a controller, checked once when it is built.
 
-use core::f64::consts::PI;
-
 use liestab_core::{FrameColumn, MAX_STATES};
 use nalgebra::SVector;
 
+use super::constants::column_constants;
 use super::controller::Controller;
 use super::limits::checked_limits;
 use super::numerics::{split, to_f64};
@@ -259,40 +258,13 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             }
         }
         let frequencies = self.frequencies(&frame)?;
-        // A derived frequency (kappa' of a degree-4 column) that does not fit a u32: refused by
-        // the ranges before it is formed, so this only guards the arithmetic.
-        let derived = |j: usize, v: Option<u32>| {
-            v.ok_or(BuildError::DegenerateFrequency { column: S::COLUMN_NAMES[j] })
-        };
         let mut kappa = [[0u32; 3]; N];
         let mut amplitude = [0.0; N];
         for j in 0..N {
-            match frequencies[j] {
-                ColumnFrequency::None => {}
-                ColumnFrequency::Degree2(k) => {
-                    kappa[j] = [k, 0, 0];
-                    amplitude[j] = PI * k as f64 / self.eps;
-                }
-                ColumnFrequency::Degree3(k1, k2) => {
-                    kappa[j] = [k1, k2, 0];
-                    let (k1, k2) = (k1 as f64, k2 as f64);
-                    amplitude[j] = 2.0 * PI * PI * (k1 + k2) * (k2 - k1) / (self.eps * self.eps);
-                }
-                ColumnFrequency::Degree4Thrice(k) => {
-                    // Checked by the ranges: 3 k <= MAX_KAPPA (and checked again here).
-                    kappa[j] = [k, derived(j, k.checked_mul(3))?, 0];
-                    let w = 2.0 * PI * k as f64 / self.eps;
-                    amplitude[j] = w * w * w;
-                }
-                ColumnFrequency::Degree4Twice(k1, k2) => {
-                    // Checked: 0 < kappa' = 2 kappa1 - kappa2 <= MAX_KAPPA.
-                    let prime = derived(j, k1.checked_mul(2).and_then(|d| d.checked_sub(k2)))?;
-                    kappa[j] = [k1, k2, prime];
-                    let product = k1 as f64 * k2 as f64 * prime as f64;
-                    let w = 2.0 * PI / self.eps;
-                    amplitude[j] = 8.0 * product * w * w * w;
-                }
-            }
+            // A derived frequency that does not fit a u32 is refused by the ranges before it
+            // is formed, so this only guards the arithmetic.
+            (kappa[j], amplitude[j]) = column_constants(frequencies[j], self.eps)
+                .ok_or(BuildError::DegenerateFrequency { column: S::COLUMN_NAMES[j] })?;
         }
         let limits = checked_limits::<T, M>(self.limits)?;
         let term_weights = term_weights(&frame, self.weights)?;

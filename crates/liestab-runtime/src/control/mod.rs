@@ -3,6 +3,7 @@
 //! equations (3) to (5), with the corrections listed in the notes.
 //!
 //! - `builder.rs`: the parameters, checked once ([`ControllerBuilder::build`]);
+//! - `constants.rs`: each column's harmonics and amplitude constant;
 //! - `controller.rs`: the controller, its accessors and the coefficients `a(x)`;
 //! - `descent.rs`: the direction the law descends, `x* - x` or `-grad P`, and its limit;
 //! - `checks.rs`: what the law refuses (time, state, singular frame, overflow), checked
@@ -20,6 +21,7 @@
 
 pub(crate) mod builder;
 pub(crate) mod checks;
+mod constants;
 pub(crate) mod controller;
 mod descent;
 mod excursion;
