@@ -314,7 +314,10 @@ fn firmware_in_qemu_matches_the_host() {
         println!("  not liestab's: {}", others.join(", "));
         // Measured with the firmware's opt-level "s": car 6462, vehicle 6664 (12788 and 13064
         // with libm's sincosf and cbrtf, which compute in soft f64).
-        assert!(liestab > 1024 && total < 8 * 1024, "{name}: {functions:?}");
+        // Issue 33's exact input limits (the law's own amplitudes checked, the bracket for
+        // extreme gains, LimitsUnreachable) and overflow-free shaping added about 2.5 KiB
+        // (car 6462 -> 10234, vehicle 6664 -> 9860 bytes).
+        assert!(liestab > 1024 && total < 12 * 1024, "{name}: {functions:?}");
         // The law in f32 computes in f32: no software f64 arithmetic (conversions only).
         let f64_arithmetic = ["__aeabi_dadd", "__aeabi_dsub", "__aeabi_dmul", "__aeabi_ddiv"];
         let f64_kernels = ["libm::math::sincosf", "libm::math::cbrtf", "libm::math::k_"];
