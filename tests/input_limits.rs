@@ -463,3 +463,32 @@ fn weights_follow_the_letters_of_a_three_field_word() {
         }
     }
 }
+
+#[test]
+fn a_limited_law_too_slow_to_park_says_why() {
+    let limits = [0.22, 2.84];
+    let x0 = SVector::from([-0.5, -0.5, 0.0]);
+    // The defaults (eps = 0.1) under a TurtleBot's limits: the oscillations spend the limits.
+    let slow = Controller::builder(Unicycle { r: 1.0 }).input_limits(limits).build().unwrap();
+    let run = slow.simulate(x0, 300.0).run().unwrap();
+    assert!(!run.verdict().converged(), "{}", run.verdict());
+    let note = run
+        .diagnostics
+        .iter()
+        .find(|d| matches!(d, Diagnostic::LimitedLawSlow { .. }))
+        .unwrap_or_else(|| panic!("no LimitedLawSlow among {:?}", run.diagnostics));
+    let Diagnostic::LimitedLawSlow { scale, eps } = note else { unreachable!() };
+    assert!(*scale < 0.1 && *eps == 0.1, "{note}");
+    assert!(note.to_string().starts_with("the input limits scale the law down to"), "{note}");
+    // eps = 1 with weights equal to the limits parks, and says nothing of the kind.
+    let fast = Controller::builder(Unicycle { r: 1.0 })
+        .gamma(0.5)
+        .eps(1.0)
+        .input_limits(limits)
+        .amplitude_weights(limits)
+        .build()
+        .unwrap();
+    let run = fast.simulate(x0, 60.0).run().unwrap();
+    assert!(run.verdict().converged(), "{}", run.verdict());
+    assert!(!run.diagnostics.iter().any(|d| matches!(d, Diagnostic::LimitedLawSlow { .. })));
+}

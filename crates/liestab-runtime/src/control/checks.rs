@@ -163,6 +163,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         }
     }
 
+    /// The limiter's scale at `(t, x)`: `|a| / |a without limits|`, 1 where the law is within
+    /// the limits; `None` without limits or where the law fails.
+    pub(crate) fn limiter_scale(&self, t: T, x: &SVector<T, N>) -> Option<T> {
+        self.limits.as_ref()?;
+        let (a, _) = self.plan.solve(&self.system.frame(x), &self.descent(t, x))?;
+        let free = self.scaled(x, a);
+        let limited = self.limit_coefficients(t, x, free).ok()?;
+        let norm = free.norm();
+        (norm > T::zero() && norm.is_finite()).then(|| limited.norm() / norm)
+    }
+
     /// `Gamma h(x) a` (`h` the gain shaping's factor, 1 unless shaped).
     #[inline(always)]
     fn scaled(&self, x: &SVector<T, N>, mut a: SVector<T, N>) -> SVector<T, N> {

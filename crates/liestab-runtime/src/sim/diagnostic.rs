@@ -54,6 +54,15 @@ pub enum Diagnostic {
         /// The plant's limit.
         limit: f64,
     },
+    /// The run did not converge, and at its end the input limits scale the law down to a small
+    /// fraction of its unlimited coefficients: the oscillations spend the limits, and each
+    /// period moves the state little.
+    LimitedLawSlow {
+        /// `|a| / |a without limits|` at the end of the run.
+        scale: f64,
+        /// The period.
+        eps: f64,
+    },
     /// What the run did: converged, settled in a neighbourhood, or diverged (see [`Verdict`]).
     Verdict(Verdict),
 }
@@ -91,6 +100,14 @@ impl std::fmt::Display for Diagnostic {
                 f,
                 "the controller commanded |{input}| up to {peak:.3e}, above the plant's limit \
                  {limit}: the plant clipped it; design the controller with input_limits"
+            ),
+            Diagnostic::LimitedLawSlow { scale, eps } => write!(
+                f,
+                "the input limits scale the law down to {scale:.1e} of its coefficients at the \
+                 end of the run (eps = {eps}): the oscillations spend the limits, and each \
+                 period moves the state little; a longer eps (a bracket's inputs shrink as eps \
+                 grows, for the same motion per period) or amplitude_weights let it move \
+                 farther"
             ),
             Diagnostic::Verdict(v) => write!(f, "{v}"),
         }

@@ -9,6 +9,8 @@ use super::error::RunError;
 use super::runner::Runner;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
+use super::verdict::Verdict;
+use crate::control::controller::Controller;
 use crate::control::feedback::Feedback;
 use crate::control::limits::checked_positive;
 use crate::system::ControlAffine;
@@ -91,7 +93,30 @@ where
                 }
             }
         }
-        traj.diagnostics.push(Diagnostic::Verdict(traj.verdict()));
+        let verdict = traj.verdict();
+        if let Some(d) = limited_law_slow(c, &traj, &verdict) {
+            traj.diagnostics.push(d);
+        }
+        traj.diagnostics.push(Diagnostic::Verdict(verdict));
         Ok(traj)
     }
+}
+
+/// Below this limiter scale at the end of a run that did not converge, the limits are the
+/// likely reason.
+const SLOW_SCALE: f64 = 0.1;
+
+/// [`Diagnostic::LimitedLawSlow`] for a limited run that did not converge and ends with the
+/// law scaled below [`SLOW_SCALE`].
+fn limited_law_slow<S: ControlAffine<N, M>, const N: usize, const M: usize>(
+    c: &Controller<S, N, M>,
+    traj: &Trajectory<N, M>,
+    verdict: &Verdict,
+) -> Option<Diagnostic> {
+    if verdict.converged() {
+        return None;
+    }
+    let (t, x) = (traj.times.last()?, traj.states.last()?);
+    let scale = c.limiter_scale(c.eps() * (t / c.eps()).floor(), x)?;
+    (scale < SLOW_SCALE).then_some(Diagnostic::LimitedLawSlow { scale, eps: c.eps() })
 }
