@@ -5,7 +5,7 @@ use nalgebra::SVector;
 
 use super::constants::column_constants;
 use super::controller::Controller;
-use super::limits::checked_limits;
+use super::limits::{checked_limits, margined_limits};
 use super::numerics::{split, to_f64};
 use super::shaping::GainShaping;
 use super::weights::term_weights;
@@ -338,6 +338,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             shaping,
             descent_limit,
             max_condition: nalgebra::convert(max_condition),
+            margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &kappa)),
             limits,
             plan,
         })

@@ -50,6 +50,8 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     pub(super) descent_limit: Option<T>,
     /// The largest `|u_i|` the law may command (see [`crate::ControllerBuilder::input_limits`]).
     pub(super) limits: Option<[T; M]>,
+    /// The limits lowered by the law's roundings (`limits::margined_limits`; unused without).
+    pub(super) margined_limits: [T; M],
     /// How `F(x) a = b` splits into blocks.
     pub(super) plan: BlockPlan<N>,
 }

@@ -15,14 +15,12 @@
 //! arithmetic, against limits lowered by a margin for the roundings of the oscillations and
 //! of the sum, so that `|u_i(t)| <= u_max_i` holds exactly.
 
-use core::any::Any;
-
 use nalgebra::SVector;
 
 use super::controller::Controller;
 use super::numerics::{state_f64, to_f64};
 use crate::error::{BuildError, ControlError};
-use crate::math::{cbrt, sqrt};
+use crate::math::{cbrt, min_normal, sqrt};
 use crate::real::Real;
 use crate::system::ControlAffine;
 
@@ -55,18 +53,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         out
     }
 
-    /// The limits lowered by the roundings between the peak bound and the law's inputs: a
-    /// harmonic by binary powers (below `3 epsilon` in magnitude per complex product, two per
-    /// bit of `kappa`), two of them and a few products in a term, and the two sums, the law's
-    /// and the bound's, of at most `3 N` terms on one input.
-    fn margined_limits(&self, limits: &[T; M]) -> [T; M] {
-        let k = self.kappa.iter().flatten().fold(1u32, |m, &k| m.max(k));
-        let bits = (u32::BITS - k.leading_zeros()) as f64;
-        let roundings = 8.0 + 12.0 * bits + 6.0 * N as f64;
-        let margin = T::one() - T::default_epsilon() * nalgebra::convert::<f64, T>(roundings);
-        limits.map(|l| l * margin)
-    }
-
     /// True when the peak bounds of `a`, computed as the law computes its amplitudes, are
     /// within `limits` (already margined).
     fn within(&self, a: &SVector<T, N>, limits: &[T; M]) -> bool {
@@ -88,8 +74,10 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         x: &SVector<T, N>,
         a: SVector<T, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        let Some(limits) = &self.limits else { return Ok(a) };
-        let limits = self.margined_limits(limits);
+        if self.limits.is_none() {
+            return Ok(a);
+        }
+        let limits = self.margined_limits;
         let split = self.split_peaks(&a);
         if feasible(&split, &limits, T::one()) {
             return Ok(a);
@@ -178,6 +166,21 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 }
 
+/// The limits lowered by the roundings between the peak bound and the law's inputs: a harmonic
+/// by binary powers (below `3 epsilon` in magnitude per complex product, two per bit of
+/// `kappa`), two of them and a few products in a term, and the two sums, the law's and the
+/// bound's, of at most `3 N` terms on one input. Computed once, when the controller is built.
+pub(crate) fn margined_limits<T: Real, const N: usize, const M: usize>(
+    limits: &[T; M],
+    kappa: &[[u32; 3]; N],
+) -> [T; M] {
+    let k = kappa.iter().flatten().fold(1u32, |m, &k| m.max(k));
+    let bits = (u32::BITS - k.leading_zeros()) as f64;
+    let roundings = 8.0 + 12.0 * bits + 6.0 * N as f64;
+    let margin = T::one() - T::default_epsilon() * nalgebra::convert::<f64, T>(roundings);
+    limits.map(|l| l * margin)
+}
+
 /// `x^(1/p)` for the power `p = 12, 6, 4, 3` of `sigma` in the bound's term `d` (0 to 3).
 fn root<T: Real>(d: usize, x: T) -> T {
     match d {
@@ -218,15 +221,6 @@ fn bisect<T: Real, const M: usize>(split: &[Split<T>; M], limits: &[T; M], lo: T
         }
     }
     lo
-}
-
-/// The smallest positive normal number of `T` (`f32`'s for `f32`, `f64`'s otherwise).
-fn min_normal<T: Real>() -> T {
-    if (&T::one() as &dyn Any).is::<f32>() {
-        nalgebra::convert(f32::MIN_POSITIVE as f64)
-    } else {
-        nalgebra::convert(f64::MIN_POSITIVE)
-    }
 }
 
 /// A limit-like setting in float type `T`: each value positive, finite (or infinite where

@@ -56,6 +56,17 @@ fn by_type<T: Real, A: Any + Copy, B: Any + Copy, S: Any + Copy>(
     }
 }
 
+/// The smallest positive normal number of `T` (`f32`'s for `f32`, `f64`'s otherwise).
+#[inline]
+pub(crate) fn min_normal<T: Real>() -> T {
+    by_type(
+        T::one(),
+        |_| f32::MIN_POSITIVE,
+        |_| f64::MIN_POSITIVE,
+        |_| nalgebra::convert(f64::MIN_POSITIVE),
+    )
+}
+
 /// `(sin x, cos x)`; in `f32` within 5.2e-8 for every finite `x`, in `f64` within an ulp of
 /// std's (glibc's on Linux).
 #[inline]

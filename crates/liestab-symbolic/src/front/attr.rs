@@ -65,21 +65,8 @@ impl FrameItem {
 pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
     let parser = |input: ParseStream| -> syn::Result<SystemAttr> {
         let mut attr = SystemAttr { state: None, fields: None, frame: None };
-        let mut errors = Errors::default();
-        while !input.is_empty() {
-            let key: Ident = input.parse()?;
-            input.parse::<Token![=]>()?;
-            let name = key.to_string();
-            let already = match name.as_str() {
-                "state" => attr.state.is_some(),
-                "fields" => attr.fields.is_some(),
-                "frame" => attr.frame.is_some(),
-                _ => false,
-            };
-            if already {
-                errors.push(key.span(), format!("`{name}` is given twice"));
-            }
-            match name.as_str() {
+        parse_entries(input, &KEYS, "`state`, `fields` and `frame`", |key, input| {
+            match key.to_string().as_str() {
                 "state" => attr.state = Some((key, state_list(input)?)),
                 "fields" => {
                     let content;
@@ -87,17 +74,13 @@ pub fn parse_attr(tokens: TokenStream) -> syn::Result<SystemAttr> {
                     let defs = separated(&content, "fields", parse_field)?;
                     attr.fields = Some((key, defs));
                 }
-                "frame" => {
+                _ => {
                     let (spec, span) = parse_frame(input)?;
                     attr.frame = Some((key, spec, span));
                 }
-                _ => unknown_key(input, &key, &KEYS, "`state`, `fields` and `frame`", &mut errors)?,
             }
-            if !next_entry(input)? {
-                break;
-            }
-        }
-        errors.finish()?;
+            Ok(())
+        })?;
         Ok(attr)
     };
     parser.parse2(tokens)
@@ -114,31 +97,41 @@ pub(crate) fn state_list(input: ParseStream) -> syn::Result<Vec<Ident>> {
     })
 }
 
-/// Records an unknown key (with a hint among `keys`, listed as `listed`) and skips its value,
-/// so that the remaining keys are still checked.
-pub(crate) fn unknown_key(
+/// The `key = value, ...` entries, every error found collected: `entry` parses the value of
+/// each key among `keys` after its `key =`; a key given twice is an error, and an unknown one
+/// (with a hint among `keys`, which are listed as `listed`) has its value skipped, so that the
+/// remaining keys are still checked.
+pub(crate) fn parse_entries(
     input: ParseStream,
-    key: &Ident,
     keys: &[&str],
     listed: &str,
-    errors: &mut Errors,
+    mut entry: impl FnMut(Ident, ParseStream) -> syn::Result<()>,
 ) -> syn::Result<()> {
-    let name = key.to_string();
-    let hint = did_you_mean(&name, keys.iter().copied());
-    errors.push(key.span(), format!("unknown key `{name}`{hint}; the keys are {listed}"));
-    while !input.is_empty() && !input.peek(Token![,]) {
-        input.parse::<proc_macro2::TokenTree>()?;
+    let mut errors = Errors::default();
+    let mut seen: Vec<String> = Vec::new();
+    while !input.is_empty() {
+        let key: Ident = input.parse()?;
+        input.parse::<Token![=]>()?;
+        let name = key.to_string();
+        if keys.contains(&name.as_str()) {
+            if seen.contains(&name) {
+                errors.push(key.span(), format!("`{name}` is given twice"));
+            }
+            seen.push(name);
+            entry(key, input)?;
+        } else {
+            let hint = did_you_mean(&name, keys.iter().copied());
+            errors.push(key.span(), format!("unknown key `{name}`{hint}; the keys are {listed}"));
+            while !input.is_empty() && !input.peek(Token![,]) {
+                input.parse::<proc_macro2::TokenTree>()?;
+            }
+        }
+        if input.is_empty() {
+            break;
+        }
+        input.parse::<Token![,]>()?;
     }
-    Ok(())
-}
-
-/// After a `key = value` entry: false at the end of the arguments, else the comma consumed.
-pub(crate) fn next_entry(input: ParseStream) -> syn::Result<bool> {
-    if input.is_empty() {
-        return Ok(false);
-    }
-    input.parse::<Token![,]>()?;
-    Ok(true)
+    errors.finish()
 }
 
 /// Items separated by commas (a trailing comma allowed), with a message naming what is listed.

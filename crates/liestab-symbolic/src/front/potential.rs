@@ -5,9 +5,9 @@ use proc_macro2::Span;
 use quote::ToTokens;
 use syn::parse::{ParseStream, Parser};
 use syn::spanned::Spanned;
-use syn::{Expr, Ident, Token};
+use syn::{Expr, Ident};
 
-use super::attr::{next_entry, state_list, unknown_key};
+use super::attr::{parse_entries, state_list};
 use super::errors::Errors;
 use super::item::StructInfo;
 use super::lower::{lower, Scope};
@@ -114,21 +114,9 @@ fn lower_value(
 fn parse_potential_attr(tokens: proc_macro2::TokenStream) -> syn::Result<PotentialAttr> {
     let parser = |input: ParseStream| -> syn::Result<PotentialAttr> {
         let mut attr = PotentialAttr::default();
-        let mut errors = Errors::default();
-        while !input.is_empty() {
-            let key: Ident = input.parse()?;
-            input.parse::<Token![=]>()?;
-            let name = key.to_string();
-            let already = match name.as_str() {
-                "state" => attr.state.is_some(),
-                "time" => attr.time.is_some(),
-                "value" => attr.value.is_some(),
-                _ => false,
-            };
-            if already {
-                errors.push(key.span(), format!("`{name}` is given twice"));
-            }
-            match name.as_str() {
+        let listed = "`state`, `time` (optional) and `value`";
+        parse_entries(input, &POTENTIAL_KEYS, listed, |key, input| {
+            match key.to_string().as_str() {
                 "state" => attr.state = Some((key, state_list(input)?)),
                 "time" => {
                     let t: Ident = input.parse().map_err(|e| {
@@ -136,20 +124,10 @@ fn parse_potential_attr(tokens: proc_macro2::TokenStream) -> syn::Result<Potenti
                     })?;
                     attr.time = Some(t);
                 }
-                "value" => attr.value = Some((key, input.parse()?)),
-                _ => unknown_key(
-                    input,
-                    &key,
-                    &POTENTIAL_KEYS,
-                    "`state`, `time` (optional) and `value`",
-                    &mut errors,
-                )?,
+                _ => attr.value = Some((key, input.parse()?)),
             }
-            if !next_entry(input)? {
-                break;
-            }
-        }
-        errors.finish()?;
+            Ok(())
+        })?;
         Ok(attr)
     };
     parser.parse2(tokens)
