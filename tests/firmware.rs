@@ -316,7 +316,7 @@ fn firmware_in_qemu_matches_the_host() {
         // with libm's sincosf and cbrtf, which compute in soft f64).
         // Issue 33's exact input limits (the law's own amplitudes checked, the bracket for
         // extreme gains, LimitsUnreachable) and overflow-free shaping added about 2.5 KiB
-        // (car 6462 -> 10234, vehicle 6664 -> 9860 bytes).
+        // (car 6462 -> 10122, vehicle 6664 -> 9780 bytes).
         assert!(liestab > 1024 && total < 12 * 1024, "{name}: {functions:?}");
         // The law in f32 computes in f32: no software f64 arithmetic (conversions only).
         let f64_arithmetic = ["__aeabi_dadd", "__aeabi_dsub", "__aeabi_dmul", "__aeabi_ddiv"];
