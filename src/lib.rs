@@ -142,9 +142,48 @@
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).
 extern crate self as liestab;
 
+// The public API, by name and grouped as a user meets it; `tests/it/api.rs` keeps it from
+// changing unnoticed (`tests/api/*.txt`).
+
+// Declaring a system and a cost.
 pub use liestab_macros::{potential, system};
-pub use liestab_runtime::*;
+pub use liestab_runtime::{ColumnLaw, ControlAffine, FrameColumn, Potential, WithPotential};
+
+// The controller and the law.
+pub use liestab_runtime::{
+    BuildError, ControlError, Controller, ControllerBuilder, Feedback, GainShaping, Sample,
+    BRACKET_GAIN_LIMIT, DEFAULT_MAX_CONDITION, MAX_STATES,
+};
+
+// The frequencies of the oscillating inputs.
+pub use liestab_runtime::frequency;
+pub use liestab_runtime::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
+
+// The float types and the fixed-step integrators, usable without `std`.
+pub use liestab_runtime::integrate;
+pub use liestab_runtime::{Real, MAX_STEPS};
+
+// Simulation: settings, runs, trajectories and what they did.
+#[cfg(feature = "std")]
+pub use liestab_runtime::{
+    Diagnostic, Domain, Drift, ErrorEstimate, Everywhere, Integrator, NoDrift, RunError, SimError,
+    SimSettings, Simulation, Trajectory, Verdict, DEFAULT_ATOL, DEFAULT_RTOL, MAX_RECORDS,
+    RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
+};
+
+// Sweeps: grids of runs from one template, their tables and CSV files.
+#[cfg(feature = "std")]
+pub use liestab_runtime::{
+    CellSummary, FrequencyChoice, RunOutcome, Shard, Sweep, SweepCsvError, SweepError, SweepRow,
+    SweepTable,
+};
+
+// The linear-algebra crate of the state and frame types (`SVector`, `SMatrix`).
 pub use nalgebra;
+
+// The paths the generated code refers to; not part of the public API.
+#[doc(hidden)]
+pub use liestab_runtime::__private;
 
 pub mod models;
 
@@ -153,7 +192,11 @@ pub mod models;
 /// `describe()`, `fields`, `frame`), [`Controller`], [`Feedback`], `SVector` and, with `std`,
 /// [`SimSettings`], [`Integrator`], [`Sweep`] and [`Trajectory`].
 pub mod prelude {
-    pub use liestab_macros::{potential, system};
-    pub use liestab_runtime::prelude::*;
+    pub use crate::{
+        potential, system, ColumnFrequency, ControlAffine, Controller, ControllerBuilder, Feedback,
+        Potential, Real, ResonanceRule,
+    };
+    #[cfg(feature = "std")]
+    pub use crate::{FrequencyChoice, Integrator, SimSettings, Sweep, Trajectory};
     pub use nalgebra::{SMatrix, SVector};
 }

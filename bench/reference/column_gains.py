@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""SciPy reference for tests/column_gains.rs (and README's Fig. 2 table): the car of the
+"""SciPy reference for tests/it/column_gains.rs (and README's Fig. 2 table): the car of the
 paper's Fig. 2 with gains per frame column.
 
 Front-wheel car, frame (drive, steer, [drive, steer], [[drive, steer], drive]), eps = 0.5,
@@ -22,7 +22,7 @@ from systems import FrontWheelCar, Law, simulate
 
 X0 = [5.0, 3.0, -math.pi / 2, math.pi / 4]
 
-# (label, gains per column, triple frequencies, test function in tests/column_gains.rs)
+# (label, gains per column, triple frequencies, test function in tests/it/column_gains.rs)
 CASES = [
     ("published (7; 3, 1)", [15.0, 15.0, 15.0 / 7.0, 15.0 / 4.0], (3, 1),
      "the_printed_car_law_is_the_general_law_with_bracket_gains_15_over_7_and_15_over_4"),

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""SciPy reference for tests/defaults.rs: the paper's Fig. 1a and 1b (underwater vehicle).
+"""SciPy reference for tests/it/defaults.rs: the paper's Fig. 1a and 1b (underwater vehicle).
 
 Continuous feedback u = h(t, x(t)), gamma = 10, eps = 0.1, kappa (1, 2) for [f1, f3] and
 [f1, f4], x0 = (5, 10, 10, 3 pi / 2, pi / 4, -pi), 10 s; DOP853 at rtol 1e-10, atol 1e-12.
 
 - Fig. 1b, drift (0, x1^3, x2^3 sin t, 0, 0, 0): |x(t)| at t = 1, 2, 4, 8, 10
-  (tests/defaults.rs, FIG_1B_SCIPY);
-- Fig. 1a, drift (0, 2, 5 sin t, 0, 0, 0): |x(10)| (tests/defaults.rs, FIG_1A_SCIPY_FINAL).
+  (tests/it/defaults.rs, FIG_1B_SCIPY);
+- Fig. 1a, drift (0, 2, 5 sin t, 0, 0, 0): |x(10)| (tests/it/defaults.rs, FIG_1A_SCIPY_FINAL).
 
 Command (from the repository root, numpy and scipy installed):
     python3 bench/reference/defaults.py [--rtol 1e-10] [--atol 1e-12] [--converged]

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""SciPy reference for tests/first_hour.rs: the rolling penny under continuous feedback.
+"""SciPy reference for tests/it/first_hour.rs: the rolling penny under continuous feedback.
 
 Rolling penny r = 0.5, frame (roll, steer, [roll, steer], [[roll, steer], steer]), liestab's
 defaults (gamma = 1, eps = 0.1, automatic frequencies kappa = 1 for the pair and
 (kappa1, kappa2) = (2, 5) for the triple), x0 = (0.5, -0.5, 0.5, 0.5), no drift.
 
 - continuous feedback u = h(t, x(t)), DOP853 at rtol 1e-10, atol 1e-12: |x(5)| and |x(10)|
-  (tests/first_hour.rs, continuous_feedback_has_no_guarantee), and |x(20)| (docs/paper-notes.md);
+  (tests/it/first_hour.rs, continuous_feedback_has_no_guarantee), and |x(20)| (docs/paper-notes.md);
 - for contrast, sampled feedback (a(x(j eps)) held over each period, integrated period by
   period, same tolerances): |x(20)| (the_penny_converges_with_default_settings asserts < 1e-8).
 

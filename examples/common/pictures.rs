@@ -1,7 +1,7 @@
 //! The examples' pictures: closed-loop figures with the error on a log axis, top views of planar
 //! robots and their animation, heatmaps with a colour bar, the basin plot.
 //!
-//! Only liestab and plotters are used here, so that `tests/pictures.rs` can draw every kind of
+//! Only liestab and plotters are used here, so that `tests/it/pictures.rs` can draw every kind of
 //! picture from a short run without the examples' command line.
 
 #![allow(dead_code)]

@@ -1,4 +1,4 @@
-//! The paper's scenarios, shared by the examples and by `tests/examples.rs` (which runs each on
+//! The paper's scenarios, shared by the examples and by `tests/it/examples.rs` (which runs each on
 //! a short horizon and checks what the example claims).
 
 #![allow(dead_code)]

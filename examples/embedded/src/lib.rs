@@ -1,7 +1,7 @@
 //! liestab's controllers as firmware runs them: `no_std`, no allocator, in `f32` (or `f64`).
 //!
 //! The closed loops here are shared by the Cortex-M4 firmware (`src/main.rs`, run in QEMU) and
-//! the host test `tests/firmware.rs` of the liestab repository, which runs the same code in
+//! the host test `tests/it/firmware.rs` of the liestab repository, which runs the same code in
 //! `f32` and `f64` on the host and compares it with the firmware's printed result.
 //!
 //! The loop is the theorem's pi_eps feedback as a control task runs it: at each `t_j = j eps`

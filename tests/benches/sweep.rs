@@ -2,10 +2,9 @@
 //! feedback, RK4 with 32 steps per period over 10 s) on 1 and 2 threads, three repetitions
 //! each; prints the medians and the speed-up.
 //!
-//! `cargo bench --bench sweep` (about two minutes on 2 cores).
+//! `cargo bench -p liestab-tests --bench sweep` (about two minutes on 2 cores).
 
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::scenarios;
 
 use std::time::Instant;
 

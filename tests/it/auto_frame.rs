@@ -151,7 +151,7 @@ fn compile_error(attr: &str) -> String {
 #[test]
 fn systems_beyond_degree_four_are_explained() {
     // The chained form of order 6 needs a bracket of degree 5 (a car towing a trailer, which
-    // needs one of degree 4, is in `tests/degree4_frames.rs`).
+    // needs one of degree 4, is in `tests/it/degree4_frames.rs`).
     let chained6 = compile_error(
         "state = [x1, x2, x3, x4, x5, x6], fields = { f1: [1, 0, x2, x3, x4, x5], \
          f2: [0, 1, 0, 0, 0, 0] }, frame = auto",

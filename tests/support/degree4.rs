@@ -1,7 +1,7 @@
 //! Systems whose frames need a bracket of degree 4 (growth vector (2, 3, 4, 5)), declared
 //! with `#[liestab::system]`, written and chosen by `frame = auto`: the chained form of order
 //! 5, a robot with two off-hooked trailers, and a car towing a trailer. Shared by the root
-//! tests (`#[path = "common/degree4.rs"] mod degree4;`).
+//! tests (`liestab_tests::degree4`).
 
 #![allow(dead_code)]
 

@@ -1,7 +1,7 @@
 //! The control law in `f32` against `f64` on the host: `u(t, x)` (frame, solve, oscillators),
 //! `Controller::sample` and `Sample::inputs`, over varying states.
 //!
-//! `cargo bench --bench float`
+//! `cargo bench -p liestab-tests --bench float`
 
 use std::hint::black_box;
 

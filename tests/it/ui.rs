@@ -23,28 +23,28 @@ macro_rules! pass_cases {
         /// Every file in `tests/ui/pass` is one of the modules above.
         #[test]
         fn every_pass_case_is_compiled() {
-            let mut listed = vec![$($file.trim_start_matches("ui/pass/")),*];
+            let mut listed = vec![$($file.trim_start_matches("../ui/pass/")),*];
             listed.sort_unstable();
-            let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/ui/pass");
+            let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/ui/pass");
             let mut found: Vec<String> = std::fs::read_dir(dir)
                 .expect("tests/ui/pass")
                 .map(|e| e.expect("a directory entry").file_name().into_string().expect("UTF-8"))
                 .filter(|f| f.ends_with(".rs"))
                 .collect();
             found.sort_unstable();
-            assert_eq!(found, listed, "add new pass cases to `pass_cases!` in tests/ui.rs");
+            assert_eq!(found, listed, "add new pass cases to `pass_cases!` in tests/it/ui.rs");
         }
     };
 }
 
 pass_cases! {
-    pass_auto_frame => "ui/pass/auto_frame.rs",
-    pass_issue_examples => "ui/pass/issue_examples.rs",
-    pass_syntax_variants => "ui/pass/syntax_variants.rs",
+    pass_auto_frame => "../ui/pass/auto_frame.rs",
+    pass_issue_examples => "../ui/pass/issue_examples.rs",
+    pass_syntax_variants => "../ui/pass/syntax_variants.rs",
 }
 
 #[test]
 fn ui() {
     let t = trybuild::TestCases::new();
-    t.compile_fail("tests/ui/fail/*.rs");
+    t.compile_fail("ui/fail/*.rs");
 }

@@ -2,8 +2,7 @@
 //! closed forms of the paper's notes, and runtime automatic differentiation (num-dual) of
 //! hand-written fields.
 
-#[path = "common/ad.rs"]
-mod ad;
+use liestab_tests::ad;
 
 use ad::{oracle_frame, Fields};
 use liestab::models::{

@@ -3,8 +3,7 @@
 //! the chained form of order 5 and the two-trailer robot (both parameter sets), with bounds
 //! fixed before the runs.
 
-#[path = "common/degree4.rs"]
-mod degree4;
+use liestab_tests::degree4;
 
 use degree4::TwoTrailersAuto;
 use liestab::integrate::rk4;

@@ -2,8 +2,7 @@
 //! (SciPy DOP853 at rtol 1e-9 as the oracle: every `near(..)` figure is printed by
 //! `python3 bench/reference/column_gains.py`, see bench/reference/README.md).
 
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::scenarios;
 
 use liestab::models::FrontWheelCar;
 use liestab::{BuildError, Controller, Diagnostic, Feedback, Trajectory};

@@ -2,8 +2,7 @@
 //! paper's Fig. 1a and 1b against an independent SciPy DOP853 solution at rtol 1e-10,
 //! `bench/reference/defaults.py`), error estimates for fixed steps, and a verdict on every run.
 
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::scenarios;
 
 use liestab::{Diagnostic, Integrator, Verdict};
 use scenarios::*;

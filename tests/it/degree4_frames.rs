@@ -1,12 +1,10 @@
 //! Frames with a bracket of degree 4, as `#[liestab::system]` emits them: the chained form of
-//! order 5 and the robot with two off-hooked trailers (`tests/common/degree4.rs`) against
+//! order 5 and the robot with two off-hooked trailers (`tests/support/degree4.rs`) against
 //! closed forms and runtime automatic differentiation, the frames that `frame = auto` chooses,
 //! the emitted solve, and the fused path's routing of each column's terms to the inputs.
 
-#[path = "common/ad.rs"]
-mod ad;
-#[path = "common/degree4.rs"]
-mod degree4;
+use liestab_tests::ad;
+use liestab_tests::degree4;
 
 use ad::{oracle_frame, Fields};
 use degree4::{
@@ -14,7 +12,6 @@ use degree4::{
 };
 use liestab::nalgebra::{SMatrix, SVector};
 use liestab::{ColumnLaw, ControlAffine, FrameColumn};
-use num_dual::DualNum;
 use rand::{rngs::StdRng, Rng, SeedableRng};
 
 /// The paper's frame `(f1, f2, [f1, f2], [f1, [f1, f2]], [f1, [f1, [f1, f2]]])`, left-normed
@@ -26,42 +23,6 @@ const PAPER: [FrameColumn; 5] = [
     FrameColumn::word([0, 1, 0]),
     FrameColumn::word([0, 1, 0, 0]),
 ];
-
-impl Fields<5> for Chained5 {
-    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 5]) -> [D; 5] {
-        let (z, one) = (D::from(0.0), D::from(1.0));
-        match i {
-            0 => [one, z, x[1], x[2], x[3]],
-            _ => [z, one, z, z, z],
-        }
-    }
-}
-
-impl Fields<5> for TwoTrailers {
-    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 5]) -> [D; 5] {
-        let z = D::from(0.0);
-        let (s34, c34) = (x[2] - x[3]).sin_cos();
-        let (s35, c35) = (x[2] - x[4]).sin_cos();
-        let c45 = (x[3] - x[4]).cos();
-        let (d0, d1, l1, l2) = (self.d0, self.d1, self.l1, self.l2);
-        match i {
-            0 => [
-                x[2].cos(),
-                x[2].sin(),
-                z,
-                s34 / l1,
-                s35 / l2 - s34 * c45 * ((d1 + l1) / (l1 * l2)),
-            ],
-            _ => [
-                z,
-                z,
-                D::from(1.0),
-                c34 * (-d0 / l1),
-                c34 * c45 * (d0 * (d1 + l1) / (l1 * l2)) - c35 * (d0 / l2),
-            ],
-        }
-    }
-}
 
 fn random_state<const N: usize>(rng: &mut StdRng, scale: f64) -> [f64; N] {
     std::array::from_fn(|_| rng.random_range(-scale..scale))

@@ -1,6 +1,6 @@
 //! Hand-written fields of the models and their Lie brackets by runtime automatic
 //! differentiation (num-dual, nested duals for brackets of degree 3 and 4): an oracle
-//! independent of the symbolic code, shared by `tests/oracle.rs`, `tests/degree4_frames.rs` and
+//! independent of the symbolic code, shared by `tests/it/oracle.rs`, `tests/it/degree4_frames.rs` and
 //! the benchmarks.
 
 #![allow(dead_code)]
@@ -144,6 +144,43 @@ impl Fields<5> for ThreeInputNilpotent {
             0 => [k(1.0), z, z, z, z],
             1 => [z, k(1.0), x[0], z, z],
             _ => [z, z, z, k(1.0), x[2]],
+        }
+    }
+}
+
+// The degree-4 models (liestab::models), written by hand like the others above.
+impl Fields<5> for liestab::models::Chained5 {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 5]) -> [D; 5] {
+        let (z, one) = (D::from(0.0), D::from(1.0));
+        match i {
+            0 => [one, z, x[1], x[2], x[3]],
+            _ => [z, one, z, z, z],
+        }
+    }
+}
+
+impl Fields<5> for liestab::models::TwoTrailers {
+    fn field<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, x: &[D; 5]) -> [D; 5] {
+        let z = D::from(0.0);
+        let (s34, c34) = (x[2] - x[3]).sin_cos();
+        let (s35, c35) = (x[2] - x[4]).sin_cos();
+        let c45 = (x[3] - x[4]).cos();
+        let (d0, d1, l1, l2) = (self.d0, self.d1, self.l1, self.l2);
+        match i {
+            0 => [
+                x[2].cos(),
+                x[2].sin(),
+                z,
+                s34 / l1,
+                s35 / l2 - s34 * c45 * ((d1 + l1) / (l1 * l2)),
+            ],
+            _ => [
+                z,
+                z,
+                D::from(1.0),
+                c34 * (-d0 / l1),
+                c34 * c45 * (d0 * (d1 + l1) / (l1 * l2)) - c35 * (d0 / l2),
+            ],
         }
     }
 }

@@ -3,7 +3,7 @@
 //! within the hour (measured: 2962, 780 and 2115 s; hitch 74.2, 76.2 and 44.8 degrees).
 
 #[allow(dead_code)]
-#[path = "../examples/trailer_kit.rs"]
+#[path = "../../examples/trailer_kit.rs"]
 mod kit;
 
 use liestab::nalgebra::SVector;

@@ -231,7 +231,7 @@ fn firmware_target_dir() -> PathBuf {
 #[test]
 #[ignore = "needs `rustup target add thumbv7em-none-eabihf` and qemu-system-arm; .ci/run runs it"]
 fn firmware_in_qemu_matches_the_host() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/embedded");
     let target = firmware_target_dir();
     let existed = dir.join("target").exists();
     let out = Command::new(env!("CARGO"))
@@ -337,7 +337,7 @@ fn firmware_elf() -> PathBuf {
 
 /// Builds the firmware (release, in [`firmware_target_dir`]).
 fn build_firmware() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/embedded");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/embedded");
     let status = Command::new(env!("CARGO"))
         .args(["build", "--release", "--quiet", "--target-dir"])
         .arg(firmware_target_dir())

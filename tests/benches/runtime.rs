@@ -5,12 +5,10 @@
 //! 2. one evaluation of the control law `u(t, x)`;
 //! 3. the closed loop of Fig. 1a over 10 s: RK4 and Dormand-Prince, continuous and sampled.
 //!
-//! `cargo bench --bench runtime`
+//! `cargo bench -p liestab-tests --bench runtime`
 
-#[path = "../tests/common/ad.rs"]
-mod ad;
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::ad;
+use liestab_tests::scenarios;
 
 use std::hint::black_box;
 

@@ -2,8 +2,7 @@
 //! and the example's output state (measured with the default integrator, Dormand-Prince at
 //! rtol 1e-10, and confirmed by a run with tolerances 100x tighter).
 
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::scenarios;
 
 use liestab::models::RollingPenny;
 use liestab::nalgebra::SVector;

@@ -2,10 +2,8 @@
 //! views, the animation, heatmaps, the basin plot) is written and not empty, drawn from short
 //! runs of the examples' scenarios. What the pictures show is looked at, not asserted.
 
-#[path = "../examples/common/pictures.rs"]
-mod pictures;
-#[path = "../examples/common/scenarios.rs"]
-mod scenarios;
+use liestab_tests::pictures;
+use liestab_tests::scenarios;
 
 use std::path::{Path, PathBuf};
 
