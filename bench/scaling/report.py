@@ -1,4 +1,151 @@
-"""Placeholder report: filled in below."""
-def main(rows, plot):
-    for r in rows:
-        print(r["family"], r["n"], r["eval"])
+"""The scaling benchmark's report: the Markdown table, the fitted log-log exponents and the
+plot (docs/img/scaling.png), from target/scaling/results.json (bench/scaling/run.py)."""
+
+import math
+import os
+
+FAMILY_LABEL = {
+    "unicycles": "unicycles (degree 2)",
+    "cars": "cars (degree 3)",
+    "trailers": "two-trailer robots (degree 4)",
+    "dense": "unicycles, dense x = M z",
+}
+ORDER = ["unicycles", "cars", "trailers", "dense"]
+COLOR = {"unicycles": "tab:blue", "cars": "tab:orange", "trailers": "tab:green", "dense": "tab:red"}
+
+# What each exponent is fitted to: (label, value of a row).
+MEASURES = [
+    ("expansion, optimised", lambda r: r["expand"]["total_ms"]),
+    ("expansion, opt-level 0", lambda r: r["expand"]["total_opt0_ms"]),
+    ("release build", lambda r: r["release_s"]),
+    ("debug check", lambda r: r["check_s"]),
+    ("expanded tokens", lambda r: r["expand"]["tokens_bytes"]),
+    ("machine code", lambda r: r["machine_code_bytes"]),
+    ("liestab a(x)", lambda r: r["eval"]["liestab_a_ns"]),
+    ("CasADi a(x)", lambda r: r["eval"]["casadi_a_ns"]),
+    ("liestab F(x)", lambda r: r["eval"]["liestab_F_ns"]),
+    ("CasADi F(x)", lambda r: r["eval"]["casadi_F_ns"]),
+    ("CasADi C source", lambda r: r["casadi_c_bytes"]),
+    ("CasADi gcc -O3", lambda r: r["casadi_gcc_s"]),
+]
+
+
+def slope(points):
+    """Least-squares slope of log y against log n."""
+    if len(points) < 2:
+        return float("nan")
+    xs = [math.log(n) for n, _ in points]
+    ys = [math.log(y) for _, y in points]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+
+
+def by_family(rows):
+    out = {}
+    for r in sorted(rows, key=lambda r: (ORDER.index(r["family"]), r["n"])):
+        out.setdefault(r["family"], []).append(r)
+    return out
+
+
+def table(rows):
+    head = ("| family | n | expansion (ms): optimised / opt-level 0 | release build (s) | "
+            "debug check (s) | expanded tokens (KB) | machine code (KB) | solve | "
+            "liestab a(x) (ns) | CasADi a(x) (ns) | **ratio a(x)** | F(x): liestab / CasADi (ns) | "
+            "ratio F(x) | max diff a(x) |")
+    lines = [head, "|" + "---|" * head.count(" |")]
+    for family, rs in by_family(rows).items():
+        for r in rs:
+            e, v = r["expand"], r["eval"]
+            solve = "emitted" if e["fused"] else "runtime LU"
+            lines.append(
+                f"| {family} | {r['n']} | {e['total_ms']:.1f} / {e['total_opt0_ms']:.0f} | "
+                f"{r['release_s']:.1f} | {r['check_s']:.1f} | {e['tokens_bytes'] / 1e3:.0f} | "
+                f"{r['machine_code_bytes'] / 1e3:.0f} | {solve} | {v['liestab_a_ns']:.0f} | "
+                f"{v['casadi_a_ns']:.0f} | **{v['liestab_a_ns'] / v['casadi_a_ns']:.2f}** | "
+                f"{v['liestab_F_ns']:.0f} / {v['casadi_F_ns']:.0f} | "
+                f"{v['liestab_F_ns'] / v['casadi_F_ns']:.2f} | {v['max_abs_diff_a']:.1e} |")
+    return "\n".join(lines)
+
+
+def exponents(rows, min_n=6):
+    fams = [f for f in ORDER if f in by_family(rows)]
+    head = "| measure | " + " | ".join(fams) + " |"
+    lines = [head, "|" + "---|" * (len(fams) + 1)]
+    groups = by_family(rows)
+    for label, value in MEASURES:
+        cells = []
+        for f in fams:
+            pts = [(r["n"], value(r)) for r in groups[f] if r["n"] >= min_n and value(r) > 0]
+            last = pts[-2:]
+            cells.append(f"{slope(pts):.2f} (last step {slope(last):.2f})")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def plot(rows, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = by_family(rows)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 9))
+    panels = [
+        (axes[0][0], "a(x) = F(x)^-1 (x* - x), ns per evaluation",
+         [("liestab", "-", "o", lambda r: r["eval"]["liestab_a_ns"]),
+          ("CasADi C", "--", "s", lambda r: r["eval"]["casadi_a_ns"])]),
+        (axes[0][1], "compile time, s",
+         [("release build", "-", "o", lambda r: r["release_s"]),
+          ("expansion (opt-level 0)", ":", "^", lambda r: r["expand"]["total_opt0_ms"] / 1e3),
+          ("CasADi gcc -O3", "--", "s", lambda r: r["casadi_gcc_s"])]),
+        (axes[1][0], "code size, bytes",
+         [("liestab machine code", "-", "o", lambda r: r["machine_code_bytes"]),
+          ("liestab expanded tokens", ":", "^", lambda r: r["expand"]["tokens_bytes"]),
+          ("CasADi C source", "--", "s", lambda r: r["casadi_c_bytes"])]),
+    ]
+    for ax, title, series in panels:
+        for f, rs in groups.items():
+            ns = [r["n"] for r in rs]
+            for label, ls, mk, value in series:
+                ax.plot(ns, [value(r) for r in rs], ls, marker=mk, color=COLOR[f],
+                        label=f"{FAMILY_LABEL[f]}: {label}", markersize=4)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(title)
+        ax.set_xlabel("states n")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[1][0].legend(fontsize=6, loc="upper left")
+    axes[0][0].legend(fontsize=6, loc="upper left")
+    axes[0][1].legend(fontsize=6, loc="upper left")
+    ax = axes[1][1]
+    for f, rs in groups.items():
+        ax.plot([r["n"] for r in rs], [r["eval"]["liestab_a_ns"] / r["eval"]["casadi_a_ns"] for r in rs],
+                "-o", color=COLOR[f], label=FAMILY_LABEL[f] + ": a(x)", markersize=4)
+        ax.plot([r["n"] for r in rs], [r["eval"]["liestab_F_ns"] / r["eval"]["casadi_F_ns"] for r in rs],
+                ":^", color=COLOR[f], label=FAMILY_LABEL[f] + ": F(x)", markersize=4)
+    ax.axhline(0.5, color="gray", ls="--", lw=1, label="goal 0.5")
+    ax.axhline(1.0, color="black", lw=0.6)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_title("liestab / CasADi, time per evaluation")
+    ax.set_xlabel("states n")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6)
+    fig.suptitle("liestab against CasADi as systems grow (AMD EPYC, shared 2-core machine)")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+
+
+def main(rows, plot_path):
+    if not rows:
+        print("no results yet")
+        return
+    print(table(rows))
+    print()
+    print("Fitted log-log exponents (sizes n >= 6; in brackets the slope between the two largest):")
+    print()
+    print(exponents(rows))
+    plot(rows, plot_path)
+    print(f"\nplot: {plot_path}")

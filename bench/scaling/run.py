@@ -441,10 +441,14 @@ def main():
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--only-k", type=str, default="", help="comma-separated k to run")
     parser.add_argument("--plot-only", action="store_true")
+    parser.add_argument("--eval-again", type=int, default=0, metavar="K",
+                        help="rerun the built harnesses K times, keeping each time's least")
     args = parser.parse_args()
     ensure_venv()
     ensure_plotting()
-    if not args.plot_only:
+    if args.eval_again:
+        eval_again(args.eval_again, args.families.split(","))
+    elif not args.plot_only:
         timers = build_timer()
         rows = load_results()
         only = {int(k) for k in args.only_k.split(",") if k}
@@ -459,6 +463,25 @@ def main():
     import report
 
     report.main(load_results(), PLOT)
+
+
+def eval_again(times, families):
+    """Reruns each built harness `times` times (families in turn, so that interference from
+    other load falls on different rows) and keeps each row's least time per function: on a
+    shared machine interference only adds time."""
+    rows = load_results()
+    for _ in range(times):
+        for r in rows:
+            if r["family"] not in families:
+                continue
+            exe = os.path.join(OUT, "casadi", f"{r['family']}_k{r['k']}", "harness")
+            new = json.loads(subprocess.check_output(NICE + [exe]).decode())
+            for key, value in new.items():
+                if key.endswith("_ns"):
+                    r["eval"][key] = min(r["eval"][key], value)
+            r["eval_runs"] = r.get("eval_runs", 1) + 1
+            print(r["family"], r["n"], json.dumps(new), flush=True)
+        save(rows)
 
 
 def ensure_plotting():

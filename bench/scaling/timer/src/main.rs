@@ -4,7 +4,8 @@
 //! implementation (CSE, block inverses, tokens). Prints one JSON object with the least and
 //! median time of each phase over the repetitions and the emitted code's measures.
 //!
-//! `liestab-scaling-timer ATTR_FILE [REPETITIONS]`
+//! `liestab-scaling-timer ATTR_FILE [REPETITIONS]`; with `LIESTAB_SCALING_DUMP=FILE` it also
+//! writes the expanded tokens to FILE (to read the emitted code).
 
 use std::process::ExitCode;
 use std::str::FromStr;
@@ -44,7 +45,11 @@ fn expand_once(attr_src: &str) -> Result<Run, String> {
     let build_ms = ms(start);
     let start = Instant::now();
     let (tokens, stats) = emit_impl(&system, &strukt).map_err(|e| e.to_string())?;
-    let tokens_bytes = tokens.to_string().len();
+    let text = tokens.to_string();
+    let tokens_bytes = text.len();
+    if let Ok(dump) = std::env::var("LIESTAB_SCALING_DUMP") {
+        std::fs::write(&dump, &text).map_err(|e| format!("{dump}: {e}"))?;
+    }
     let emit_ms = ms(start);
     let dag_nodes = system.graph.len();
     let frame_line = system.frame_line();
