@@ -33,6 +33,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -257,6 +258,24 @@ pub unsafe extern "C" fn liestab_a(c: *const c_void, x: *const f64, out: *mut f6
     }}
 }}
 
+/// `liestab_a` through the runtime's block LU of the evaluated frame
+/// (`Controller::coefficients_general`) instead of the emitted solve.
+///
+/// # Safety
+/// As `liestab_a`.
+#[no_mangle]
+pub unsafe extern "C" fn liestab_a_general(c: *const c_void, x: *const f64, out: *mut f64) -> i32 {{
+    let c = unsafe {{ &*c.cast::<Controller<Sys, N, M>>() }};
+    let x = SVector::<f64, N>::from_column_slice(unsafe {{ core::slice::from_raw_parts(x, N) }});
+    match c.coefficients_general(0.0, &x) {{
+        Ok(a) => {{
+            unsafe {{ core::slice::from_raw_parts_mut(out, N) }}.copy_from_slice(a.as_slice());
+            0
+        }}
+        Err(_) => 1,
+    }}
+}}
+
 /// `F(x)`, column-major, into `out[0..N * N]`.
 ///
 /// # Safety
@@ -371,17 +390,44 @@ def casadi_build(sys_, rounds):
     cg.add(ff)
     cg.generate(d + os.sep)
     gen_s = time.perf_counter() - start
-    exe = os.path.join(d, "harness")
-    lib = os.path.join(GEN_TARGET, "release")
     start = time.perf_counter()
-    subprocess.check_call(NICE + [
-        "gcc", "-O3", "-march=native", f"-DNSTATES={sys_.n}", f"-DSCALE={sys_.scale}",
-        f"-DROUNDS={rounds}",
-        "-o", exe, os.path.join(HERE, "harness.c"), os.path.join(d, "casadi_sys.c"), "-I", d,
-        os.path.join(lib, f"lib{crate_name(sys_)}.a"), "-lm", "-lpthread", "-ldl"])
+    exe = compile_harness(sys_.name, sys_.n, sys_.scale, rounds)
     gcc_s = time.perf_counter() - start
     c_bytes = os.path.getsize(os.path.join(d, "casadi_sys.c"))
     return exe, gen_s, gcc_s, c_bytes, fa.n_instructions(), ca.__version__
+
+
+def compile_harness(name, n, scale, rounds=3):
+    """gcc -O3 -march=native of CasADi's C (once) and of harness.c, linked to the crate's
+    library."""
+    d = os.path.join(OUT, "casadi", name)
+    exe = os.path.join(d, "harness")
+    src, obj = os.path.join(d, "casadi_sys.c"), os.path.join(d, "casadi_sys.o")
+    if not os.path.exists(obj) or os.path.getmtime(obj) < os.path.getmtime(src):
+        subprocess.check_call(NICE + ["gcc", "-O3", "-march=native", "-c", "-o", obj, src])
+    lib = os.path.join(GEN_TARGET, "release", f"libscaling_{name}.a")
+    subprocess.check_call(NICE + [
+        "gcc", "-O3", "-march=native", f"-DNSTATES={n}", f"-DSCALE={scale}", f"-DROUNDS={rounds}",
+        "-o", exe, os.path.join(HERE, "harness.c"), obj, "-I", d, lib, "-lm", "-lpthread", "-ldl"])
+    return exe
+
+
+def instructions(exe, which, iters=400):
+    """Instructions per call of one function (callgrind's Ir of 2 * iters calls less that of
+    iters calls, over iters): independent of the machine's load."""
+    def ir(k):
+        with tempfile.NamedTemporaryFile() as out:
+            r = subprocess.run(NICE + ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out.name}",
+                                       exe, "count", which, str(k)], capture_output=True, text=True)
+            m = re.search(r"Collected : (\d+)", r.stderr)
+            if r.returncode != 0 or not m:
+                raise SystemExit(f"callgrind failed on {exe}:\n{r.stderr}")
+            return int(m.group(1))
+    return (ir(2 * iters) - ir(iters)) / iters
+
+
+def count_instructions(exe):
+    return {f"{w}_instructions": instructions(exe, w) for w in ("c_a", "l_a", "l_g", "c_f", "l_f")}
 
 
 def build_timer():
@@ -416,6 +462,7 @@ def measure(sys_, timers, args):
                 "casadi_a_instructions": instr, "casadi_version": version})
     out = subprocess.check_output(NICE + [exe]).decode()
     row["eval"] = json.loads(out)
+    row["eval"].update(count_instructions(exe))
     print(json.dumps(row), flush=True)
     return row
 
@@ -474,11 +521,25 @@ def eval_again(times, families):
         for r in rows:
             if r["family"] not in families:
                 continue
-            exe = os.path.join(OUT, "casadi", f"{r['family']}_k{r['k']}", "harness")
+            name = f"{r['family']}_k{r['k']}"
+            exe = os.path.join(OUT, "casadi", name, "harness")
+            sys_ = FAMILIES[r["family"]](r["k"])
+            lib_rs = os.path.join(OUT, "crates", name, "src", "lib.rs")
+            if "liestab_a_general" not in open(lib_rs).read():
+                path = write_crate(sys_)  # the entry points added since it was measured
+                subprocess.check_call(NICE + ["cargo", "build", "--release", "--offline", "-q",
+                                              "--manifest-path", os.path.join(path, "Cargo.toml")],
+                                      env=cargo_env())
+            if os.path.getmtime(os.path.join(HERE, "harness.c")) > os.path.getmtime(exe):
+                compile_harness(name, r["n"], sys_.scale)
+            if "l_g_instructions" not in r["eval"]:
+                r["eval"].update(count_instructions(exe))
             new = json.loads(subprocess.check_output(NICE + [exe]).decode())
             for key, value in new.items():
                 if key.endswith("_ns"):
-                    r["eval"][key] = min(r["eval"][key], value)
+                    r["eval"][key] = min(r["eval"].get(key, value), value)
+                elif key not in r["eval"]:
+                    r["eval"][key] = value
             r["eval_runs"] = r.get("eval_runs", 1) + 1
             print(r["family"], r["n"], json.dumps(new), flush=True)
         save(rows)
