@@ -22,6 +22,9 @@ MEASURES = [
     ("expanded tokens", lambda r: r["expand"]["tokens_bytes"]),
     ("machine code", lambda r: r["machine_code_bytes"]),
     ("liestab a(x)", lambda r: r["eval"]["liestab_a_ns"]),
+    ("liestab a(x), runtime block LU", lambda r: r["eval"].get("liestab_a_general_ns", 0)),
+    ("liestab a(x), instructions", lambda r: r["eval"].get("l_a_instructions", 0)),
+    ("CasADi a(x), instructions", lambda r: r["eval"].get("c_a_instructions", 0)),
     ("CasADi a(x)", lambda r: r["eval"]["casadi_a_ns"]),
     ("liestab F(x)", lambda r: r["eval"]["liestab_F_ns"]),
     ("CasADi F(x)", lambda r: r["eval"]["casadi_F_ns"]),
@@ -50,21 +53,26 @@ def by_family(rows):
 
 def table(rows):
     head = ("| family | n | expansion (ms): optimised / opt-level 0 | release build (s) | "
-            "debug check (s) | expanded tokens (KB) | machine code (KB) | solve | "
-            "liestab a(x) (ns) | CasADi a(x) (ns) | **ratio a(x)** | F(x): liestab / CasADi (ns) | "
-            "ratio F(x) | max diff a(x) |")
+            "debug check (s) | expanded tokens (KB) | machine code (KB) | "
+            "liestab a(x) (ns): emitted solve / runtime LU | CasADi a(x) (ns) | **ratio** | "
+            "instructions: liestab / CasADi | ratio | F(x) (ns): liestab / CasADi | "
+            "max diff a(x) |")
     lines = [head, "|" + "---|" * head.count(" |")]
     for family, rs in by_family(rows).items():
         for r in rs:
             e, v = r["expand"], r["eval"]
-            solve = "emitted" if e["fused"] else "runtime LU"
+            emitted = f"{v['liestab_a_ns']:.0f}" if e["fused"] else "-"
+            general = v.get("liestab_a_general_ns", float("nan"))
+            best = v["liestab_a_ns"]
+            li, ci = v.get("l_a_instructions", float("nan")), v.get("c_a_instructions", float("nan"))
             lines.append(
                 f"| {family} | {r['n']} | {e['total_ms']:.1f} / {e['total_opt0_ms']:.0f} | "
                 f"{r['release_s']:.1f} | {r['check_s']:.1f} | {e['tokens_bytes'] / 1e3:.0f} | "
-                f"{r['machine_code_bytes'] / 1e3:.0f} | {solve} | {v['liestab_a_ns']:.0f} | "
-                f"{v['casadi_a_ns']:.0f} | **{v['liestab_a_ns'] / v['casadi_a_ns']:.2f}** | "
+                f"{r['machine_code_bytes'] / 1e3:.0f} | {emitted} / {general:.0f} | "
+                f"{v['casadi_a_ns']:.0f} | **{best / v['casadi_a_ns']:.2f}** | "
+                f"{li:.0f} / {ci:.0f} | {li / ci:.2f} | "
                 f"{v['liestab_F_ns']:.0f} / {v['casadi_F_ns']:.0f} | "
-                f"{v['liestab_F_ns'] / v['casadi_F_ns']:.2f} | {v['max_abs_diff_a']:.1e} |")
+                f"{max(v['max_abs_diff_a'], v.get('max_abs_diff_a_general', 0)):.1e} |")
     return "\n".join(lines)
 
 
@@ -94,6 +102,7 @@ def plot(rows, path):
     panels = [
         (axes[0][0], "a(x) = F(x)^-1 (x* - x), ns per evaluation",
          [("liestab", "-", "o", lambda r: r["eval"]["liestab_a_ns"]),
+          ("liestab, runtime block LU", "-.", "x", lambda r: r["eval"].get("liestab_a_general_ns", math.nan)),
           ("CasADi C", "--", "s", lambda r: r["eval"]["casadi_a_ns"])]),
         (axes[0][1], "compile time, s",
          [("release build", "-", "o", lambda r: r["release_s"]),
@@ -122,13 +131,15 @@ def plot(rows, path):
     for f, rs in groups.items():
         ax.plot([r["n"] for r in rs], [r["eval"]["liestab_a_ns"] / r["eval"]["casadi_a_ns"] for r in rs],
                 "-o", color=COLOR[f], label=FAMILY_LABEL[f] + ": a(x)", markersize=4)
-        ax.plot([r["n"] for r in rs], [r["eval"]["liestab_F_ns"] / r["eval"]["casadi_F_ns"] for r in rs],
-                ":^", color=COLOR[f], label=FAMILY_LABEL[f] + ": F(x)", markersize=4)
+        counted = [r for r in rs if "l_a_instructions" in r["eval"]]
+        ax.plot([r["n"] for r in counted],
+                [r["eval"]["l_a_instructions"] / r["eval"]["c_a_instructions"] for r in counted],
+                ":^", color=COLOR[f], label=FAMILY_LABEL[f] + ": a(x), instructions", markersize=4)
     ax.axhline(0.5, color="gray", ls="--", lw=1, label="goal 0.5")
     ax.axhline(1.0, color="black", lw=0.6)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_title("liestab / CasADi, time per evaluation")
+    ax.set_title("liestab / CasADi per evaluation of a(x): time and instructions")
     ax.set_xlabel("states n")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=6)
