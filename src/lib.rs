@@ -143,6 +143,7 @@
 extern crate self as liestab;
 
 pub use liestab_macros::{potential, system};
+pub use liestab_macros::export_c;
 pub use liestab_runtime::*;
 pub use nalgebra;
 

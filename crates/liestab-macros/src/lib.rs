@@ -1,4 +1,4 @@
-//! The `#[liestab::system]` and `#[liestab::potential]` attributes. Depend on `liestab`, which
+//! The `#[liestab::system]` and `#[liestab::potential]` attributes and `export_c!`. Depend on `liestab`, which
 //! re-exports them; this crate only hands the tokens to `liestab-symbolic`.
 
 #![forbid(unsafe_code)]
@@ -103,4 +103,35 @@ pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
 #[proc_macro_attribute]
 pub fn potential(attr: TokenStream, item: TokenStream) -> TokenStream {
     liestab_symbolic::expand_potential(attr.into(), item.into()).into()
+}
+
+/// Exports one declared system's controller as C functions, in a crate built as a
+/// `staticlib` or `cdylib` that depends on `liestab-ffi`:
+///
+/// ```text
+/// liestab::export_c!(liestab::models::FrontWheelCar, prefix = "car");
+/// liestab::export_c!(liestab::models::FrontWheelCar, prefix = "carf", float = f32);
+/// liestab::export_c!(liestab::models::Unicycle, prefix = "uni", system = Unicycle { r: 0.5 });
+/// ```
+///
+/// # Arguments
+/// - the system's type (a `#[liestab::system]` struct);
+/// - `prefix = "car"`: every C name starts with it (`car_sample`, `car_settings`,
+///   `CAR_STATES`);
+/// - `float = f32 | f64` (default `f64`): the type the controller computes in and C passes
+///   (`float` or `double`);
+/// - `system = expr` (default `Default::default()`): the system value each controller is
+///   built with (its parameters).
+///
+/// # What it generates
+/// `#[unsafe(no_mangle)] extern "C"` functions `<prefix>_default_settings`, `_init` (into
+/// the caller's storage), `_create` / `_free` (on the heap, with std), `_check_settings`,
+/// `_sample`, `_inputs`, `_coefficients`, `_frame`, `_fields`, `_last_error`,
+/// `_status_message` and `_state_name` / `_input_name` / `_column_name`, every one returning a
+/// status code (`liestab_ffi::Status`) and none letting a panic cross into C; and the
+/// aliases `<prefix>_controller`, `<prefix>_settings`, `<prefix>_status`. The header comes
+/// from `liestab_ffi::header` (cbindgen) in the crate's build script.
+#[proc_macro]
+pub fn export_c(input: TokenStream) -> TokenStream {
+    liestab_symbolic::c_abi::expand_export_c(input.into()).into()
 }

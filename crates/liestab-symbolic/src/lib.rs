@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod c_abi;
 pub mod emit;
 pub mod expand;
 pub mod expr;
