@@ -1,7 +1,8 @@
-//! The front-wheel car's controller (`liestab::models::FrontWheelCar`) as a C library, in
-//! `double` (prefix `car`) and in `float` (prefix `carf`). `build.rs` writes the headers,
-//! `include/car.h` and `include/carf.h`; `car.c`, `car.cpp` and `car.py` drive the car with
-//! them.
+//! Controllers of `liestab::models` as a C library: the front-wheel car in `double` (prefix
+//! `car`) and in `float` (prefix `carf`), and the underwater vehicle (prefix `auv`, whose
+//! frame is singular at `|x5| = pi/2`, for the error codes). `build.rs` writes the headers
+//! to `include/`; `car.c`, `car.cpp` and `car.py` drive the car with them.
 
 liestab::export_c!(liestab::models::FrontWheelCar, prefix = "car");
 liestab::export_c!(liestab::models::FrontWheelCar, prefix = "carf", float = f32);
+liestab::export_c!(liestab::models::UnderwaterVehicle, prefix = "auv");
