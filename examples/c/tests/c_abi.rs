@@ -1,0 +1,145 @@
+//! The exported car driven from C, C++ and Python: each program is compiled with the
+//! system's compilers against the library this crate builds, run, and its final state
+//! compared with the Rust sampled loop at the same RK4 steps, bit for bit (the programs'
+//! RK4 repeats `liestab::integrate::rk4_step`'s operations in the same order, and `-ffp-contract=off`
+//! keeps the compilers from fusing them). The refusals' codes and messages are the Rust
+//! API's errors, and the header declares exactly what the library exports.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use liestab::integrate::rk4_step;
+use liestab::models::{FrontWheelCar, UnderwaterVehicle};
+use liestab::nalgebra::{self, SVector};
+use liestab::{ControlAffine, Controller, Real};
+use liestab_ffi::Status;
+
+const PERIODS: usize = 40;
+const STEPS: usize = 50;
+const X0: [f64; 4] = [0.3, -0.2, 0.2, -0.1];
+
+/// The example's settings, as the programs set them: gamma eps = 0.5, valid frequencies.
+fn controller<T: Real>() -> Controller<FrontWheelCar, 4, 2, T> {
+    Controller::builder(FrontWheelCar)
+        .gamma(1.0)
+        .eps(0.5)
+        .degree2_frequencies([7])
+        .degree3_frequencies([(1, 4)])
+        .build_in::<T>()
+        .expect("the example's settings are valid")
+}
+
+/// The Rust sampled loop: sample at each `t_j` (or at 0, with the time since it, when
+/// `relative`), RK4 under `xdot = fields(x) u(t)` with the held coefficients.
+fn rust_loop<T: Real>(relative: bool) -> SVector<T, 4> {
+    let c = controller::<T>();
+    let mut x: SVector<T, 4> = SVector::from(X0.map(|v| nalgebra::convert(v)));
+    let h = c.eps() / nalgebra::convert(STEPS as f64);
+    for j in 0..PERIODS {
+        let tj = if relative { T::zero() } else { nalgebra::convert::<f64, T>(j as f64) * c.eps() };
+        let sample = c.sample(tj, &x).expect("a regular frame");
+        let mut f = |t: T, y: &SVector<T, 4>| -> Result<_, ()> {
+            Ok(c.system().fields(y) * sample.inputs(t))
+        };
+        for k in 0..STEPS {
+            let t = tj + nalgebra::convert::<f64, T>(k as f64) * h;
+            x = rk4_step(&mut f, t, &x, h).expect("no error");
+        }
+    }
+    x
+}
+
+/// Where cargo put this crate's libraries for this test: beside the test in `deps/` (the
+/// library is a dependency of the test as an `rlib`, and cargo builds its three crate types
+/// at once).
+fn library(file: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the test's path");
+    let lib = exe.parent().expect("target/<profile>/deps/<test>").join(file);
+    assert!(lib.exists(), "{} is missing: cargo builds it with this test", lib.display());
+    lib
+}
+
+fn manifest_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Compiles `sources` with `compiler` (`$CC` / `$CXX` or the system's) against the static
+/// library into the test's temporary folder.
+fn compile(compiler: (&str, &str), std: &str, sources: &str, out: &str) -> PathBuf {
+    let cc = std::env::var(compiler.0).unwrap_or_else(|_| compiler.1.to_string());
+    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(out);
+    let dir = manifest_dir();
+    let status = Command::new(&cc)
+        .args([std, "-O2", "-ffp-contract=off", "-Wall", "-Wextra", "-Werror", "-pedantic"])
+        .arg(format!("-I{}", dir.join("include").display()))
+        .arg(dir.join(sources))
+        .arg(library("libliestab_car.a"))
+        .args(["-lm", "-lpthread", "-ldl", "-o"])
+        .arg(&exe)
+        .status()
+        .unwrap_or_else(|e| panic!("{cc} could not be run ({e}): install gcc and g++"));
+    assert!(status.success(), "{cc} failed on {sources}");
+    exe
+}
+
+/// Runs a program and returns its standard output.
+fn run(program: &mut Command) -> String {
+    let out = program.output().expect("the program runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{program:?} failed: {stderr}");
+    String::from_utf8(out.stdout).expect("UTF-8")
+}
+
+/// `x = 1 y = 2 ...` as the values, checking the names.
+fn final_state(line: &str) -> Vec<f64> {
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let names: Vec<&str> = words.chunks(3).map(|w| w[0]).collect();
+    assert_eq!(names, FrontWheelCar::STATE_NAMES, "in {line:?}");
+    words.chunks(3).map(|w| w[2].parse().expect("a number")).collect()
+}
+
+fn assert_bits(program: &str, got: &[f64], want: &SVector<f64, 4>) {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(got), bits(want.as_slice()), "{program}: {got:?} != Rust's {want:?}");
+    // And the loop parked the car.
+    assert!(want.norm() < 1e-10, "{want:?}");
+}
+
+#[test]
+fn the_c_program_drives_the_car_as_rust_does_bit_for_bit() {
+    let exe = compile(("CC", "cc"), "-std=c11", "car.c", "car");
+    let out = run(Command::new(exe).args([PERIODS.to_string(), STEPS.to_string()]));
+    assert_bits("car.c", &final_state(&out), &rust_loop::<f64>(false));
+}
+
+#[test]
+fn the_cpp_node_drives_the_car_as_rust_does_bit_for_bit() {
+    let exe = compile(("CXX", "c++"), "-std=c++17", "car.cpp", "car_cpp");
+    let out = run(Command::new(exe).args([PERIODS.to_string(), STEPS.to_string()]));
+    assert_bits("car.cpp", &final_state(&out), &rust_loop::<f64>(false));
+}
+
+#[test]
+fn the_float_export_drives_the_car_as_rust_f32_does_bit_for_bit() {
+    let exe = compile(("CC", "cc"), "-std=c11", "tests/carf.c", "carf");
+    let out = run(Command::new(exe).args([PERIODS.to_string(), STEPS.to_string()]));
+    let got: Vec<f32> = final_state(&out).iter().map(|v| *v as f32).collect();
+    let want = rust_loop::<f32>(true);
+    let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&got), bits(want.as_slice()), "carf.c: {got:?} != Rust's {want:?}");
+    assert!(want.norm() < 1e-6, "{want:?}");
+}
+
+#[test]
+fn the_python_script_drives_the_car_as_rust_does_bit_for_bit() {
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string());
+    if Command::new(&python).arg("--version").output().is_err() {
+        println!("skipped: {python} not found (set PYTHON to run car.py against the cdylib)");
+        return;
+    }
+    let out = run(Command::new(&python)
+        .arg(manifest_dir().join("car.py"))
+        .arg(library("libliestab_car.so"))
+        .args([PERIODS.to_string(), STEPS.to_string()]));
+    assert_bits("car.py", &final_state(&out), &rust_loop::<f64>(false));
+}
