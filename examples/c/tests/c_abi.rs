@@ -143,3 +143,107 @@ fn the_python_script_drives_the_car_as_rust_does_bit_for_bit() {
         .args([PERIODS.to_string(), STEPS.to_string()]));
     assert_bits("car.py", &final_state(&out), &rust_loop::<f64>(false));
 }
+
+/// One line of `car errors`: `label: code: sentence | full message`.
+struct Refusal {
+    code: i32,
+    sentence: String,
+    message: String,
+}
+
+fn refusals() -> std::collections::HashMap<String, Refusal> {
+    let exe = compile(("CC", "cc"), "-std=c11", "car.c", "car_errors");
+    let out = run(Command::new(exe).arg("errors"));
+    out.lines()
+        .map(|line| {
+            let (label, rest) = line.split_once(": ").expect("label: ...");
+            let (code, rest) = rest.split_once(": ").expect("code: ...");
+            let (sentence, message) = rest.split_once(" | ").unwrap_or((rest, ""));
+            let refusal = Refusal {
+                code: code.parse().expect("a code"),
+                sentence: sentence.to_string(),
+                message: message.trim_end().to_string(),
+            };
+            (label.to_string(), refusal)
+        })
+        .collect()
+}
+
+/// The refusal is `status`, with its sentence and (if given) the Rust error's message.
+fn assert_refusal(got: &Refusal, status: Status, message: Option<String>) {
+    assert_eq!(got.code, status as i32, "{status:?}");
+    assert_eq!(got.sentence, status.message().to_str().expect("ASCII"));
+    if let Some(message) = message {
+        assert_eq!(got.message, message);
+    }
+}
+
+#[test]
+fn every_refusal_is_the_rust_error_as_a_status_with_its_message() {
+    let r = refusals();
+    let valid = || {
+        Controller::builder(FrontWheelCar).gamma(1.0).eps(0.5).degree2_frequencies([7])
+    };
+    let eps = valid().degree3_frequencies([(1, 4)]).eps(-1.0).build().expect_err("eps < 0");
+    assert_refusal(&r["eps"], Status::InvalidParameter, Some(eps.to_string()));
+    let resonant = valid().degree3_frequencies([(1, 3)]).build().expect_err("2 kappa1 = kappa4");
+    assert_refusal(&r["frequencies"], Status::InvalidFrequency, Some(resonant.to_string()));
+    let c = controller::<f64>();
+    let nan = c.sample(0.5, &SVector::from([0.0, f64::NAN, 0.0, 0.0])).expect_err("NaN");
+    assert_refusal(&r["nan"], Status::NonFiniteState, Some(nan.to_string()));
+    let sample = c.sample(0.0, &SVector::from(X0)).expect("regular");
+    let late = sample.try_inputs(f64::INFINITY).expect_err("no phase");
+    assert_refusal(&r["time"], Status::InvalidTime, Some(late.to_string()));
+    assert_refusal(&r["null"], Status::NullPointer, None);
+    assert_refusal(&r["misaligned"], Status::MisalignedPointer, None);
+    assert_eq!((r["unknown"].code, r["unknown"].sentence.as_str()), (1234, "unknown status code"));
+
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    let steep = SVector::from([0.0, 0.0, 0.0, 0.0, half_pi, 0.0]);
+    let at_target =
+        Controller::builder(UnderwaterVehicle).target(steep).build().expect_err("singular");
+    assert_refusal(&r["auv target"], Status::SingularAtTarget, Some(at_target.to_string()));
+    let auv = Controller::builder(UnderwaterVehicle).build().expect("regular at 0");
+    let singular = auv.sample(0.0, &steep).expect_err("det F = 1 / cos x5");
+    assert_refusal(&r["auv singular"], Status::SingularFrame, Some(singular.to_string()));
+    let unsampled = Status::NotSampled.message().to_str().expect("ASCII").to_string();
+    assert_refusal(&r["auv unsampled"], Status::NotSampled, Some(unsampled));
+}
+
+/// The `car_`, `carf_` and `auv_` functions the header declares.
+fn declared(header: &str, prefix: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(manifest_dir().join("include").join(header)).expect("header");
+    // Each `prefix...(`: an identifier followed by an opening parenthesis.
+    let mut names: Vec<String> = text
+        .match_indices(prefix)
+        .filter(|(at, _)| !text[..*at].ends_with(|c: char| c.is_alphanumeric() || c == '_'))
+        .filter_map(|(at, _)| {
+            let rest = &text[at..];
+            let end = rest.find(|c: char| !(c.is_alphanumeric() || c == '_'))?;
+            rest[end..].starts_with('(').then(|| rest[..end].to_string())
+        })
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+#[test]
+fn the_headers_declare_exactly_what_the_library_exports() {
+    use object::{Object, ObjectSymbol};
+    let bytes = std::fs::read(library("libliestab_car.so")).expect("the cdylib");
+    let file = object::File::parse(&*bytes).expect("an ELF file");
+    let exported: Vec<String> = file
+        .dynamic_symbols()
+        .filter(|s| s.is_definition())
+        .filter_map(|s| s.name().ok().map(str::to_string))
+        .collect();
+    for (header, prefix) in [("car.h", "car_"), ("carf.h", "carf_"), ("auv.h", "auv_")] {
+        let declared = declared(header, prefix);
+        let mut ours: Vec<String> =
+            exported.iter().filter(|s| s.starts_with(prefix)).cloned().collect();
+        ours.sort();
+        assert_eq!(declared, ours, "{header}");
+        assert_eq!(declared.len(), 17, "{declared:?}");
+    }
+}
