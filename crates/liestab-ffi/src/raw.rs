@@ -159,3 +159,28 @@ impl Write for Sink {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::write_message;
+
+    /// The bytes written for `message` into `capacity` bytes, and the length returned.
+    fn written(message: &str, capacity: usize) -> (Vec<u8>, usize) {
+        let mut buf = vec![0x7f as core::ffi::c_char; capacity + 2];
+        let len = write_message(buf.as_mut_ptr(), capacity, message).expect("a valid buffer");
+        (buf.iter().map(|b| *b as u8).collect(), len)
+    }
+
+    #[test]
+    fn a_truncated_message_keeps_whole_characters_and_its_full_length() {
+        // "é" is two bytes: with room for 2 bytes after "a" only "a" fits whole.
+        let (buf, len) = written("aé b", 3);
+        assert_eq!((&buf[..3], len), (&b"a\0\x7f"[..], 5));
+        let (buf, len) = written("aé b", 4);
+        assert_eq!((&buf[..4], len), ("aé\0".as_bytes(), 5));
+        let (buf, len) = written("aé b", 6);
+        assert_eq!((&buf[..8], len), ("aé b\0\x7f\x7f".as_bytes(), 5));
+        // Nothing is written with no capacity, even through NULL.
+        assert_eq!(write_message(core::ptr::null_mut(), 0, "abc"), Ok(3));
+    }
+}
