@@ -142,8 +142,8 @@
 // Lets the generated `::liestab::...` paths resolve inside this crate (models, doctests).
 extern crate self as liestab;
 
-pub use liestab_macros::{potential, system};
 pub use liestab_macros::export_c;
+pub use liestab_macros::{potential, system};
 pub use liestab_runtime::*;
 pub use nalgebra;
 

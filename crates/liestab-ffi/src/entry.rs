@@ -49,7 +49,8 @@ pub unsafe fn init<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Re
 ) -> Status {
     guard(|| {
         let settings = raw::read_one(settings)?;
-        let handle = Handle::<S, N, M, T>::new(&settings, system()).map_err(|e| Status::of_build(&e))?;
+        let handle =
+            Handle::<S, N, M, T>::new(&settings, system()).map_err(|e| Status::of_build(&e))?;
         raw::init(storage, size, handle)
     })
 }
@@ -65,7 +66,8 @@ pub unsafe fn create<S: ControlAffine<N, M>, const N: usize, const M: usize, T: 
 ) -> Status {
     guard(|| {
         let settings = raw::read_one(settings)?;
-        let handle = Handle::<S, N, M, T>::new(&settings, system()).map_err(|e| Status::of_build(&e))?;
+        let handle =
+            Handle::<S, N, M, T>::new(&settings, system()).map_err(|e| Status::of_build(&e))?;
         #[cfg(feature = "std")]
         return raw::create(out, handle);
         #[cfg(not(feature = "std"))]

@@ -9,8 +9,8 @@ use crate::status::Status;
 #[inline]
 pub(crate) fn guard(f: impl FnOnce() -> Result<(), Status>) -> Status {
     #[cfg(feature = "std")]
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f))
-        .unwrap_or(Err(Status::Panic));
+    let result =
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or(Err(Status::Panic));
     #[cfg(not(feature = "std"))]
     let result = f();
     match result {

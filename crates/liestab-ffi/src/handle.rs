@@ -74,7 +74,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Handle<S, 
         let Some(held) = self.held else { return Err(self.refuse(Status::NotSampled)) };
         let eps = self.controller.eps();
         // NaN compares as neither less nor greater: refused too.
-        if !((t / eps).abs() < T::one() / T::default_epsilon()) {
+        let keeps_phase = (t / eps).abs() < T::one() / T::default_epsilon();
+        if !keeps_phase {
             let e = ControlError::InvalidTime { t: to_f64(t), eps: to_f64(eps) };
             return Err(self.control_error(e));
         }
@@ -128,7 +129,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Handle<S, 
             self.ok();
             Ok(x)
         } else {
-            Err(self.control_error(ControlError::NonFiniteState { t: 0.0, x: x.map(to_f64) }))
+            // No time goes with a frame or fields: the status's sentence only.
+            Err(self.refuse(Status::NonFiniteState))
         }
     }
 

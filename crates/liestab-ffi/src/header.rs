@@ -26,7 +26,9 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use liestab_runtime::ControlAffine;
-use liestab_symbolic::c_abi::{emit_functions, header_constants, Export, Float, Names, Types};
+use liestab_symbolic::c_abi::{
+    emit_functions, header_constants, prefix_docs, Export, Float, Names, Types,
+};
 
 /// The header of one `export_c!`: its prefix, float type and the system's names.
 #[derive(Clone, Debug)]
@@ -122,8 +124,11 @@ impl Header {
         let items = |file: &str| {
             file.lines().filter(|l| !l.starts_with("//!")).collect::<Vec<_>>().join("\n")
         };
-        let (status, settings) = (items(include_str!("status.rs")), items(include_str!("settings.rs")));
-        format!("{status}\n{settings}\n{generated}\n")
+        let (status, settings) =
+            (items(include_str!("status.rs")), items(include_str!("settings.rs")));
+        let text = format!("{status}\n{settings}\n{generated}\n");
+        // Only the docs have code spans: the C names there.
+        prefix_docs(&text, &self.export.prefix)
     }
 
     /// Runs cbindgen on [`Header::source`].
@@ -133,12 +138,11 @@ impl Header {
     /// refuses it.
     pub fn generate(&self) -> Result<Generated, HeaderError> {
         let dir = std::env::var_os("OUT_DIR").map_or_else(std::env::temp_dir, PathBuf::from);
-        let file = dir.join(format!("liestab-ffi-{}-{}.rs", self.export.prefix, std::process::id()));
+        let file =
+            dir.join(format!("liestab-ffi-{}-{}.rs", self.export.prefix, std::process::id()));
         std::fs::write(&file, self.source()).map_err(|e| HeaderError::Io(file.clone(), e))?;
-        let generated = cbindgen::Builder::new()
-            .with_config(self.config())
-            .with_src(&file)
-            .generate();
+        let generated =
+            cbindgen::Builder::new().with_config(self.config()).with_src(&file).generate();
         let _ = std::fs::remove_file(&file);
         let bindings = generated.map_err(|e| HeaderError::Cbindgen(e.to_string()))?;
         let mut out = Vec::new();
@@ -166,7 +170,10 @@ impl Header {
         };
         let rename = &mut config.export.rename;
         rename.insert("Status".into(), format!("{prefix}_status"));
-        rename.insert(format!("Settings_{}__{}", self.states, self.inputs), format!("{prefix}_settings"));
+        rename.insert(
+            format!("Settings_{}__{}", self.states, self.inputs),
+            format!("{prefix}_settings"),
+        );
         config.enumeration.prefix_with_name = true;
         config.enumeration.rename_variants = cbindgen::RenameRule::ScreamingSnakeCase;
         config

@@ -1,6 +1,6 @@
 //! C ABI support for liestab's controllers: what `liestab::export_c!` expands to calls this
 //! crate. A C program gets a controller for one declared system through a header that
-//! cbindgen generates ([`header`], in a build script), with status codes for every error.
+//! cbindgen generates (module `header`, feature `header`, in a build script), with status codes for every error.
 //!
 //! - `status.rs`, `status_map.rs`: [`Status`], which error is which code, the messages;
 //! - `settings.rs`, `from_settings.rs`: [`Settings`], the plain C struct a controller is

@@ -2,7 +2,8 @@
 //! struct: the header generator hands it to cbindgen as it is.
 
 /// The settings a controller is built from (`default_settings()` gives the Rust builder's
-/// defaults; change the fields you need). `N` is the number of states, `M` of inputs.
+/// defaults; change the fields you need). The arrays have an entry per state (or frame
+/// column) or per input.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings<const N: usize, const M: usize> {

@@ -7,7 +7,7 @@ use std::ffi::{c_char, c_void, CStr};
 
 use liestab::models::{FrontWheelCar, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
-use liestab::{BuildError, Controller, ControlError};
+use liestab::{BuildError, ControlError, Controller};
 use liestab_ffi::{entry, Handle, Settings, Status};
 
 type Car = Handle<FrontWheelCar, 4, 2, f64>;
@@ -40,15 +40,16 @@ fn default_settings_give_the_default_builders_controller_bit_for_bit() {
 
 #[test]
 fn every_setting_reaches_the_builder() {
-    let mut s = Settings::<4, 2>::default();
-    s.column_gains = [1.0, 2.0, 0.5, 0.25];
-    s.eps = 0.4;
-    s.target = [0.1, 0.0, 0.0, 0.0];
-    s.frequencies[2] = [7, 0];
-    s.frequencies[3] = [1, 4];
-    s.input_limits = [1.0, 3.0];
-    s.amplitude_weights = [1.0, 3.0];
-    s.max_condition = 1e6;
+    let s = Settings::<4, 2> {
+        column_gains: [1.0, 2.0, 0.5, 0.25],
+        eps: 0.4,
+        target: [0.1, 0.0, 0.0, 0.0],
+        frequencies: [[0, 0], [0, 0], [7, 0], [1, 4]],
+        input_limits: [1.0, 3.0],
+        amplitude_weights: [1.0, 3.0],
+        max_condition: 1e6,
+        ..Settings::default()
+    };
     let handle = car(&s).expect("valid");
     let c = handle.controller();
     assert_eq!(c.column_gains(), &[1.0, 2.0, 0.5, 0.25]);
@@ -71,7 +72,8 @@ fn every_setting_reaches_the_builder() {
 
 #[test]
 fn invalid_settings_are_the_builders_errors_as_statuses() {
-    let cases: [(fn(&mut Settings<4, 2>), Status); 6] = [
+    type Change = fn(&mut Settings<4, 2>);
+    let cases: [(Change, Status); 6] = [
         (|s| s.gamma = f64::NAN, Status::InvalidParameter),
         (|s| s.column_gains[1] = -1.0, Status::InvalidParameter),
         (|s| s.input_limits[0] = 0.0, Status::InvalidParameter),
@@ -86,9 +88,12 @@ fn invalid_settings_are_the_builders_errors_as_statuses() {
         let mut message = [0 as c_char; 1024];
         // SAFETY: `s` and `message` are valid.
         let checked = unsafe {
-            entry::check_settings::<FrontWheelCar, 4, 2, f64>(&s, message.as_mut_ptr(), 1024, || {
-                FrontWheelCar
-            })
+            entry::check_settings::<FrontWheelCar, 4, 2, f64>(
+                &s,
+                message.as_mut_ptr(),
+                1024,
+                || FrontWheelCar,
+            )
         };
         assert_eq!(checked, status);
         // SAFETY: `check_settings` NUL-terminates.
@@ -108,7 +113,10 @@ fn null_misaligned_and_small_pointers_are_refused_before_use() {
     unsafe {
         assert_eq!(entry::sample(&mut *handle, 0.0, std::ptr::null()), Status::NullPointer);
         assert_eq!(entry::sample(&mut *handle, 0.0, odd), Status::MisalignedPointer);
-        assert_eq!(entry::sample::<FrontWheelCar, 4, 2, f64>(std::ptr::null_mut(), 0.0, x.as_ptr()), Status::NullPointer);
+        assert_eq!(
+            entry::sample::<FrontWheelCar, 4, 2, f64>(std::ptr::null_mut(), 0.0, x.as_ptr()),
+            Status::NullPointer
+        );
         let mut u = [0.0; 2];
         assert_eq!(entry::inputs(&mut *handle, 0.0, u.as_mut_ptr()), Status::NotSampled);
         let mut storage = [0u64; 8];
@@ -120,7 +128,10 @@ fn null_misaligned_and_small_pointers_are_refused_before_use() {
         );
         assert_eq!(small, Status::StorageTooSmall);
         let mut out: *mut Car = std::ptr::null_mut();
-        assert_eq!(entry::create(std::ptr::null(), &mut out, || FrontWheelCar), Status::NullPointer);
+        assert_eq!(
+            entry::create(std::ptr::null(), &mut out, || FrontWheelCar),
+            Status::NullPointer
+        );
         assert!(out.is_null());
     }
 }
@@ -172,7 +183,10 @@ fn the_frame_and_fields_are_the_systems_column_by_column() {
 fn every_error_variant_has_its_own_status() {
     let x = SVector::from([0.0; 4]);
     let control: [(ControlError<4>, Status); 7] = [
-        (ControlError::SingularFrame { t: 0.0, x, condition: 1.0, max_condition: 1.0 }, Status::SingularFrame),
+        (
+            ControlError::SingularFrame { t: 0.0, x, condition: 1.0, max_condition: 1.0 },
+            Status::SingularFrame,
+        ),
         (ControlError::NonFiniteState { t: 0.0, x }, Status::NonFiniteState),
         (ControlError::NonFiniteGradient { t: 0.0, x }, Status::NonFiniteGradient),
         (ControlError::InvalidTime { t: 0.0, eps: 1.0 }, Status::InvalidTime),

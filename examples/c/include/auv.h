@@ -101,7 +101,7 @@
 
 /**
  * What an entry point did: `OK` (0) or why it refused. Every error of the Rust API maps to
- * one code (`status_message` gives a sentence for it; `last_error` the full message).
+ * one code (`auv_status_message` gives a sentence for it; `auv_last_error` the full message).
  */
 typedef enum auv_status {
   /**
@@ -117,15 +117,15 @@ typedef enum auv_status {
    */
   AUV_STATUS_MISALIGNED_POINTER = 2,
   /**
-   * The storage given to `init` is smaller than `controller_size()`.
+   * The storage given to `auv_init` is smaller than `auv_controller_size()`.
    */
   AUV_STATUS_STORAGE_TOO_SMALL = 3,
   /**
-   * `create` needs an allocator: the library was built without `std` (use `init`).
+   * `auv_create` needs an allocator: the library was built without `std` (use `auv_init`).
    */
   AUV_STATUS_NO_ALLOCATOR = 4,
   /**
-   * `inputs` or `coefficients` before a successful `sample` (or after a failed one).
+   * `auv_inputs` or `auv_coefficients` before a successful `auv_sample` (or after a failed one).
    */
   AUV_STATUS_NOT_SAMPLED = 5,
   /**
@@ -191,13 +191,14 @@ typedef enum auv_status {
 } auv_status;
 
 /**
- * A controller (opaque): from `init` into your storage, or from `create`.
+ * A controller (opaque): from `auv_init` into your storage, or from `auv_create`.
  */
 typedef struct auv_controller auv_controller;
 
 /**
- * The settings a controller is built from (`default_settings()` gives the Rust builder's
- * defaults; change the fields you need). `N` is the number of states, `M` of inputs.
+ * The settings a controller is built from (`auv_default_settings()` gives the Rust builder's
+ * defaults; change the fields you need). The arrays have an entry per state (or frame
+ * column) or per input.
  */
 typedef struct auv_settings {
   /**
@@ -256,19 +257,19 @@ extern "C" {
 struct auv_settings auv_default_settings(void);
 
 /**
- * The bytes of storage `init` needs.
+ * The bytes of storage `auv_init` needs.
  */
 size_t auv_controller_size(void);
 
 /**
- * The alignment `init`'s storage needs.
+ * The alignment `auv_init`'s storage needs.
  */
 size_t auv_controller_align(void);
 
 /**
  * Builds a controller from `settings` into `storage` (`size` bytes, aligned to
- * `controller_align()`; no allocation), which is then the handle. A refusal leaves
- * `storage` unused; `check_settings` gives its full message.
+ * `auv_controller_align()`; no allocation), which is then the handle. A refusal leaves
+ * `storage` unused; `auv_check_settings` gives its full message.
  *
  * # Safety
  * `storage` holds `size` writable bytes; `settings` points to settings.
@@ -277,7 +278,7 @@ enum auv_status auv_init(void *storage, size_t size, const struct auv_settings *
 
 /**
  * Builds a controller from `settings` on the heap and writes its handle to `*out`
- * (free it with `free`); `NO_ALLOCATOR` in a library built without std.
+ * (free it with `auv_free`); `AUV_STATUS_NO_ALLOCATOR` in a library built without std.
  *
  * # Safety
  * `settings` points to settings; `out` has room for one pointer.
@@ -285,15 +286,15 @@ enum auv_status auv_init(void *storage, size_t size, const struct auv_settings *
 enum auv_status auv_create(const struct auv_settings *settings, struct auv_controller **out);
 
 /**
- * Frees a handle from `create` (NULL is ignored).
+ * Frees a handle from `auv_create` (NULL is ignored).
  *
  * # Safety
- * `controller` came from `create` and is freed once.
+ * `controller` came from `auv_create` and is freed once.
  */
 void auv_free(struct auv_controller *controller);
 
 /**
- * Checks `settings` as `init` would, writing the full message (the Rust error's, or
+ * Checks `settings` as `auv_init` would, writing the full message (the Rust error's, or
  * `ok`) to `message` (`capacity` bytes, truncated, NUL-terminated; NULL with 0
  * for none).
  *
@@ -305,51 +306,51 @@ enum auv_status auv_check_settings(const struct auv_settings *settings,
                                    size_t capacity);
 
 /**
- * Samples the state `x` (`STATES` values) at the sampling time `t` (or 0 at each
- * sample, passing the time since it to `inputs`): computes and holds the
+ * Samples the state `x` (`AUV_STATES` values) at the sampling time `t` (or 0 at each
+ * sample, passing the time since it to `auv_inputs`): computes and holds the
  * coefficients a(x) for the period. Refuses a non-finite state and a singular frame
  * (and then drops the held coefficients).
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values.
+ * `controller` is a handle; `x` points to `AUV_STATES` values.
  */
 enum auv_status auv_sample(struct auv_controller *controller, double t, const double *x);
 
 /**
- * Writes the inputs at time `t` (`INPUTS` values to `u`) from the held coefficients:
+ * Writes the inputs at time `t` (`AUV_INPUTS` values to `u`) from the held coefficients:
  * call it at the actuator rate until the next sample. Refuses a time whose
  * oscillator phase is lost and an input that overflows.
  *
  * # Safety
- * `controller` is a handle; `u` has room for `INPUTS` values.
+ * `controller` is a handle; `u` has room for `AUV_INPUTS` values.
  */
 enum auv_status auv_inputs(struct auv_controller *controller, double t, double *u);
 
 /**
- * Writes the held coefficients a(x(t_j)) (`STATES` values to `a`).
+ * Writes the held coefficients a(x(t_j)) (`AUV_STATES` values to `a`).
  *
  * # Safety
- * `controller` is a handle; `a` has room for `STATES` values.
+ * `controller` is a handle; `a` has room for `AUV_STATES` values.
  */
 enum auv_status auv_coefficients(struct auv_controller *controller, double *a);
 
 /**
- * Writes the frame F(x) at `x` (`STATES` values): `STATES * STATES` values to `out`,
- * column j (a field or bracket, `COLUMN_*`) at `out[j * STATES]`.
+ * Writes the frame F(x) at `x` (`AUV_STATES` values): `AUV_STATES * AUV_STATES` values to `out`,
+ * column j (a field or bracket, `AUV_COLUMN_*`) at `out[j * AUV_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `STATES * STATES`.
+ * `controller` is a handle; `x` points to `AUV_STATES` values; `out` has room for
+ * `AUV_STATES * AUV_STATES`.
  */
 enum auv_status auv_frame(struct auv_controller *controller, const double *x, double *out);
 
 /**
- * Writes the input fields at `x`: `INPUTS * STATES` values to `out`, field i at
- * `out[i * STATES]`.
+ * Writes the input fields at `x`: `AUV_INPUTS * AUV_STATES` values to `out`, field i at
+ * `out[i * AUV_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `INPUTS * STATES`.
+ * `controller` is a handle; `x` points to `AUV_STATES` values; `out` has room for
+ * `AUV_INPUTS * AUV_STATES`.
  */
 enum auv_status auv_fields(struct auv_controller *controller, const double *x, double *out);
 
@@ -369,17 +370,17 @@ enum auv_status auv_last_error(struct auv_controller *controller, char *message,
 const char *auv_status_message(int32_t status);
 
 /**
- *The name of state `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of state `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *auv_state_name(size_t k);
 
 /**
- *The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *auv_input_name(size_t k);
 
 /**
- *The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *auv_column_name(size_t k);
 

@@ -71,7 +71,7 @@
 
 /**
  * What an entry point did: `OK` (0) or why it refused. Every error of the Rust API maps to
- * one code (`status_message` gives a sentence for it; `last_error` the full message).
+ * one code (`car_status_message` gives a sentence for it; `car_last_error` the full message).
  */
 typedef enum car_status {
   /**
@@ -87,15 +87,15 @@ typedef enum car_status {
    */
   CAR_STATUS_MISALIGNED_POINTER = 2,
   /**
-   * The storage given to `init` is smaller than `controller_size()`.
+   * The storage given to `car_init` is smaller than `car_controller_size()`.
    */
   CAR_STATUS_STORAGE_TOO_SMALL = 3,
   /**
-   * `create` needs an allocator: the library was built without `std` (use `init`).
+   * `car_create` needs an allocator: the library was built without `std` (use `car_init`).
    */
   CAR_STATUS_NO_ALLOCATOR = 4,
   /**
-   * `inputs` or `coefficients` before a successful `sample` (or after a failed one).
+   * `car_inputs` or `car_coefficients` before a successful `car_sample` (or after a failed one).
    */
   CAR_STATUS_NOT_SAMPLED = 5,
   /**
@@ -161,13 +161,14 @@ typedef enum car_status {
 } car_status;
 
 /**
- * A controller (opaque): from `init` into your storage, or from `create`.
+ * A controller (opaque): from `car_init` into your storage, or from `car_create`.
  */
 typedef struct car_controller car_controller;
 
 /**
- * The settings a controller is built from (`default_settings()` gives the Rust builder's
- * defaults; change the fields you need). `N` is the number of states, `M` of inputs.
+ * The settings a controller is built from (`car_default_settings()` gives the Rust builder's
+ * defaults; change the fields you need). The arrays have an entry per state (or frame
+ * column) or per input.
  */
 typedef struct car_settings {
   /**
@@ -226,19 +227,19 @@ extern "C" {
 struct car_settings car_default_settings(void);
 
 /**
- * The bytes of storage `init` needs.
+ * The bytes of storage `car_init` needs.
  */
 size_t car_controller_size(void);
 
 /**
- * The alignment `init`'s storage needs.
+ * The alignment `car_init`'s storage needs.
  */
 size_t car_controller_align(void);
 
 /**
  * Builds a controller from `settings` into `storage` (`size` bytes, aligned to
- * `controller_align()`; no allocation), which is then the handle. A refusal leaves
- * `storage` unused; `check_settings` gives its full message.
+ * `car_controller_align()`; no allocation), which is then the handle. A refusal leaves
+ * `storage` unused; `car_check_settings` gives its full message.
  *
  * # Safety
  * `storage` holds `size` writable bytes; `settings` points to settings.
@@ -247,7 +248,7 @@ enum car_status car_init(void *storage, size_t size, const struct car_settings *
 
 /**
  * Builds a controller from `settings` on the heap and writes its handle to `*out`
- * (free it with `free`); `NO_ALLOCATOR` in a library built without std.
+ * (free it with `car_free`); `CAR_STATUS_NO_ALLOCATOR` in a library built without std.
  *
  * # Safety
  * `settings` points to settings; `out` has room for one pointer.
@@ -255,15 +256,15 @@ enum car_status car_init(void *storage, size_t size, const struct car_settings *
 enum car_status car_create(const struct car_settings *settings, struct car_controller **out);
 
 /**
- * Frees a handle from `create` (NULL is ignored).
+ * Frees a handle from `car_create` (NULL is ignored).
  *
  * # Safety
- * `controller` came from `create` and is freed once.
+ * `controller` came from `car_create` and is freed once.
  */
 void car_free(struct car_controller *controller);
 
 /**
- * Checks `settings` as `init` would, writing the full message (the Rust error's, or
+ * Checks `settings` as `car_init` would, writing the full message (the Rust error's, or
  * `ok`) to `message` (`capacity` bytes, truncated, NUL-terminated; NULL with 0
  * for none).
  *
@@ -275,51 +276,51 @@ enum car_status car_check_settings(const struct car_settings *settings,
                                    size_t capacity);
 
 /**
- * Samples the state `x` (`STATES` values) at the sampling time `t` (or 0 at each
- * sample, passing the time since it to `inputs`): computes and holds the
+ * Samples the state `x` (`CAR_STATES` values) at the sampling time `t` (or 0 at each
+ * sample, passing the time since it to `car_inputs`): computes and holds the
  * coefficients a(x) for the period. Refuses a non-finite state and a singular frame
  * (and then drops the held coefficients).
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values.
+ * `controller` is a handle; `x` points to `CAR_STATES` values.
  */
 enum car_status car_sample(struct car_controller *controller, double t, const double *x);
 
 /**
- * Writes the inputs at time `t` (`INPUTS` values to `u`) from the held coefficients:
+ * Writes the inputs at time `t` (`CAR_INPUTS` values to `u`) from the held coefficients:
  * call it at the actuator rate until the next sample. Refuses a time whose
  * oscillator phase is lost and an input that overflows.
  *
  * # Safety
- * `controller` is a handle; `u` has room for `INPUTS` values.
+ * `controller` is a handle; `u` has room for `CAR_INPUTS` values.
  */
 enum car_status car_inputs(struct car_controller *controller, double t, double *u);
 
 /**
- * Writes the held coefficients a(x(t_j)) (`STATES` values to `a`).
+ * Writes the held coefficients a(x(t_j)) (`CAR_STATES` values to `a`).
  *
  * # Safety
- * `controller` is a handle; `a` has room for `STATES` values.
+ * `controller` is a handle; `a` has room for `CAR_STATES` values.
  */
 enum car_status car_coefficients(struct car_controller *controller, double *a);
 
 /**
- * Writes the frame F(x) at `x` (`STATES` values): `STATES * STATES` values to `out`,
- * column j (a field or bracket, `COLUMN_*`) at `out[j * STATES]`.
+ * Writes the frame F(x) at `x` (`CAR_STATES` values): `CAR_STATES * CAR_STATES` values to `out`,
+ * column j (a field or bracket, `CAR_COLUMN_*`) at `out[j * CAR_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `STATES * STATES`.
+ * `controller` is a handle; `x` points to `CAR_STATES` values; `out` has room for
+ * `CAR_STATES * CAR_STATES`.
  */
 enum car_status car_frame(struct car_controller *controller, const double *x, double *out);
 
 /**
- * Writes the input fields at `x`: `INPUTS * STATES` values to `out`, field i at
- * `out[i * STATES]`.
+ * Writes the input fields at `x`: `CAR_INPUTS * CAR_STATES` values to `out`, field i at
+ * `out[i * CAR_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `INPUTS * STATES`.
+ * `controller` is a handle; `x` points to `CAR_STATES` values; `out` has room for
+ * `CAR_INPUTS * CAR_STATES`.
  */
 enum car_status car_fields(struct car_controller *controller, const double *x, double *out);
 
@@ -339,17 +340,17 @@ enum car_status car_last_error(struct car_controller *controller, char *message,
 const char *car_status_message(int32_t status);
 
 /**
- *The name of state `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of state `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *car_state_name(size_t k);
 
 /**
- *The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *car_input_name(size_t k);
 
 /**
- *The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *car_column_name(size_t k);
 

@@ -71,7 +71,7 @@
 
 /**
  * What an entry point did: `OK` (0) or why it refused. Every error of the Rust API maps to
- * one code (`status_message` gives a sentence for it; `last_error` the full message).
+ * one code (`carf_status_message` gives a sentence for it; `carf_last_error` the full message).
  */
 typedef enum carf_status {
   /**
@@ -87,15 +87,15 @@ typedef enum carf_status {
    */
   CARF_STATUS_MISALIGNED_POINTER = 2,
   /**
-   * The storage given to `init` is smaller than `controller_size()`.
+   * The storage given to `carf_init` is smaller than `carf_controller_size()`.
    */
   CARF_STATUS_STORAGE_TOO_SMALL = 3,
   /**
-   * `create` needs an allocator: the library was built without `std` (use `init`).
+   * `carf_create` needs an allocator: the library was built without `std` (use `carf_init`).
    */
   CARF_STATUS_NO_ALLOCATOR = 4,
   /**
-   * `inputs` or `coefficients` before a successful `sample` (or after a failed one).
+   * `carf_inputs` or `carf_coefficients` before a successful `carf_sample` (or after a failed one).
    */
   CARF_STATUS_NOT_SAMPLED = 5,
   /**
@@ -161,13 +161,14 @@ typedef enum carf_status {
 } carf_status;
 
 /**
- * A controller (opaque): from `init` into your storage, or from `create`.
+ * A controller (opaque): from `carf_init` into your storage, or from `carf_create`.
  */
 typedef struct carf_controller carf_controller;
 
 /**
- * The settings a controller is built from (`default_settings()` gives the Rust builder's
- * defaults; change the fields you need). `N` is the number of states, `M` of inputs.
+ * The settings a controller is built from (`carf_default_settings()` gives the Rust builder's
+ * defaults; change the fields you need). The arrays have an entry per state (or frame
+ * column) or per input.
  */
 typedef struct carf_settings {
   /**
@@ -226,19 +227,19 @@ extern "C" {
 struct carf_settings carf_default_settings(void);
 
 /**
- * The bytes of storage `init` needs.
+ * The bytes of storage `carf_init` needs.
  */
 size_t carf_controller_size(void);
 
 /**
- * The alignment `init`'s storage needs.
+ * The alignment `carf_init`'s storage needs.
  */
 size_t carf_controller_align(void);
 
 /**
  * Builds a controller from `settings` into `storage` (`size` bytes, aligned to
- * `controller_align()`; no allocation), which is then the handle. A refusal leaves
- * `storage` unused; `check_settings` gives its full message.
+ * `carf_controller_align()`; no allocation), which is then the handle. A refusal leaves
+ * `storage` unused; `carf_check_settings` gives its full message.
  *
  * # Safety
  * `storage` holds `size` writable bytes; `settings` points to settings.
@@ -247,7 +248,7 @@ enum carf_status carf_init(void *storage, size_t size, const struct carf_setting
 
 /**
  * Builds a controller from `settings` on the heap and writes its handle to `*out`
- * (free it with `free`); `NO_ALLOCATOR` in a library built without std.
+ * (free it with `carf_free`); `CARF_STATUS_NO_ALLOCATOR` in a library built without std.
  *
  * # Safety
  * `settings` points to settings; `out` has room for one pointer.
@@ -255,15 +256,15 @@ enum carf_status carf_init(void *storage, size_t size, const struct carf_setting
 enum carf_status carf_create(const struct carf_settings *settings, struct carf_controller **out);
 
 /**
- * Frees a handle from `create` (NULL is ignored).
+ * Frees a handle from `carf_create` (NULL is ignored).
  *
  * # Safety
- * `controller` came from `create` and is freed once.
+ * `controller` came from `carf_create` and is freed once.
  */
 void carf_free(struct carf_controller *controller);
 
 /**
- * Checks `settings` as `init` would, writing the full message (the Rust error's, or
+ * Checks `settings` as `carf_init` would, writing the full message (the Rust error's, or
  * `ok`) to `message` (`capacity` bytes, truncated, NUL-terminated; NULL with 0
  * for none).
  *
@@ -275,51 +276,51 @@ enum carf_status carf_check_settings(const struct carf_settings *settings,
                                      size_t capacity);
 
 /**
- * Samples the state `x` (`STATES` values) at the sampling time `t` (or 0 at each
- * sample, passing the time since it to `inputs`): computes and holds the
+ * Samples the state `x` (`CARF_STATES` values) at the sampling time `t` (or 0 at each
+ * sample, passing the time since it to `carf_inputs`): computes and holds the
  * coefficients a(x) for the period. Refuses a non-finite state and a singular frame
  * (and then drops the held coefficients).
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values.
+ * `controller` is a handle; `x` points to `CARF_STATES` values.
  */
 enum carf_status carf_sample(struct carf_controller *controller, float t, const float *x);
 
 /**
- * Writes the inputs at time `t` (`INPUTS` values to `u`) from the held coefficients:
+ * Writes the inputs at time `t` (`CARF_INPUTS` values to `u`) from the held coefficients:
  * call it at the actuator rate until the next sample. Refuses a time whose
  * oscillator phase is lost and an input that overflows.
  *
  * # Safety
- * `controller` is a handle; `u` has room for `INPUTS` values.
+ * `controller` is a handle; `u` has room for `CARF_INPUTS` values.
  */
 enum carf_status carf_inputs(struct carf_controller *controller, float t, float *u);
 
 /**
- * Writes the held coefficients a(x(t_j)) (`STATES` values to `a`).
+ * Writes the held coefficients a(x(t_j)) (`CARF_STATES` values to `a`).
  *
  * # Safety
- * `controller` is a handle; `a` has room for `STATES` values.
+ * `controller` is a handle; `a` has room for `CARF_STATES` values.
  */
 enum carf_status carf_coefficients(struct carf_controller *controller, float *a);
 
 /**
- * Writes the frame F(x) at `x` (`STATES` values): `STATES * STATES` values to `out`,
- * column j (a field or bracket, `COLUMN_*`) at `out[j * STATES]`.
+ * Writes the frame F(x) at `x` (`CARF_STATES` values): `CARF_STATES * CARF_STATES` values to `out`,
+ * column j (a field or bracket, `CARF_COLUMN_*`) at `out[j * CARF_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `STATES * STATES`.
+ * `controller` is a handle; `x` points to `CARF_STATES` values; `out` has room for
+ * `CARF_STATES * CARF_STATES`.
  */
 enum carf_status carf_frame(struct carf_controller *controller, const float *x, float *out);
 
 /**
- * Writes the input fields at `x`: `INPUTS * STATES` values to `out`, field i at
- * `out[i * STATES]`.
+ * Writes the input fields at `x`: `CARF_INPUTS * CARF_STATES` values to `out`, field i at
+ * `out[i * CARF_STATES]`.
  *
  * # Safety
- * `controller` is a handle; `x` points to `STATES` values; `out` has room for
- * `INPUTS * STATES`.
+ * `controller` is a handle; `x` points to `CARF_STATES` values; `out` has room for
+ * `CARF_INPUTS * CARF_STATES`.
  */
 enum carf_status carf_fields(struct carf_controller *controller, const float *x, float *out);
 
@@ -341,17 +342,17 @@ enum carf_status carf_last_error(struct carf_controller *controller,
 const char *carf_status_message(int32_t status);
 
 /**
- *The name of state `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of state `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *carf_state_name(size_t k);
 
 /**
- *The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of input (field) `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *carf_input_name(size_t k);
 
 /**
- *The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
+ * The name of frame column `k` (a static NUL-terminated string), or NULL past the last.
  */
 const char *carf_column_name(size_t k);
 

@@ -181,9 +181,7 @@ fn assert_refusal(got: &Refusal, status: Status, message: Option<String>) {
 #[test]
 fn every_refusal_is_the_rust_error_as_a_status_with_its_message() {
     let r = refusals();
-    let valid = || {
-        Controller::builder(FrontWheelCar).gamma(1.0).eps(0.5).degree2_frequencies([7])
-    };
+    let valid = || Controller::builder(FrontWheelCar).gamma(1.0).eps(0.5).degree2_frequencies([7]);
     let eps = valid().degree3_frequencies([(1, 4)]).eps(-1.0).build().expect_err("eps < 0");
     assert_refusal(&r["eps"], Status::InvalidParameter, Some(eps.to_string()));
     let resonant = valid().degree3_frequencies([(1, 3)]).build().expect_err("2 kappa1 = kappa4");
@@ -212,7 +210,8 @@ fn every_refusal_is_the_rust_error_as_a_status_with_its_message() {
 
 /// The `car_`, `carf_` and `auv_` functions the header declares.
 fn declared(header: &str, prefix: &str) -> Vec<String> {
-    let text = std::fs::read_to_string(manifest_dir().join("include").join(header)).expect("header");
+    let text =
+        std::fs::read_to_string(manifest_dir().join("include").join(header)).expect("header");
     // Each `prefix...(`: an identifier followed by an opening parenthesis.
     let mut names: Vec<String> = text
         .match_indices(prefix)

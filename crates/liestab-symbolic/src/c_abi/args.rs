@@ -107,9 +107,8 @@ fn parse_float(input: ParseStream) -> syn::Result<Float> {
     match ident.to_string().as_str() {
         "f32" => Ok(Float::F32),
         "f64" => Ok(Float::F64),
-        other => Err(syn::Error::new(
-            ident.span(),
-            format!("float `{other}`: expected `f32` or `f64`"),
-        )),
+        other => {
+            Err(syn::Error::new(ident.span(), format!("float `{other}`: expected `f32` or `f64`")))
+        }
     }
 }

@@ -24,8 +24,10 @@ pub struct Names {
 /// A C identifier for a column: the field names of its bracket, upper case, joined by `_`
 /// (`[[drive, steer], drive]` is `DRIVE_STEER_DRIVE`; distinct words give distinct names).
 fn column_ident(column: &str) -> String {
-    let words: Vec<&str> =
-        column.split(|c: char| !(c.is_alphanumeric() || c == '_')).filter(|w| !w.is_empty()).collect();
+    let words: Vec<&str> = column
+        .split(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .filter(|w| !w.is_empty())
+        .collect();
     words.join("_").to_uppercase()
 }
 

@@ -114,7 +114,8 @@ impl Types {
 
 /// Every exported function of `export`.
 pub fn emit_functions(export: &Export, types: &Types) -> TokenStream {
-    let mut out = lifecycle(export, types);
+    let mut out = construction(export, types);
+    out.extend(ownership(export, types));
     out.extend(control(export, types));
     out.extend(checking(export, types));
     out.extend(messages(export, types));
@@ -144,13 +145,12 @@ fn system_value(export: &Export) -> TokenStream {
     }
 }
 
-/// Settings, size, `init`, `create`, `free`, `check_settings`.
-fn lifecycle(export: &Export, types: &Types) -> TokenStream {
+/// The default settings, the storage's size and alignment, `init`.
+fn construction(export: &Export, types: &Types) -> TokenStream {
     let (attrs, g, value) = (exported(), generics(export, types), system_value(export));
     let Types { controller: c, settings: s, status: st, dims: (n, m), .. } = types;
-    let names = ["default_settings", "controller_size", "controller_align", "init", "create"];
-    let [defaults, size, align, init, create] = names.map(|name| c_name(export, name));
-    let (free, check) = (c_name(export, "free"), c_name(export, "check_settings"));
+    let names = ["default_settings", "controller_size", "controller_align", "init"];
+    let [defaults, size, align, init] = names.map(|name| c_name(export, name));
     quote! {
         /// The Rust builder's defaults: gamma 1, eps 0.1, target 0, automatic frequencies, no
         /// input limits, equal amplitude weights.
@@ -182,6 +182,16 @@ fn lifecycle(export: &Export, types: &Types) -> TokenStream {
         ) -> #st {
             unsafe { ::liestab_ffi::entry::init::<#g>(storage, size, settings, #value) }
         }
+    }
+}
+
+/// `create`, `free`, `check_settings`.
+fn ownership(export: &Export, types: &Types) -> TokenStream {
+    let (attrs, g, value) = (exported(), generics(export, types), system_value(export));
+    let Types { controller: c, settings: s, status: st, .. } = types;
+    let [create, free, check] =
+        ["create", "free", "check_settings"].map(|name| c_name(export, name));
+    quote! {
         /// Builds a controller from `settings` on the heap and writes its handle to `*out`
         /// (free it with `free`); `NO_ALLOCATOR` in a library built without std.
         ///
@@ -290,8 +300,13 @@ fn messages(export: &Export, types: &Types) -> TokenStream {
     let Types { controller: c, status: st, .. } = types;
     let [last, message] = ["last_error", "status_message"].map(|name| c_name(export, name));
     let name_fn = |what: &str, doc: &str| {
-        let (func, bytes) = (c_name(export, &format!("{what}_name")), hidden(export, &format!("{}_NAMES", what.to_uppercase())));
-        let doc = format!("The name of {doc} `k` (a static NUL-terminated string), or NULL past the last.");
+        let (func, bytes) = (
+            c_name(export, &format!("{what}_name")),
+            hidden(export, &format!("{}_NAMES", what.to_uppercase())),
+        );
+        let doc = format!(
+            " The name of {doc} `k` (a static NUL-terminated string), or NULL past the last."
+        );
         quote! {
             #[doc = #doc]
             #attrs

@@ -10,14 +10,17 @@
 //!
 //! - `args.rs`: the macro's arguments;
 //! - `functions.rs`: the exported functions;
-//! - `constants.rs`: the header's constants (dimensions, indices, names and formulas).
+//! - `constants.rs`: the header's constants (dimensions, indices, names and formulas);
+//! - `docs.rs`: the C names in the documentation.
 
 mod args;
 mod constants;
+mod docs;
 mod functions;
 
 pub use args::{Export, Float};
 pub use constants::{header_constants, Names};
+pub use docs::{prefix_doc_literals, prefix_docs};
 pub use functions::{emit_functions, Types};
 
 use proc_macro2::TokenStream;
@@ -30,7 +33,7 @@ pub fn expand_export_c(input: TokenStream) -> TokenStream {
             let types = Types::inferred(&export);
             let prelude = types.prelude.clone();
             let functions = emit_functions(&export, &types);
-            quote::quote! { #prelude #functions }
+            prefix_doc_literals(quote::quote! { #prelude #functions }, &export.prefix)
         }
         Err(e) => e.to_compile_error(),
     }
