@@ -112,3 +112,36 @@ fn parse_float(input: ParseStream) -> syn::Result<Float> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{Export, Float};
+
+    fn parse(s: &str) -> Result<Export, String> {
+        syn::parse_str::<Export>(s).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn the_arguments_parse_with_their_defaults() {
+        let e = parse("liestab::models::FrontWheelCar, prefix = \"car\"").expect("valid");
+        assert_eq!((e.prefix.as_str(), e.float, e.value.is_none()), ("car", Float::F64, true));
+        let e = parse("Unicycle, float = f32, system = Unicycle { r: 0.5 }, prefix = \"uni\",")
+            .expect("valid");
+        assert_eq!((e.prefix.as_str(), e.float, e.value.is_some()), ("uni", Float::F32, true));
+    }
+
+    #[test]
+    fn malformed_arguments_say_what_is_wrong() {
+        let cases = [
+            ("Car", "missing `prefix = \"...\"`: the C names start with it (`car` gives `car_sample`)"),
+            ("Car, prefix = \"9car\"", "prefix `9car` is not a C identifier: use ASCII letters, digits and `_`, not starting with a digit"),
+            ("Car, prefix = \"car-1\"", "prefix `car-1` is not a C identifier: use ASCII letters, digits and `_`, not starting with a digit"),
+            ("Car, prefix = \"a\", prefix = \"b\"", "`prefix` is given twice"),
+            ("Car, prefix = \"a\", float = f16", "float `f16`: expected `f32` or `f64`"),
+            ("Car, prefix = \"a\", name = \"b\"", "unknown key `name`: expected `prefix`, `float` or `system`"),
+        ];
+        for (input, message) in cases {
+            assert_eq!(parse(input).err().as_deref(), Some(message), "{input}");
+        }
+    }
+}
