@@ -143,6 +143,8 @@ static int errors(void) {
     car_inputs(c, INFINITY, u);
     report("time", (int)car_last_error(c, message, sizeof message), message);
     report("null", (int)car_sample(c, 0.0, NULL), "");
+    /* Only to show the refusal: ISO C leaves a misaligned pointer itself undefined, but
+     * C compilers for common targets form it, and the library checks before reading. */
     double buffer[N + 1] = {0};
     report("misaligned", (int)car_sample(c, 0.0, (const double *)((const char *)buffer + 1)), "");
     report("unknown", 1234, "");
