@@ -30,6 +30,8 @@ enum Last<const N: usize> {
 #[derive(Clone, Debug)]
 pub struct Handle<S, const N: usize, const M: usize, T> {
     controller: Controller<S, N, M, T>,
+    /// `1 / eps`, so that the time check of `inputs` needs no division.
+    inv_eps: T,
     held: Option<Held<T, N>>,
     last: Last<N>,
 }
@@ -46,7 +48,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Handle<S, 
     /// The builder's [`BuildError`].
     pub fn new(settings: &Settings<N, M>, system: S) -> Result<Self, BuildError> {
         let controller = settings.build::<S, T>(system)?;
-        Ok(Handle { controller, held: None, last: Last::None })
+        let inv_eps = T::one() / controller.eps();
+        Ok(Handle { controller, inv_eps, held: None, last: Last::None })
     }
 
     /// The Rust controller.
@@ -72,11 +75,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Handle<S, 
     /// them: the time's phase must be kept, and every input finite.
     pub fn inputs(&mut self, t: T) -> Result<[T; M], Status> {
         let Some(held) = self.held else { return Err(self.refuse(Status::NotSampled)) };
-        let eps = self.controller.eps();
         // NaN compares as neither less nor greater: refused too.
-        let keeps_phase = (t / eps).abs() < T::one() / T::default_epsilon();
+        let keeps_phase = (t * self.inv_eps).abs() < T::one() / T::default_epsilon();
         if !keeps_phase {
-            let e = ControlError::InvalidTime { t: to_f64(t), eps: to_f64(eps) };
+            let eps = to_f64(self.controller.eps());
+            let e = ControlError::InvalidTime { t: to_f64(t), eps };
             return Err(self.control_error(e));
         }
         let u = self.controller.inputs_from_coefficients(t, &held.a);
