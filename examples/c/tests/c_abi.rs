@@ -121,7 +121,7 @@ fn the_cpp_node_drives_the_car_as_rust_does_bit_for_bit() {
 
 #[test]
 fn the_float_export_drives_the_car_as_rust_f32_does_bit_for_bit() {
-    let exe = compile(("CC", "cc"), "-std=c11", "tests/carf.c", "carf");
+    let exe = compile(("CC", "cc"), "-std=c11", "carf.c", "carf");
     let out = run(Command::new(exe).args([PERIODS.to_string(), STEPS.to_string()]));
     let got: Vec<f32> = final_state(&out).iter().map(|v| *v as f32).collect();
     let want = rust_loop::<f32>(true);
@@ -245,4 +245,63 @@ fn the_headers_declare_exactly_what_the_library_exports() {
         assert_eq!(declared, ours, "{header}");
         assert_eq!(declared.len(), 17, "{declared:?}");
     }
+}
+
+/// Runs `program`, naming the package that provides it when it is missing.
+fn run_tool(program: &mut Command, package: &str) -> String {
+    match program.output() {
+        Ok(out) if out.status.success() => String::from_utf8(out.stdout).expect("UTF-8"),
+        Ok(out) => panic!("{program:?} failed: {}", String::from_utf8_lossy(&out.stderr)),
+        Err(e) => panic!("{program:?} could not be run ({e}): install {package}"),
+    }
+}
+
+/// `carf.c` linked with the `no_std` library (`firmware/`) for a Cortex-M4 and run in
+/// QEMU's mps2-an386 ends at the host's `f32` bits. Needs the Arm toolchain and QEMU:
+/// `cargo test -p liestab-c-example --test c_abi -- --ignored`.
+#[test]
+#[ignore = "needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm"]
+fn the_float_program_on_a_cortex_m4_ends_where_rust_f32_does() {
+    let dir = manifest_dir();
+    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    // Beside this build, never in the source tree (as tests/firmware.rs builds the firmware).
+    let target = tmp.parent().expect("<target>/tmp").join("c-firmware");
+    let cargo = env!("CARGO");
+    run_tool(
+        Command::new(cargo)
+            .current_dir(dir.join("firmware"))
+            .args(["build", "--release", "--target-dir"])
+            .arg(&target)
+            .env_remove("RUSTFLAGS"),
+        "the thumbv7em-none-eabihf target (rustup target add thumbv7em-none-eabihf)",
+    );
+    let lib = target.join("thumbv7em-none-eabihf/release/libliestab_carf.a");
+    let elf = tmp.join("carf.elf");
+    run_tool(
+        Command::new("arm-none-eabi-gcc")
+            .args(["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"])
+            .args(["-O2", "-ffp-contract=off", "-std=c11", "-Wall", "-Wextra", "-Werror"])
+            .args(["-pedantic", "--specs=rdimon.specs", "-Wl,--gc-sections"])
+            .arg("-Wl,--no-warn-execstack")
+            .arg(format!("-I{}", dir.join("include").display()))
+            .arg("-T")
+            .arg(dir.join("firmware/link.ld"))
+            .arg(dir.join("firmware/startup.c"))
+            .arg(dir.join("carf.c"))
+            .arg(lib)
+            .args(["-lm", "-o"])
+            .arg(&elf),
+        "gcc-arm-none-eabi and libnewlib-arm-none-eabi",
+    );
+    let out = run_tool(
+        Command::new("timeout")
+            .args(["120", "qemu-system-arm", "-machine", "mps2-an386", "-cpu", "cortex-m4"])
+            .args(["-nographic", "-semihosting-config", "enable=on,target=native", "-kernel"])
+            .arg(&elf),
+        "qemu-system-arm",
+    );
+    let got: Vec<f32> = final_state(&out).iter().map(|v| *v as f32).collect();
+    let want = rust_loop::<f32>(true);
+    let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&got), bits(want.as_slice()), "Cortex-M4: {got:?} != Rust's {want:?}");
 }

@@ -1,6 +1,8 @@
 /* The car's sampled loop in float (the `carf` export), as car.c runs it in double: every
  * constant a float, so that each operation is the f32 one of liestab::integrate::rk4_step.
- * Prints the final state (%.9g: float round-trips). */
+ * The controller lives in static storage, so the same program links with the host's library
+ * and with the no_std one on a Cortex-M4 (firmware/). Prints the final state (%.9g: float
+ * round-trips). */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -8,6 +10,9 @@
 
 #define N CARF_STATES
 #define M CARF_INPUTS
+
+/* No allocation: carf_init into static storage (carf_create needs std). */
+static _Alignas(16) unsigned char storage[2048];
 
 static int closed_loop(carf_controller *c, float t, const float x[N], float dx[N]) {
     float u[M], f[M * N];
@@ -45,8 +50,9 @@ int main(int argc, char **argv) {
     settings.frequencies[CARF_COLUMN_DRIVE_STEER][0] = 7;
     settings.frequencies[CARF_COLUMN_DRIVE_STEER_DRIVE][0] = 1;
     settings.frequencies[CARF_COLUMN_DRIVE_STEER_DRIVE][1] = 4;
-    carf_controller *c = NULL;
-    if (carf_create(&settings, &c) != CARF_STATUS_OK) return 2;
+    if (carf_controller_size() > sizeof storage || carf_controller_align() > 16) return 3;
+    if (carf_init(storage, sizeof storage, &settings) != CARF_STATUS_OK) return 2;
+    carf_controller *c = (carf_controller *)storage;
     float x[N] = {0.3f, -0.2f, 0.2f, -0.1f};
     float eps = (float)settings.eps, h = eps / (float)steps;
     for (int j = 0; j < periods; j++) {
@@ -61,6 +67,5 @@ int main(int argc, char **argv) {
     }
     for (int k = 0; k < N; k++) printf("%s%s = %.9g", k ? " " : "", carf_state_name(k), (double)x[k]);
     printf("\n");
-    carf_free(c);
     return 0;
 }
