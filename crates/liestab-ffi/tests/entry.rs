@@ -236,3 +236,16 @@ fn messages_are_truncated_and_always_terminated() {
         }
     }
 }
+
+#[test]
+fn a_panic_stops_at_the_boundary_as_a_status() {
+    let s = Settings::<4, 2>::default();
+    let mut out: *mut Car = std::ptr::null_mut();
+    // The system value is the caller's code; a panic in it must not unwind into C.
+    // SAFETY: `s` and `out` are valid.
+    let status = unsafe {
+        entry::create::<FrontWheelCar, 4, 2, f64>(&s, &mut out, || panic!("a system that panics"))
+    };
+    assert_eq!(status, Status::Panic);
+    assert!(out.is_null());
+}
