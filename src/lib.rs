@@ -4,128 +4,54 @@
 //! Write the vector fields once with [`system`]; liestab derives the Lie brackets and the frame
 //! `F(x)` symbolically at compile time. A [`Controller`] then runs the oscillating feedback of
 //! Grushkovskaya and Zuyev, `a(x) = -gamma F(x)^{-1} (x - x*)` turned into periodic inputs, and
-//! [`Controller::simulate`] integrates the closed loop under a drift.
+//! [`Controller::simulate`] integrates the closed loop under a drift and judges it.
+//!
+//! # Quick start
+//!
+//! Declare the system, build a controller, simulate, read the verdict:
 //!
 //! ```
-//! use liestab::nalgebra::SVector;
-//! use liestab::{Controller, Feedback};
+//! use liestab::prelude::*;
 //!
+//! /// A unicycle with wheel radius `r`: it rolls along its heading and turns on the spot.
 //! #[liestab::system(
 //!     state = [x, y, theta],
 //!     fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
-//!     frame = [roll, turn, [roll, turn]],
+//!     frame = auto, // liestab chooses [roll, turn, [roll, turn]] at compile time
 //! )]
-//! struct Unicycle { r: f64 }
-//!
-//! let controller = Controller::builder(Unicycle { r: 0.5 }).gamma(1.0).eps(0.1).build()?;
-//! let trajectory = controller
-//!     .simulate(SVector::from([1.0, -1.0, 2.0]), 10.0)
-//!     .drift(|t: f64, _x: &SVector<f64, 3>| SVector::from([0.01 * t.sin(), 0.0, 0.0]))
-//!     .feedback(Feedback::Sampled)
-//!     .run()?;
-//! assert!(trajectory.final_error() < 0.05);
-//! // Fitted at the period boundaries: the averaged map's -ln(1 - gamma eps) / eps = 1.05.
-//! assert!(trajectory.decay_rate().unwrap() > 1.0);
-//! # Ok::<(), Box<dyn std::error::Error>>(())
-//! ```
-//!
-//! Which `eps` and `gamma` work, and from how far? A [`Sweep`] runs a grid of parameters
-//! crossed with initial states in parallel, each run built from a template (a
-//! [`ControllerBuilder`] and [`SimSettings`]), one row per run (a failing run is a row with its
-//! error), with per-cell summaries, CSV export and shards for batch schedulers. Every run
-//! gets its own copy of the system, so it must be `Clone` (and `Sync`, to run on threads):
-//!
-//! ```
-//! # use liestab::nalgebra::SVector;
-//! #[liestab::system(
-//!     state = [x, y, theta],
-//!     fields = { roll: [r * cos(theta), r * sin(theta), 0], turn: [0, 0, 1] },
-//!     frame = [roll, turn, [roll, turn]],
-//! )]
-//! #[derive(Clone)] // Sweep clones the system for every run
-//! struct Unicycle { r: f64 }
-//!
-//! use liestab::{Controller, SimSettings, Sweep};
-//!
-//! // The template: every builder and simulation setting applies to every run.
-//! let template = Controller::builder(Unicycle { r: 0.5 });
-//! let table = Sweep::new(template, 8.0)
-//!     .settings(SimSettings::new().norm_bound(10.0))
-//!     .eps([0.05, 0.1, 0.2])
-//!     .gamma([0.5, 1.0, 10.0])
-//!     .sample_ball(SVector::zeros(), 1.0, 8, 42) // 8 starts in the unit ball, seed 42
-//!     .run()?;
-//! assert_eq!(table.rows.len(), 3 * 3 * 8);
-//! for cell in table.cells() {
-//!     println!(
-//!         "eps {} gamma {}: {:.0}% converged, worst final error {:.1e}",
-//!         cell.eps, cell.gamma, 100.0 * cell.fraction_converged, cell.worst_final_error
-//!     );
+//! struct Unicycle {
+//!     r: f64,
 //! }
-//! let mut csv = Vec::new();
-//! table.write_csv(&mut csv)?; // shards (`.shard(k, n)`) merge with SweepTable::merge
-//! # Ok::<(), Box<dyn std::error::Error>>(())
-//! ```
-
-//! # Input limits
 //!
-//! [`ControllerBuilder::input_limits`] makes the controller never command `|u_i| > u_max_i`,
-//! at any instant and any state; [`ControllerBuilder::amplitude_weights`] shares each
-//! bracket's oscillations among its fields (weights equal to the limits: a slow input and a
-//! fast one reach them together); [`ControllerBuilder::gain_shaping`] gives the hardware
-//! papers' state-dependent gains. `examples/turtlebot.rs` compares them.
-//!
-//! ```
-//! use liestab::models::Unicycle;
-//! use liestab::nalgebra::SVector;
-//! use liestab::Controller;
-//!
-//! let limits = [0.22, 2.84]; // a TurtleBot3 Burger: m/s, rad/s
-//! let burger = Controller::builder(Unicycle { r: 1.0 })
-//!     .gamma(0.5)
-//!     .eps(1.0)
-//!     .input_limits(limits)
-//!     .amplitude_weights(limits)
-//!     .build()?;
-//! let parked = burger.simulate(SVector::from([-0.5, -0.5, 0.0]), 60.0).run()?;
-//! assert!(parked.final_error() < 1e-3);
-//! assert!(parked.peak_inputs[0] <= limits[0] && parked.peak_inputs[1] <= limits[1]);
-//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! fn main() -> Result<(), Box<dyn std::error::Error>> {
+//!     let controller = Controller::builder(Unicycle { r: 0.5 }).gamma(1.0).eps(0.1).build()?;
+//!     let run = controller.simulate(SVector::from([1.0, -1.0, 2.0]), 10.0).run()?;
+//!     println!("{}", run.verdict()); // converged: |x - x*| fell from 2.449e0 to ...
+//!     assert!(run.verdict().converged());
+//!     Ok(())
+//! }
 //! ```
 //!
-//! # Potentials and obstacles
+//! The defaults are the safe ones: sampled feedback ([`Feedback::Sampled`], the theorem's
+//! mode), adaptive Dormand-Prince at `rtol = 1e-10` ([`Integrator`]), the smallest valid
+//! frequencies, and a [`Verdict`] on every run. Build programs that simulate with `--release`.
 //!
-//! [`potential`] declares a cost `P(x, t)`, differentiated at compile time;
-//! [`ControllerBuilder::potential`] makes the controller descend it,
-//! `a(x, t) = -Gamma F(x)^{-1} grad P(x, t)` (Grushkovskaya and Zuyev's gradient-flow law), so
-//! that barrier terms keep the robot out of obstacles:
+//! # Where to go next
 //!
-//! ```
-//! use liestab::models::Unicycle;
-//! use liestab::nalgebra::SVector;
-//! use liestab::Controller;
+//! The guide (an mdBook in `docs/guide`, `mdbook build docs/guide`) has a chapter per task,
+//! each starting with a tested program:
 //!
-//! /// The distance to the origin, with a barrier at the edge of the disc `|p - c| = r`.
-//! #[liestab::potential(
-//!     state = [x, y, theta],
-//!     value = ((x * x + y * y) * (1 + w / ((x - cx) * (x - cx) + (y - cy) * (y - cy) - r * r))
-//!         + theta * theta) / 2,
-//! )]
-//! #[derive(Clone, Copy)]
-//! struct AroundDisc { w: f64, cx: f64, cy: f64, r: f64 }
-//!
-//! let disc = AroundDisc { w: 0.2, cx: -1.0, cy: 0.0, r: 0.3 };
-//! let controller = Controller::builder(Unicycle { r: 1.0 })
-//!     .eps(0.5)
-//!     .input_limits([0.5, 2.0])
-//!     .potential(disc)
-//!     .build()?;
-//! let run = controller.simulate(SVector::from([-2.0, 0.3, 0.0]), 200.0).run()?;
-//! assert!(run.final_error() < 1e-6);
-//! let closest = run.states.iter().map(|s| (s[0] + 1.0).hypot(s[1])).fold(f64::MAX, f64::min);
-//! assert!(closest > 0.3);
-//! # Ok::<(), Box<dyn std::error::Error>>(())
-//! ```
+//! | task | guide | the API |
+//! |---|---|---|
+//! | declare a system, choose its frame, degree 4 | [Declaring systems](https://github.com/liestab/liestab/blob/main/docs/guide/src/declaring-systems.md) | [`system`], [`ControlAffine`], [`models`] |
+//! | sampled or continuous feedback, frequencies, gains | [Controllers and the law](https://github.com/liestab/liestab/blob/main/docs/guide/src/controllers.md) | [`ControllerBuilder`], [`Feedback`], [`Sample`], [`GainShaping`] |
+//! | integrators, error estimates, verdicts | [Accuracy and verdicts](https://github.com/liestab/liestab/blob/main/docs/guide/src/accuracy.md) | [`SimSettings`], [`Integrator`], [`Trajectory`], [`Diagnostic`] |
+//! | limit a robot's inputs | [Input limits](https://github.com/liestab/liestab/blob/main/docs/guide/src/input-limits.md) | [`ControllerBuilder::input_limits`], [`ControllerBuilder::amplitude_weights`] |
+//! | obstacles, moving targets, trailers | [Potentials](https://github.com/liestab/liestab/blob/main/docs/guide/src/potentials.md) | [`potential`], [`ControllerBuilder::potential`] |
+//! | run a sweep, choose `eps` and `gamma` | [Sweeps and design](https://github.com/liestab/liestab/blob/main/docs/guide/src/sweeps.md) | [`Sweep`], [`SweepTable`] |
+//! | build for `f32`, `no_std` | [Microcontrollers](https://github.com/liestab/liestab/blob/main/docs/guide/src/microcontrollers.md) | [`ControllerBuilder::build_in`], [`Controller::sample`] |
+//! | how fast | [Performance](https://github.com/liestab/liestab/blob/main/docs/guide/src/performance.md) | [`Controller::rk4_final_state`] |
+//! | what is proved, the paper's typos | [The paper](https://github.com/liestab/liestab/blob/main/docs/guide/src/paper.md) | |
 //!
 //! # Without `std`
 //!
@@ -157,3 +83,7 @@ pub mod prelude {
     pub use liestab_runtime::prelude::*;
     pub use nalgebra::{SMatrix, SVector};
 }
+
+// README.md and the guide's chapters, compiled and run as doctests.
+#[cfg(doctest)]
+mod guide;
