@@ -8,6 +8,7 @@ mod defaults;
 mod degree4_frames;
 mod degree4_loops;
 mod derivative_props;
+mod docs;
 mod errors;
 mod examples;
 mod firmware;
