@@ -10,13 +10,17 @@
 //! calls, which this reading does not see; the crate keeps them acyclic by construction
 //! (see `expr/mod.rs`).
 //!
-//! Every file has at most [`MAX_LINES`] lines, not counting its `#[cfg(test)]` modules.
+//! Every file has at most [`MAX_LINES`] lines and every function at most [`MAX_FN_LINES`],
+//! not counting `#[cfg(test)]` modules.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// The longest a file may be, without its tests.
 const MAX_LINES: usize = 450;
+
+/// The longest a function may be, from its `fn` line to its closing brace, without its tests.
+const MAX_FN_LINES: usize = 60;
 
 /// One source file: its module path (`["expr", "graph"]`) and its code.
 struct File {
@@ -197,6 +201,52 @@ fn without_tests(code: &str) -> (String, Vec<String>) {
     }
     out.push_str(rest);
     (out, test_files)
+}
+
+/// Every function with a body in `code` (comments and strings blanked): its name and its
+/// lines, from the line of `fn` to that of the closing brace. A nested function counts in its
+/// own right and in the one around it.
+fn functions(code: &str) -> Vec<(String, usize)> {
+    let is_word = |ch: char| ch.is_alphanumeric() || ch == '_';
+    let mut out = Vec::new();
+    for (k, _) in code.match_indices("fn ") {
+        if code[..k].chars().next_back().is_some_and(is_word) {
+            continue;
+        }
+        let rest = code[k + 3..].trim_start();
+        let name: String = rest.chars().take_while(|&ch| is_word(ch)).collect();
+        if name.is_empty() {
+            continue; // a type such as `fn(f64) -> f64`
+        }
+        // The signature ends at the first `{` or `;` outside its parentheses and brackets.
+        let mut depth = 0i32;
+        let mut open = None;
+        for (i, ch) in rest.char_indices() {
+            match ch {
+                '(' | '[' => depth += 1,
+                ')' | ']' => depth -= 1,
+                ';' if depth == 0 => break,
+                '{' if depth == 0 => {
+                    open = Some(i);
+                    break;
+                }
+                _ => {}
+            }
+        }
+        let Some(open) = open else { continue }; // a declaration without a body
+        let mut depth = 0i32;
+        let close = rest[open..].char_indices().find_map(|(i, ch)| {
+            match ch {
+                '{' => depth += 1,
+                '}' => depth -= 1,
+                _ => {}
+            }
+            (depth == 0).then_some(open + i)
+        });
+        let end = close.unwrap_or(rest.len());
+        out.push((name, rest[..end].matches('\n').count() + 1));
+    }
+    out
 }
 
 /// Expands a use tree (`crate::a::{b, c::{d as e, self}}`) into paths.
@@ -483,6 +533,19 @@ fn no_file_is_too_long() {
 }
 
 #[test]
+fn no_function_is_too_long() {
+    let mut long = Vec::new();
+    for f in read_files() {
+        for (name, n) in functions(&f.code) {
+            if n > MAX_FN_LINES {
+                long.push(format!("{}: `{name}`, {n} lines", f.rel));
+            }
+        }
+    }
+    assert!(long.is_empty(), "functions over {MAX_FN_LINES} lines (tests excluded): {long:#?}");
+}
+
+#[test]
 fn the_reader_sees_what_it_should() {
     // The parser of this test, on a small sample: use trees, paths in code, comments, strings.
     let code = strip(
@@ -495,4 +558,13 @@ fn the_reader_sees_what_it_should() {
     assert_eq!(module_of(Path::new("expr/mod.rs")), ["expr"]);
     assert_eq!(module_of(Path::new("expr/graph.rs")), ["expr", "graph"]);
     assert!(module_of(Path::new("lib.rs")).is_empty());
+    // Function lengths: a one-liner, a nested function, a declaration, a `fn` type, a string.
+    let code = strip(
+        "pub fn one() {}\nfn outer(x: [u8; 2]) -> u8 {\n    fn inner() {\n        let s = \"}\";\n    }\n    x[0]\n}\ntrait T { fn declared(&self); }\ntype F = fn(u8) -> u8;\n",
+    );
+    let found = functions(&code);
+    let expected = [("one", 1), ("outer", 6), ("inner", 3)];
+    let expected: Vec<(String, usize)> =
+        expected.iter().map(|&(name, n)| (name.to_string(), n)).collect();
+    assert_eq!(found, expected);
 }

@@ -2,7 +2,7 @@
 //! and the small token helpers that the other emitters share.
 
 use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, ToTokens};
 
 use super::cse::{Schedule, Step};
 use crate::expr::{Func, Graph, Id, Node};
@@ -205,6 +205,28 @@ impl Emitter<'_> {
                 quote!(<T as ::liestab::__private::RealField>::atan2(#y, #x))
             }
         }
+    }
+}
+
+/// `::liestab::nalgebra`, where the emitted code's vector and matrix types live (`#NA` in
+/// `quote!`).
+pub(crate) const NA: Nalgebra = Nalgebra;
+
+/// The path behind [`NA`].
+pub(crate) struct Nalgebra;
+
+impl ToTokens for Nalgebra {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        tokens.extend(quote!(::liestab::nalgebra));
+    }
+}
+
+/// The attributes of every emitted function: `#[inline]` (or the `inline(...)` given) and the
+/// lints that generated straight-line code trips (unused bindings, redundant parentheses).
+pub(crate) fn fn_attributes(inline: TokenStream) -> TokenStream {
+    quote! {
+        #[#inline]
+        #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
     }
 }
 

@@ -5,7 +5,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::cse::{schedule, OpCounts};
-use super::emitter::{lit, sum, times, Emitter};
+use super::emitter::{fn_attributes, lit, sum, times, Emitter, NA};
 use super::solve::{solve_code, solve_outputs};
 use crate::expr::print::{formula, Names};
 use crate::expr::{Graph, Id};
@@ -21,10 +21,8 @@ pub(crate) fn emit_fused(
     columns: &[Vec<Id>],
     field_out: &[(Id, usize, usize)],
 ) -> (TokenStream, OpCounts) {
-    let n = lit(sys.state.len());
     let names = Names { state: &sys.state, params: &sys.params };
     let dets = p.blocks.iter().map(|b| formula(g, b.det, names));
-    let na = quote!(::liestab::nalgebra);
     let solve_out = solve_outputs(g, p, columns);
     let solve_sched = schedule(g, &solve_out);
     let fused_ids: Vec<Id> = field_out
@@ -35,44 +33,67 @@ pub(crate) fn emit_fused(
         .collect();
     let fused_sched = schedule(g, &fused_ids);
     let em = |s| Emitter { g, s, params: &sys.params, time: None };
-    let (se, fe) = (em(&solve_sched), em(&fused_sched));
-    let solve_lets = se.lets();
-    let solve_body = solve_code(&se, p, columns);
-    let fused_lets = fe.lets();
-    let fused_solve = solve_code(&fe, p, columns);
-    let xdot = fields_times_inputs(&fe, &sys.fields, sys.state.len());
-    let inputs = route_inputs(sys);
-    // Small bodies inline into the integrator's stages; large ones stay one call each.
-    let inline =
-        if fused_sched.ops.total() <= 400 { quote!(inline(always)) } else { quote!(inline) };
-    let a_vars = (0..sys.state.len()).map(|c| format_ident!("__a{}", c));
-    let a_vector = quote!(#na::SVector::<T, #n>::from([#(#a_vars),*]));
+    let solve_frame = solve_frame_fn(sys, &em(&solve_sched), p, columns);
+    let fused_rhs = fused_rhs_fn(sys, &em(&fused_sched), p, columns);
     let tokens = quote! {
         const FUSED: bool = true;
         const BLOCK_DETERMINANTS: &'static [&'static str] = &[#(#dets),*];
 
-        #[inline]
-        #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+        #solve_frame
+        #fused_rhs
+    };
+    (tokens, fused_sched.ops)
+}
+
+/// `solve_frame(x, b)`: the solve of `F(x) a = b` and the pivot magnitudes, from the
+/// schedule of the solve's outputs alone.
+fn solve_frame_fn(
+    sys: &System,
+    em: &Emitter<'_>,
+    p: &SolvePlan,
+    columns: &[Vec<Id>],
+) -> TokenStream {
+    let n = lit(sys.state.len());
+    let attributes = fn_attributes(quote!(inline));
+    let lets = em.lets();
+    let solve = solve_code(em, p, columns);
+    let a_vector = solution(sys.state.len());
+    quote! {
+        #attributes
         fn solve_frame<T: ::liestab::Real>(
             &self,
-            x: &#na::SVector<T, #n>,
-            b: &#na::SVector<T, #n>,
-        ) -> ::core::option::Option<(#na::SVector<T, #n>, T, T)> {
-            #solve_lets
-            #solve_body
+            x: &#NA::SVector<T, #n>,
+            b: &#NA::SVector<T, #n>,
+        ) -> ::core::option::Option<(#NA::SVector<T, #n>, T, T)> {
+            #lets
+            #solve
             ::core::option::Option::Some((#a_vector, __hi, __lo))
         }
+    }
+}
 
-        #[#inline]
-        #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
+/// `fused_rhs(x, b, law)`: the solve, the law's coefficients and inputs, and `f(x) u`, from
+/// one schedule of the fields and the solve's outputs.
+fn fused_rhs_fn(sys: &System, em: &Emitter<'_>, p: &SolvePlan, columns: &[Vec<Id>]) -> TokenStream {
+    let n = lit(sys.state.len());
+    // Small bodies inline into the integrator's stages; large ones stay one call each.
+    let inline = if em.s.ops.total() <= 400 { quote!(inline(always)) } else { quote!(inline) };
+    let attributes = fn_attributes(inline);
+    let lets = em.lets();
+    let solve = solve_code(em, p, columns);
+    let xdot = fields_times_inputs(em, &sys.fields, sys.state.len());
+    let inputs = route_inputs(sys);
+    let a_vector = solution(sys.state.len());
+    quote! {
+        #attributes
         fn fused_rhs<T: ::liestab::Real, L: ::liestab::ColumnLaw<T, #n>>(
             &self,
-            x: &#na::SVector<T, #n>,
-            b: &#na::SVector<T, #n>,
+            x: &#NA::SVector<T, #n>,
+            b: &#NA::SVector<T, #n>,
             law: &L,
-        ) -> ::core::option::Option<::core::result::Result<#na::SVector<T, #n>, L::Error>> {
-            #fused_lets
-            #fused_solve
+        ) -> ::core::option::Option<::core::result::Result<#NA::SVector<T, #n>, L::Error>> {
+            #lets
+            #solve
             let __solved = #a_vector;
             let __ga = match law.coefficients(&__solved, __hi, __lo) {
                 ::core::result::Result::Ok(a) => a,
@@ -83,8 +104,14 @@ pub(crate) fn emit_fused(
             #inputs
             ::core::option::Option::Some(::core::result::Result::Ok(#xdot))
         }
-    };
-    (tokens, fused_sched.ops)
+    }
+}
+
+/// The solution `a` as an `SVector` of the solve's `__a{c}`.
+fn solution(n: usize) -> TokenStream {
+    let a_vars = (0..n).map(|c| format_ident!("__a{}", c));
+    let n = lit(n);
+    quote!(#NA::SVector::<T, #n>::from([#(#a_vars),*]))
 }
 
 /// The inputs `__u{i}` from the scaled coefficients `__ga`: the law's `input_offset(i)`, then

@@ -5,7 +5,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use super::cse::schedule;
-use super::emitter::{lit, Emitter};
+use super::emitter::{fn_attributes, lit, Emitter, NA};
 use crate::expr::print::{formula, Names};
 use crate::front::potential::PotentialModel;
 
@@ -36,7 +36,7 @@ pub fn emit_potential(model: &PotentialModel, item: &syn::ItemStruct) -> TokenSt
     let grad_lets = grad_em.lets();
     let grad_exprs = model.gradient.iter().map(|&d| grad_em.expr(d));
     let grad_value = grad_em.expr(model.value);
-    let na = quote!(::liestab::nalgebra);
+    let attributes = fn_attributes(quote!(inline));
     quote! {
         #[automatically_derived]
         impl #impl_generics ::liestab::Potential<#n> for #name #ty_generics #where_clause {
@@ -44,19 +44,17 @@ pub fn emit_potential(model: &PotentialModel, item: &syn::ItemStruct) -> TokenSt
             const VALUE_FORMULA: &'static str = #value_formula;
             const GRADIENT_FORMULAS: [&'static str; #n] = [#(#gradient_formulas),*];
 
-            #[inline]
-            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
-            fn value<T: ::liestab::Real>(&self, t: T, x: &#na::SVector<T, #n>) -> T {
+            #attributes
+            fn value<T: ::liestab::Real>(&self, t: T, x: &#NA::SVector<T, #n>) -> T {
                 #value_lets
                 #value_expr
             }
 
-            #[inline]
-            #[allow(unused_variables, unused_parens, clippy::all, clippy::pedantic)]
-            fn gradient<T: ::liestab::Real>(&self, t: T, x: &#na::SVector<T, #n>) -> #na::SVector<T, #n> {
+            #attributes
+            fn gradient<T: ::liestab::Real>(&self, t: T, x: &#NA::SVector<T, #n>) -> #NA::SVector<T, #n> {
                 #grad_lets
                 let __value: T = #grad_value;
-                let __gradient = #na::SVector::<T, #n>::from([#(#grad_exprs),*]);
+                let __gradient = #NA::SVector::<T, #n>::from([#(#grad_exprs),*]);
                 if __value.is_finite() {
                     __gradient
                 } else {
