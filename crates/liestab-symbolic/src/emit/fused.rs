@@ -6,7 +6,7 @@ use quote::{format_ident, quote};
 
 use super::cse::{schedule, OpCounts};
 use super::emitter::{fn_attributes, lit, sum, times, Emitter, NA};
-use super::solve::{solve_code, solve_outputs};
+use super::solve::{describe, solve_code, solve_outputs, BlockSolve};
 use crate::expr::print::{formula, Names};
 use crate::expr::{Graph, Id};
 use crate::solve::SolvePlan;
@@ -23,7 +23,8 @@ pub(crate) fn emit_fused(
 ) -> (TokenStream, OpCounts) {
     let names = Names { state: &sys.state, params: &sys.params };
     let dets = p.blocks.iter().map(|b| formula(g, b.det, names));
-    let solve_out = solve_outputs(g, p, columns);
+    let blocks = describe(g, p, columns);
+    let solve_out = solve_outputs(g, &blocks);
     let solve_sched = schedule(g, &solve_out);
     let fused_ids: Vec<Id> = field_out
         .iter()
@@ -33,8 +34,8 @@ pub(crate) fn emit_fused(
         .collect();
     let fused_sched = schedule(g, &fused_ids);
     let em = |s| Emitter { g, s, params: &sys.params, time: None };
-    let solve_frame = solve_frame_fn(sys, &em(&solve_sched), p, columns);
-    let fused_rhs = fused_rhs_fn(sys, &em(&fused_sched), p, columns);
+    let solve_frame = solve_frame_fn(sys, &em(&solve_sched), &blocks);
+    let fused_rhs = fused_rhs_fn(sys, &em(&fused_sched), &blocks);
     let tokens = quote! {
         const FUSED: bool = true;
         const BLOCK_DETERMINANTS: &'static [&'static str] = &[#(#dets),*];
@@ -47,16 +48,11 @@ pub(crate) fn emit_fused(
 
 /// `solve_frame(x, b)`: the solve of `F(x) a = b` and the pivot magnitudes, from the
 /// schedule of the solve's outputs alone.
-fn solve_frame_fn(
-    sys: &System,
-    em: &Emitter<'_>,
-    p: &SolvePlan,
-    columns: &[Vec<Id>],
-) -> TokenStream {
+fn solve_frame_fn(sys: &System, em: &Emitter<'_>, blocks: &[BlockSolve<'_>]) -> TokenStream {
     let n = lit(sys.state.len());
     let attributes = fn_attributes(quote!(inline));
     let lets = em.lets();
-    let solve = solve_code(em, p, columns);
+    let solve = solve_code(em, blocks);
     let a_vector = solution(sys.state.len());
     quote! {
         #attributes
@@ -74,13 +70,13 @@ fn solve_frame_fn(
 
 /// `fused_rhs(x, b, law)`: the solve, the law's coefficients and inputs, and `f(x) u`, from
 /// one schedule of the fields and the solve's outputs.
-fn fused_rhs_fn(sys: &System, em: &Emitter<'_>, p: &SolvePlan, columns: &[Vec<Id>]) -> TokenStream {
+fn fused_rhs_fn(sys: &System, em: &Emitter<'_>, blocks: &[BlockSolve<'_>]) -> TokenStream {
     let n = lit(sys.state.len());
     // Small bodies inline into the integrator's stages; large ones stay one call each.
     let inline = if em.s.ops.total() <= 400 { quote!(inline(always)) } else { quote!(inline) };
     let attributes = fn_attributes(inline);
     let lets = em.lets();
-    let solve = solve_code(em, p, columns);
+    let solve = solve_code(em, blocks);
     let xdot = fields_times_inputs(em, &sys.fields, sys.state.len());
     let inputs = route_inputs(sys);
     let a_vector = solution(sys.state.len());

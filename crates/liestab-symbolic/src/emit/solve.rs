@@ -15,42 +15,245 @@
 //!
 //! Their largest and smallest magnitudes over all blocks are the runtime's condition estimate.
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
 use super::emitter::{constant, lit, sum, times, Emitter};
 use crate::expr::{Graph, Id};
-use crate::solve::SolvePlan;
+use crate::solve::{Block, SolvePlan};
 
-/// The outputs the numeric solve refers to, once per reference (a node referred to twice is
-/// bound to a temporary by the schedule).
-pub(crate) fn solve_outputs(g: &Graph, plan: &SolvePlan, columns: &[Vec<Id>]) -> Vec<Id> {
-    let mut out = Vec::new();
+/// One block of the numeric solve: everything its code reads. The code ([`solve_code`]) and
+/// the outputs that the schedule computes for it ([`solve_outputs`]) both come from here.
+pub(crate) struct BlockSolve<'p> {
+    /// Its place in solving order, which names its temporaries.
+    k: usize,
+    /// The block, inverted.
+    block: &'p Block,
+    /// For each of the block's rows, the nonzero entries `(column, entry)` of that row in the
+    /// columns solved before.
+    coupling: Vec<Vec<(usize, Id)>>,
+    /// What its pivot magnitudes read.
+    pivots: Pivots,
+}
+
+/// The entries that the pivot magnitudes of a block read, by block size.
+enum Pivots {
+    /// `1 x 1`: the entry.
+    One { m: Id },
+    /// `2 x 2`: column 0 and the determinant.
+    Two { column0: [Id; 2], det: Id },
+    /// `3 x 3`: column 0, the minors `M(1, 2)`, `M(0, 2)`, `M(0, 1)` (the cofactors `C_02`,
+    /// `C_12`, `C_22` up to sign) and the determinant.
+    Three { column0: [Id; 3], minors: [Id; 3], det: Id },
+}
+
+/// The numeric solve's blocks, in solving order.
+pub(crate) fn describe<'p>(
+    g: &Graph,
+    plan: &'p SolvePlan,
+    columns: &[Vec<Id>],
+) -> Vec<BlockSolve<'p>> {
     let mut solved: Vec<usize> = Vec::new();
-    for b in &plan.blocks {
-        for &r in &b.rows {
-            for &c in &solved {
-                if !g.is_zero(columns[c][r]) {
-                    out.push(columns[c][r]);
-                }
-            }
-        }
-        let s = b.rows.len();
-        for row in &b.adj {
-            out.extend(row.iter().copied().filter(|&e| !g.is_zero(e)));
-        }
-        out.push(b.inv_det);
-        match s {
-            1 => out.push(b.entries[0][0]),
-            2 => out.extend([b.entries[0][0], b.entries[1][0], b.det]),
-            _ => {
-                out.extend([b.entries[0][0], b.entries[1][0], b.entries[2][0], b.det]);
-                out.extend([b.adj[2][0], b.adj[2][1], b.adj[2][2]]);
-            }
-        }
-        solved.extend(&b.cols);
+    let mut out = Vec::with_capacity(plan.blocks.len());
+    for (k, block) in plan.blocks.iter().enumerate() {
+        let coupling = block
+            .rows
+            .iter()
+            .map(|&r| {
+                let entries = solved.iter().map(|&c| (c, columns[c][r]));
+                entries.filter(|&(_, e)| !g.is_zero(e)).collect()
+            })
+            .collect();
+        out.push(BlockSolve { k, block, coupling, pivots: Pivots::of(block) });
+        solved.extend(&block.cols);
     }
     out
+}
+
+impl Pivots {
+    fn of(b: &Block) -> Self {
+        let column0 = |i: usize| b.entries[i][0];
+        match b.rows.len() {
+            1 => Pivots::One { m: column0(0) },
+            2 => Pivots::Two { column0: [column0(0), column0(1)], det: b.det },
+            _ => Pivots::Three {
+                column0: [column0(0), column0(1), column0(2)],
+                minors: [b.adj[2][0], b.adj[2][1], b.adj[2][2]],
+                det: b.det,
+            },
+        }
+    }
+
+    /// The nodes read, once per reference.
+    fn reads(&self) -> Vec<Id> {
+        match *self {
+            Pivots::One { m } => vec![m],
+            Pivots::Two { column0: [m0, m1], det } => vec![m0, m1, det],
+            Pivots::Three { column0, minors, det } => {
+                column0.into_iter().chain([det]).chain(minors).collect()
+            }
+        }
+    }
+}
+
+impl BlockSolve<'_> {
+    /// The nodes the block's code reads, once per reference (a node read twice is bound to a
+    /// temporary by the schedule).
+    fn reads(&self, g: &Graph) -> Vec<Id> {
+        let coupling = self.coupling.iter().flatten().map(|&(_, e)| e);
+        let adj = self.block.adj.iter().flatten().copied().filter(|&e| !g.is_zero(e));
+        let mut out: Vec<Id> = coupling.chain(adj).collect();
+        out.push(self.block.inv_det);
+        out.extend(self.pivots.reads());
+        out
+    }
+
+    /// `let __y{k}_{i}: T = b[r] - (coupling) a;` for every row `r` of the block.
+    fn right_hand_sides(&self, em: &Emitter<'_>) -> TokenStream {
+        let mut code = TokenStream::new();
+        for (i, (&r, coupled)) in self.block.rows.iter().zip(&self.coupling).enumerate() {
+            let rl = lit(r);
+            let mut rhs = quote!(b[#rl]);
+            for &(c, e) in coupled {
+                let a = format_ident!("__a{}", c);
+                if let Some(t) = times(em, e, quote!(#a)) {
+                    rhs = quote!(#rhs - #t);
+                }
+            }
+            let y = self.y(i);
+            code.extend(quote!(let #y: T = #rhs;));
+        }
+        code
+    }
+
+    /// `let __a{c}: T = inv_det * (adj y)_j;` for every column `c` of the block.
+    fn unknowns(&self, em: &Emitter<'_>) -> TokenStream {
+        let mut code = TokenStream::new();
+        for (j, &c) in self.block.cols.iter().enumerate() {
+            let terms: Vec<TokenStream> = (0..self.block.rows.len())
+                .filter_map(|i| {
+                    let y = self.y(i);
+                    times(em, self.block.adj[j][i], quote!(#y))
+                })
+                .collect();
+            let a = format_ident!("__a{}", c);
+            let v = times(em, self.block.inv_det, sum(terms)).unwrap_or_else(|| constant(0.0));
+            code.extend(quote!(let #a: T = #v;));
+        }
+        code
+    }
+
+    /// The temporary of row `i`'s right-hand side.
+    fn y(&self, i: usize) -> Ident {
+        format_ident!("__y{}_{}", self.k, i)
+    }
+
+    /// The temporary of pivot `q`.
+    fn pivot(&self, q: usize) -> Ident {
+        format_ident!("__pv{}_{}", self.k, q)
+    }
+
+    /// The `let`s of the block's pivot magnitudes, and their temporaries.
+    fn pivot_code(&self, em: &Emitter<'_>) -> (TokenStream, Vec<Ident>) {
+        let a = |id: Id| abs(em.expr(id));
+        match self.pivots {
+            Pivots::One { m } => {
+                let (p0, m) = (self.pivot(0), a(m));
+                (quote!(let #p0: T = #m;), vec![p0])
+            }
+            Pivots::Two { column0: [m0, m1], det } => {
+                let (p0, p1) = (self.pivot(0), self.pivot(1));
+                let (first, det) = (max(a(m0), a(m1)), a(det));
+                let code = quote! {
+                    let #p0: T = #first;
+                    let #p1: T = #det / #p0;
+                };
+                (code, vec![p0, p1])
+            }
+            Pivots::Three { column0, minors, det } => {
+                let p = [self.pivot(0), self.pivot(1), self.pivot(2)];
+                (pivots_three(&p, column0.map(a), minors.map(a), a(det)), p.into())
+            }
+        }
+    }
+}
+
+/// The outputs the numeric solve refers to, once per reference.
+pub(crate) fn solve_outputs(g: &Graph, blocks: &[BlockSolve<'_>]) -> Vec<Id> {
+    blocks.iter().flat_map(|b| b.reads(g)).collect()
+}
+
+/// The numeric solve: binds `__a{c}` for every column `c`, and `__hi`, `__lo` (pivot
+/// magnitudes).
+pub(crate) fn solve_code(em: &Emitter<'_>, blocks: &[BlockSolve<'_>]) -> TokenStream {
+    let mut code = TokenStream::new();
+    let mut pivots: Vec<Ident> = Vec::new();
+    for b in blocks {
+        code.extend(b.right_hand_sides(em));
+        code.extend(b.unknowns(em));
+        let (pivot_code, p) = b.pivot_code(em);
+        code.extend(pivot_code);
+        pivots.extend(p);
+    }
+    code.extend(condition(&pivots));
+    code
+}
+
+/// The pivots of a `3 x 3` block from `|column 0|`, `|M(1, 2)|, |M(0, 2)|, |M(0, 1)|` and
+/// `|det|`: the runtime's pivot rule picks the row, and the largest minor through it gives the
+/// second pivot.
+fn pivots_three(
+    p: &[Ident; 3],
+    [v0, v1, v2]: [TokenStream; 3],
+    [m12, m02, m01]: [TokenStream; 3],
+    det: TokenStream,
+) -> TokenStream {
+    let [p0, p1, p2] = p;
+    let (mx01_02, mx01_12, mx02_12) = (
+        max(quote!(__m01), quote!(__m02)),
+        max(quote!(__m01), quote!(__m12)),
+        max(quote!(__m02), quote!(__m12)),
+    );
+    let one = constant(1.0);
+    quote! {
+        let (#p0, #p1, #p2): (T, T, T) = {
+            let (__v0, __v1, __v2): (T, T, T) = (#v0, #v1, #v2);
+            let (__m01, __m02, __m12): (T, T, T) = (#m01, #m02, #m12);
+            // The runtime's pivot rule.
+            let (__p, __best) = if ::liestab::__private::pivot_replaces(__v1, __v0) {
+                (1u8, __v1)
+            } else {
+                (0u8, __v0)
+            };
+            let (__p, __best) = if ::liestab::__private::pivot_replaces(__v2, __best) {
+                (2u8, __v2)
+            } else {
+                (__p, __best)
+            };
+            let __minor: T = match __p {
+                0 => #mx01_02,
+                1 => #mx01_12,
+                _ => #mx02_12,
+            };
+            let __r: T = #one / (__best * __minor);
+            (__best, __minor * __minor * __r, #det * __best * __r)
+        };
+    }
+}
+
+/// `__hi` and `__lo`: the largest and smallest pivot magnitude over all blocks.
+fn condition(pivots: &[Ident]) -> TokenStream {
+    let mut it = pivots.iter();
+    let Some(first) = it.next() else { return TokenStream::new() };
+    let (mut hi, mut lo) = (quote!(#first), quote!(#first));
+    for p in it {
+        hi = max(hi, quote!(#p));
+        lo = min(lo, quote!(#p));
+    }
+    quote! {
+        let __hi: T = #hi;
+        let __lo: T = #lo;
+    }
 }
 
 fn abs(e: TokenStream) -> TokenStream {
@@ -67,119 +270,4 @@ fn max(a: TokenStream, b: TokenStream) -> TokenStream {
 /// The smaller of two pivot magnitudes, as [`max`].
 fn min(a: TokenStream, b: TokenStream) -> TokenStream {
     quote!({ let (__p, __q): (T, T) = (#a, #b); if __p < __q { __p } else { __q } })
-}
-
-/// The numeric solve: binds `__a{c}` for every column `c`, and `__hi`, `__lo` (pivot
-/// magnitudes).
-pub(crate) fn solve_code(em: &Emitter<'_>, plan: &SolvePlan, columns: &[Vec<Id>]) -> TokenStream {
-    let g = em.g;
-    let mut code = TokenStream::new();
-    let mut solved: Vec<usize> = Vec::new();
-    let mut pivots: Vec<proc_macro2::Ident> = Vec::new();
-    for (k, b) in plan.blocks.iter().enumerate() {
-        let s = b.rows.len();
-        let ys: Vec<proc_macro2::Ident> = (0..s).map(|i| format_ident!("__y{}_{}", k, i)).collect();
-        for (i, &r) in b.rows.iter().enumerate() {
-            let rl = lit(r);
-            let mut rhs = quote!(b[#rl]);
-            for &c in &solved {
-                let e = columns[c][r];
-                if g.is_zero(e) {
-                    continue;
-                }
-                let a = format_ident!("__a{}", c);
-                if let Some(t) = times(em, e, quote!(#a)) {
-                    rhs = quote!(#rhs - #t);
-                }
-            }
-            let y = &ys[i];
-            code.extend(quote!(let #y: T = #rhs;));
-        }
-        for (j, &c) in b.cols.iter().enumerate() {
-            let terms: Vec<TokenStream> = (0..s)
-                .filter_map(|i| {
-                    let y = &ys[i];
-                    times(em, b.adj[j][i], quote!(#y))
-                })
-                .collect();
-            let a = format_ident!("__a{}", c);
-            let v = times(em, b.inv_det, sum(terms)).unwrap_or_else(|| constant(0.0));
-            code.extend(quote!(let #a: T = #v;));
-        }
-        let p = |q: usize| format_ident!("__pv{}_{}", k, q);
-        match s {
-            1 => {
-                let (p0, m) = (p(0), abs(em.expr(b.entries[0][0])));
-                code.extend(quote!(let #p0: T = #m;));
-                pivots.push(p0);
-            }
-            2 => {
-                let (p0, p1) = (p(0), p(1));
-                let v0 = abs(em.expr(b.entries[0][0]));
-                let v1 = abs(em.expr(b.entries[1][0]));
-                let det = abs(em.expr(b.det));
-                let first = max(v0, v1);
-                code.extend(quote! {
-                    let #p0: T = #first;
-                    let #p1: T = #det / #p0;
-                });
-                pivots.extend([p0, p1]);
-            }
-            _ => {
-                let (p0, p1, p2) = (p(0), p(1), p(2));
-                let v: Vec<TokenStream> = (0..3).map(|i| abs(em.expr(b.entries[i][0]))).collect();
-                let (v0, v1, v2) = (&v[0], &v[1], &v[2]);
-                // |M(1, 2)| = |C_02|, |M(0, 2)| = |C_12|, |M(0, 1)| = |C_22|.
-                let m12 = abs(em.expr(b.adj[2][0]));
-                let m02 = abs(em.expr(b.adj[2][1]));
-                let m01 = abs(em.expr(b.adj[2][2]));
-                let det = abs(em.expr(b.det));
-                let (mx01_02, mx01_12, mx02_12) = (
-                    max(quote!(__m01), quote!(__m02)),
-                    max(quote!(__m01), quote!(__m12)),
-                    max(quote!(__m02), quote!(__m12)),
-                );
-                let one = constant(1.0);
-                code.extend(quote! {
-                    let (#p0, #p1, #p2): (T, T, T) = {
-                        let (__v0, __v1, __v2): (T, T, T) = (#v0, #v1, #v2);
-                        let (__m01, __m02, __m12): (T, T, T) = (#m01, #m02, #m12);
-                        // The runtime's pivot rule.
-                        let (__p, __best) = if ::liestab::__private::pivot_replaces(__v1, __v0) {
-                            (1u8, __v1)
-                        } else {
-                            (0u8, __v0)
-                        };
-                        let (__p, __best) = if ::liestab::__private::pivot_replaces(__v2, __best) {
-                            (2u8, __v2)
-                        } else {
-                            (__p, __best)
-                        };
-                        let __minor: T = match __p {
-                            0 => #mx01_02,
-                            1 => #mx01_12,
-                            _ => #mx02_12,
-                        };
-                        let __r: T = #one / (__best * __minor);
-                        (__best, __minor * __minor * __r, #det * __best * __r)
-                    };
-                });
-                pivots.extend([p0, p1, p2]);
-            }
-        }
-        solved.extend(&b.cols);
-    }
-    let mut it = pivots.iter();
-    if let Some(first) = it.next() {
-        let (mut hi, mut lo) = (quote!(#first), quote!(#first));
-        for p in it {
-            hi = max(hi, quote!(#p));
-            lo = min(lo, quote!(#p));
-        }
-        code.extend(quote! {
-            let __hi: T = #hi;
-            let __lo: T = #lo;
-        });
-    }
-    code
 }
