@@ -79,8 +79,30 @@ pub struct Schedule {
 
 /// Plans the code that computes `outputs` together.
 pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
-    let len = g.len();
-    let mut reachable = vec![false; len];
+    let reachable = reachable(g, outputs);
+    let uses = uses(g, &reachable, outputs);
+    let recips = shared_denominators(g, &reachable);
+    let mut planner = Planner {
+        g,
+        reachable,
+        uses,
+        recip_done: HashSet::new(),
+        schedule: Schedule {
+            steps: Vec::new(),
+            bound: vec![false; g.len()],
+            recips,
+            ops: OpCounts::default(),
+        },
+    };
+    for i in 0..g.len() {
+        planner.visit(Id(i as u32));
+    }
+    planner.schedule
+}
+
+/// For every node: whether an output depends on it.
+fn reachable(g: &Graph, outputs: &[Id]) -> Vec<bool> {
+    let mut reachable = vec![false; g.len()];
     let mut stack: Vec<Id> = outputs.to_vec();
     while let Some(id) = stack.pop() {
         if std::mem::replace(&mut reachable[id.index()], true) {
@@ -88,7 +110,12 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
         }
         stack.extend(g.children(id));
     }
-    let mut uses = vec![0u32; len];
+    reachable
+}
+
+/// For every node: how many reachable nodes and outputs refer to it.
+fn uses(g: &Graph, reachable: &[bool], outputs: &[Id]) -> Vec<u32> {
+    let mut uses = vec![0u32; g.len()];
     for (i, r) in reachable.iter().enumerate() {
         if *r {
             for c in g.children(Id(i as u32)) {
@@ -99,8 +126,12 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
     for o in outputs {
         uses[o.index()] += 1;
     }
+    uses
+}
 
-    // Denominators shared by several products: one division, then multiplications.
+/// Denominators `(base, e)` that several reachable products share: one division, then
+/// multiplications.
+fn shared_denominators(g: &Graph, reachable: &[bool]) -> HashSet<(Id, i32)> {
     let mut den_uses: HashMap<(Id, i32), u32> = HashMap::new();
     for (i, r) in reachable.iter().enumerate() {
         if let (true, Node::Product(fs)) = (*r, g.node(Id(i as u32))) {
@@ -109,67 +140,82 @@ pub fn schedule(g: &Graph, outputs: &[Id]) -> Schedule {
             }
         }
     }
-    let recips: HashSet<(Id, i32)> =
-        den_uses.into_iter().filter(|&(_, k)| k >= 2).map(|(d, _)| d).collect();
-    let mut recip_done: HashSet<(Id, i32)> = HashSet::new();
+    den_uses.into_iter().filter(|&(_, k)| k >= 2).map(|(d, _)| d).collect()
+}
 
-    let mut steps = Vec::new();
-    let mut bound = vec![false; len];
-    let mut ops = OpCounts::default();
-    for i in 0..len {
-        if !reachable[i] || bound[i] {
-            continue;
+/// The schedule under construction, visited node by node in id order (children first).
+struct Planner<'g> {
+    g: &'g Graph,
+    reachable: Vec<bool>,
+    uses: Vec<u32>,
+    /// The shared denominators already computed.
+    recip_done: HashSet<(Id, i32)>,
+    schedule: Schedule,
+}
+
+impl Planner<'_> {
+    /// The steps for node `id`, if it is reachable and not bound yet.
+    fn visit(&mut self, id: Id) {
+        let i = id.index();
+        if !self.reachable[i] || self.schedule.bound[i] {
+            return;
         }
-        let id = Id(i as u32);
-        if let Node::Product(fs) = g.node(id) {
-            for &(b, e) in fs.iter().filter(|f| f.1 < 0) {
-                if recips.contains(&(b, -e)) && recip_done.insert((b, -e)) {
-                    steps.push(Step::Recip(b, -e));
-                    ops.div += 1;
-                    ops.powi += usize::from(-e >= 2);
-                }
-            }
+        if let Node::Product(fs) = self.g.node(id) {
+            self.reciprocals(fs);
         }
-        match g.node(id) {
+        match self.g.node(id) {
             Node::Const(_) | Node::Pi => {}
-            Node::Var(k) => {
-                steps.push(Step::Var(*k));
-                bound[i] = true;
-            }
-            Node::Param(k) => {
-                steps.push(Step::Param(*k));
-                bound[i] = true;
-            }
-            &Node::Func(f @ (Func::Sin | Func::Cos), u) => {
-                let other = if f == Func::Sin { Func::Cos } else { Func::Sin };
-                let partner = g.lookup(&Node::Func(other, u)).filter(|p| reachable[p.index()]);
-                match partner {
-                    Some(p) => {
-                        let (s, c) = if f == Func::Sin { (id, p) } else { (p, id) };
-                        steps.push(Step::SinCos(s, c));
-                        bound[s.index()] = true;
-                        bound[c.index()] = true;
-                        *ops.calls.entry("sin_cos".into()).or_default() += 1;
-                    }
-                    None => {
-                        steps.push(Step::Let(id));
-                        bound[i] = true;
-                        *ops.calls.entry(f.name().into()).or_default() += 1;
-                    }
-                }
-            }
+            Node::Var(k) => self.bind(Step::Var(*k), &[id]),
+            Node::Param(k) => self.bind(Step::Param(*k), &[id]),
+            &Node::Func(f @ (Func::Sin | Func::Cos), u) => self.sine_or_cosine(id, f, u),
             node => {
-                count(node, &recips, &mut ops);
+                count(node, &self.schedule.recips, &mut self.schedule.ops);
                 let transcendental =
                     matches!(node, Node::Func(..) | Node::Powf(..) | Node::Atan2(..));
-                if transcendental || uses[i] >= 2 {
-                    steps.push(Step::Let(id));
-                    bound[i] = true;
+                if transcendental || self.uses[i] >= 2 {
+                    self.bind(Step::Let(id), &[id]);
                 }
             }
         }
     }
-    Schedule { steps, bound, recips, ops }
+
+    /// The shared denominators of a product's factors `fs` that are not computed yet.
+    fn reciprocals(&mut self, fs: &[(Id, i32)]) {
+        for &(b, e) in fs.iter().filter(|f| f.1 < 0) {
+            if self.schedule.recips.contains(&(b, -e)) && self.recip_done.insert((b, -e)) {
+                self.schedule.steps.push(Step::Recip(b, -e));
+                self.schedule.ops.div += 1;
+                self.schedule.ops.powi += usize::from(-e >= 2);
+            }
+        }
+    }
+
+    /// `sin(u)` or `cos(u)` (`f`, node `id`): one `sin_cos` step with its partner if the
+    /// partner is reachable, else a call of its own.
+    fn sine_or_cosine(&mut self, id: Id, f: Func, u: Id) {
+        let other = if f == Func::Sin { Func::Cos } else { Func::Sin };
+        let partner = self.g.lookup(&Node::Func(other, u)).filter(|p| self.reachable[p.index()]);
+        let calls = &mut self.schedule.ops.calls;
+        match partner {
+            Some(p) => {
+                let (s, c) = if f == Func::Sin { (id, p) } else { (p, id) };
+                *calls.entry("sin_cos".into()).or_default() += 1;
+                self.bind(Step::SinCos(s, c), &[s, c]);
+            }
+            None => {
+                *calls.entry(f.name().into()).or_default() += 1;
+                self.bind(Step::Let(id), &[id]);
+            }
+        }
+    }
+
+    /// Appends `step`, which binds `nodes`.
+    fn bind(&mut self, step: Step, nodes: &[Id]) {
+        self.schedule.steps.push(step);
+        for n in nodes {
+            self.schedule.bound[n.index()] = true;
+        }
+    }
 }
 
 fn count(node: &Node, recips: &HashSet<(Id, i32)>, ops: &mut OpCounts) {

@@ -5,7 +5,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, ToTokens};
 
 use super::cse::{Schedule, Step};
-use crate::expr::{Func, Graph, Id, Node};
+use crate::expr::{Func, Graph, Id, Node, Real};
 
 /// Emits the nodes of one schedule: temporaries for bound nodes, expressions for the rest.
 pub(crate) struct Emitter<'a> {
@@ -18,8 +18,6 @@ pub(crate) struct Emitter<'a> {
     /// The variable that stands for the time `t` (a potential's), if any.
     pub(crate) time: Option<u32>,
 }
-
-const CF: &str = "ComplexField";
 
 impl Emitter<'_> {
     /// The struct field behind parameter `k`.
@@ -58,14 +56,8 @@ impl Emitter<'_> {
                 }
                 Step::Recip(b, e) => {
                     let v = recip(b, e);
-                    let be = self.expr(b);
                     let one = constant(1.0);
-                    let den = if e == 1 {
-                        be
-                    } else {
-                        let e = Literal::i32_unsuffixed(e);
-                        quote!(::liestab::__private::powi::<T>(#be, #e))
-                    };
+                    let den = self.power(b, e);
                     quote!(let #v: T = #one / #den;)
                 }
                 Step::SinCos(s, c) => {
@@ -115,8 +107,8 @@ impl Emitter<'_> {
         }
     }
 
+    /// The node `id` itself, its operands by [`expr`](Self::expr).
     fn node(&self, id: Id) -> TokenStream {
-        let cf = format_ident!("{}", CF);
         match self.g.node(id) {
             Node::Const(c) => constant(c.get()),
             Node::Pi => quote!(<T as ::liestab::__private::RealField>::pi()),
@@ -125,66 +117,11 @@ impl Emitter<'_> {
                 let field = self.param(*k);
                 quote!(::liestab::__private::c::<T>(self.#field))
             }
-            Node::Sum(k, ts) => {
-                let mut out = TokenStream::new();
-                let mut first = true;
-                if k.get() != 0.0 {
-                    out.extend(constant(k.get()));
-                    first = false;
-                }
-                for &(t, c) in ts {
-                    let c = c.get();
-                    let e = self.expr(t);
-                    let mag = c.abs();
-                    let term = if mag == 1.0 {
-                        e
-                    } else {
-                        let k = constant(mag);
-                        quote!(#k * #e)
-                    };
-                    out.extend(match (first, c < 0.0) {
-                        (true, false) => term,
-                        (true, true) => quote!(-#term),
-                        (false, false) => quote!(+ #term),
-                        (false, true) => quote!(- #term),
-                    });
-                    first = false;
-                }
-                quote!((#out))
-            }
-            Node::Product(fs) => {
-                let pow = |b: Id, e: i32| {
-                    let be = self.expr(b);
-                    if e == 1 {
-                        be
-                    } else {
-                        let e = Literal::i32_unsuffixed(e);
-                        quote!(::liestab::__private::powi::<T>(#be, #e))
-                    }
-                };
-                let shared = |b: Id, e: i32| e < 0 && self.s.recips.contains(&(b, -e));
-                let mut num: Vec<TokenStream> =
-                    fs.iter().filter(|f| f.1 > 0).map(|&(b, e)| pow(b, e)).collect();
-                for &(b, e) in fs.iter().filter(|f| shared(f.0, f.1)) {
-                    let v = recip(b, -e);
-                    num.push(quote!(#v));
-                }
-                let den: Vec<TokenStream> = fs
-                    .iter()
-                    .filter(|f| f.1 < 0 && !shared(f.0, f.1))
-                    .map(|&(b, e)| pow(b, -e))
-                    .collect();
-                let num = if num.is_empty() { constant(1.0) } else { join_mul(num) };
-                if den.is_empty() {
-                    quote!((#num))
-                } else {
-                    let den = join_mul(den);
-                    quote!((#num / (#den)))
-                }
-            }
+            Node::Sum(k, ts) => self.sum(k.get(), ts),
+            Node::Product(fs) => self.product(fs),
             Node::Powf(b, e) => {
                 let (b, e) = (self.expr(*b), self.expr(*e));
-                quote!(<T as ::liestab::__private::#cf>::powf(#b, #e))
+                quote!(<T as ::liestab::__private::ComplexField>::powf(#b, #e))
             }
             Node::Func(f, a) => {
                 let a = self.expr(*a);
@@ -197,13 +134,77 @@ impl Emitter<'_> {
                     Func::Sin | Func::Cos | Func::Sqrt => {
                         quote!(::liestab::__private::#name::<T>(#a))
                     }
-                    _ => quote!(<T as ::liestab::__private::#cf>::#name(#a)),
+                    _ => quote!(<T as ::liestab::__private::ComplexField>::#name(#a)),
                 }
             }
             Node::Atan2(y, x) => {
                 let (y, x) = (self.expr(*y), self.expr(*x));
                 quote!(<T as ::liestab::__private::RealField>::atan2(#y, #x))
             }
+        }
+    }
+
+    /// `(k + c0 t0 + c1 t1 ...)`, unit coefficients dropped and signs outside the magnitudes.
+    fn sum(&self, k: f64, ts: &[(Id, Real)]) -> TokenStream {
+        let mut out = TokenStream::new();
+        let mut first = true;
+        if k != 0.0 {
+            out.extend(constant(k));
+            first = false;
+        }
+        for &(t, c) in ts {
+            let c = c.get();
+            let e = self.expr(t);
+            let mag = c.abs();
+            let term = if mag == 1.0 {
+                e
+            } else {
+                let k = constant(mag);
+                quote!(#k * #e)
+            };
+            out.extend(match (first, c < 0.0) {
+                (true, false) => term,
+                (true, true) => quote!(-#term),
+                (false, false) => quote!(+ #term),
+                (false, true) => quote!(- #term),
+            });
+            first = false;
+        }
+        quote!((#out))
+    }
+
+    /// `(num / (den))` of the factors `base^e`: positive powers and the shared reciprocals
+    /// multiplied in the numerator, the other negative powers in the denominator.
+    fn product(&self, fs: &[(Id, i32)]) -> TokenStream {
+        let shared = |b: Id, e: i32| e < 0 && self.s.recips.contains(&(b, -e));
+        let mut num: Vec<TokenStream> =
+            fs.iter().filter(|f| f.1 > 0).map(|&(b, e)| self.power(b, e)).collect();
+        for &(b, e) in fs.iter().filter(|f| shared(f.0, f.1)) {
+            let v = recip(b, -e);
+            num.push(quote!(#v));
+        }
+        let den: Vec<TokenStream> = fs
+            .iter()
+            .filter(|f| f.1 < 0 && !shared(f.0, f.1))
+            .map(|&(b, e)| self.power(b, -e))
+            .collect();
+        let num = if num.is_empty() { constant(1.0) } else { join_mul(num) };
+        if den.is_empty() {
+            quote!((#num))
+        } else {
+            let den = join_mul(den);
+            quote!((#num / (#den)))
+        }
+    }
+
+    /// `base^e` for `e > 0`: the base itself for `e = 1`, else `powi`.
+    fn power(&self, base: Id, e: i32) -> TokenStream {
+        let be = self.expr(base);
+        if e == 1 {
+            be
+        } else {
+            let e = Literal::i32_unsuffixed(e);
+            quote!(::liestab::__private::powi::<T>(#be, #e))
         }
     }
 }
