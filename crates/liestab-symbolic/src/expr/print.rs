@@ -1,6 +1,6 @@
 //! Formulas as text in the DSL's own syntax, so a printed bracket can be pasted back.
 
-use super::graph::{Graph, Id, Node};
+use super::graph::{Graph, Id, Node, Real};
 
 /// Longest formula printed in full; a DAG printed as a tree can grow exponentially.
 pub const MAX_FORMULA_LEN: usize = 4000;
@@ -70,70 +70,84 @@ fn write(g: &Graph, id: Id, names: Names<'_>, ctx: Prec, out: &mut String) -> bo
             Some(name) => out.push_str(name),
             None => out.push_str(&format!("p[{i}]")),
         },
-        Node::Sum(k, ts) => {
-            let paren = ctx > Prec::Sum;
-            if paren {
-                out.push('(');
-            }
-            let mut first = true;
-            if k.get() != 0.0 {
-                out.push_str(&number(k.get()));
-                first = false;
-            }
-            for &(t, c) in ts {
-                let c = c.get();
-                if first {
-                    if c == -1.0 {
-                        out.push('-');
-                    } else if c != 1.0 {
-                        out.push_str(&number(c));
-                        out.push('*');
-                    }
-                } else {
-                    out.push_str(if c < 0.0 { " - " } else { " + " });
-                    if c.abs() != 1.0 {
-                        out.push_str(&number(c.abs()));
-                        out.push('*');
-                    }
-                }
-                first = false;
-                if !write(g, t, names, Prec::Product, out) {
-                    return false;
-                }
-            }
-            if paren {
-                out.push(')');
-            }
-        }
-        Node::Product(fs) => {
-            let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
-            let den: Vec<(Id, i32)> =
-                fs.iter().map(|&(b, e)| (b, -e)).filter(|f| f.1 > 0).collect();
-            if num.is_empty() {
-                out.push('1');
-            }
-            if !write_factors(g, &num, names, out) {
-                return false;
-            }
-            if !den.is_empty() {
-                out.push('/');
-                // Products are flat and sums parenthesise themselves: only several factors need
-                // parentheses here.
-                let paren = den.len() > 1;
-                if paren {
-                    out.push('(');
-                }
-                if !write_factors(g, &den, names, out) {
-                    return false;
-                }
-                if paren {
-                    out.push(')');
-                }
-            }
-        }
+        Node::Sum(k, ts) => return write_sum(g, k.get(), ts, names, ctx, out),
+        Node::Product(fs) => return write_product(g, fs, names, out),
         Node::Powf(b, e) => return call(g, "powf", &[*b, *e], names, out),
         Node::Func(f, a) => return call(g, f.name(), &[*a], names, out),
         Node::Atan2(y, x) => return call(g, "atan2", &[*y, *x], names, out),
+    }
+    true
+}
+
+/// Writes the sum `k + sum c t`, parenthesised inside a product.
+fn write_sum(
+    g: &Graph,
+    k: f64,
+    ts: &[(Id, Real)],
+    names: Names<'_>,
+    ctx: Prec,
+    out: &mut String,
+) -> bool {
+    let paren = ctx > Prec::Sum;
+    if paren {
+        out.push('(');
+    }
+    let mut first = true;
+    if k != 0.0 {
+        out.push_str(&number(k));
+        first = false;
+    }
+    for &(t, c) in ts {
+        let c = c.get();
+        if first {
+            if c == -1.0 {
+                out.push('-');
+            } else if c != 1.0 {
+                out.push_str(&number(c));
+                out.push('*');
+            }
+        } else {
+            out.push_str(if c < 0.0 { " - " } else { " + " });
+            if c.abs() != 1.0 {
+                out.push_str(&number(c.abs()));
+                out.push('*');
+            }
+        }
+        first = false;
+        if !write(g, t, names, Prec::Product, out) {
+            return false;
+        }
+    }
+    if paren {
+        out.push(')');
+    }
+    true
+}
+
+/// Writes the product of `base^e`: the positive powers, then `/` and the negative ones.
+fn write_product(g: &Graph, fs: &[(Id, i32)], names: Names<'_>, out: &mut String) -> bool {
+    let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
+    let den: Vec<(Id, i32)> = fs.iter().map(|&(b, e)| (b, -e)).filter(|f| f.1 > 0).collect();
+    if num.is_empty() {
+        out.push('1');
+    }
+    if !write_factors(g, &num, names, out) {
+        return false;
+    }
+    if !den.is_empty() {
+        out.push('/');
+        // Products are flat and sums parenthesise themselves: only several factors need
+        // parentheses here.
+        let paren = den.len() > 1;
+        if paren {
+            out.push('(');
+        }
+        if !write_factors(g, &den, names, out) {
+            return false;
+        }
+        if paren {
+            out.push(')');
+        }
     }
     true
 }
