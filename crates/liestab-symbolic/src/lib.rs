@@ -7,12 +7,13 @@
 //!
 //! 1. [`front`]: the attribute and the struct parsed, validated and lowered into the graph;
 //! 2. [`expr`]: the expression graph (term store, rewrites, derivatives, evaluation, printing);
-//! 3. [`lie`]: brackets, the Hall basis, the automatic frame, rank and samples;
+//! 3. [`lie`]: brackets, the Hall basis, the automatic frame and rank;
 //! 4. [`system`]: the validated [`System`], built from the parsed attribute phase by phase;
 //! 5. [`solve`]: the solve of `F(x) a = b` planned at compile time;
 //! 6. [`emit`]: common subexpressions and the emitted Rust.
 //!
-//! [`expand`](mod@expand) runs them in order. No file imports one that imports it back
+//! [`expand`](mod@expand) runs them in order; [`rng`] is the generator of the sample states
+//! that the checks of `lie`, `system` and `solve` evaluate at. No file imports one that imports it back
 //! (`tests/layout.rs` checks).
 
 #![forbid(unsafe_code)]
@@ -23,6 +24,7 @@ pub mod expand;
 pub mod expr;
 pub mod front;
 pub mod lie;
+pub mod rng;
 pub mod solve;
 pub mod system;
 

@@ -29,9 +29,9 @@ use super::bracket::BracketCache;
 use super::column::column_name;
 use super::hall::{frame_candidates, MAX_FRAME_DEGREE};
 use super::rank::{rank, Basis};
-use super::sample::Sampler;
 use crate::expr::eval::eval;
 use crate::expr::{Graph, Id};
+use crate::rng::Sampler;
 
 /// Sample states besides the origin.
 pub const SAMPLES: usize = 8;

@@ -1,5 +1,6 @@
-//! Lie brackets and the frame: the bracket and its cache, the Hall basis, the automatic choice
-//! of a frame, numerical rank and the sample states of the compile-time checks.
+//! Lie brackets and the frame: the bracket and its cache (`bracket`), the Hall basis (`hall`),
+//! the automatic choice of a frame (`auto_frame`), numerical rank (`rank`) and columns
+//! written with the fields' names (`column`).
 //!
 //! A frame column is a bracket word of the fields ([`FrameColumn`](liestab_core::FrameColumn)),
 //! named by its **degree**, the number of fields in it: the field `f_a` has degree 1,
@@ -12,4 +13,3 @@ pub mod bracket;
 pub mod column;
 pub mod hall;
 pub mod rank;
-pub mod sample;

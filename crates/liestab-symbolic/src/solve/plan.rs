@@ -102,7 +102,7 @@ mod tests {
     use super::*;
     use crate::expand_str;
     use crate::expr::eval::eval;
-    use crate::lie::sample::Sampler;
+    use crate::rng::Sampler;
     use crate::System;
 
     fn system(attr: &str) -> System {

@@ -25,7 +25,7 @@ use crate::lie::auto_frame::{self, choose_frame};
 use crate::lie::bracket::BracketCache;
 use crate::lie::column::column_name;
 use crate::lie::rank::dependent_column;
-use crate::lie::sample::Sampler;
+use crate::rng::Sampler;
 
 /// States at which the frame is sampled for the rank check.
 const RANK_SAMPLES: usize = 8;

@@ -9,7 +9,7 @@ use crate::expr::{Graph, Id};
 use crate::lie::auto_frame::{self, choose_frame};
 use crate::lie::column::frame_line;
 use crate::lie::rank::dependent_column;
-use crate::lie::sample::Sampler;
+use crate::rng::Sampler;
 
 pub use crate::front::item::{struct_info, StructInfo};
 pub use liestab_core::FrameColumn;
