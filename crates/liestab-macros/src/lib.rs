@@ -67,9 +67,10 @@ use proc_macro::TokenStream;
 /// Method syntax is accepted too: `x.sin()`, `x.powi(2)`. `^` is Rust's xor and is rejected.
 ///
 /// # What it generates
-/// An implementation of `liestab::ControlAffine<N, M>`: `fields`, `frame` and
-/// `fields_and_frame`, generic over the float type, straight-line and allocation-free, with
-/// every common subexpression computed once; and constants naming the state, the fields and the
+/// An implementation of `liestab::ControlAffine<N, M>`: `fields`, `fields_times`, `frame` and
+/// `fields_and_frame` (and, when the solve of `F(x) a = b` is specialised, `solve_frame` and
+/// the fused closed loop `fused_rhs`), generic over the float type, straight-line and
+/// allocation-free, with every common subexpression computed once; and constants naming the state, the fields and the
 /// columns, describing the frame (`FRAME`) and giving every entry as a formula
 /// (`FRAME_FORMULAS`). Malformed systems are compile errors at the offending tokens.
 #[proc_macro_attribute]

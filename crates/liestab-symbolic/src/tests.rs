@@ -275,6 +275,10 @@ fn auto_frame_explains_why_there_is_none() {
             .contains("`[f1, f2]`, `[[f1, f2], f1]` and `[[[f1, f2], f1], f1]` vanish at x = 0"),
         "{vanishing}"
     );
+    let one = err("state = [x1, x2, x3, x4], fields = { f1: [1, 0, 0, 0], \
+        f2: [0, 1, powi(x1, 2), 0] }, frame = auto");
+    assert!(one.contains("span 3 of 4 directions"), "{one}");
+    assert!(one.contains("; `[f1, f2]` vanishes at x = 0;"), "{one}");
     let pole = err("state = [x, y], fields = { a: [1 / x, 0], b: [0, 1] }, frame = auto");
     assert!(pole.contains("field `a` is not finite there (its entry for `x`)"), "{pole}");
 }

@@ -313,15 +313,12 @@ fn no_frame_message(
     let mut notes = Vec::new();
     let at_origin: Vec<String> = cands.iter().filter(|c| vanishing(c)).map(name).collect();
     if !at_origin.is_empty() {
-        notes.push(format!("{} vanish{} at x = 0", list(&at_origin), plural_s(at_origin.len())));
+        let vanish = verb(at_origin.len(), "vanishes", "vanish");
+        notes.push(format!("{} {vanish} at x = 0", list(&at_origin)));
     }
     let zero: Vec<String> = cands.iter().filter(|c| c.zero).map(name).collect();
     if !zero.is_empty() {
-        notes.push(format!(
-            "{} {} identically zero",
-            list(&zero),
-            if zero.len() == 1 { "is" } else { "are" }
-        ));
+        notes.push(format!("{} {} identically zero", list(&zero), verb(zero.len(), "is", "are")));
     }
     let tried = if tried.is_empty() { "none".to_string() } else { tried.join(", ") };
     let notes = if notes.is_empty() { String::new() } else { format!("; {}", notes.join("; ")) };
@@ -352,10 +349,11 @@ fn list(items: &[String]) -> String {
     }
 }
 
-fn plural_s(count: usize) -> &'static str {
+/// The verb that agrees with a subject of `count` items: `one` for a single item, else `many`.
+fn verb(count: usize, one: &'static str, many: &'static str) -> &'static str {
     if count == 1 {
-        "es"
+        one
     } else {
-        ""
+        many
     }
 }
