@@ -9,7 +9,7 @@ use liestab_core::{FrameColumn, MAX_DEGREE};
 use super::attr::FrameItem;
 use super::errors::{did_you_mean, Errors};
 use crate::lie::column::column_name;
-use crate::lie::hall::distinct_fields;
+use crate::lie::hall::{distinct_fields, law_covers};
 
 /// The shapes a column may have, for the messages.
 const COLUMN_SHAPES: &str = "a column is a field (degree 1), `[a, b]` (degree 2), `[[a, b], c]` (degree 3) or `[[[a, b], c], d]` (degree 4)";
@@ -203,8 +203,17 @@ fn two_brackets(item: &FrameItem) -> String {
         "{head}; by the Jacobi identity it equals `{}` - `{}`, brackets of {} fields, but {DEGREE4_WORDS}",
         with(&c, &d),
         with(&d, &c),
-        if names.len() == 3 { "three" } else { "four" }
+        three_or_four(names.len())
     )
+}
+
+/// How many fields a bracket of degree 4 that the law does not cover brackets, in words.
+fn three_or_four(count: usize) -> &'static str {
+    if count == 3 {
+        "three"
+    } else {
+        "four"
+    }
 }
 
 /// A word up to the identities that relate two words of the same letters: antisymmetry of the
@@ -249,15 +258,9 @@ fn check_words(words: &mut [Option<(FrameColumn, Span)>], fields: &[String], err
             }
         }
         let this = column_name(k, fields);
-        let distinct = distinct_fields(k);
-        if k.degree() == 4 && distinct > 2 {
-            errors.push(
-                span,
-                format!(
-                    "{DEGREE4_WORDS}, and `{this}` uses {} fields",
-                    if distinct == 3 { "three" } else { "four" }
-                ),
-            );
+        if !law_covers(k) {
+            let count = three_or_four(distinct_fields(k));
+            errors.push(span, format!("{DEGREE4_WORDS}, and `{this}` uses {count} fields"));
             words[j] = None;
             continue;
         }
