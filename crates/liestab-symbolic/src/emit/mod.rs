@@ -2,7 +2,7 @@
 //!
 //! * [`cse`]: which nodes are computed, in which order, which are bound to a `let`;
 //! * `emitter`: the Rust of one schedule's nodes, and the token helpers the others share;
-//! * [`trait_impl`]: the `ControlAffine` implementation (constants, `fields`, `frame`,
+//! * [`trait_impl`]: the `ControlAffine` implementation (constants, `fields`, `fields_times`, `frame`,
 //!   `fields_and_frame`);
 //! * `solve`: the numeric part of the specialised solve of `F(x) a = b`;
 //! * `fused`: `solve_frame` and the fused closed loop `fused_rhs`;
