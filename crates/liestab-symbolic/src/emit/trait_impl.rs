@@ -46,12 +46,7 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStre
     let g = &graph;
     let field_out = outputs(&sys.fields);
     let frame_out = outputs(&columns);
-    if g.has_non_finite(&ids(&field_out)) || g.has_non_finite(&ids(&frame_out)) {
-        return Err(syn::Error::new(
-            proc_macro2::Span::call_site(),
-            "the fields or the frame have a coefficient that is not a finite `f64`; scale the fields or the state variables so that their coefficients are smaller",
-        ));
-    }
+    check_finite(g, &field_out, &frame_out)?;
     let fields_sched = schedule(g, &ids(&field_out));
     let frame_sched = schedule(g, &ids(&frame_out));
     let joint_ids: Vec<Id> = ids(&field_out).into_iter().chain(ids(&frame_out)).collect();
@@ -93,6 +88,17 @@ pub fn emit_impl(sys: &System, item: &syn::ItemStruct) -> syn::Result<(TokenStre
         solve: solve_plan.err(),
     };
     Ok((tokens, stats))
+}
+
+/// The last guard against emitting a silent NaN: every entry a finite `f64`.
+fn check_finite(g: &Graph, field_out: &Outputs, frame_out: &Outputs) -> syn::Result<()> {
+    if g.has_non_finite(&ids(field_out)) || g.has_non_finite(&ids(frame_out)) {
+        return Err(syn::Error::new(
+            proc_macro2::Span::call_site(),
+            "the fields or the frame have a coefficient that is not a finite `f64`; scale the fields or the state variables so that their coefficients are smaller",
+        ));
+    }
+    Ok(())
 }
 
 /// The constants that describe the system: names, the frame's words, formulas and sparsity
