@@ -173,13 +173,14 @@ fn random_controller<S: ControlAffine<N, M> + Copy, const N: usize, const M: usi
         if rng.random_bool(0.8) {
             let (mut d2, mut d3, mut d4) = (vec![], vec![], vec![]);
             for c in S::FRAME {
-                match (c.letters(), ColumnFrequency::kind_of(&c)) {
-                    ([_, _], _) => d2.push(rng.random_range(1..=30)),
-                    ([_, _, _], _) => d3.push((rng.random_range(1..=20), rng.random_range(1..=20))),
-                    (_, ColumnFrequency::Degree4Thrice(_)) => {
+                // A degree-4 word `[[[a, b], c], d]` has a field thrice when c = d.
+                match *c.letters() {
+                    [_, _] => d2.push(rng.random_range(1..=30)),
+                    [_, _, _] => d3.push((rng.random_range(1..=20), rng.random_range(1..=20))),
+                    [_, _, c, d] if c == d => {
                         d4.push(ColumnFrequency::Degree4Thrice(rng.random_range(1..=10)))
                     }
-                    (_, ColumnFrequency::Degree4Twice(..)) => {
+                    [_, _, _, _] => {
                         let k1 = rng.random_range(2..=15);
                         d4.push(ColumnFrequency::Degree4Twice(k1, rng.random_range(1..2 * k1)))
                     }

@@ -1,37 +1,20 @@
 //! [`ControllerBuilder`]: the parameters of a controller, checked once when it is built.
 
-use liestab_core::{FrameColumn, MAX_STATES};
 use nalgebra::SVector;
 
-use super::constants::column_constants;
+use super::build::law_constants;
 use super::controller::Controller;
 use super::limits::{checked_limits, margined_limits};
-use super::numerics::{split, to_f64};
+use super::phase::split;
 use super::shaping::GainShaping;
 use super::weights::term_weights;
 use crate::error::BuildError;
-use crate::frequency::choose::{complete, complete_unchecked};
 use crate::frequency::column::ColumnFrequency;
-use crate::frequency::error::FrequencyError;
 use crate::frequency::given::Given;
 use crate::frequency::rule::ResonanceRule;
-use crate::frequency::validate::check_ranges;
 use crate::linalg::BlockPlan;
 use crate::real::Real;
 use crate::system::ControlAffine;
-
-/// Default bound on the condition estimate of `F(x)` (the ratio of the largest to the smallest
-/// LU pivot) beyond which the frame counts as singular, for `f64`: `1e10`. A controller in a
-/// less precise type `T` uses `min(1e10, 1e-3 / T::epsilon())` (about `8.4e3` for `f32`), so
-/// that the solve keeps about three digits. The ratio depends on the units of the states (a
-/// unicycle with wheel radius `1e-4` has `1e4`, and the solve loses nothing to such a pure
-/// scaling): with badly scaled states in `f32`, rescale them or raise `max_condition`.
-pub const DEFAULT_MAX_CONDITION: f64 = 1e10;
-
-/// The default `max_condition` for a controller computing in `T`.
-fn default_max_condition<T: Real>() -> f64 {
-    DEFAULT_MAX_CONDITION.min(1e-3 / to_f64(T::default_epsilon()))
-}
 
 /// Builds a [`Controller`], checking every parameter.
 #[derive(Clone, Debug)]
@@ -199,7 +182,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     }
 
     /// The condition estimate of `F(x)` above which the frame counts as singular (by default
-    /// [`DEFAULT_MAX_CONDITION`] = `1e10` in `f64`, less in `f32`); checked at the target by
+    /// [`crate::DEFAULT_MAX_CONDITION`] = `1e10` in `f64`, less in `f32`); checked at the target by
     /// `build()` and at every evaluation of the control law.
     pub fn max_condition(mut self, bound: f64) -> Self {
         self.max_condition = Some(bound);
@@ -225,194 +208,34 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// # Errors
     /// As [`ControllerBuilder::build`], the frame's condition checked in `T`.
     pub fn build_in<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
-        if N > MAX_STATES {
-            return Err(BuildError::TooManyStates { states: N, max: MAX_STATES });
-        }
-        if !(self.gamma > 0.0 && self.gamma.is_finite()) {
-            return Err(BuildError::InvalidParameter { name: "gamma", value: self.gamma });
-        }
-        let gains = self.gains.unwrap_or([self.gamma; N]);
-        if let Some(&g) = gains.iter().find(|g| !(**g > 0.0 && g.is_finite())) {
-            return Err(BuildError::InvalidParameter { name: "column_gains", value: g });
-        }
-        if !(self.eps > 0.0 && self.eps.is_finite()) {
-            return Err(BuildError::InvalidParameter { name: "eps", value: self.eps });
-        }
-        let max_condition = self.max_condition.unwrap_or_else(default_max_condition::<T>);
-        if max_condition.is_nan() || max_condition <= 1.0 {
-            return Err(BuildError::InvalidSetting {
-                name: "max_condition",
-                value: max_condition,
-                reason: "it must be greater than 1",
-            });
-        }
-        if let Some(k) = self.target.iter().position(|v| !v.is_finite()) {
-            return Err(BuildError::NonFiniteTarget { index: k, value: self.target[k] });
-        }
-        let frame = S::FRAME;
-        for (j, c) in frame.iter().enumerate() {
-            // A degree-4 word of three or four fields has no law.
-            let no_law = !c.is_field() && ColumnFrequency::kind_of(c) == ColumnFrequency::None;
-            if !c.fields_below(M) || no_law {
-                return Err(BuildError::InvalidFrame { column: S::COLUMN_NAMES[j] });
-            }
-        }
-        let frequencies = self.frequencies(&frame)?;
-        let mut kappa = [[0u32; 3]; N];
-        let mut amplitude = [0.0; N];
-        for j in 0..N {
-            // A derived frequency that does not fit a u32 is refused by the ranges before it
-            // is formed, so this only guards the arithmetic.
-            (kappa[j], amplitude[j]) = column_constants(frequencies[j], self.eps)
-                .ok_or(BuildError::DegenerateFrequency { column: S::COLUMN_NAMES[j] })?;
-        }
+        let (gains, max_condition) = self.validated::<T>()?;
+        let frequencies = self.frequencies(&S::FRAME)?;
+        let (harmonics, amplitude) = law_constants::<S, N, M>(&frequencies, self.eps)?;
         let limits = checked_limits::<T, M>(self.limits)?;
-        let term_weights = term_weights(&frame, self.weights)?;
+        let term_weights = term_weights(&S::FRAME, self.weights)?;
         let shaping = self.shaping.checked()?;
+        let converted = self.converted::<T>(&gains, &frequencies, &amplitude)?;
         let plan = BlockPlan::new(&S::FRAME_PATTERN);
-        // a(x) must be defined where it acts: at the target itself, in the working type.
-        // Every parameter must survive the conversion to T (f32 underflows below 1e-45 and
-        // overflows above 3e38): a zero or infinite value would make a silently wrong law.
-        let representable = |name: &'static str, value: f64, nonzero: bool| {
-            let v: T = nalgebra::convert(value);
-            if v.is_finite() && (!nonzero || v != T::zero()) {
-                Ok(v)
-            } else {
-                Err(BuildError::InvalidSetting {
-                    name,
-                    value,
-                    reason: "it is zero or infinite in the controller's float type",
-                })
-            }
-        };
-        let eps = representable("eps", self.eps, true)?;
-        let inv_eps = representable("1 / eps", 1.0 / self.eps, true)?;
-        let gain_name = if self.gains.is_some() { "column_gains" } else { "gamma" };
-        let mut gains_t = [T::zero(); N];
-        for (gt, g) in gains_t.iter_mut().zip(gains) {
-            *gt = representable(gain_name, g, true)?;
-        }
-        let mut target = SVector::<T, N>::zeros();
-        for (xt, v) in target.iter_mut().zip(self.target.iter()) {
-            *xt = representable("target", *v, false)?;
-        }
-        let mut amplitude_t = [T::zero(); N];
-        for (at, a) in amplitude_t.iter_mut().zip(amplitude) {
-            *at = representable("the oscillation amplitude pi kappa / eps", a, false)?;
-        }
-        let frame_at_target = self.system.frame(&target);
-        // A NaN or infinite parameter makes the frame non-finite, not singular: say so.
-        if let Some(k) = frame_at_target.iter().position(|v| !v.is_finite()) {
-            return Err(BuildError::NonFiniteFrameAtTarget {
-                at_origin: self.target.iter().all(|v| *v == 0.0),
-                column: S::COLUMN_NAMES[k / N],
-                state: S::STATE_NAMES[k % N],
-                value: to_f64(frame_at_target[k]),
-                params: S::PARAM_NAMES,
-            });
-        }
-        let solved = plan.solve(&frame_at_target, &SVector::repeat(T::one()));
-        let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
-        // A zero pivot is singular whatever the bound (even an infinite one).
-        if solved.is_none() || condition.is_nan() || condition > max_condition {
-            let at_origin = self.target.iter().all(|v| *v == 0.0);
-            return Err(BuildError::SingularAtTarget {
-                at_origin,
-                condition: if condition.is_nan() { f64::INFINITY } else { condition },
-                max_condition,
-                suggestion: S::ORIGIN_SUGGESTION.filter(|_| at_origin),
-            });
-        }
-        let descent_limit = self.checked_descent(&target)?;
+        self.check_frame_at_target(&plan, &converted.target, max_condition)?;
+        let descent_limit = self.checked_descent(&converted.target)?;
         Ok(Controller {
             system: self.system,
-            gains: gains_t,
-            eps,
-            eps_split: split(eps),
-            inv_eps,
-            target,
+            gains: converted.gains,
+            eps: converted.eps,
+            eps_split: split(converted.eps),
+            inv_eps: converted.inv_eps,
+            target: converted.target,
             frequencies,
-            kappa,
-            amplitude: amplitude_t,
+            kappa: harmonics,
+            amplitude: converted.amplitude,
             term_weights,
             shaping,
             descent_limit,
             max_condition: nalgebra::convert(max_condition),
-            margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &kappa)),
+            margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &harmonics)),
             limits,
             plan,
         })
-    }
-
-    fn frequencies(&self, frame: &[FrameColumn; N]) -> Result<[ColumnFrequency; N], BuildError> {
-        let count = |pred: fn(&FrameColumn) -> bool| frame.iter().filter(|c| pred(c)).count();
-        let wrong = |what, expected, given: Option<usize>| match given {
-            Some(given) if given != expected => {
-                Err(FrequencyError::WrongCount { what, expected, given })
-            }
-            _ => Ok(()),
-        };
-        wrong(
-            "degree-2 brackets",
-            count(|c| c.degree() == 2),
-            self.degree2.as_ref().map(|p| p.given),
-        )?;
-        wrong(
-            "degree-3 brackets",
-            count(|c| c.degree() == 3),
-            self.degree3.as_ref().map(|p| p.given),
-        )?;
-        wrong(
-            "degree-4 brackets",
-            count(|c| c.degree() == 4),
-            self.degree4.as_ref().map(|p| p.given),
-        )?;
-        let mut given = [None; N];
-        let (mut degree2, mut degree3, mut degree4) = (
-            self.degree2.iter().flat_map(|p| p.values.iter()),
-            self.degree3.iter().flat_map(|p| p.values.iter()),
-            self.degree4.iter().flat_map(|p| p.values.iter()),
-        );
-        for (j, column) in frame.iter().enumerate() {
-            given[j] = match column.degree() {
-                2 => degree2.next().map(|&k| ColumnFrequency::Degree2(k)),
-                3 => degree3.next().map(|&(a, b)| ColumnFrequency::Degree3(a, b)),
-                4 => degree4.next().copied(),
-                _ => None,
-            };
-            let kind = ColumnFrequency::kind_of(column);
-            if let Some(g) = given[j].filter(|g| !g.same_kind(&kind)) {
-                return Err(FrequencyError::WrongKind {
-                    column: S::COLUMN_NAMES[j],
-                    expected: kind.kind_name(),
-                    given: g,
-                }
-                .into());
-            }
-        }
-        let names = const { &S::COLUMN_NAMES };
-        if !self.unchecked {
-            return Ok(complete(frame, &given, names, self.order)?);
-        }
-        // Unchecked: the given values as they are (the paper's own break the rules), the rest
-        // chosen around them. The amplitude still needs kappa > 0 and kappa1 != kappa2, and the
-        // integrator a bounded kappa.
-        let out = complete_unchecked(frame, &given, names, self.order);
-        let bad = out.iter().zip(S::COLUMN_NAMES).find(|(f, _)| match f {
-            ColumnFrequency::Degree2(k) => *k == 0,
-            ColumnFrequency::Degree3(a, b) => *a == 0 || *b == 0 || a == b,
-            ColumnFrequency::Degree4Thrice(k) => *k == 0,
-            // In u64: 2 kappa1 overflows u32 for kappa1 > 2^31 (check_ranges then refuses it).
-            ColumnFrequency::Degree4Twice(a, b) => {
-                *a == 0 || *b == 0 || a == b || u64::from(*b) >= 2 * u64::from(*a)
-            }
-            ColumnFrequency::None => false,
-        });
-        if let Some((_, column)) = bad {
-            return Err(BuildError::DegenerateFrequency { column });
-        }
-        check_ranges(&out, names)?;
-        Ok(out)
     }
 }
 

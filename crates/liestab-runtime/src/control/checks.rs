@@ -15,7 +15,8 @@ use core::cmp::Ordering::{Equal, Less};
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{solved_with_condition, state_f64, to_f64};
+use super::convert::{state_f64, to_f64};
+use super::solve::solved_with_condition;
 use super::shaping::Shaping;
 use crate::error::ControlError;
 use crate::real::Real;

@@ -4,7 +4,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::numerics::solved_with_condition;
+use super::solve::solved_with_condition;
 use super::shaping::Shaping;
 use crate::error::ControlError;
 use crate::frequency::column::ColumnFrequency;
@@ -21,7 +21,8 @@ pub const BRACKET_GAIN_LIMIT: f64 = 2.0;
 ///
 /// `T` is the float type the control law computes in (`f64` by default; `f32` on a
 /// microcontroller). The parameters are given and checked in `f64` by [`crate::ControllerBuilder`]
-/// and converted once; [`crate::ControllerBuilder::build`] infers `T` from how the controller is used.
+/// and converted once: [`crate::ControllerBuilder::build`] builds one in `f64`,
+/// [`crate::ControllerBuilder::build_in`] in another type.
 #[derive(Clone, Debug)]
 pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     pub(super) system: S,
@@ -110,20 +111,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The largest `kappa` in use (1 when the frame has no brackets).
     pub fn max_kappa(&self) -> u32 {
-        self.frequencies
-            .iter()
-            .map(|f| match *f {
-                ColumnFrequency::None => 1,
-                ColumnFrequency::Degree2(k) => k,
-                // At most 2 MAX_KAPPA when built; saturating all the same.
-                ColumnFrequency::Degree3(a, b) => a.saturating_add(b),
-                ColumnFrequency::Degree4Thrice(k) => k.saturating_mul(3),
-                ColumnFrequency::Degree4Twice(a, b) => {
-                    a.max(b).max(a.saturating_mul(2).saturating_sub(b))
-                }
-            })
-            .max()
-            .unwrap_or(1)
+        self.frequencies.iter().map(ColumnFrequency::largest).fold(1, u32::max)
     }
 
     /// True when sampled feedback runs outside the theorem's `eps < 1/gamma` (with column gains:

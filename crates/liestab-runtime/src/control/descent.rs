@@ -6,7 +6,7 @@ use nalgebra::SVector;
 
 use super::builder::ControllerBuilder;
 use super::controller::Controller;
-use super::numerics::to_f64;
+use super::convert::to_f64;
 use crate::error::BuildError;
 use crate::potential::{Potential, WithPotential};
 use crate::real::Real;

@@ -6,7 +6,7 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{fraction, harmonic};
+use super::phase::{fraction, harmonic};
 use crate::math::{cbrt, sin_cos_turns, sqrt};
 use crate::real::Real;
 use crate::system::{ControlAffine, MAX_STATES};

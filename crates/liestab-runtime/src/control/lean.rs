@@ -4,7 +4,7 @@ use nalgebra::SVector;
 
 use super::checks::Checked;
 use super::controller::Controller;
-use super::numerics::{state_f64, to_f64};
+use super::convert::{state_f64, to_f64};
 use crate::error::ControlError;
 use crate::integrate::{rk4_over, TimeGrid, MAX_STEPS};
 use crate::real::Real;

@@ -18,7 +18,7 @@
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{state_f64, to_f64};
+use super::convert::{state_f64, to_f64};
 use crate::error::{BuildError, ControlError};
 use crate::math::{cbrt, min_normal, sqrt};
 use crate::real::Real;

@@ -5,6 +5,7 @@ use liestab_core::{FrameColumn, MAX_STATES};
 
 use super::column::{ColumnFrequency, MAX_KAPPA};
 use super::error::FrequencyError;
+use super::kind::ColumnKind;
 use super::list::list_frequencies;
 use super::rule::ResonanceRule;
 use super::validate::validate;
@@ -24,19 +25,19 @@ pub fn choose<const N: usize>(
 
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
-    let kind = ColumnFrequency::kind_of(column);
-    let degree2 = matches!(kind, ColumnFrequency::Degree2(_))
+    let kind = ColumnKind::of(column);
+    let degree2 = (kind == ColumnKind::Degree2)
         .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
-    let degree3 = matches!(kind, ColumnFrequency::Degree3(..)).then(|| {
+    let degree3 = (kind == ColumnKind::Degree3).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
             .map(|(k1, k2)| ColumnFrequency::Degree3(k1, k2))
     });
-    let thrice = matches!(kind, ColumnFrequency::Degree4Thrice(_))
+    let thrice = (kind == ColumnKind::Degree4Thrice)
         .then(|| (1..=MAX_KAPPA / 3).map(ColumnFrequency::Degree4Thrice));
     // kappa2 and kappa' = 2 kappa1 - kappa2 play the same part, so kappa2 < kappa1 < kappa':
     // by the largest, kappa', then kappa1.
-    let twice = matches!(kind, ColumnFrequency::Degree4Twice(..)).then(|| {
+    let twice = (kind == ColumnKind::Degree4Twice).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|top| ((top + 2) / 2..top).map(move |k1| (k1, 2 * k1 - top)))
             .filter(|&(k1, k2)| 0 < k2 && k2 < k1)
@@ -162,16 +163,10 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
                     }
                 }
             }
-            // kappa2 breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix
-            // it), so the keys are distinct and an unstable sort is exact.
-            // Every value is at most MAX_KAPPA (`pos`); saturating all the same.
-            out.sort_unstable_by_key(|f| match *f {
-                ColumnFrequency::Degree3(x, y) => (x.saturating_add(y), x, y),
-                ColumnFrequency::Degree4Twice(x, y) => {
-                    (x.saturating_mul(2).saturating_sub(y).max(x).max(y), x, y)
-                }
-                _ => (0, 0, 0),
-            });
+            // By the largest frequency (kappa3 or kappa'), then the free integers: kappa2
+            // breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix it),
+            // so the keys are distinct and an unstable sort is exact.
+            out.sort_unstable_by_key(|f| (f.largest(), f.free()));
         }
     }
     out

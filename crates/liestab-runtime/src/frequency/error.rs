@@ -2,8 +2,8 @@
 
 use core::fmt;
 
-use super::column::ColumnFrequency;
-use super::list::{Freq, NAMES, THRICE_PRIME, TWICE_PRIME};
+use super::column::{ColumnFrequency, NAMES, THRICE_PRIME, TWICE_PRIME};
+use super::list::Freq;
 
 /// Why a choice of frequencies is invalid.
 ///

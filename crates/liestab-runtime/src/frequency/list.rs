@@ -4,20 +4,10 @@
 
 use liestab_core::MAX_STATES;
 
-use super::column::ColumnFrequency;
+use super::column::{ColumnFrequency, NAMES};
 
 /// At most four frequencies per column.
 const MAX_FREQUENCIES: usize = 4 * MAX_STATES;
-
-/// The names of the frequencies of a column: `kappa'` is `3 kappa` for a degree-4 column with a
-/// field thrice (index 5) and `2 kappa1 - kappa2` for one with both fields twice (index 6).
-pub(super) const NAMES: [&str; 7] =
-    ["kappa", "kappa1", "kappa2", "kappa3", "kappa4", "kappa'", "kappa'"];
-
-/// Index into [`NAMES`] of `kappa' = 3 kappa`.
-pub(super) const THRICE_PRIME: u8 = 5;
-/// Index into [`NAMES`] of `kappa' = 2 kappa1 - kappa2`.
-pub(super) const TWICE_PRIME: u8 = 6;
 
 /// One frequency of the controller as a linear form in the free integers of its column.
 #[derive(Clone, Debug)]
@@ -44,31 +34,10 @@ pub(crate) type Frequencies = heapless::Vec<Freq, MAX_FREQUENCIES>;
 /// The frequencies of at most [`MAX_STATES`] columns (callers check the count).
 pub(crate) fn list_frequencies(freqs: &[ColumnFrequency]) -> Frequencies {
     let mut out = Frequencies::new();
-    let mut add = |column, name, degree, value, form| {
-        let _ = out.push(Freq { column, name, value, degree, form });
-    };
     for (column, f) in freqs.iter().take(MAX_STATES).enumerate() {
-        let column = column as u8;
-        match *f {
-            ColumnFrequency::None => {}
-            ColumnFrequency::Degree2(k) => add(column, 0, 2, k as i64, [1, 0]),
-            ColumnFrequency::Degree3(k1, k2) => {
-                let (a, b) = (k1 as i64, k2 as i64);
-                add(column, 1, 3, a, [1, 0]);
-                add(column, 2, 3, b, [0, 1]);
-                add(column, 3, 3, a + b, [1, 1]);
-                add(column, 4, 3, b - a, [-1, 1]);
-            }
-            ColumnFrequency::Degree4Thrice(k) => {
-                add(column, 0, 4, k as i64, [1, 0]);
-                add(column, THRICE_PRIME, 4, 3 * k as i64, [3, 0]);
-            }
-            ColumnFrequency::Degree4Twice(k1, k2) => {
-                let (a, b) = (k1 as i64, k2 as i64);
-                add(column, 1, 4, a, [1, 0]);
-                add(column, 2, 4, b, [0, 1]);
-                add(column, TWICE_PRIME, 4, 2 * a - b, [2, -1]);
-            }
+        for (name, value, form) in f.values() {
+            // At most four per column: the capacity holds them.
+            let _ = out.push(Freq { column: column as u8, name, value, degree: f.degree(), form });
         }
     }
     out

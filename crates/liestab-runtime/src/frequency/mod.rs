@@ -1,7 +1,9 @@
 //! The frequency rules of the controller (Assumption 3 of the paper, strengthened as in the
 //! notes), in one place:
 //!
-//! - `column.rs`: the frequencies of one column ([`ColumnFrequency`]) and [`MAX_KAPPA`];
+//! - `column.rs`: the frequencies of one column ([`ColumnFrequency`]), the formulas of its
+//!   derived frequencies, harmonics and amplitude, and [`MAX_KAPPA`];
+//! - `kind.rs`: what a column takes by its word (a field, a bracket with a law, or none);
 //! - `list.rs`: every frequency of a frame as a linear form in its column's free integers;
 //! - `rule.rs`: which resonances are rejected ([`ResonanceRule`]);
 //! - `validate.rs`: the checks ([`validate`]) and the search for resonances;
@@ -14,6 +16,7 @@ pub(crate) mod choose;
 pub(crate) mod column;
 pub(crate) mod error;
 pub(crate) mod given;
+pub(crate) mod kind;
 pub(crate) mod list;
 pub(crate) mod rule;
 pub(crate) mod validate;
@@ -29,3 +32,6 @@ pub use validate::validate;
 
 #[cfg(test)]
 mod degree4_tests;
+
+#[cfg(test)]
+mod column_tests;

@@ -3,9 +3,9 @@
 
 use liestab_core::MAX_STATES;
 
-use super::column::{ColumnFrequency, MAX_KAPPA};
+use super::column::{ColumnFrequency, KAPPA4, MAX_KAPPA, TWICE_PRIME};
 use super::error::{FrequencyError, Hint, Relation};
-use super::list::{list_frequencies, Freq, TWICE_PRIME};
+use super::list::{list_frequencies, Freq};
 use super::rule::ResonanceRule;
 
 /// Checks the frequencies of a frame (one entry per column, `None` for field columns;
@@ -23,7 +23,7 @@ pub fn validate(
             name: f.name(),
             value: f.value,
             hint: Hint {
-                kappa4_not_positive: f.name == 4,
+                kappa4_not_positive: f.name == KAPPA4,
                 prime_not_positive: f.name == TWICE_PRIME,
                 ..Hint::default()
             },

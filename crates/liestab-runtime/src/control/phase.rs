@@ -1,32 +1,7 @@
-//! Float tricks of the control law: exact period reduction, the period split in two halves,
-//! the harmonics by binary powers, and conversions for messages.
-
-use nalgebra::SVector;
+//! Phase arithmetic of the oscillators: exact period reduction, the period split in two
+//! halves, and the harmonics by binary powers.
 
 use crate::real::Real;
-
-/// `v` as an `f64` (exact for `f32`), for errors and checks.
-#[inline]
-pub(crate) fn to_f64<T: Real>(v: T) -> f64 {
-    v.to_subset().unwrap_or(f64::NAN)
-}
-
-/// A state as `f64`, for errors.
-pub(crate) fn state_f64<T: Real, const N: usize>(x: &SVector<T, N>) -> SVector<f64, N> {
-    x.map(to_f64)
-}
-
-/// The emitted solve's result as the general solve gives it: `None` for a zero or non-finite
-/// pivot or solution (the general LU stops there), else the solution and the pivot ratio.
-#[inline]
-pub(crate) fn solved_with_condition<T: Real, const N: usize>(
-    a: SVector<T, N>,
-    hi: T,
-    lo: T,
-) -> Option<(SVector<T, N>, T)> {
-    let regular = lo > T::zero() && lo.is_finite() && hi.is_finite();
-    (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
-}
 
 /// `p - round(p)`, in `[-1/2, 1/2]` and exact: the reduction of `p` periods to one period.
 /// Rounds by adding and subtracting `1 / epsilon` (`2^52` in `f64`), which needs no `floor`
