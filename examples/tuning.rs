@@ -181,7 +181,7 @@ fn verify<const N: usize>(table: &SweepTable<N>, finer: &SweepTable<N>) {
         .rows
         .iter()
         .zip(&finer.rows)
-        .filter(|(a, b)| a.outcome.kind() != b.outcome.kind())
+        .filter(|(a, b)| a.outcome.name() != b.outcome.name())
         .count();
     println!("    at rtol 1e-12, {changed} of {} runs end with another outcome", table.rows.len());
 }

@@ -242,7 +242,7 @@ fn a_late_convergence_reports_the_early_rate_and_the_half_time_error() {
     let table =
         Sweep::new(limited(), 300.0).eps([0.1]).gamma([1.0]).initial_states([x0]).run().unwrap();
     let r = &table.rows[0];
-    assert_eq!(r.outcome.kind(), "converged");
+    assert_eq!(r.outcome.name(), "converged");
     assert!((r.initial_error - 1.5).abs() < 1e-12);
     assert!(r.final_error < 1e-12, "{r:?}");
     let rate = r.decay_rate.unwrap();

@@ -6,7 +6,11 @@ use liestab_core::{FrameColumn, MAX_STATES};
 use nalgebra::SVector;
 
 use super::builder::ControllerBuilder;
+use super::controller::Controller;
 use super::convert::to_f64;
+use super::limits::{checked_limits, margined_limits};
+use super::phase::split;
+use super::weights::term_weights;
 use crate::error::BuildError;
 use crate::frequency::choose::{complete, complete_unchecked};
 use crate::frequency::column::ColumnFrequency;
@@ -55,6 +59,43 @@ pub(super) fn law_constants<S: ControlAffine<N, M>, const N: usize, const M: usi
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S, N, M> {
+    /// Validates the parameters and builds the controller computing in `T`, e.g.
+    /// `build_in::<f32>()` on a microcontroller. The parameters are checked in `f64` and
+    /// converted once; each must survive the conversion (not become zero or infinite).
+    ///
+    /// # Errors
+    /// As [`ControllerBuilder::build`], the frame's condition checked in `T`.
+    pub fn build_in<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
+        let (gains, max_condition) = self.validated::<T>()?;
+        let frequencies = self.frequencies(&S::FRAME)?;
+        let (harmonics, amplitude) = law_constants::<S, N, M>(&frequencies, self.eps)?;
+        let limits = checked_limits::<T, M>(self.limits)?;
+        let term_weights = term_weights(&S::FRAME, self.weights)?;
+        let shaping = self.shaping.checked()?;
+        let converted = self.converted::<T>(&gains, &frequencies, &amplitude)?;
+        let plan = BlockPlan::new(&S::FRAME_PATTERN);
+        self.check_frame_at_target(&plan, &converted.target, max_condition)?;
+        let descent_limit = self.checked_descent(&converted.target)?;
+        Ok(Controller {
+            system: self.system,
+            gains: converted.gains,
+            eps: converted.eps,
+            eps_split: split(converted.eps),
+            inv_eps: converted.inv_eps,
+            target: converted.target,
+            frequencies,
+            kappa: harmonics,
+            amplitude: converted.amplitude,
+            term_weights,
+            shaping,
+            descent_limit,
+            max_condition: nalgebra::convert(max_condition),
+            margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &harmonics)),
+            limits,
+            plan,
+        })
+    }
+
     /// The checks of the plain parameters and the frame's words, in `f64`: the gains of
     /// every column and the bound on the condition estimate.
     pub(super) fn validated<T: Real>(&self) -> Result<([f64; N], f64), BuildError> {

@@ -2,18 +2,12 @@
 
 use nalgebra::SVector;
 
-use super::build::law_constants;
 use super::controller::Controller;
-use super::limits::{checked_limits, margined_limits};
-use super::phase::split;
 use super::shaping::GainShaping;
-use super::weights::term_weights;
 use crate::error::BuildError;
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::given::Given;
 use crate::frequency::rule::ResonanceRule;
-use crate::linalg::BlockPlan;
-use crate::real::Real;
 use crate::system::ControlAffine;
 
 /// Builds a [`Controller`], checking every parameter.
@@ -199,43 +193,6 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// finite there ([`BuildError::NonFiniteFrameAtTarget`], most often a NaN parameter).
     pub fn build(self) -> Result<Controller<S, N, M>, BuildError> {
         self.build_in::<f64>()
-    }
-
-    /// Validates the parameters and builds the controller computing in `T`, e.g.
-    /// `build_in::<f32>()` on a microcontroller. The parameters are checked in `f64` and
-    /// converted once; each must survive the conversion (not become zero or infinite).
-    ///
-    /// # Errors
-    /// As [`ControllerBuilder::build`], the frame's condition checked in `T`.
-    pub fn build_in<T: Real>(self) -> Result<Controller<S, N, M, T>, BuildError> {
-        let (gains, max_condition) = self.validated::<T>()?;
-        let frequencies = self.frequencies(&S::FRAME)?;
-        let (harmonics, amplitude) = law_constants::<S, N, M>(&frequencies, self.eps)?;
-        let limits = checked_limits::<T, M>(self.limits)?;
-        let term_weights = term_weights(&S::FRAME, self.weights)?;
-        let shaping = self.shaping.checked()?;
-        let converted = self.converted::<T>(&gains, &frequencies, &amplitude)?;
-        let plan = BlockPlan::new(&S::FRAME_PATTERN);
-        self.check_frame_at_target(&plan, &converted.target, max_condition)?;
-        let descent_limit = self.checked_descent(&converted.target)?;
-        Ok(Controller {
-            system: self.system,
-            gains: converted.gains,
-            eps: converted.eps,
-            eps_split: split(converted.eps),
-            inv_eps: converted.inv_eps,
-            target: converted.target,
-            frequencies,
-            kappa: harmonics,
-            amplitude: converted.amplitude,
-            term_weights,
-            shaping,
-            descent_limit,
-            max_condition: nalgebra::convert(max_condition),
-            margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &harmonics)),
-            limits,
-            plan,
-        })
     }
 }
 

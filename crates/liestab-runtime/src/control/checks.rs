@@ -16,8 +16,8 @@ use nalgebra::SVector;
 
 use super::controller::Controller;
 use super::convert::{state_f64, to_f64};
-use super::solve::solved_with_condition;
 use super::shaping::Shaping;
+use super::solve::solved_with_condition;
 use crate::error::ControlError;
 use crate::real::Real;
 use crate::system::ControlAffine;

@@ -4,8 +4,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::solve::solved_with_condition;
 use super::shaping::Shaping;
+use super::solve::solved_with_condition;
 use crate::error::ControlError;
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::list::named_frequencies;

@@ -26,8 +26,8 @@ pub fn choose<const N: usize>(
 /// Candidate values for a bracket column, smallest first (see [`choose`]).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
     let kind = ColumnKind::of(column);
-    let degree2 = (kind == ColumnKind::Degree2)
-        .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
+    let degree2 =
+        (kind == ColumnKind::Degree2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
     let degree3 = (kind == ColumnKind::Degree3).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))

@@ -101,7 +101,9 @@ impl ColumnFrequency {
     /// or above `u32::MAX` for some unchecked choices) and its form.
     pub(crate) fn values(&self) -> impl Iterator<Item = (u8, i64, [i8; 2])> {
         let [a, b] = self.free();
-        self.forms().iter().map(move |&(name, [ca, cb])| (name, i64::from(ca) * a + i64::from(cb) * b, [ca, cb]))
+        self.forms()
+            .iter()
+            .map(move |&(name, [ca, cb])| (name, i64::from(ca) * a + i64::from(cb) * b, [ca, cb]))
     }
 
     /// The value of the frequency named `name` (index into [`NAMES`]; 0 if the column has none).

@@ -15,10 +15,7 @@ fn named(f: ColumnFrequency) -> Vec<(&'static str, i64)> {
 fn derived_frequencies_follow_their_definitions() {
     assert_eq!(named(ColumnFrequency::None), []);
     assert_eq!(named(Degree2(7)), [("kappa", 7)]);
-    assert_eq!(
-        named(Degree3(2, 5)),
-        [("kappa1", 2), ("kappa2", 5), ("kappa3", 7), ("kappa4", 3)]
-    );
+    assert_eq!(named(Degree3(2, 5)), [("kappa1", 2), ("kappa2", 5), ("kappa3", 7), ("kappa4", 3)]);
     // kappa4 is negative for an unchecked kappa2 < kappa1.
     assert_eq!(named(Degree3(5, 2))[3], ("kappa4", -3));
     assert_eq!(named(Degree4Thrice(4)), [("kappa", 4), ("kappa'", 12)]);
@@ -42,7 +39,8 @@ fn the_law_uses_these_harmonics() {
 fn amplitude_constants_are_the_closed_forms() {
     let eps = 0.3;
     let w = 2.0 * PI / eps;
-    let close = |got: f64, want: f64| assert!((got - want).abs() <= 1e-13 * want.abs(), "{got} {want}");
+    let close =
+        |got: f64, want: f64| assert!((got - want).abs() <= 1e-13 * want.abs(), "{got} {want}");
     assert_eq!(ColumnFrequency::None.amplitude_constant(eps), 0.0);
     close(Degree2(7).amplitude_constant(eps), PI * 7.0 / eps);
     // 2 pi^2 kappa3 kappa4 / eps^2 with kappa3 = 7, kappa4 = 3.

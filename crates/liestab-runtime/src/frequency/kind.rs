@@ -44,7 +44,9 @@ impl ColumnKind {
             ColumnKind::Field => "no frequencies (a field)",
             ColumnKind::Degree2 => "Degree2(kappa)",
             ColumnKind::Degree3 => "Degree3(kappa1, kappa2)",
-            ColumnKind::Degree4Thrice => "Degree4Thrice(kappa) (a degree-4 word with a field thrice)",
+            ColumnKind::Degree4Thrice => {
+                "Degree4Thrice(kappa) (a degree-4 word with a field thrice)"
+            }
             ColumnKind::Degree4Twice => {
                 "Degree4Twice(kappa1, kappa2) (a degree-4 word with both fields twice)"
             }

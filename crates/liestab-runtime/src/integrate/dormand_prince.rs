@@ -90,10 +90,20 @@ pub struct DormandPrince<const N: usize> {
     pub rejected: usize,
 }
 
-/// Outcome of [`DormandPrince::step`] (and of the crate's `step_with`, whose `D` is what the
-/// caller made of the stages in place of the dense output).
-pub enum Step<const N: usize, E, D = DenseStep<N>> {
+/// Outcome of [`DormandPrince::step`].
+pub enum Step<const N: usize, E> {
     /// An accepted step: new time, new state, dense output.
+    Accepted(f64, SVector<f64, N>, DenseStep<N>),
+    /// The right-hand side failed.
+    Failed(E),
+    /// The step size underflowed.
+    Underflow(f64),
+}
+
+/// Outcome of the crate's [`DormandPrince::step_with`]: a [`Step`] with `D`, what the caller
+/// made of the stages, in place of the dense output.
+pub(crate) enum StepWith<const N: usize, E, D> {
+    /// An accepted step: new time, new state, what the caller made of the stages.
     Accepted(f64, SVector<f64, N>, D),
     /// The right-hand side failed.
     Failed(E),
@@ -148,13 +158,16 @@ impl<const N: usize> DormandPrince<N> {
         x: &SVector<f64, N>,
         t_stop: f64,
     ) -> Step<N, E> {
-        self.step_with(f, t, x, t_stop, |_, stages| stages.dense())
+        match self.step_with(f, t, x, t_stop, |_, stages| stages.dense()) {
+            StepWith::Accepted(t1, x1, dense) => Step::Accepted(t1, x1, dense),
+            StepWith::Failed(e) => Step::Failed(e),
+            StepWith::Underflow(h) => Step::Underflow(h),
+        }
     }
 
     /// [`DormandPrince::step`] with what `dense` makes of the new time and the stages in place
     /// of the dense output: the simulation builds it only for a step that a recording time
-    /// falls inside (building and moving it out for every step cost 50 instructions a step,
-    /// 0.7% of Fig. 1a's run).
+    /// falls inside (building and moving it out for every step shows in the run's time).
     pub(crate) fn step_with<E, D>(
         &mut self,
         f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
@@ -162,12 +175,12 @@ impl<const N: usize> DormandPrince<N> {
         x: &SVector<f64, N>,
         t_stop: f64,
         dense: impl FnOnce(f64, &Stages<N>) -> D,
-    ) -> Step<N, E, D> {
+    ) -> StepWith<N, E, D> {
         let k1 = match self.k1 {
             Some(k) => k,
             None => match f(t, x) {
                 Ok(k) => k,
-                Err(e) => return Step::Failed(e),
+                Err(e) => return StepWith::Failed(e),
             },
         };
         loop {
@@ -177,7 +190,7 @@ impl<const N: usize> DormandPrince<N> {
                 h = t_stop - t;
             }
             if h <= 1e-14 * t.abs().max(1.0) {
-                return Step::Underflow(h);
+                return StepWith::Underflow(h);
             }
             let stages = (|| -> Result<_, E> {
                 let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
@@ -192,7 +205,7 @@ impl<const N: usize> DormandPrince<N> {
             })();
             let (_k2, k3, k4, k5, k6, k7, x1) = match stages {
                 Ok(s) => s,
-                Err(e) => return Step::Failed(e),
+                Err(e) => return StepWith::Failed(e),
             };
             let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
             let mut sum = 0.0;
@@ -218,7 +231,7 @@ impl<const N: usize> DormandPrince<N> {
                 let t1 = if last { t_stop } else { t + h };
                 let stages = Stages { t0: t, h, x: *x, x1, k: [k1, k3, k4, k5, k6, k7] };
                 let dense = dense(t1, &stages);
-                return Step::Accepted(t1, x1, dense);
+                return StepWith::Accepted(t1, x1, dense);
             }
             self.rejected += 1;
             let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.2, 1.0) } else { 0.2 };

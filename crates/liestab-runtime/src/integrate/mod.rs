@@ -17,6 +17,6 @@ pub use rk4::{rk4, rk4_over, rk4_step};
 #[cfg(feature = "std")]
 mod dormand_prince;
 #[cfg(feature = "std")]
-pub(crate) use dormand_prince::Stages;
-#[cfg(feature = "std")]
 pub use dormand_prince::{DenseStep, DormandPrince, Step, Tolerances};
+#[cfg(feature = "std")]
+pub(crate) use dormand_prince::{Stages, StepWith};

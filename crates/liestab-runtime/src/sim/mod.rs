@@ -4,8 +4,13 @@
 //! - `settings.rs`: the plain settings of a run ([`SimSettings`]);
 //! - `integrator.rs`: which integrator ([`Integrator`]) and its defaults;
 //! - `drift.rs`, `domain.rs`: the drift `g(t, x)` and the admissible domain;
-//! - `simulation.rs`, `run.rs`: [`Simulation`], a run as it is configured, and its run;
-//! - `runner.rs`, `loops.rs`: the state of a run and its step loops;
+//! - `simulation.rs`: [`Simulation`], a run as it is configured;
+//! - `run.rs`: [`Simulation::run`]: the checks, the integration and its finer reference, the
+//!   notes and the verdict;
+//! - `integration.rs`: one integration's state and what each step does (right-hand side,
+//!   recording, checks);
+//! - `step_loops.rs`: the RK4 and the Dormand-Prince loops;
+//! - `norm.rs`: the 2-norm of an error, without overflow at large scales;
 //! - `trajectory.rs`: what a run recorded and its figures of merit;
 //! - `verdict.rs`, `diagnostic.rs`: what a run did and notes about it;
 //! - `estimate.rs`, `compare.rs`: the difference to a finer run;
@@ -18,13 +23,13 @@ pub(crate) mod domain;
 pub(crate) mod drift;
 mod error;
 mod estimate;
+mod integration;
 pub(crate) mod integrator;
-mod loops;
 mod norm;
 mod run;
-mod runner;
 pub(crate) mod settings;
 pub(crate) mod simulation;
+mod step_loops;
 mod sweep;
 pub(crate) mod trajectory;
 pub(crate) mod verdict;

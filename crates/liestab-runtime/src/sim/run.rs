@@ -6,7 +6,7 @@ use super::diagnostic::Diagnostic;
 use super::domain::Domain;
 use super::drift::Drift;
 use super::error::RunError;
-use super::runner::Runner;
+use super::integration::Integration;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
 use super::verdict::Verdict;
@@ -75,10 +75,10 @@ where
             )?;
         }
         let record_dt = settings.record_dt(settings.integrator, c.eps(), c.max_kappa());
-        let mut traj = Runner::new(&self, settings.integrator, record_dt, true).run()?;
+        let mut traj = Integration::new(&self, settings.integrator, record_dt, true).run()?;
         if settings.estimate_error {
             let finer = settings.integrator.finer(c.max_kappa());
-            let reference = Runner::new(&self, finer, record_dt, false).run();
+            let reference = Integration::new(&self, finer, record_dt, false).run();
             let estimate = compare(&traj, reference.as_ref().ok(), finer);
             if let Some(d) = inaccuracy(&estimate, &traj) {
                 traj.diagnostics.push(d);

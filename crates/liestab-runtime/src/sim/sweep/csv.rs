@@ -4,9 +4,9 @@ use std::io::{Read, Write};
 
 use nalgebra::SVector;
 
+use super::outcome::{RowFigures, RunOutcome};
 use super::shard::Shard;
-use super::table::{RunOutcome, SweepRow, SweepTable};
-use crate::sim::verdict::Verdict;
+use super::table::{SweepRow, SweepTable};
 
 /// The columns before the initial state.
 const LEADING: [&str; 7] = ["index", "shard", "shards", "runs", "eps", "gamma", "frequencies"];
@@ -144,7 +144,7 @@ impl<const N: usize> SweepTable<N> {
                 number(r.practical_radius),
                 r.peak_inputs.iter().copied().map(number).collect::<Vec<_>>().join(" "),
                 r.steps.to_string(),
-                r.outcome.kind().to_string(),
+                r.outcome.name().to_string(),
                 message,
                 r.settling_tolerance.map_or(String::new(), number),
                 r.settling_time.map_or(String::new(), number),
@@ -171,88 +171,165 @@ impl<const N: usize> SweepTable<N> {
         let mut reader = csv::Reader::from_reader(r);
         let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
         let (state_names, settling) = check_header(&header, N)?;
-        let (l, c) = (LEADING.len(), LEADING.len() + N);
         let mut rows = Vec::new();
         // The first row's shard (`Some(None)`: unknown).
         let mut first: Option<Option<Shard>> = None;
         for (k, rec) in reader.records().enumerate() {
             let rec = rec?;
-            let line = k + 2;
-            let field = |c: usize| rec.get(c).unwrap_or("");
-            let bad = |c: usize| SweepCsvError::Field {
-                line,
-                column: header[c].clone(),
-                value: field(c).to_string(),
-            };
-            let num = |c: usize| parse_number(field(c)).ok_or_else(|| bad(c));
-            let optional = |c: usize| if field(c).is_empty() { Ok(None) } else { num(c).map(Some) };
-            let int = |c: usize| field(c).parse::<usize>().map_err(|_| bad(c));
-            let index = int(0)?;
-            // Empty shard columns: a table of unknown shard (written so).
-            let this = if (1..4).all(|c| field(c).is_empty()) {
-                None
-            } else {
-                Some(Shard { index: int(1)?, count: int(2)?, runs: int(3)? })
-            };
-            match (first, this) {
-                (None, _) => first = Some(this),
-                (Some(Some(first)), Some(found)) if first != found => {
-                    return Err(SweepCsvError::MixedShards { line, first, found });
-                }
-                (Some(known), _) if known.is_some() != this.is_some() => return Err(bad(1)),
-                _ => {}
-            }
-            if let Some(shard) = this.filter(|s| !s.holds(index)) {
-                return Err(SweepCsvError::ForeignRun { line, index, shard });
-            }
-            let mut x0 = SVector::<f64, N>::zeros();
-            for i in 0..N {
-                x0[i] = num(l + i)?;
-            }
-            let initial_error = num(c)?;
-            let final_error = num(c + 1)?;
-            let decay_rate = optional(c + 2)?;
-            let practical_radius = num(c + 3)?;
-            let peak_inputs = field(c + 4)
-                .split_whitespace()
-                .map(|v| parse_number(v).ok_or_else(|| bad(c + 4)))
-                .collect::<Result<Vec<f64>, _>>()?;
-            let message = field(c + 7).to_string();
-            let outcome = match field(c + 6) {
-                "converged" => {
-                    RunOutcome::Finished(Verdict::Converged { initial_error, final_error })
-                }
-                "settled" => RunOutcome::Finished(Verdict::Settled {
-                    initial_error,
-                    radius: practical_radius,
-                }),
-                "diverged" => {
-                    RunOutcome::Finished(Verdict::Diverged { initial_error, final_error })
-                }
-                "stopped" => RunOutcome::Stopped(message),
-                "invalid" => RunOutcome::Invalid(message),
-                _ => return Err(bad(c + 6)),
-            };
-            let (settling_tolerance, settling_time) =
-                if settling { (optional(c + 8)?, optional(c + 9)?) } else { (None, None) };
-            rows.push(SweepRow {
-                index,
-                eps: num(4)?,
-                gamma: num(5)?,
-                frequencies: field(6).to_string(),
-                x0,
-                initial_error,
-                final_error,
-                decay_rate,
-                practical_radius,
-                peak_inputs,
-                settling_tolerance,
-                settling_time,
-                steps: int(c + 5)?,
-                outcome,
-            });
+            let fields = Fields { header: &header, rec: &rec, line: k + 2, states: N };
+            let index = fields.int("index")?;
+            check_shard(&fields, &mut first, fields.shard()?, index)?;
+            rows.push(fields.row(index, settling)?);
         }
         Ok(SweepTable { state_names, rows, shard: first.flatten() })
+    }
+}
+
+/// The fields of one CSV record, found by their column's name in [`LEADING`] and
+/// [`TRAILING`].
+struct Fields<'a> {
+    header: &'a [String],
+    rec: &'a csv::StringRecord,
+    /// Line number (1 = header).
+    line: usize,
+    states: usize,
+}
+
+impl Fields<'_> {
+    /// The position of the column `name`, the states' columns lying between the leading and
+    /// the trailing ones.
+    fn position(&self, name: &str) -> usize {
+        match LEADING.iter().position(|c| *c == name) {
+            Some(k) => k,
+            // Every name asked for is in one of the lists: past the end reads as empty.
+            None => TRAILING
+                .iter()
+                .position(|c| *c == name)
+                .map_or(usize::MAX, |k| LEADING.len() + self.states + k),
+        }
+    }
+
+    fn at(&self, c: usize) -> &str {
+        self.rec.get(c).unwrap_or("")
+    }
+
+    fn text(&self, name: &str) -> &str {
+        self.at(self.position(name))
+    }
+
+    fn bad_at(&self, c: usize) -> SweepCsvError {
+        SweepCsvError::Field {
+            line: self.line,
+            column: self.header.get(c).cloned().unwrap_or_default(),
+            value: self.at(c).to_string(),
+        }
+    }
+
+    fn bad(&self, name: &str) -> SweepCsvError {
+        self.bad_at(self.position(name))
+    }
+
+    fn num_at(&self, c: usize) -> Result<f64, SweepCsvError> {
+        parse_number(self.at(c)).ok_or_else(|| self.bad_at(c))
+    }
+
+    fn num(&self, name: &str) -> Result<f64, SweepCsvError> {
+        self.num_at(self.position(name))
+    }
+
+    fn optional(&self, name: &str) -> Result<Option<f64>, SweepCsvError> {
+        if self.text(name).is_empty() {
+            Ok(None)
+        } else {
+            self.num(name).map(Some)
+        }
+    }
+
+    fn int(&self, name: &str) -> Result<usize, SweepCsvError> {
+        self.text(name).parse::<usize>().map_err(|_| self.bad(name))
+    }
+
+    /// The shard the row names; `None` for empty shard columns (a table of unknown shard).
+    fn shard(&self) -> Result<Option<Shard>, SweepCsvError> {
+        if ["shard", "shards", "runs"].iter().all(|c| self.text(c).is_empty()) {
+            return Ok(None);
+        }
+        Ok(Some(Shard {
+            index: self.int("shard")?,
+            count: self.int("shards")?,
+            runs: self.int("runs")?,
+        }))
+    }
+
+    /// The row of run `index`; the settling columns only when the file has them.
+    fn row<const N: usize>(
+        &self,
+        index: usize,
+        settling: bool,
+    ) -> Result<SweepRow<N>, SweepCsvError> {
+        let mut x0 = SVector::<f64, N>::zeros();
+        for i in 0..N {
+            x0[i] = self.num_at(LEADING.len() + i)?;
+        }
+        let (initial_error, final_error) = (self.num("initial_error")?, self.num("final_error")?);
+        let decay_rate = self.optional("decay_rate")?;
+        let practical_radius = self.num("practical_radius")?;
+        let peak_inputs = self
+            .text("peak_inputs")
+            .split_whitespace()
+            .map(|v| parse_number(v).ok_or_else(|| self.bad("peak_inputs")))
+            .collect::<Result<Vec<f64>, _>>()?;
+        let figures = RowFigures {
+            initial_error,
+            final_error,
+            practical_radius,
+            message: self.text("message").to_string(),
+        };
+        let outcome = RunOutcome::from_name(self.text("outcome"), figures)
+            .ok_or_else(|| self.bad("outcome"))?;
+        let (settling_tolerance, settling_time) = if settling {
+            (self.optional("settling_tolerance")?, self.optional("settling_time")?)
+        } else {
+            (None, None)
+        };
+        Ok(SweepRow {
+            index,
+            eps: self.num("eps")?,
+            gamma: self.num("gamma")?,
+            frequencies: self.text("frequencies").to_string(),
+            x0,
+            initial_error,
+            final_error,
+            decay_rate,
+            practical_radius,
+            peak_inputs,
+            settling_tolerance,
+            settling_time,
+            steps: self.int("steps")?,
+            outcome,
+        })
+    }
+}
+
+/// Every row names the first row's shard (or none, like it), and a run that shard holds.
+fn check_shard(
+    fields: &Fields<'_>,
+    first: &mut Option<Option<Shard>>,
+    this: Option<Shard>,
+    index: usize,
+) -> Result<(), SweepCsvError> {
+    let line = fields.line;
+    match (*first, this) {
+        (None, _) => *first = Some(this),
+        (Some(Some(first)), Some(found)) if first != found => {
+            return Err(SweepCsvError::MixedShards { line, first, found });
+        }
+        (Some(known), _) if known.is_some() != this.is_some() => return Err(fields.bad("shard")),
+        _ => {}
+    }
+    match this.filter(|s| !s.holds(index)) {
+        Some(shard) => Err(SweepCsvError::ForeignRun { line, index, shard }),
+        None => Ok(()),
     }
 }
 

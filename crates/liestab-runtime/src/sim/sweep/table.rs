@@ -3,32 +3,9 @@
 use nalgebra::SVector;
 
 use super::error::SweepError;
+use super::outcome::RunOutcome;
 use super::shard::Shard;
 use crate::sim::verdict::Verdict;
-
-/// How one run of a sweep ended.
-#[derive(Clone, Debug, PartialEq)]
-pub enum RunOutcome {
-    /// The run reached `t_end`; its verdict.
-    Finished(Verdict),
-    /// The run stopped early (singular frame, non-finite state, norm bound, ...): the message.
-    Stopped(String),
-    /// The controller could not be built (invalid parameters or frequencies): the message.
-    Invalid(String),
-}
-
-impl RunOutcome {
-    /// `converged`, `settled`, `diverged`, `stopped` or `invalid`.
-    pub fn kind(&self) -> &'static str {
-        match self {
-            RunOutcome::Finished(Verdict::Converged { .. }) => "converged",
-            RunOutcome::Finished(Verdict::Settled { .. }) => "settled",
-            RunOutcome::Finished(Verdict::Diverged { .. }) => "diverged",
-            RunOutcome::Stopped(_) => "stopped",
-            RunOutcome::Invalid(_) => "invalid",
-        }
-    }
-}
 
 /// One run of a sweep: its parameters, initial state and figures of merit.
 #[derive(Clone, Debug, PartialEq)]

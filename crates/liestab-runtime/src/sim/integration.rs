@@ -1,5 +1,6 @@
-//! The state of a run and what every step does with it: the closed-loop right-hand side,
-//! recording, the checks of each new state and the step limit.
+//! One integration of the closed loop (the run, or the finer reference it is compared with):
+//! its state and what every step does with it: the closed-loop right-hand side, recording, the
+//! checks of each new state and the step limit. The loops themselves are in `step_loops.rs`.
 
 use nalgebra::SVector;
 
@@ -19,8 +20,8 @@ use crate::system::ControlAffine;
 /// The largest preallocation of the recording buffers; longer runs grow them.
 const MAX_PREALLOCATED_RECORDS: usize = 1 << 20;
 
-/// The state of a run: everything the step loop touches, preallocated.
-pub(super) struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
+/// The state of one integration: everything the step loops touch, preallocated.
+pub(super) struct Integration<'s, 'c, S, G, D, const N: usize, const M: usize> {
     pub(super) sim: &'s Simulation<'c, S, G, D, N, M>,
     pub(super) integrator: Integrator,
     /// Reports progress (the main run, not the finer reference).
@@ -37,7 +38,7 @@ pub(super) struct Runner<'s, 'c, S, G, D, const N: usize, const M: usize> {
     checked: Checked,
 }
 
-impl<'s, 'c, S, G, D, const N: usize, const M: usize> Runner<'s, 'c, S, G, D, N, M>
+impl<'s, 'c, S, G, D, const N: usize, const M: usize> Integration<'s, 'c, S, G, D, N, M>
 where
     S: ControlAffine<N, M>,
     G: Drift<N>,
@@ -81,7 +82,7 @@ where
         };
         let memo = (f64::NAN, (0.0, 1.0), SVector::zeros());
         let checked = if c.keeps_phase_until(sim.t_end) { Checked::Time } else { Checked::Nothing };
-        Runner {
+        Integration {
             sim,
             integrator,
             report,
