@@ -1,8 +1,9 @@
-//! The runtime's source layout: no file-level import circles and no long files.
+//! The runtime's source layout: no file-level import circles, no long files, no long functions.
 //!
 //! Reads `src/**/*.rs`, builds the graph of the files' references to each other (every
 //! `crate::...`, `super::...` and `self::...` path in code, and a `mod.rs`'s re-exports of its
-//! children), and asserts that it has no cycle and that no file exceeds [`MAX_LINES`] lines.
+//! children), and asserts that it has no cycle, that no file exceeds [`MAX_LINES`] lines and
+//! that no function outside the tests has more than [`MAX_FUNCTION_LINES`] lines of code.
 //! Paths resolve to the deepest file that they name: `crate::control::Controller` is
 //! `control/mod.rs`, `crate::control::controller::Controller` is `control/controller.rs`, so a
 //! file that imports through its parent's re-export is a circle (import from the file that
@@ -14,6 +15,10 @@ use std::path::{Path, PathBuf};
 
 /// The longest file allowed.
 const MAX_LINES: usize = 450;
+
+/// The longest function allowed, in lines of code (signature to closing brace, without
+/// comment and blank lines).
+const MAX_FUNCTION_LINES: usize = 60;
 
 /// A file's module path: `["control", "builder"]` for `src/control/builder.rs`, `[]` for
 /// `src/lib.rs`, `["control"]` for `src/control/mod.rs`.
@@ -330,4 +335,93 @@ fn the_graph_sees_the_imports() {
     let all: usize = graph.values().map(BTreeSet::len).sum();
     assert!(all > 20, "only {all} edges found: {graph:?}");
     assert!(!edges(&["error"]).is_empty(), "error.rs imports the frequency errors");
+}
+
+/// Every function of `code` (as [`code`] leaves it) with its name, first line (from 1) and
+/// lines of code.
+fn functions(code: &str) -> Vec<(String, usize, usize)> {
+    let lines: Vec<&str> = code.lines().collect();
+    let mut out = Vec::new();
+    for (start, line) in lines.iter().enumerate() {
+        let Some(k) = find_fn(line) else { continue };
+        let name: String =
+            line[k + 3..].chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        // The body: from the first `{` after the signature (none before a `;`: a declaration)
+        // to its matching `}`.
+        let (mut depth, mut opened, mut end) = (0i32, false, None);
+        'scan: for (i, l) in lines.iter().enumerate().skip(start) {
+            let from = if i == start { k } else { 0 };
+            for ch in l[from..].chars() {
+                match ch {
+                    ';' if !opened => break 'scan,
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => {
+                        depth -= 1;
+                        if opened && depth == 0 {
+                            end = Some(i);
+                            break 'scan;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        if let Some(end) = end {
+            let count = lines[start..=end].iter().filter(|l| !l.trim().is_empty()).count();
+            out.push((name, start + 1, count));
+        }
+    }
+    out
+}
+
+/// The position of a `fn ` keyword in `line`, if it starts an item (not `Fn(` or a name
+/// ending in `fn`).
+fn find_fn(line: &str) -> Option<usize> {
+    let k = line.find("fn ")?;
+    let before = line[..k].chars().last();
+    before
+        .is_none_or(|c| c == ' ' || c == '(')
+        .then_some(k)
+        .filter(|_| !line.trim_start().starts_with("//"))
+}
+
+/// Test modules kept in their own files.
+fn is_test_file(file: &Path) -> bool {
+    file.file_stem().is_some_and(|s| s == "tests" || s.to_string_lossy().ends_with("_tests"))
+}
+
+#[test]
+fn no_function_is_long() {
+    let Layout { files, .. } = layout();
+    let mut long = Vec::new();
+    for (m, f) in files.iter().filter(|(_, f)| !is_test_file(f)) {
+        let code = code(&std::fs::read_to_string(f).expect("readable"));
+        for (name, line, n) in functions(&code) {
+            if n > MAX_FUNCTION_LINES {
+                long.push(format!("{}:{line} {name} ({n} lines)", show(m)));
+            }
+        }
+    }
+    assert!(long.is_empty(), "functions over {MAX_FUNCTION_LINES} lines: {}", long.join(", "));
+}
+
+#[test]
+fn the_function_counter_sees_bodies_and_skips_declarations() {
+    // The checker itself, on a made-up file: a declaration has no body, comments and blank
+    // lines do not count, nested braces close where they should.
+    let text = "trait T {\n    fn declared(&self);\n}\nfn f(x: u32) -> u32 {\n    // why\n\n    \
+                if x > 1 { x } else { 0 }\n}\npub(crate) fn g() {}\n";
+    let found = functions(&code(text));
+    let got: Vec<(&str, usize, usize)> =
+        found.iter().map(|(n, l, c)| (n.as_str(), *l, *c)).collect();
+    assert_eq!(got, [("f", 4, 3), ("g", 9, 1)]);
+    // And it reads the real tree: build_in is a function of a few dozen lines.
+    let Layout { files, .. } = layout();
+    let build = files.get(&vec!["control".to_string(), "build".to_string()]).expect("build.rs");
+    let code = code(&std::fs::read_to_string(build).expect("readable"));
+    let n = functions(&code).into_iter().find(|(n, _, _)| n == "build_in").expect("build_in").2;
+    assert!((10..=MAX_FUNCTION_LINES).contains(&n), "build_in: {n} lines");
 }

@@ -192,28 +192,12 @@ impl<const N: usize> DormandPrince<N> {
             if h <= 1e-14 * t.abs().max(1.0) {
                 return StepWith::Underflow(h);
             }
-            let stages = (|| -> Result<_, E> {
-                let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
-                let k3 = f(t + C3 * h, &(x + (k1 * A31 + k2 * A32) * h))?;
-                let k4 = f(t + C4 * h, &(x + (k1 * A41 + k2 * A42 + k3 * A43) * h))?;
-                let k5 = f(t + C5 * h, &(x + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h))?;
-                let k6 =
-                    f(t + h, &(x + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h))?;
-                let x1 = x + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
-                let k7 = f(t + h, &x1)?;
-                Ok((k2, k3, k4, k5, k6, k7, x1))
-            })();
-            let (_k2, k3, k4, k5, k6, k7, x1) = match stages {
+            let (k3, k4, k5, k6, k7, x1) = match stages(f, t, x, &k1, h) {
                 Ok(s) => s,
                 Err(e) => return StepWith::Failed(e),
             };
             let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
-            let mut sum = 0.0;
-            for i in 0..N {
-                let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x1[i].abs());
-                sum += (err_vec[i] / sc).powi(2);
-            }
-            let err = (sum / N.max(1) as f64).sqrt();
+            let err = self.error_norm(&err_vec, x, &x1);
             if err.is_finite() && err <= 1.0 {
                 let fac = if err <= SMALL_ERROR {
                     5.0
@@ -238,6 +222,47 @@ impl<const N: usize> DormandPrince<N> {
             self.h = h * fac;
         }
     }
+
+    /// The root mean square of the error estimate, each entry scaled by its tolerance.
+    #[inline(always)]
+    fn error_norm(&self, err: &SVector<f64, N>, x: &SVector<f64, N>, x1: &SVector<f64, N>) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..N {
+            let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x1[i].abs());
+            sum += (err[i] / sc).powi(2);
+        }
+        (sum / N.max(1) as f64).sqrt()
+    }
+}
+
+/// The stages `k3` to `k7` of a step of length `h` from `(t, x)` and the new state (`k2` only
+/// enters them).
+type Stages6<const N: usize> = (
+    SVector<f64, N>,
+    SVector<f64, N>,
+    SVector<f64, N>,
+    SVector<f64, N>,
+    SVector<f64, N>,
+    SVector<f64, N>,
+);
+
+/// The stages of one try of a step: `k3` to `k7` and the new state.
+#[inline(always)]
+fn stages<const N: usize, E>(
+    f: &mut impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    t: f64,
+    x: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> Result<Stages6<N>, E> {
+    let k2 = f(t + C2 * h, &(x + k1 * (h * A21)))?;
+    let k3 = f(t + C3 * h, &(x + (k1 * A31 + k2 * A32) * h))?;
+    let k4 = f(t + C4 * h, &(x + (k1 * A41 + k2 * A42 + k3 * A43) * h))?;
+    let k5 = f(t + C5 * h, &(x + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h))?;
+    let k6 = f(t + h, &(x + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h))?;
+    let x1 = x + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+    let k7 = f(t + h, &x1)?;
+    Ok((k3, k4, k5, k6, k7, x1))
 }
 
 #[cfg(test)]

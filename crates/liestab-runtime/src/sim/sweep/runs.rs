@@ -11,11 +11,11 @@ use super::grid::{SharedDomain, Sweep};
 use super::outcome::RunOutcome;
 use super::shard::Shard;
 use super::table::{SweepRow, SweepTable};
+use crate::control::builder::ControllerBuilder;
 use crate::frequency::column::ColumnFrequency;
 use crate::sim::domain::Domain;
 use crate::sim::drift::Drift;
 use crate::sim::norm::norm;
-use crate::sim::trajectory::Trajectory;
 use crate::system::ControlAffine;
 
 /// Why a sweep without initial states has no runs, and what adds them.
@@ -64,9 +64,54 @@ where
         (eps[ei], gamma, &grid.frequencies[fi], &grid.initial[si])
     }
 
+    /// Builds and runs the run with this index; a failure is the row's outcome.
     fn run_one(&self, index: usize) -> SweepRow<N> {
-        let grid = &self.grid;
         let (eps, gamma, freq, x0) = self.run_parameters(index);
+        let mut row = self.empty_row(index, eps, gamma, freq, x0);
+        let controller = match self.builder(eps, gamma, freq).build() {
+            Ok(c) => c,
+            Err(e) => {
+                row.outcome = RunOutcome::Invalid(e.to_string());
+                return row;
+            }
+        };
+        let grid = &self.grid;
+        let mut sim = controller
+            .simulate(*x0, grid.t_end)
+            .drift_term(Shared(&self.drift))
+            .domain_set(Within(grid.domain))
+            .settings(grid.settings);
+        if let Some(n) = grid.input_errors {
+            sim = sim.input_errors(n);
+        }
+        let result = sim.run();
+        let (trajectory, outcome) = match &result {
+            Ok(t) => {
+                row.settling_time = grid.settling_tolerance.and_then(|tol| t.settling_time(tol));
+                (Some(t), RunOutcome::Finished(t.verdict()))
+            }
+            Err(e) => {
+                let outcome = match e.sim_error() {
+                    Some(_) => RunOutcome::Stopped(e.to_string()),
+                    None => RunOutcome::Invalid(e.to_string()),
+                };
+                (e.trajectory(), outcome)
+            }
+        };
+        if let Some(t) = trajectory {
+            row.final_error = t.final_error();
+            row.decay_rate = t.decay_rate();
+            row.practical_radius = t.practical_radius();
+            row.peak_inputs = t.peak_inputs.iter().copied().collect();
+            row.steps = t.steps;
+        }
+        row.outcome = outcome;
+        row
+    }
+
+    /// The template with this run's `eps`, `gamma` and frequencies.
+    fn builder(&self, eps: f64, gamma: f64, freq: &FrequencyChoice) -> ControllerBuilder<S, N, M> {
+        let grid = &self.grid;
         let mut b = grid.template.clone().eps(eps);
         if grid.gamma.is_some() {
             b = b.gamma(gamma);
@@ -83,78 +128,49 @@ where
         if let Some(factors) = grid.gain_factors {
             b = b.column_gains(factors.map(|f| gamma * f));
         }
+        b
+    }
+
+    /// The row of a run before it runs: its parameters, the frequencies' label and unknown
+    /// figures.
+    fn empty_row(
+        &self,
+        index: usize,
+        eps: f64,
+        gamma: f64,
+        freq: &FrequencyChoice,
+        x0: &SVector<f64, N>,
+    ) -> SweepRow<N> {
+        let template = &self.grid.template;
         // The label names what the run used: the cell's choice, else the template's values.
         let label = FrequencyChoice {
-            degree2: freq
-                .degree2
-                .clone()
-                .or_else(|| grid.template.given_degree2().map(<[u32]>::to_vec)),
+            degree2: freq.degree2.clone().or_else(|| template.given_degree2().map(<[u32]>::to_vec)),
             degree3: freq
                 .degree3
                 .clone()
-                .or_else(|| grid.template.given_degree3().map(<[(u32, u32)]>::to_vec)),
+                .or_else(|| template.given_degree3().map(<[(u32, u32)]>::to_vec)),
             degree4: freq
                 .degree4
                 .clone()
-                .or_else(|| grid.template.given_degree4().map(<[ColumnFrequency]>::to_vec)),
+                .or_else(|| template.given_degree4().map(<[ColumnFrequency]>::to_vec)),
         }
         .label();
-        let mut row = SweepRow {
+        SweepRow {
             index,
             eps,
             gamma,
             frequencies: label,
             x0: *x0,
-            initial_error: norm(&(x0 - grid.template.target)),
+            initial_error: norm(&(x0 - template.target)),
             final_error: f64::NAN,
             decay_rate: None,
             practical_radius: f64::NAN,
             peak_inputs: Vec::new(),
-            settling_tolerance: grid.settling_tolerance,
+            settling_tolerance: self.grid.settling_tolerance,
             settling_time: None,
             steps: 0,
             outcome: RunOutcome::Invalid(String::new()),
-        };
-        let controller = match b.build() {
-            Ok(c) => c,
-            Err(e) => {
-                row.outcome = RunOutcome::Invalid(e.to_string());
-                return row;
-            }
-        };
-        let mut sim = controller
-            .simulate(*x0, grid.t_end)
-            .drift_term(Shared(&self.drift))
-            .domain_set(Within(grid.domain))
-            .settings(grid.settings);
-        if let Some(n) = grid.input_errors {
-            sim = sim.input_errors(n);
         }
-        let (tr, outcome): (Option<&Trajectory<N, M>>, RunOutcome);
-        let result = sim.run();
-        match &result {
-            Ok(t) => {
-                tr = Some(t);
-                outcome = RunOutcome::Finished(t.verdict());
-                row.settling_time = grid.settling_tolerance.and_then(|tol| t.settling_time(tol));
-            }
-            Err(e) => {
-                tr = e.trajectory();
-                outcome = match e.sim_error() {
-                    Some(_) => RunOutcome::Stopped(e.to_string()),
-                    None => RunOutcome::Invalid(e.to_string()),
-                };
-            }
-        }
-        if let Some(t) = tr {
-            row.final_error = t.final_error();
-            row.decay_rate = t.decay_rate();
-            row.practical_radius = t.practical_radius();
-            row.peak_inputs = t.peak_inputs.iter().copied().collect();
-            row.steps = t.steps;
-        }
-        row.outcome = outcome;
-        row
     }
 
     /// Refuses a sweep without runs, or with a NaN `eps` or `gamma` (see [`Sweep::run`]).
