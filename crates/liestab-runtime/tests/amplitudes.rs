@@ -1,4 +1,4 @@
-//! The closed forms of issues 21 and 22, checked value by value (no integration): the degree-4
+//! The closed forms of the law, checked value by value (no integration): the degree-4
 //! inputs of `inputs_from_coefficients`, the peaks of `input_peaks` for every kind of column,
 //! the scaling of `a(x)` to the input limits against an independent bisection, and the
 //! validation of the limits.

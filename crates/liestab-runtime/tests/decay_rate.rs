@@ -1,4 +1,4 @@
-//! The decay rate of a closed loop is the rate at the period boundaries (issue 20): for a
+//! The decay rate of a closed loop is the rate at the period boundaries: for a
 //! scalar gain it is the averaged one-period map's `-ln(1 - gamma eps) / eps`, not the slower
 //! rate of the in-period swings (0.84 for the first case below, fitted on their envelope).
 

@@ -1,4 +1,4 @@
-//! The degree-4 law (issue 21), checked by its one-period displacement on the free nilpotent
+//! The degree-4 law, checked by its one-period displacement on the free nilpotent
 //! system of rank 2 and step 4, where every Hall bracket up to degree 4 is a coordinate
 //! direction at 0 and the brackets of degree 5 vanish (written by hand: the runtime has no
 //! macro; the frame is SymPy's, see `bench/reference/degree4.py`):
@@ -442,7 +442,7 @@ fn the_chained_form_of_order_5_parks_with_the_default_sampled_controller() {
 
 /// The extreme frequencies of every degree, unchecked and checked: a typed error naming the
 /// column and the frequency, never an overflow of the derived ones (`kappa3 = kappa1 +
-/// kappa2`, `kappa' = 3 kappa`, `kappa' = 2 kappa1 - kappa2`; issue 33). The test profile
+/// kappa2`, `kappa' = 3 kappa`, `kappa' = 2 kappa1 - kappa2`). The test profile
 /// checks integer overflow, so an unchecked `2 * kappa1` would panic here.
 #[test]
 fn extreme_frequencies_of_every_degree_are_typed_errors() {

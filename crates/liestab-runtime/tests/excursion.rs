@@ -1,4 +1,4 @@
-//! The excursion bounds within one sampling period (issue 29), against dense periods: the
+//! The excursion bounds within one sampling period, against dense periods: the
 //! input bound against the integral of the law's inputs at 4000 instants per period (Simpson
 //! on the panels between them), for random coefficients, frequencies and weights on systems
 //! of degree 2 to 4, tight for single terms; the state bounds against the closed loop over

@@ -1,4 +1,4 @@
-//! Which frame columns `build` accepts (issue 21): every field index below the number of
+//! Which frame columns `build` accepts: every field index below the number of
 //! fields, and for degree 4 only the words with a law (a field thrice, or both fields
 //! twice); a degree-4 word of three fields is refused. Hand-written systems with three fields
 //! and the frame `F(x) = I` (the controller trusts the frame).

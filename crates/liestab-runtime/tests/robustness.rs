@@ -1,4 +1,4 @@
-//! Bad inputs are typed errors, never `Ok(NaN)`, a panic or a hang (issue 20): times, step
+//! Bad inputs are typed errors, never `Ok(NaN)`, a panic or a hang: times, step
 //! counts, overflowing amplitudes, huge scales, mismatched slices. The system is the unicycle
 //! of `common/mod.rs`.
 

@@ -1,4 +1,4 @@
-//! Sweeps and their CSV refuse what would silently give a wrong table (issue 20): a header
+//! Sweeps and their CSV refuse what would silently give a wrong table: a header
 //! with columns swapped or renamed, shards of different splits or missing shards, a sweep
 //! without runs, a NaN `eps`; NaN rows read from a file form one cell.
 

@@ -232,7 +232,7 @@ fn unknown_numbers_are_written_as_a_dash_and_read_back() {
     assert!(SweepTable::<1>::read_csv(old.as_bytes()).unwrap().rows[0].final_error.is_nan());
 }
 
-/// The suspicious row, reproduced: the limited Burger at `eps = 0.1`, `gamma = 1` from
+/// A row that looked suspicious in a sweep, reproduced: the limited Burger at `eps = 0.1`, `gamma = 1` from
 /// a start 1.5 away drives at its speed limit for most of the run and converges late. Its
 /// practical radius is the error near half time and its decay rate the early approach's
 /// (only boundaries above twice that radius are fitted), as their docs say.

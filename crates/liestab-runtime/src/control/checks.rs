@@ -32,9 +32,8 @@ pub(crate) enum Checked {
     Time,
 }
 
-/// True when every entry is finite. With early exits: measured in the car's simulation stage,
-/// they cost less (3 ns of 78 per evaluation) than a branch-free fold, which LLVM does not
-/// turn into vector compares here.
+/// True when every entry is finite. With early exits: in the car's simulation stage they cost
+/// less than a branch-free fold, which LLVM does not turn into vector compares here.
 #[inline]
 pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     v.iter().all(|e| e.is_finite())

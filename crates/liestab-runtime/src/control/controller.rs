@@ -173,7 +173,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         (general, fused)
     }
 
-    /// `u = h(t, x)`.
+    /// The inputs `u(t, x)` of continuous feedback.
     ///
     /// # Errors
     /// As [`Controller::coefficients`], and [`ControlError::Overflow`] when an input is not

@@ -1,4 +1,4 @@
-//! The closed-loop right-hand side in one call, and a lean fixed-step RK4 over it.
+//! The closed-loop right-hand side in one call (the lean RK4 loop over it is in `lean.rs`).
 //!
 //! When the macro specialised the frame (`S::FUSED`), [`Controller::control_rhs`] calls the
 //! emitted [`ControlAffine::fused_rhs`]: fields, frame, the solve of `F(x) a = x* - x` by
@@ -6,7 +6,8 @@
 //! straight-line code without intermediate matrices. Otherwise it takes the general path
 //! (`fields_and_frame`, the block LU, [`Controller::inputs_from_coefficients`]). Both use the
 //! same law: the gains and the singular-frame check of `Controller::scale_solution`, the
-//! oscillator terms of `Controller::degree2_terms` and `Controller::degree3_terms`.
+//! oscillator terms of `Controller::degree2_terms`, `Controller::degree3_terms` and
+//! `Controller::degree4_terms`.
 
 use nalgebra::SVector;
 

@@ -26,9 +26,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 /// The coefficients `a(x(t_j))` of one sampling period: the theorem's pi_eps feedback as a
 /// control task runs it. At `t_j` the task measures `x` and calls [`Controller::sample`] (the
 /// frame and the solve, the expensive part); until `t_j + eps` it only calls
-/// [`Sample::inputs`] at the actuator rate (one `sin_cos` and the harmonics). Measured for
-/// the underwater vehicle on the 2-core x86 sandbox (`cargo bench --bench float`, f64):
-/// `sample` 44 ns, `inputs` 25 ns, against 89 ns for `Controller::inputs(t, x)` per call.
+/// [`Sample::inputs`] at the actuator rate (one `sin_cos` and the harmonics), each cheaper
+/// than a whole `Controller::inputs(t, x)` (`cargo bench --bench float`; BENCHMARKS.md).
 ///
 /// The inputs depend on `t` only modulo `eps`, so a task that counts periods can call
 /// `sample(0, &x)` at each `t_j = j eps` and `inputs(tau)` with the time `tau` since `t_j`. In

@@ -2,9 +2,11 @@
 //! root, in `f32` arithmetic only, so that a single-precision FPU (a Cortex-M4F) needs no
 //! software `f64`: libm's `sinf`, `cosf` and `cbrtf` compute in `f64`.
 //!
-//! Bounds, tested against `f64` (the tests at the end; every `f32` checked once): `sin_cos`
-//! within 5.2e-8 of the exact values for every finite `f32` (NaN for infinities and NaN),
-//! `sin_cos_turns` within 6.5e-8 on `[-1/2, 1/2]`, `cbrt` within 1.2 ulp for every `f32`.
+//! Bounds against `f64`: `sin_cos` within 5.2e-8 of the exact values for every finite `f32`
+//! (NaN for infinities and NaN), `sin_cos_turns` within 6.5e-8 on `[-1/2, 1/2]`, `cbrt`
+//! within 1.2 ulp for every `f32`. The tests at the end sample one `f32` in 7 to 97 and dense
+//! grids; every `f32` is checked by the ignored `every_f32_is_within_the_bounds`
+//! (`cargo test --release -p liestab-runtime -- --ignored every_f32`).
 
 use core::f32::consts::{FRAC_2_PI, TAU};
 
@@ -379,5 +381,60 @@ mod tests {
         assert_eq!(cbrt(f32::INFINITY), f32::INFINITY);
         assert_eq!(cbrt(f32::NEG_INFINITY), f32::NEG_INFINITY);
         assert!(cbrt(f32::NAN).is_nan());
+    }
+
+    /// The worst errors of `sin_cos` (absolute), `cbrt` (ulp) and `sin_cos_turns` (absolute, on
+    /// `[-1/2, 1/2]`) over every `stride`-th non-negative finite bit pattern and its negation.
+    fn worst_over_every(stride: u32) -> (f64, f64, f64) {
+        let ulp = |v: f64| f32::EPSILON as f64 * 2f64.powi(v.abs().log2().floor() as i32);
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u32;
+        let chunk = 0x7f80_0000u32.div_ceil(threads);
+        let part = |k: u32| {
+            let (mut sin, mut root, mut turns) = (0.0f64, 0.0f64, 0.0f64);
+            let end = (k * chunk).saturating_add(chunk).min(0x7f80_0000);
+            // The multiples of `stride` in this part.
+            let start = (k * chunk).next_multiple_of(stride);
+            for bits in (start..end).step_by(stride as usize) {
+                for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
+                    sin = sin.max(worst([x].into_iter()).0);
+                    let want = (x as f64).cbrt();
+                    if want != 0.0 {
+                        root = root.max((cbrt(x) as f64 - want).abs() / ulp(want));
+                    }
+                    if x.abs() <= 0.5 {
+                        let (s, c) = sin_cos_turns(x);
+                        let t = std::f64::consts::TAU * x as f64;
+                        turns =
+                            turns.max((s as f64 - t.sin()).abs()).max((c as f64 - t.cos()).abs());
+                    }
+                }
+            }
+            (sin, root, turns)
+        };
+        std::thread::scope(|scope| {
+            let parts: Vec<_> = (0..threads).map(|k| scope.spawn(move || part(k))).collect();
+            parts
+                .into_iter()
+                .map(|p| p.join().expect("a part"))
+                .fold((0.0f64, 0.0f64, 0.0f64), |a, b| (a.0.max(b.0), a.1.max(b.1), a.2.max(b.2)))
+        })
+    }
+
+    #[test]
+    fn a_sparse_pass_of_the_exhaustive_check_is_within_the_bounds() {
+        let (sin, root, turns) = worst_over_every(10_007);
+        assert!(sin <= 5.2e-8 && root <= 1.2 && turns <= 6.5e-8, "{sin:e} {root} {turns:e}");
+        // It saw the whole range: the largest errors are not those of small arguments alone.
+        assert!(sin > 1e-8 && root > 0.5, "{sin:e} {root}");
+    }
+
+    /// The module's claims for every `f32` (about 2^32 evaluations of each kernel).
+    #[test]
+    #[ignore = "every f32: run with --release -- --ignored"]
+    fn every_f32_is_within_the_bounds() {
+        let (sin, root, turns) = worst_over_every(1);
+        assert!(sin <= 5.2e-8, "sin_cos: {sin:e}");
+        assert!(root <= 1.2, "cbrt: {root} ulp");
+        assert!(turns <= 6.5e-8, "sin_cos_turns: {turns:e}");
     }
 }

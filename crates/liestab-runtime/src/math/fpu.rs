@@ -8,8 +8,8 @@
 #[inline]
 pub(super) fn sqrt(x: f32) -> f32 {
     let r: u32;
-    // SAFETY: the instructions only read and write `s0`, which they restore, and the operands'
-    // core registers; no memory, no stack, no flags (FPSCR's cumulative flags aside).
+    // SAFETY: the instructions only read and write `s0`, which they restore, the operands'
+    // core registers and FPSCR's cumulative exception flags; no memory, no stack.
     unsafe {
         core::arch::asm!(
             "vmov {saved}, s0",
@@ -20,7 +20,9 @@ pub(super) fn sqrt(x: f32) -> f32 {
             x = in(reg) x.to_bits(),
             r = lateout(reg) r,
             saved = out(reg) _,
-            options(pure, nomem, nostack, preserves_flags),
+            // Not `preserves_flags`: on Arm the flags it promises to keep include FPSCR's
+            // exception flags, which `vsqrt` sets (invalid for a negative operand, inexact).
+            options(pure, nomem, nostack),
         );
     }
     f32::from_bits(r)

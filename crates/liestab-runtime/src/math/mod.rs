@@ -1,7 +1,7 @@
 //! The elementary functions of the control law and of the generated code, in the working
 //! float `T`: `f32`'s own kernels when `T` is `f32` (`f32` arithmetic only, `f32.rs`); in
 //! `f64` the libm crate's: musl's sine and cosine (within an ulp of glibc's, the same on every
-//! platform and faster: on x86-64 Linux glibc's `sincos` takes 1.6 times the instructions)
+//! platform and faster than glibc's `sincos` on x86-64 Linux)
 //! and CORE-MATH's correctly rounded cube root; `T`'s own (nalgebra's `ComplexField`) for
 //! every other type.
 //!

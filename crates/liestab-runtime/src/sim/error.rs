@@ -5,8 +5,9 @@ use nalgebra::SVector;
 use super::trajectory::Trajectory;
 use crate::error::{BuildError, ControlError, StateFmt};
 
-/// Why a simulation stopped early. Every variant carries the last accepted time and state
-/// (`t`, `x`): the state the run had reached when it stopped.
+/// Why a simulation stopped early. Every variant carries the last accepted state `x` (the state
+/// the run had reached when it stopped), and all but [`SimError::StartOutsideDomain`] its time
+/// `t` ([`SimError::last_good`] gives both).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimError<const N: usize> {
     /// The control law failed, at the last accepted state or inside an integrator stage;
