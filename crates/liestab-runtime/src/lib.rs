@@ -33,7 +33,12 @@ mod system;
 #[cfg(feature = "std")]
 mod sim;
 #[cfg(feature = "std")]
-pub use sim::*;
+pub use sim::{
+    CellSummary, Diagnostic, Domain, Drift, ErrorEstimate, Everywhere, FrequencyChoice, Integrator,
+    NoDrift, RunError, RunOutcome, Shard, SimError, SimSettings, Simulation, Sweep, SweepCsvError,
+    SweepError, SweepRow, SweepTable, Trajectory, Verdict, DEFAULT_ATOL, DEFAULT_RTOL, MAX_RECORDS,
+    RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
+};
 
 pub use control::{
     Controller, ControllerBuilder, Feedback, GainShaping, Sample, BRACKET_GAIN_LIMIT,

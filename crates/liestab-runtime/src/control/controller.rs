@@ -148,7 +148,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// `a(x)` through the general block LU, whatever the frame (the reference that the
-    /// emitted solve is tested against).
+    /// emitted solve is tested against; for tests, not part of the API).
+    #[doc(hidden)]
     pub fn coefficients_general(
         &self,
         t: T,

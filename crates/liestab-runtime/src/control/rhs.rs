@@ -127,8 +127,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// [`Controller::control_rhs_with_input_errors`] through the general path whatever the
     /// frame: fields and frame as matrices, the block LU, the oscillators, `f(x) (u + n)`.
     ///
+    /// For tests (the reference of the emitted path), not part of the API.
+    ///
     /// # Errors
     /// As [`Controller::control_rhs`].
+    #[doc(hidden)]
     pub fn control_rhs_general(
         &self,
         t: T,

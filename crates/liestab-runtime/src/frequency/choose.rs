@@ -15,15 +15,16 @@ use super::validate::validate;
 /// `kappa3 = kappa1 + kappa2` (then the least `kappa1`), for a degree-4 bracket with a field
 /// thrice the least `kappa`, and with both fields twice the pair `kappa2 < kappa1` with the
 /// least `kappa' = 2 kappa1 - kappa2` (then the least `kappa1`), that keeps all frequencies so
-/// far valid.
-pub fn choose<const N: usize>(
+/// far valid (the tests' reference for the choice the builder makes).
+#[cfg(test)]
+pub(crate) fn choose<const N: usize>(
     frame: &[FrameColumn; N],
     order: ResonanceRule,
 ) -> [ColumnFrequency; N] {
     complete(frame, &[None; N], &[""; N], order).unwrap_or([ColumnFrequency::None; N])
 }
 
-/// Candidate values for a bracket column, smallest first (see [`choose`]).
+/// Candidate values for a bracket column, smallest first (as [`complete`] tries them).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
     let kind = ColumnKind::of(column);
     let degree2 =
@@ -55,7 +56,7 @@ fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
 /// them: each missing column, in frame order, gets the smallest candidate that is valid with
 /// everything given and chosen so far. Errors for invalid given values end with the nearest
 /// valid choice and the names of the columns that were to be chosen automatically.
-pub fn complete<const N: usize>(
+pub(crate) fn complete<const N: usize>(
     frame: &[FrameColumn; N],
     given: &[Option<ColumnFrequency>; N],
     columns: &'static [&'static str; N],

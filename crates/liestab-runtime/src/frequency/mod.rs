@@ -9,8 +9,8 @@
 //! - `validate.rs`: the checks ([`validate`]) and the search for resonances;
 //! - `error.rs`: the error that names the offending relation ([`FrequencyError`]);
 //! - `given.rs`: the frequencies as given to the builder, before they are checked;
-//! - `choose.rs`: the automatic choice of the smallest valid integers ([`choose`],
-//!   [`complete`]) and the nearest valid choice an error suggests.
+//! - `choose.rs`: the automatic choice of the smallest valid integers around the given ones,
+//!   and the nearest valid choice an error suggests.
 
 pub(crate) mod choose;
 pub(crate) mod column;
@@ -24,7 +24,6 @@ pub(crate) mod validate;
 #[cfg(test)]
 mod tests;
 
-pub use choose::{choose, complete};
 pub use column::{ColumnFrequency, MAX_KAPPA};
 pub use error::{FrequencyError, Hint, Relation};
 pub use rule::ResonanceRule;

@@ -1,7 +1,8 @@
 //! The simulation side: closed-loop runs, trajectories and sweeps. Needs `std` (threads,
 //! files, growing records); the control law it drives does not.
 //!
-//! - `settings.rs`: the plain settings of a run ([`SimSettings`]);
+//! - `settings.rs`: the plain settings of a run ([`SimSettings`]) and their checks;
+//! - `plain_settings.rs`: their setters, written once for [`SimSettings`] and [`Simulation`];
 //! - `integrator.rs`: which integrator ([`Integrator`]) and its defaults;
 //! - `drift.rs`, `domain.rs`: the drift `g(t, x)` and the admissible domain;
 //! - `simulation.rs`: [`Simulation`], a run as it is configured;
@@ -26,6 +27,7 @@ mod estimate;
 mod integration;
 pub(crate) mod integrator;
 mod norm;
+mod plain_settings;
 mod run;
 pub(crate) mod settings;
 pub(crate) mod simulation;
@@ -33,8 +35,6 @@ mod step_loops;
 mod sweep;
 pub(crate) mod trajectory;
 pub(crate) mod verdict;
-
-use nalgebra::SVector;
 
 pub use diagnostic::Diagnostic;
 pub use domain::{Domain, Everywhere};
@@ -50,8 +50,3 @@ pub use sweep::{
 };
 pub use trajectory::Trajectory;
 pub use verdict::Verdict;
-
-/// A state written as `(0, 1, 0.5)`, as in the runtime's messages.
-pub fn format_state<const N: usize>(x: &SVector<f64, N>) -> String {
-    crate::error::StateFmt(x.as_slice()).to_string()
-}

@@ -12,8 +12,9 @@ pub const RECORDS_PER_OSCILLATION: f64 = 8.0;
 pub const MAX_RECORDS: f64 = 1e8;
 
 /// The settings of a closed-loop run that are plain values: the feedback, the integrator, what
-/// is recorded, the stop conditions and the error estimate. A [`crate::Simulation`] holds one
-/// (its methods of the same names set it, [`crate::Simulation::settings`] replaces it); a
+/// is recorded, the stop conditions and the error estimate, each with a setter of its name
+/// (`plain_settings.rs`). A [`crate::Simulation`] holds one (its setters of the same names set
+/// it, [`crate::Simulation::settings`] replaces it); a
 /// [`crate::Sweep`] applies one to every run, so that every setting here works in sweeps.
 ///
 /// What borrows or has its own type stays with the simulation: the drift, the domain, input
@@ -58,55 +59,6 @@ impl SimSettings {
     /// at the default interval, no inputs, no error estimate, no step limit.
     pub fn new() -> Self {
         Self::default()
-    }
-
-    /// Continuous or sampled feedback.
-    pub fn feedback(mut self, feedback: Feedback) -> Self {
-        self.feedback = feedback;
-        self
-    }
-
-    /// The integrator.
-    pub fn integrator(mut self, integrator: Integrator) -> Self {
-        self.integrator = integrator;
-        self
-    }
-
-    /// Ends the run when `|x - x*|` exceeds `bound`.
-    pub fn norm_bound(mut self, bound: f64) -> Self {
-        self.norm_bound = Some(bound);
-        self
-    }
-
-    /// Records every `dt` (by default [`RECORDS_PER_OSCILLATION`] times per oscillation of the
-    /// highest frequency).
-    pub fn record_every(mut self, dt: f64) -> Self {
-        self.record_every = Some(dt);
-        self
-    }
-
-    /// Also records the inputs `u(t)`.
-    pub fn record_inputs(mut self, yes: bool) -> Self {
-        self.record_inputs = yes;
-        self
-    }
-
-    /// Also runs the closed loop with a finer integrator ([`Integrator::finer`]: half the RK4
-    /// step, or tolerances 100 times tighter) and stores the difference in
-    /// [`crate::Trajectory::error_estimate`]; adds [`crate::Diagnostic::InaccurateIntegration`]
-    /// when it is large. Costs about two to three times the run.
-    pub fn estimate_error(mut self, yes: bool) -> Self {
-        self.estimate_error = yes;
-        self
-    }
-
-    /// Ends the run with [`crate::SimError::StepLimit`] after `n` integrator steps (accepted
-    /// and rejected), e.g. to bound the cost of each run in a sweep. Continuous feedback is not
-    /// smooth where a coefficient changes sign (`sqrt |a|`, `cbrt a`), and an adaptive
-    /// integrator can take millions of steps there.
-    pub fn max_steps(mut self, n: usize) -> Self {
-        self.max_steps = Some(n);
-        self
     }
 
     /// Checks the settings for a run over `[0, t_end]` of a controller with period `eps` and

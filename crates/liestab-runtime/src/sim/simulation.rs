@@ -5,10 +5,8 @@ use nalgebra::SVector;
 
 use super::domain::{Domain, Everywhere};
 use super::drift::{Drift, NoDrift};
-use super::integrator::Integrator;
 use super::settings::SimSettings;
 use crate::control::controller::Controller;
-use crate::control::feedback::Feedback;
 use crate::system::ControlAffine;
 
 /// A closed-loop run being configured; start it with [`Controller::simulate`].
@@ -68,8 +66,8 @@ where
         self.drift_term(drift)
     }
 
-    /// The drift as any [`Drift`] implementation (a type with parameters, say).
-    pub fn drift_term<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
+    /// The drift as any [`Drift`] implementation (the sweeps' shared drift).
+    pub(crate) fn drift_term<G2: Drift<N>>(self, drift: G2) -> Simulation<'c, S, G2, D, N, M> {
         self.map(|_, domain| (drift, domain))
     }
 
@@ -82,8 +80,8 @@ where
         self.domain_set(domain)
     }
 
-    /// The admissible domain as any [`Domain`] implementation.
-    pub fn domain_set<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
+    /// The admissible domain as any [`Domain`] implementation (the sweeps' shared domain).
+    pub(crate) fn domain_set<D2: Domain<N>>(self, domain: D2) -> Simulation<'c, S, G, D2, N, M> {
         self.map(|drift, _| (drift, domain))
     }
 
@@ -108,55 +106,6 @@ where
     /// error estimate).
     pub fn settings(mut self, settings: SimSettings) -> Self {
         self.settings = settings;
-        self
-    }
-
-    /// The plain settings as they are now.
-    pub fn current_settings(&self) -> &SimSettings {
-        &self.settings
-    }
-
-    /// Ends the run when `|x - x*|` exceeds `bound` ([`SimSettings::norm_bound`]).
-    pub fn norm_bound(mut self, bound: f64) -> Self {
-        self.settings = self.settings.norm_bound(bound);
-        self
-    }
-
-    /// Continuous or sampled feedback ([`SimSettings::feedback`]).
-    pub fn feedback(mut self, feedback: Feedback) -> Self {
-        self.settings = self.settings.feedback(feedback);
-        self
-    }
-
-    /// The integrator ([`SimSettings::integrator`]).
-    pub fn integrator(mut self, integrator: Integrator) -> Self {
-        self.settings = self.settings.integrator(integrator);
-        self
-    }
-
-    /// Records every `dt` ([`SimSettings::record_every`]).
-    pub fn record_every(mut self, dt: f64) -> Self {
-        self.settings = self.settings.record_every(dt);
-        self
-    }
-
-    /// Also records the inputs `u(t)` ([`SimSettings::record_inputs`]).
-    pub fn record_inputs(mut self, yes: bool) -> Self {
-        self.settings = self.settings.record_inputs(yes);
-        self
-    }
-
-    /// Also runs the closed loop with a finer integrator and stores the difference in
-    /// [`crate::Trajectory::error_estimate`] ([`SimSettings::estimate_error`]).
-    pub fn estimate_error(mut self, yes: bool) -> Self {
-        self.settings = self.settings.estimate_error(yes);
-        self
-    }
-
-    /// Ends the run with [`crate::SimError::StepLimit`] after `n` integrator steps
-    /// ([`SimSettings::max_steps`]).
-    pub fn max_steps(mut self, n: usize) -> Self {
-        self.settings = self.settings.max_steps(n);
         self
     }
 
