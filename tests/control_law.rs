@@ -10,7 +10,7 @@ use liestab::models::{
 use liestab::nalgebra::SVector;
 use liestab::{
     BuildError, ColumnFrequency, ControlAffine, ControlError, Controller, Diagnostic, Feedback,
-    FrequencyError, Integrator, RunError, SimError,
+    FrequencyError, Integrator, RunError, SettingsError, SimError,
 };
 
 /// `|x(eps) - x0 - eps F(x0) a| / eps` for one period with `a` frozen, no drift.
@@ -304,7 +304,7 @@ fn invalid_parameters_are_build_errors() {
         .run()
         .unwrap_err();
     assert!(
-        matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "t_end", .. })),
+        matches!(e, RunError::Invalid(SettingsError { name: "t_end", .. })),
         "{e}"
     );
 }

@@ -5,7 +5,8 @@
 use liestab::models::{Hovercraft, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{
-    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SimError,
+    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SettingsError,
+    SimError,
     MAX_KAPPA,
 };
 
@@ -152,7 +153,7 @@ fn extreme_settings_are_typed_errors() {
     let x0 = V3::new(0.3, 0.2, 0.1);
     let e = c.simulate(x0, 1e300).record_every(1e-10).run().unwrap_err();
     assert!(
-        matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "record_every", .. })),
+        matches!(e, RunError::Invalid(SettingsError { name: "record_every", .. })),
         "{e}"
     );
     assert_eq!(
@@ -160,7 +161,7 @@ fn extreme_settings_are_typed_errors() {
         "invalid setting record_every = 0.0000000001: the run would record more than 1e8 states"
     );
     let e = c.simulate(x0, 1e300).run().unwrap_err();
-    assert!(matches!(e, RunError::Invalid(BuildError::InvalidSetting { .. })), "{e}");
+    assert!(matches!(e, RunError::Invalid(SettingsError { .. })), "{e}");
     let e =
         c.simulate(x0, 1e9).record_every(100.0).integrator(Integrator::rk4()).run().unwrap_err();
     assert_eq!(
@@ -169,7 +170,7 @@ fn extreme_settings_are_typed_errors() {
     );
     for bad in [f64::NAN, -1.0, f64::INFINITY] {
         let e = c.simulate(x0, 1.0).record_every(bad).run().unwrap_err();
-        assert!(matches!(e, RunError::Invalid(BuildError::InvalidSetting { .. })), "{e}");
+        assert!(matches!(e, RunError::Invalid(SettingsError { .. })), "{e}");
     }
 }
 

@@ -5,7 +5,7 @@
 
 use liestab::models::{FrontWheelCar, Unicycle};
 use liestab::nalgebra::SVector;
-use liestab::{BuildError, ControlAffine, ControlError, Controller, RunError};
+use liestab::{BuildError, ControlAffine, ControlError, Controller, RunError, SettingsError};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -31,7 +31,7 @@ fn saturation_limits_are_checked_when_the_run_starts() {
     ] {
         let got = c.simulate(x0, 1.0).saturation(l).run();
         let Err(RunError::Invalid(e)) = got else { panic!("{l:?}: {got:?}") };
-        let BuildError::InvalidSetting { name, value: v, reason: r } = &e else { panic!("{e}") };
+        let SettingsError { name, value: v, reason: r } = &e;
         assert!(*name == "saturation" && *r == reason, "{e}");
         assert!(v.to_bits() == value.to_bits(), "{e}");
         assert!(e.to_string().starts_with("invalid setting saturation = "), "{e}");

@@ -91,6 +91,25 @@ impl fmt::Display for ParamsFmt<'_> {
     }
 }
 
+/// A setting of a simulation (or a limit-like setting of the builder) outside its range;
+/// nothing ran.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("invalid setting {name} = {value}: {reason}")]
+pub struct SettingsError {
+    /// The setting's name.
+    pub name: &'static str,
+    /// The rejected value.
+    pub value: f64,
+    /// What is required.
+    pub reason: &'static str,
+}
+
+impl From<SettingsError> for BuildError {
+    fn from(e: SettingsError) -> Self {
+        BuildError::InvalidSetting { name: e.name, value: e.value, reason: e.reason }
+    }
+}
+
 /// An invalid controller parameter, found when the controller is built.
 ///
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -103,7 +122,8 @@ pub enum BuildError {
         /// The rejected value.
         value: f64,
     },
-    /// A setting of a simulation or integrator outside its range.
+    /// A setting of the builder outside its range (`max_condition`, `input_limits`, a
+    /// parameter that the float type cannot hold, ...).
     #[error("invalid setting {name} = {value}: {reason}")]
     InvalidSetting {
         /// The setting's name.

@@ -44,7 +44,7 @@ pub use control::{
     Controller, ControllerBuilder, Feedback, GainShaping, Sample, BRACKET_GAIN_LIMIT,
     DEFAULT_MAX_CONDITION,
 };
-pub use error::{BuildError, ControlError};
+pub use error::{BuildError, ControlError, SettingsError};
 pub use frequency::{ColumnFrequency, FrequencyError, ResonanceRule, MAX_KAPPA};
 pub use integrate::MAX_STEPS;
 pub use potential::{Potential, WithPotential};

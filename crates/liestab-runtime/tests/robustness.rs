@@ -131,5 +131,5 @@ fn a_run_error_debugs_as_the_error_and_a_summary() {
     assert!(debug.len() < 600, "{} bytes: {debug}", debug.len());
     // A setting error has no trajectory.
     let e = c.simulate(x0(), f64::NAN).run().unwrap_err();
-    assert!(format!("{e:?}").starts_with("Invalid(InvalidSetting {"), "{e:?}");
+    assert!(format!("{e:?}").starts_with("Invalid(SettingsError {"), "{e:?}");
 }

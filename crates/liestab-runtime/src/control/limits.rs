@@ -19,7 +19,7 @@ use nalgebra::SVector;
 
 use super::controller::Controller;
 use super::convert::{state_f64, to_f64};
-use crate::error::{BuildError, ControlError};
+use crate::error::{BuildError, ControlError, SettingsError};
 use crate::math::{cbrt, min_normal, sqrt};
 use crate::real::Real;
 use crate::system::ControlAffine;
@@ -232,8 +232,8 @@ pub(crate) fn checked_positive<T: Real, const M: usize>(
     values: [f64; M],
     positive: &'static str,
     infinite_ok: bool,
-) -> Result<[T; M], BuildError> {
-    let bad = |value, reason| Err(BuildError::InvalidSetting { name, value, reason });
+) -> Result<[T; M], SettingsError> {
+    let bad = |value, reason| Err(SettingsError { name, value, reason });
     let mut out = [T::zero(); M];
     for (o, &v) in out.iter_mut().zip(&values) {
         if v.is_nan() || v <= 0.0 || (v.is_infinite() && !infinite_ok) {
@@ -268,4 +268,5 @@ pub(crate) fn checked_limits<T: Real, const M: usize>(
             )
         })
         .transpose()
+        .map_err(BuildError::from)
 }

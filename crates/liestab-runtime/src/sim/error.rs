@@ -3,7 +3,7 @@
 use nalgebra::SVector;
 
 use super::trajectory::Trajectory;
-use crate::error::{BuildError, ControlError, StateFmt};
+use crate::error::{ControlError, SettingsError, StateFmt};
 
 /// Why a simulation stopped early. Every variant carries the last accepted state `x` (the state
 /// the run had reached when it stopped), and all but [`SimError::StartOutsideDomain`] its time
@@ -114,7 +114,7 @@ impl<const N: usize> SimError<N> {
 pub enum RunError<const N: usize, const M: usize> {
     /// A setting is invalid; nothing ran.
     #[error(transparent)]
-    Invalid(#[from] BuildError),
+    Invalid(#[from] SettingsError),
     /// The run stopped early: the error (with the last good state) and the trajectory so far.
     #[error("{error}")]
     Interrupted {

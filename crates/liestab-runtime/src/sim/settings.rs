@@ -2,7 +2,7 @@
 
 use super::integrator::{rk4_steps, Integrator};
 use crate::control::feedback::Feedback;
-use crate::error::BuildError;
+use crate::error::SettingsError;
 use crate::integrate::MAX_STEPS;
 
 /// Recordings per oscillation of the highest frequency, by default.
@@ -63,8 +63,8 @@ impl SimSettings {
 
     /// Checks the settings for a run over `[0, t_end]` of a controller with period `eps` and
     /// largest `kappa` `max_kappa`.
-    pub(crate) fn check(&self, t_end: f64, eps: f64, max_kappa: u32) -> Result<(), BuildError> {
-        let bad = |name, value, reason| Err(BuildError::InvalidSetting { name, value, reason });
+    pub(crate) fn check(&self, t_end: f64, eps: f64, max_kappa: u32) -> Result<(), SettingsError> {
+        let bad = |name, value, reason| Err(SettingsError { name, value, reason });
         if !positive(t_end) {
             return bad("t_end", t_end, "it must be positive and finite");
         }

@@ -130,7 +130,7 @@ where
     /// Actuator saturation: the plant clips what it receives to `|u_i| <= limits[i]`
     /// (`f64::INFINITY` for none), whatever the controller commands (with the input errors
     /// added). [`Simulation::run`] refuses a limit that is NaN, not positive or subnormal
-    /// ([`crate::BuildError::InvalidSetting`] named `saturation`). A run whose commanded inputs exceed the limits gets a
+    /// ([`crate::SettingsError`] named `saturation`). A run whose commanded inputs exceed the limits gets a
     /// [`crate::Diagnostic::InputsSaturated`]; compare a controller designed with
     /// [`crate::ControllerBuilder::input_limits`]. The fused right-hand side is not used, since
     /// the inputs are needed one by one.
