@@ -303,10 +303,7 @@ fn invalid_parameters_are_build_errors() {
         .integrator(Integrator::Rk4 { steps_per_period: None })
         .run()
         .unwrap_err();
-    assert!(
-        matches!(e, RunError::Invalid(SettingsError { name: "t_end", .. })),
-        "{e}"
-    );
+    assert!(matches!(e, RunError::Invalid(SettingsError { name: "t_end", .. })), "{e}");
 }
 
 #[test]

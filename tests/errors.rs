@@ -5,9 +5,8 @@
 use liestab::models::{Hovercraft, UnderwaterVehicle};
 use liestab::nalgebra::SVector;
 use liestab::{
-    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError, SettingsError,
-    SimError,
-    MAX_KAPPA,
+    BuildError, ControlAffine, ControlError, Controller, Feedback, Integrator, RunError,
+    SettingsError, SimError, MAX_KAPPA,
 };
 
 type V3 = SVector<f64, 3>;
@@ -152,10 +151,7 @@ fn extreme_settings_are_typed_errors() {
     let c = Controller::builder(Hovercraft).build().unwrap();
     let x0 = V3::new(0.3, 0.2, 0.1);
     let e = c.simulate(x0, 1e300).record_every(1e-10).run().unwrap_err();
-    assert!(
-        matches!(e, RunError::Invalid(SettingsError { name: "record_every", .. })),
-        "{e}"
-    );
+    assert!(matches!(e, RunError::Invalid(SettingsError { name: "record_every", .. })), "{e}");
     assert_eq!(
         e.to_string(),
         "invalid setting record_every = 0.0000000001: the run would record more than 1e8 states"

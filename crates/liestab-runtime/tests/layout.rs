@@ -346,14 +346,16 @@ fn functions(code: &str) -> Vec<(String, usize, usize)> {
         let Some(k) = find_fn(line) else { continue };
         let name: String =
             line[k + 3..].chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
-        // The body: from the first `{` after the signature (none before a `;`: a declaration)
-        // to its matching `}`.
-        let (mut depth, mut opened, mut end) = (0i32, false, None);
+        // The body: from the first `{` after the signature (none before a `;` outside the
+        // signature's brackets, as in `[f64; M]`: a declaration) to its matching `}`.
+        let (mut depth, mut brackets, mut opened, mut end) = (0i32, 0i32, false, None);
         'scan: for (i, l) in lines.iter().enumerate().skip(start) {
             let from = if i == start { k } else { 0 };
             for ch in l[from..].chars() {
                 match ch {
-                    ';' if !opened => break 'scan,
+                    '(' | '[' if !opened => brackets += 1,
+                    ')' | ']' if !opened => brackets -= 1,
+                    ';' if !opened && brackets == 0 => break 'scan,
                     '{' => {
                         depth += 1;
                         opened = true;
@@ -413,7 +415,7 @@ fn the_function_counter_sees_bodies_and_skips_declarations() {
     // The checker itself, on a made-up file: a declaration has no body, comments and blank
     // lines do not count, nested braces close where they should.
     let text = "trait T {\n    fn declared(&self);\n}\nfn f(x: u32) -> u32 {\n    // why\n\n    \
-                if x > 1 { x } else { 0 }\n}\npub(crate) fn g() {}\n";
+                if x > 1 { x } else { 0 }\n}\npub(crate) fn g(a: [f64; 2]) {}\n";
     let found = functions(&code(text));
     let got: Vec<(&str, usize, usize)> =
         found.iter().map(|(n, l, c)| (n.as_str(), *l, *c)).collect();

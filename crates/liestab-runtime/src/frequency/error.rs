@@ -19,7 +19,7 @@ pub enum FrequencyError {
     WrongCount {
         /// `degree-2 brackets`, `degree-3 brackets` or `degree-4 brackets`.
         what: &'static str,
-        /// Columns of that kind in the frame.
+        /// Columns of that degree in the frame.
         expected: usize,
         /// Values given.
         given: usize,

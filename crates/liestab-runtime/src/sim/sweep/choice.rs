@@ -2,7 +2,7 @@
 
 use crate::frequency::column::ColumnFrequency;
 
-/// The frequencies of one sweep cell: `None` for a kind means "chosen automatically".
+/// The frequencies of one sweep cell: `None` for a degree means "chosen automatically".
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct FrequencyChoice {
     /// `kappa` per degree-2 column, in frame order.
