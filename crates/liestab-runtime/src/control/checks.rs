@@ -165,6 +165,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The limiter's scale at `(t, x)`: `|a| / |a without limits|`, 1 where the law is within
     /// the limits; `None` without limits or where the law fails.
+    // Read by the simulation's diagnostics, which only the `std` build has.
+    #[cfg(feature = "std")]
     pub(crate) fn limiter_scale(&self, t: T, x: &SVector<T, N>) -> Option<T> {
         self.limits.as_ref()?;
         let (a, _) = self.plan.solve(&self.system.frame(x), &self.descent(t, x))?;
