@@ -92,9 +92,9 @@ pub use liestab_runtime::{Real, MAX_STEPS};
 // Simulation: settings, runs, trajectories and what they did.
 #[cfg(feature = "std")]
 pub use liestab_runtime::{
-    Diagnostic, Domain, Drift, ErrorEstimate, Everywhere, Integrator, NoDrift, RunError, SimError,
-    SimSettings, Simulation, Trajectory, Verdict, DEFAULT_ATOL, DEFAULT_RTOL, MAX_RECORDS,
-    RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
+    Diagnostic, Domain, Drift, ErrorEstimate, Everywhere, Integrator, NoDrift, RunError,
+    SettingsError, SimError, SimSettings, Simulation, Trajectory, Verdict, DEFAULT_ATOL,
+    DEFAULT_RTOL, MAX_RECORDS, RECORDS_PER_OSCILLATION, RK4_STEPS_PER_OSCILLATION,
 };
 
 // Sweeps: grids of runs from one template, their tables and CSV files.

@@ -5,6 +5,7 @@ use liestab_core::{FrameColumn, MAX_STATES};
 
 use super::column::{ColumnFrequency, MAX_KAPPA};
 use super::error::FrequencyError;
+use super::kind::ColumnKind;
 use super::list::list_frequencies;
 use super::rule::ResonanceRule;
 use super::validate::validate;
@@ -14,29 +15,30 @@ use super::validate::validate;
 /// `kappa3 = kappa1 + kappa2` (then the least `kappa1`), for a degree-4 bracket with a field
 /// thrice the least `kappa`, and with both fields twice the pair `kappa2 < kappa1` with the
 /// least `kappa' = 2 kappa1 - kappa2` (then the least `kappa1`), that keeps all frequencies so
-/// far valid.
-pub fn choose<const N: usize>(
+/// far valid (the tests' reference for the choice the builder makes).
+#[cfg(test)]
+pub(crate) fn choose<const N: usize>(
     frame: &[FrameColumn; N],
     order: ResonanceRule,
 ) -> [ColumnFrequency; N] {
     complete(frame, &[None; N], &[""; N], order).unwrap_or([ColumnFrequency::None; N])
 }
 
-/// Candidate values for a bracket column, smallest first (see [`choose`]).
+/// Candidate values for a bracket column, smallest first (as [`complete`] tries them).
 fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
-    let kind = ColumnFrequency::kind_of(column);
-    let degree2 = matches!(kind, ColumnFrequency::Degree2(_))
-        .then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
-    let degree3 = matches!(kind, ColumnFrequency::Degree3(..)).then(|| {
+    let kind = ColumnKind::of(column);
+    let degree2 =
+        (kind == ColumnKind::Degree2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
+    let degree3 = (kind == ColumnKind::Degree3).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|sum| (1..sum.div_ceil(2)).map(move |k1| (k1, sum - k1)))
             .map(|(k1, k2)| ColumnFrequency::Degree3(k1, k2))
     });
-    let thrice = matches!(kind, ColumnFrequency::Degree4Thrice(_))
+    let thrice = (kind == ColumnKind::Degree4Thrice)
         .then(|| (1..=MAX_KAPPA / 3).map(ColumnFrequency::Degree4Thrice));
     // kappa2 and kappa' = 2 kappa1 - kappa2 play the same part, so kappa2 < kappa1 < kappa':
     // by the largest, kappa', then kappa1.
-    let twice = matches!(kind, ColumnFrequency::Degree4Twice(..)).then(|| {
+    let twice = (kind == ColumnKind::Degree4Twice).then(|| {
         (3..=MAX_KAPPA)
             .flat_map(|top| ((top + 2) / 2..top).map(move |k1| (k1, 2 * k1 - top)))
             .filter(|&(k1, k2)| 0 < k2 && k2 < k1)
@@ -54,7 +56,7 @@ fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
 /// them: each missing column, in frame order, gets the smallest candidate that is valid with
 /// everything given and chosen so far. Errors for invalid given values end with the nearest
 /// valid choice and the names of the columns that were to be chosen automatically.
-pub fn complete<const N: usize>(
+pub(crate) fn complete<const N: usize>(
     frame: &[FrameColumn; N],
     given: &[Option<ColumnFrequency>; N],
     columns: &'static [&'static str; N],
@@ -162,16 +164,10 @@ pub(super) fn neighbours(f: ColumnFrequency, d: i64) -> heapless::Vec<ColumnFreq
                     }
                 }
             }
-            // kappa2 breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix
-            // it), so the keys are distinct and an unstable sort is exact.
-            // Every value is at most MAX_KAPPA (`pos`); saturating all the same.
-            out.sort_unstable_by_key(|f| match *f {
-                ColumnFrequency::Degree3(x, y) => (x.saturating_add(y), x, y),
-                ColumnFrequency::Degree4Twice(x, y) => {
-                    (x.saturating_mul(2).saturating_sub(y).max(x).max(y), x, y)
-                }
-                _ => (0, 0, 0),
-            });
+            // By the largest frequency (kappa3 or kappa'), then the free integers: kappa2
+            // breaks the ties (a degree-4 pair's largest frequency and kappa1 do not fix it),
+            // so the keys are distinct and an unstable sort is exact.
+            out.sort_unstable_by_key(|f| (f.largest(), f.free()));
         }
     }
     out
