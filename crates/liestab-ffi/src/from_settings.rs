@@ -78,13 +78,10 @@ impl<const N: usize, const M: usize> Settings<N, M> {
             b = b.degree3_frequencies(columns(3).map(|(_, f)| (f[0], f[1])));
         }
         if given(4) {
-            b = b.degree4_frequencies(columns(4).map(|(c, f)| {
-                match ColumnFrequency::kind_of(&c) {
-                    ColumnFrequency::Degree4Thrice(_) => ColumnFrequency::Degree4Thrice(f[0]),
-                    // A word of three fields has no law: the builder refuses the frame.
-                    _ => ColumnFrequency::Degree4Twice(f[0], f[1]),
-                }
-            }));
+            // A word of three fields gets `None`: the builder refuses the frame.
+            b = b.degree4_frequencies(
+                columns(4).map(|(c, f)| ColumnFrequency::for_column(&c, f[0], f[1])),
+            );
         }
         b
     }

@@ -15,8 +15,9 @@ use core::cmp::Ordering::{Equal, Less};
 use nalgebra::SVector;
 
 use super::controller::Controller;
-use super::numerics::{solved_with_condition, state_f64, to_f64};
+use super::convert::{state_f64, to_f64};
 use super::shaping::Shaping;
+use super::solve::solved_with_condition;
 use crate::error::ControlError;
 use crate::real::Real;
 use crate::system::ControlAffine;
@@ -31,9 +32,8 @@ pub(crate) enum Checked {
     Time,
 }
 
-/// True when every entry is finite. With early exits: measured in the car's simulation stage,
-/// they cost less (3 ns of 78 per evaluation) than a branch-free fold, which LLVM does not
-/// turn into vector compares here.
+/// True when every entry is finite. With early exits: in the car's simulation stage they cost
+/// less than a branch-free fold, which LLVM does not turn into vector compares here.
 #[inline]
 pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     v.iter().all(|e| e.is_finite())
@@ -165,6 +165,8 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// The limiter's scale at `(t, x)`: `|a| / |a without limits|`, 1 where the law is within
     /// the limits; `None` without limits or where the law fails.
+    // Read by the simulation's diagnostics, which only the `std` build has.
+    #[cfg(feature = "std")]
     pub(crate) fn limiter_scale(&self, t: T, x: &SVector<T, N>) -> Option<T> {
         self.limits.as_ref()?;
         let (a, _) = self.plan.solve(&self.system.frame(x), &self.descent(t, x))?;
