@@ -10,9 +10,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The crates whose API users reach: the facade and the runtime it re-exports (the proc
-/// macros are the facade's `system` and `potential`; the symbolic engine is internal).
-const CRATES: [&str; 3] = ["liestab", "liestab-runtime", "liestab-core"];
+/// The crates whose API users reach: the facade, the runtime it re-exports and the C ABI's
+/// support crate (the proc macros are the facade's `system`, `potential` and `export_c`; the
+/// symbolic engine is internal).
+const CRATES: [&str; 4] = ["liestab", "liestab-runtime", "liestab-core", "liestab-ffi"];
 
 #[test]
 fn public_api_is_the_checked_list() {

@@ -10,7 +10,7 @@ use liestab::models::{
 use liestab::nalgebra::SVector;
 use liestab::{
     BuildError, ColumnFrequency, ControlAffine, ControlError, Controller, Diagnostic, Feedback,
-    FrequencyError, Integrator, RunError, SimError,
+    FrequencyError, Integrator, RunError, SettingsError, SimError,
 };
 
 /// `|x(eps) - x0 - eps F(x0) a| / eps` for one period with `a` frozen, no drift.
@@ -303,10 +303,7 @@ fn invalid_parameters_are_build_errors() {
         .integrator(Integrator::Rk4 { steps_per_period: None })
         .run()
         .unwrap_err();
-    assert!(
-        matches!(e, RunError::Invalid(BuildError::InvalidSetting { name: "t_end", .. })),
-        "{e}"
-    );
+    assert!(matches!(e, RunError::Invalid(SettingsError { name: "t_end", .. })), "{e}");
 }
 
 #[test]

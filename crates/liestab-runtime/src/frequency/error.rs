@@ -2,8 +2,8 @@
 
 use core::fmt;
 
-use super::column::ColumnFrequency;
-use super::list::{Freq, NAMES, THRICE_PRIME, TWICE_PRIME};
+use super::column::{ColumnFrequency, NAMES, THRICE_PRIME, TWICE_PRIME};
+use super::list::Freq;
 
 /// Why a choice of frequencies is invalid.
 ///
@@ -19,7 +19,7 @@ pub enum FrequencyError {
     WrongCount {
         /// `degree-2 brackets`, `degree-3 brackets` or `degree-4 brackets`.
         what: &'static str,
-        /// Columns of that kind in the frame.
+        /// Columns of that degree in the frame.
         expected: usize,
         /// Values given.
         given: usize,

@@ -1,11 +1,17 @@
 //! The simulation side: closed-loop runs, trajectories and sweeps. Needs `std` (threads,
 //! files, growing records); the control law it drives does not.
 //!
-//! - `settings.rs`: the plain settings of a run ([`SimSettings`]);
+//! - `settings.rs`: the plain settings of a run ([`SimSettings`]) and their checks;
+//! - `plain_settings.rs`: their setters, written once for [`SimSettings`] and [`Simulation`];
 //! - `integrator.rs`: which integrator ([`Integrator`]) and its defaults;
 //! - `drift.rs`, `domain.rs`: the drift `g(t, x)` and the admissible domain;
-//! - `simulation.rs`, `run.rs`: [`Simulation`], a run as it is configured, and its run;
-//! - `runner.rs`, `loops.rs`: the state of a run and its step loops;
+//! - `simulation.rs`: [`Simulation`], a run as it is configured;
+//! - `run.rs`: [`Simulation::run`]: the checks, the integration and its finer reference, the
+//!   notes and the verdict;
+//! - `integration.rs`: one integration's state and what each step does (right-hand side,
+//!   recording, checks);
+//! - `step_loops.rs`: the RK4 and the Dormand-Prince loops;
+//! - `norm.rs`: the 2-norm of an error, without overflow at large scales;
 //! - `trajectory.rs`: what a run recorded and its figures of merit;
 //! - `verdict.rs`, `diagnostic.rs`: what a run did and notes about it;
 //! - `estimate.rs`, `compare.rs`: the difference to a finer run;
@@ -18,18 +24,17 @@ pub(crate) mod domain;
 pub(crate) mod drift;
 mod error;
 mod estimate;
+mod integration;
 pub(crate) mod integrator;
-mod loops;
 mod norm;
+mod plain_settings;
 mod run;
-mod runner;
 pub(crate) mod settings;
 pub(crate) mod simulation;
+mod step_loops;
 mod sweep;
 pub(crate) mod trajectory;
 pub(crate) mod verdict;
-
-use nalgebra::SVector;
 
 pub use diagnostic::Diagnostic;
 pub use domain::{Domain, Everywhere};
@@ -45,8 +50,3 @@ pub use sweep::{
 };
 pub use trajectory::Trajectory;
 pub use verdict::Verdict;
-
-/// A state written as `(0, 1, 0.5)`, as in the runtime's messages.
-pub fn format_state<const N: usize>(x: &SVector<f64, N>) -> String {
-    crate::error::StateFmt(x.as_slice()).to_string()
-}

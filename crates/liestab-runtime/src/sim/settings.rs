@@ -2,7 +2,7 @@
 
 use super::integrator::{rk4_steps, Integrator};
 use crate::control::feedback::Feedback;
-use crate::error::BuildError;
+use crate::error::SettingsError;
 use crate::integrate::MAX_STEPS;
 
 /// Recordings per oscillation of the highest frequency, by default.
@@ -12,8 +12,9 @@ pub const RECORDS_PER_OSCILLATION: f64 = 8.0;
 pub const MAX_RECORDS: f64 = 1e8;
 
 /// The settings of a closed-loop run that are plain values: the feedback, the integrator, what
-/// is recorded, the stop conditions and the error estimate. A [`crate::Simulation`] holds one
-/// (its methods of the same names set it, [`crate::Simulation::settings`] replaces it); a
+/// is recorded, the stop conditions and the error estimate, each with a setter of its name
+/// (`plain_settings.rs`). A [`crate::Simulation`] holds one (its setters of the same names set
+/// it, [`crate::Simulation::settings`] replaces it); a
 /// [`crate::Sweep`] applies one to every run, so that every setting here works in sweeps.
 ///
 /// What borrows or has its own type stays with the simulation: the drift, the domain, input
@@ -60,59 +61,10 @@ impl SimSettings {
         Self::default()
     }
 
-    /// Continuous or sampled feedback.
-    pub fn feedback(mut self, feedback: Feedback) -> Self {
-        self.feedback = feedback;
-        self
-    }
-
-    /// The integrator.
-    pub fn integrator(mut self, integrator: Integrator) -> Self {
-        self.integrator = integrator;
-        self
-    }
-
-    /// Ends the run when `|x - x*|` exceeds `bound`.
-    pub fn norm_bound(mut self, bound: f64) -> Self {
-        self.norm_bound = Some(bound);
-        self
-    }
-
-    /// Records every `dt` (by default [`RECORDS_PER_OSCILLATION`] times per oscillation of the
-    /// highest frequency).
-    pub fn record_every(mut self, dt: f64) -> Self {
-        self.record_every = Some(dt);
-        self
-    }
-
-    /// Also records the inputs `u(t)`.
-    pub fn record_inputs(mut self, yes: bool) -> Self {
-        self.record_inputs = yes;
-        self
-    }
-
-    /// Also runs the closed loop with a finer integrator ([`Integrator::finer`]: half the RK4
-    /// step, or tolerances 100 times tighter) and stores the difference in
-    /// [`crate::Trajectory::error_estimate`]; adds [`crate::Diagnostic::InaccurateIntegration`]
-    /// when it is large. Costs about two to three times the run.
-    pub fn estimate_error(mut self, yes: bool) -> Self {
-        self.estimate_error = yes;
-        self
-    }
-
-    /// Ends the run with [`crate::SimError::StepLimit`] after `n` integrator steps (accepted
-    /// and rejected), e.g. to bound the cost of each run in a sweep. Continuous feedback is not
-    /// smooth where a coefficient changes sign (`sqrt |a|`, `cbrt a`), and an adaptive
-    /// integrator can take millions of steps there.
-    pub fn max_steps(mut self, n: usize) -> Self {
-        self.max_steps = Some(n);
-        self
-    }
-
     /// Checks the settings for a run over `[0, t_end]` of a controller with period `eps` and
     /// largest `kappa` `max_kappa`.
-    pub(crate) fn check(&self, t_end: f64, eps: f64, max_kappa: u32) -> Result<(), BuildError> {
-        let bad = |name, value, reason| Err(BuildError::InvalidSetting { name, value, reason });
+    pub(crate) fn check(&self, t_end: f64, eps: f64, max_kappa: u32) -> Result<(), SettingsError> {
+        let bad = |name, value, reason| Err(SettingsError { name, value, reason });
         if !positive(t_end) {
             return bad("t_end", t_end, "it must be positive and finite");
         }
