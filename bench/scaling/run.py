@@ -447,10 +447,29 @@ def expansion(timers, sys_):
     return opt
 
 
+def load():
+    """The 1, 5 and 15 minute load averages (as `uptime` prints them)."""
+    return [round(v, 2) for v in os.getloadavg()]
+
+
+def keep_run(row, new):
+    """Adds one harness run's times to the row: each `_ns` key's every value in
+    `eval_all[key]`, its least in `eval[key]`."""
+    runs = row.setdefault("eval_all", {})
+    for key, value in new.items():
+        if key.endswith("_ns"):
+            runs.setdefault(key, []).append(value)
+            row["eval"][key] = min(row["eval"].get(key, value), value)
+        elif key not in row["eval"]:
+            row["eval"][key] = value
+    row.setdefault("eval_load", []).append(load())
+
+
 def measure(sys_, timers, args):
     print(f"== {sys_.name} (n = {sys_.n})", flush=True)
     path = write_crate(sys_)
-    row = {"family": sys_.family, "k": sys_.k, "n": sys_.n, "m": len(sys_.fields)}
+    row = {"family": sys_.family, "k": sys_.k, "n": sys_.n, "m": len(sys_.fields),
+           "load_before": load()}
     if hasattr(sys_, "cond"):
         row["mixing_cond"] = sys_.cond
     row["expand"] = expansion(timers, sys_)
@@ -460,9 +479,12 @@ def measure(sys_, timers, args):
     exe, gen_s, gcc_s, c_bytes, instr, version = casadi_build(sys_, args.rounds)
     row.update({"casadi_gen_s": gen_s, "casadi_gcc_s": gcc_s, "casadi_c_bytes": c_bytes,
                 "casadi_a_instructions": instr, "casadi_version": version})
+    row["build_load"] = load()
     out = subprocess.check_output(NICE + [exe]).decode()
-    row["eval"] = json.loads(out)
+    row["eval"] = {}
+    keep_run(row, json.loads(out))
     row["eval"].update(count_instructions(exe))
+    row["load_after"] = load()
     print(json.dumps(row), flush=True)
     return row
 
@@ -499,14 +521,16 @@ def main():
         timers = build_timer()
         rows = load_results()
         only = {int(k) for k in args.only_k.split(",") if k}
-        for family in args.families.split(","):
-            for k in SIZES[family]:
-                sys_ = FAMILIES[family](k)
-                if sys_.n > args.max_n or (only and k not in only):
-                    continue
-                row = measure(sys_, timers, args)
-                rows = [r for r in rows if (r["family"], r["k"]) != (family, k)] + [row]
-                save(rows)
+        # Smallest systems first across the families, so that a run cut short has every
+        # family up to some size.
+        todo = sorted((FAMILIES[f](k) for f in args.families.split(",") for k in SIZES[f]
+                       if not only or k in only), key=lambda s: s.n)
+        for sys_ in todo:
+            if sys_.n > args.max_n:
+                continue
+            row = measure(sys_, timers, args)
+            rows = [r for r in rows if (r["family"], r["k"]) != (sys_.family, sys_.k)] + [row]
+            save(rows)
     import report
 
     report.main(load_results(), PLOT)
@@ -514,8 +538,9 @@ def main():
 
 def eval_again(times, families):
     """Reruns each built harness `times` times (families in turn, so that interference from
-    other load falls on different rows) and keeps each row's least time per function: on a
-    shared machine interference only adds time."""
+    other load falls on different rows) and keeps each row's least time per function (on a
+    shared machine interference only adds time) beside every run's (`eval_all`, for the
+    spread) and the load average after each run (`eval_load`)."""
     rows = load_results()
     for _ in range(times):
         for r in rows:
@@ -535,13 +560,9 @@ def eval_again(times, families):
             if "l_g_instructions" not in r["eval"]:
                 r["eval"].update(count_instructions(exe))
             new = json.loads(subprocess.check_output(NICE + [exe]).decode())
-            for key, value in new.items():
-                if key.endswith("_ns"):
-                    r["eval"][key] = min(r["eval"].get(key, value), value)
-                elif key not in r["eval"]:
-                    r["eval"][key] = value
+            keep_run(r, new)
             r["eval_runs"] = r.get("eval_runs", 1) + 1
-            print(r["family"], r["n"], json.dumps(new), flush=True)
+            print(r["family"], r["n"], load(), json.dumps(new), flush=True)
         save(rows)
 
 
