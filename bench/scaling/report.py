@@ -51,10 +51,36 @@ def by_family(rows):
     return out
 
 
+def run_ratios(r, num="liestab_a_ns", den="casadi_a_ns"):
+    """The ratio of each harness run (both sides timed in the same run), over the runs."""
+    runs = r.get("eval_all", {})
+    return [a / b for a, b in zip(runs.get(num, []), runs.get(den, []))]
+
+
+def spread(r, key):
+    """(largest - least) / least of one function's times over the harness runs."""
+    v = r.get("eval_all", {}).get(key, [])
+    return (max(v) - min(v)) / min(v) if len(v) > 1 else float("nan")
+
+
+def cpu_model():
+    import subprocess
+
+    try:
+        out = subprocess.check_output(["lscpu"], text=True, env={"LC_ALL": "C"})
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown CPU"
+    for line in out.splitlines():
+        if line.startswith("Model name:"):
+            return line.split(":", 1)[1].strip()
+    return "unknown CPU"
+
+
 def table(rows):
     head = ("| family | n | expansion (ms): optimised / opt-level 0 | release build (s) | "
             "debug check (s) | expanded tokens (KB) | machine code (KB) | "
             "liestab a(x) (ns): emitted solve / runtime LU | CasADi a(x) (ns) | **ratio** | "
+            "ratio over runs | "
             "instructions: liestab / CasADi | ratio | F(x) (ns): liestab / CasADi | "
             "max diff a(x) |")
     lines = [head, "|" + "---|" * head.count(" |")]
@@ -65,14 +91,34 @@ def table(rows):
             general = v.get("liestab_a_general_ns", float("nan"))
             best = v["liestab_a_ns"]
             li, ci = v.get("l_a_instructions", float("nan")), v.get("c_a_instructions", float("nan"))
+            rr = run_ratios(r)
+            ratio_range = (f"{min(rr):.2f} to {max(rr):.2f} ({len(rr)})" if len(rr) > 1
+                           else "-")
             lines.append(
                 f"| {family} | {r['n']} | {e['total_ms']:.1f} / {e['total_opt0_ms']:.0f} | "
                 f"{r['release_s']:.1f} | {r['check_s']:.1f} | {e['tokens_bytes'] / 1e3:.0f} | "
                 f"{r['machine_code_bytes'] / 1e3:.0f} | {emitted} / {general:.0f} | "
-                f"{v['casadi_a_ns']:.0f} | **{best / v['casadi_a_ns']:.2f}** | "
+                f"{v['casadi_a_ns']:.0f} | **{best / v['casadi_a_ns']:.2f}** | {ratio_range} | "
                 f"{li:.0f} / {ci:.0f} | {li / ci:.2f} | "
                 f"{v['liestab_F_ns']:.0f} / {v['casadi_F_ns']:.0f} | "
                 f"{max(v['max_abs_diff_a'], v.get('max_abs_diff_a_general', 0)):.1e} |")
+    return "\n".join(lines)
+
+
+def repeats(rows):
+    """Per row: how many harness runs, each side's spread over them, the load averages."""
+    head = ("| family | n | runs | liestab a(x) spread | CasADi a(x) spread | ratio: least run / "
+            "largest run | 1-min load during the runs |")
+    lines = [head, "|" + "---|" * head.count(" |")]
+    for family, rs in by_family(rows).items():
+        for r in rs:
+            rr = run_ratios(r)
+            loads = [l[0] for l in r.get("eval_load", [])]
+            lines.append(
+                f"| {family} | {r['n']} | {len(rr)} | {100 * spread(r, 'liestab_a_ns'):.0f}% | "
+                f"{100 * spread(r, 'casadi_a_ns'):.0f}% | "
+                f"{min(rr):.2f} / {max(rr):.2f} | "
+                f"{min(loads):.1f} to {max(loads):.1f} |")
     return "\n".join(lines)
 
 
@@ -143,7 +189,7 @@ def plot(rows, path):
     ax.set_xlabel("states n")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=6)
-    fig.suptitle("liestab against CasADi as systems grow (AMD EPYC, shared 2-core machine)")
+    fig.suptitle(f"liestab against CasADi as systems grow ({cpu_model()}, shared 2-core machine)")
     fig.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -154,6 +200,10 @@ def main(rows, plot_path):
         print("no results yet")
         return
     print(table(rows))
+    print()
+    print("Repeated harness runs (times: least of the runs; spread (largest - least) / least):")
+    print()
+    print(repeats(rows))
     print()
     print("Fitted log-log exponents (sizes n >= 6; in brackets the slope between the two largest):")
     print()
