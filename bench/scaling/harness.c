@@ -6,6 +6,8 @@
  * state. Prints one JSON object: per function and side the least, over ROUNDS alternating
  * rounds, of the median of REPS repetitions, in nanoseconds per evaluation.
  * Built by bench/scaling/run.py with -DNSTATES=n -DSCALE=s (states uniform in [-s, s]^n).
+ * Also prints the time of liestab_new (Controller::builder(..).build(), whose frequency rule
+ * checks grow steeply with the number of bracket columns).
  * `harness count WHICH ITERS` (WHICH one of c_a, l_a, l_g, c_f, l_f) only runs that function ITERS
  * times, for counting its instructions under callgrind. */
 #include <math.h>
@@ -130,7 +132,9 @@ int main(int argc, char **argv) {
             s ^= s << 13; s ^= s >> 7; s ^= s << 17;
             states[i][k] = SCALE * (2.0 * ((s >> 11) * (1.0 / 9007199254740992.0)) - 1.0);
         }
+    double built = now();
     ctrl = liestab_new();
+    double build_ms = (now() - built) * 1e3;
     if (!ctrl) {
         printf("{\"error\": \"liestab's controller did not build\"}\n");
         return 1;
@@ -158,7 +162,7 @@ int main(int argc, char **argv) {
            "\"casadi_F_ns\": %.3f, \"liestab_F_ns\": %.3f, \"max_abs_diff_a\": %.3e, "
            "\"max_rel_diff_a\": %.3e, \"max_abs_diff_a_general\": %.3e, "
            "\"max_rel_diff_a_general\": %.3e, \"max_abs_diff_F\": %.3e, "
-           "\"max_rel_diff_F\": %.3e, \"refused\": %d}\n",
-           ca, la, lg, cf, lf, diff_a, rel_a, diff_g, rel_g, diff_f, rel_f, refused);
+           "\"max_rel_diff_F\": %.3e, \"refused\": %d, \"controller_build_ms\": %.3f}\n",
+           ca, la, lg, cf, lf, diff_a, rel_a, diff_g, rel_g, diff_f, rel_f, refused, build_ms);
     return 0;
 }

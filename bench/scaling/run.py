@@ -43,7 +43,10 @@ RESULTS = os.path.join(OUT, "results.json")
 PLOT = os.path.join(ROOT, "docs", "img", "scaling.png")
 CARGO_TARGET = os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
 GEN_TARGET = os.path.join(CARGO_TARGET, "scaling-gen")
-NICE = ["nice"]
+# Builds and runs at nice 10, to leave a shared machine to the others; LIESTAB_SCALING_NICE=0
+# runs at the normal priority (under other load a nice-10 harness gets a small share of the CPU:
+# its ratios hold, its absolute times do not).
+NICE = [] if os.environ.get("LIESTAB_SCALING_NICE") == "0" else ["nice"]
 
 sys.path.insert(0, os.path.join(ROOT, "bench", "peers"))
 from run import VENV, ensure_venv  # noqa: E402  (bench/peers/run.py: the shared venv)
@@ -483,7 +486,8 @@ def measure(sys_, timers, args):
     out = subprocess.check_output(NICE + [exe]).decode()
     row["eval"] = {}
     keep_run(row, json.loads(out))
-    row["eval"].update(count_instructions(exe))
+    if sys_.n <= args.count_max_n:
+        row["eval"].update(count_instructions(exe))
     row["load_after"] = load()
     print(json.dumps(row), flush=True)
     return row
@@ -510,6 +514,9 @@ def main():
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--only-k", type=str, default="", help="comma-separated k to run")
     parser.add_argument("--plot-only", action="store_true")
+    parser.add_argument("--count-max-n", type=int, default=24,
+                        help="count instructions under callgrind only up to this size (the "
+                             "controller's build, run twice per count, takes seconds above)")
     parser.add_argument("--eval-again", type=int, default=0, metavar="K",
                         help="rerun the built harnesses K times, keeping each time's least")
     args = parser.parse_args()
@@ -557,7 +564,7 @@ def eval_again(times, families):
                                       env=cargo_env())
             if os.path.getmtime(os.path.join(HERE, "harness.c")) > os.path.getmtime(exe):
                 compile_harness(name, r["n"], sys_.scale)
-            if "l_g_instructions" not in r["eval"]:
+            if "l_g_instructions" not in r["eval"] and r["n"] <= 24:
                 r["eval"].update(count_instructions(exe))
             new = json.loads(subprocess.check_output(NICE + [exe]).decode())
             keep_run(r, new)
