@@ -103,6 +103,7 @@ mod tests {
     use crate::expand_str;
     use crate::expr::eval::eval;
     use crate::rng::Sampler;
+    use crate::solve::inverse;
     use crate::System;
 
     fn system(attr: &str) -> System {
@@ -217,6 +218,30 @@ mod tests {
         );
         let sys = system(&attr);
         assert_eq!(planned(&sys).1.err(), Some(Unsupported::BlowUp(3)));
+    }
+
+    #[test]
+    fn blocks_of_long_sums_keep_their_minors_as_written() {
+        // The two-trailer robot with the paper's constants: its blocks of degree-2 to degree-4
+        // brackets multiply out into several times the operations of their minors as written,
+        // which the plan therefore keeps.
+        let sys = system(
+            "state = [x1, x2, x3, x4, x5], fields = { f1: [cos(x3), sin(x3), 0, sin(x3 - x4), \
+             sin(x3 - x5) - 1.1 * sin(x3 - x4) * cos(x4 - x5)], f2: [0, 0, 1, -0.1 * cos(x3 - x4), \
+             0.11 * cos(x3 - x4) * cos(x4 - x5) - 0.1 * cos(x3 - x5)] }, \
+             frame = [f1, f2, [f1, f2], [[f1, f2], f1], [[[f1, f2], f1], f1]]",
+        );
+        let (g, p) = planned(&sys);
+        let p = p.expect("specialised");
+        let (mut chosen, mut multiplied_out) = (0, 0);
+        for b in p.blocks.iter().filter(|b| b.rows.len() > 1) {
+            chosen += inverse::cost(&g, &b.entries, &(b.det, b.adj.clone()));
+            let mut g2 = sys.graph.clone();
+            let expanded = inverse::invert_expanded(&mut g2, &b.entries).expect("expands");
+            multiplied_out += inverse::cost(&g2, &b.entries, &expanded);
+        }
+        assert!(2 * chosen < multiplied_out, "{chosen} against {multiplied_out} operations");
+        check_inverses(&sys, &g, &p);
     }
 
     #[test]
