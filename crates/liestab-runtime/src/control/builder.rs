@@ -93,7 +93,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
     /// `-(x - x*)` and is only shorter, so far from the target the inputs run at their limits
     /// and near it the law is the unlimited one (the same bits), and the local exponential
     /// stability of Theorem 1 is untouched. Far from the target the rate is lower (only
-    /// checked numerically: `tests/input_limits.rs`, `examples/turtlebot.rs`). `build`
+    /// checked numerically: `tests/it/input_limits.rs`, `examples/turtlebot.rs`). `build`
     /// refuses a limit that is NaN, not positive, or subnormal in the controller's float type.
     ///
     /// Choosing `eps` under limits: a bracket column's inputs grow as `eps^(1/degree - 1)` for

@@ -56,9 +56,9 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// these are the brackets' motion. Where the fields' own first-order motion vanishes, they
     /// are all there is: the unicycle's `y` at heading 0, the chained form's bracket states
     /// at 0. [`Controller::state_excursions_with_field_bounds`] is a bound. Asserted
-    /// (`tests/excursion.rs`, unicycle, car, chained form, `eps P <= 1e-2`):
-    /// `|x(t) - x(t_j)| <= 1.1 |E|` in the Euclidean norm; a single component can exceed its
-    /// `E_k` several times.
+    /// (`crates/liestab-runtime/tests/it/excursion.rs`, unicycle, car, chained form,
+    /// `eps P <= 1e-2`): `|x(t) - x(t_j)| <= 1.1 |E|` in the Euclidean norm; a single
+    /// component can exceed its `E_k` several times.
     pub fn state_excursions(&self, x: &SVector<T, N>, a: &SVector<T, N>) -> SVector<T, N> {
         let f = self.system.fields(x);
         let b = self.input_excursions(a);

@@ -1,13 +1,12 @@
 //! Bad inputs are typed errors, never `Ok(NaN)`, a panic or a hang: times, step
 //! counts, overflowing amplitudes, huge scales, mismatched slices. The system is the unicycle
-//! of `common/mod.rs`.
+//! of `common.rs`.
 
 use liestab_runtime::frequency::{validate, ColumnFrequency, FrequencyError, ResonanceRule};
 use liestab_runtime::{ControlError, Controller, Integrator};
 use nalgebra::SVector;
 
-mod common;
-use common::Unicycle;
+use crate::common::Unicycle;
 
 fn x0() -> SVector<f64, 3> {
     SVector::from([1.0, -0.5, 0.3])

@@ -8,9 +8,8 @@
 //! the unicycle, the front-wheel car and the chained form of order 5, written by hand (the
 //! runtime has no macro).
 
-mod common;
 
-use common::Unicycle;
+use crate::common::Unicycle;
 use liestab_runtime::frequency::ColumnFrequency;
 use liestab_runtime::{ControlAffine, Controller, FrameColumn, Real};
 use nalgebra::{SMatrix, SVector};

@@ -2,9 +2,8 @@
 //! with columns swapped or renamed, shards of different splits or missing shards, a sweep
 //! without runs, a NaN `eps`; NaN rows read from a file form one cell.
 
-mod common;
 
-use common::Unicycle;
+use crate::common::Unicycle;
 use liestab_runtime::{
     Controller, Integrator, NoDrift, Shard, SimSettings, Sweep, SweepCsvError, SweepError,
     SweepTable,
