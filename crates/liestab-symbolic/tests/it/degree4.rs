@@ -7,8 +7,8 @@ use liestab_symbolic::lie::bracket::BracketCache;
 use liestab_symbolic::rng::Sampler;
 use liestab_symbolic::{expand_str, Expansion, FrameColumn};
 
-const CHAINED5: &str = include_str!("data/chained5.txt");
-const TRAILERS: &str = include_str!("data/trailers.txt");
+const CHAINED5: &str = include_str!("../data/chained5.txt");
+const TRAILERS: &str = include_str!("../data/trailers.txt");
 const TRAILERS_ITEM: &str =
     "pub struct Trailers { pub d0: f64, pub d1: f64, pub l1: f64, pub l2: f64 }";
 
