@@ -2,7 +2,6 @@
 //! scalar gain it is the averaged one-period map's `-ln(1 - gamma eps) / eps`, not the slower
 //! rate of the in-period swings (0.84 for the first case below, fitted on their envelope).
 
-
 use crate::common::Unicycle;
 use liestab_runtime::{Controller, Integrator};
 use nalgebra::SVector;

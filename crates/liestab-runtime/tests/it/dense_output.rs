@@ -3,7 +3,6 @@
 //! same final state, to the bit), and the states recorded inside steps must be the continuous
 //! extension's, not a step's end.
 
-
 use crate::common::Unicycle;
 use liestab_runtime::{Controller, Integrator};
 use nalgebra::SVector;

@@ -1,7 +1,6 @@
 //! Issue 33's edges of the control law: gain shaping far from the target, the sampled
 //! feedback's inputs at times that lose the phase, and a non-finite frame at the target.
 
-
 use crate::common::Unicycle;
 use liestab_runtime::{
     BuildError, ControlAffine, ControlError, Controller, FrameColumn, GainShaping, Real,

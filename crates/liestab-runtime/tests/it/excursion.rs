@@ -8,7 +8,6 @@
 //! the unicycle, the front-wheel car and the chained form of order 5, written by hand (the
 //! runtime has no macro).
 
-
 use crate::common::Unicycle;
 use liestab_runtime::frequency::ColumnFrequency;
 use liestab_runtime::{ControlAffine, Controller, FrameColumn, Real};

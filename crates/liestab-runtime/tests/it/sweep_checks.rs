@@ -2,7 +2,6 @@
 //! with columns swapped or renamed, shards of different splits or missing shards, a sweep
 //! without runs, a NaN `eps`; NaN rows read from a file form one cell.
 
-
 use crate::common::Unicycle;
 use liestab_runtime::{
     Controller, Integrator, NoDrift, Shard, SimSettings, Sweep, SweepCsvError, SweepError,

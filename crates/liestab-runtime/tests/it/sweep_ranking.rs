@@ -2,7 +2,6 @@
 //! above the limits; a ranking by settling time; unknown numbers written as `-`; what the decay
 //! rate and the practical radius of a late-converging run measure.
 
-
 use crate::common::Unicycle;
 use liestab_runtime::{
     Controller, Feedback, RunOutcome, SimSettings, Sweep, SweepError, SweepRow, SweepTable, Verdict,
