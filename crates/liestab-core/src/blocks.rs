@@ -9,7 +9,9 @@
 //! pivot choice from [`pivot_replaces`], so the pivots that emitted code reports are those the
 //! runtime's LU finds.
 
-use crate::MAX_STATES;
+/// The largest number of states `N` (and of frame columns) that liestab handles: its
+/// structures use fixed-size storage, so that the controller runs without an allocator.
+pub const MAX_STATES: usize = 32;
 
 /// Why a frame has no block structure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,74 +137,91 @@ fn perfect_matching(n: usize, pattern: &Pattern) -> Option<[usize; MAX_STATES]> 
 /// every component it needs (Tarjan's algorithm emits them in that order): the vertices in that
 /// order, the end of each component in it, and the number of components.
 fn tarjan(n: usize, deps: &Pattern) -> ([usize; MAX_STATES], [usize; MAX_STATES], usize) {
-    struct State {
-        n: usize,
-        index: [Option<usize>; MAX_STATES],
-        low: [usize; MAX_STATES],
-        on_stack: [bool; MAX_STATES],
-        stack: [usize; MAX_STATES],
-        depth: usize,
-        next: usize,
-        order: [usize; MAX_STATES],
-        placed: usize,
-        ends: [usize; MAX_STATES],
-        components: usize,
+    let mut walk = Tarjan::new(n);
+    for v in 0..n {
+        if walk.index[v].is_none() {
+            walk.visit(v, deps);
+        }
     }
-    fn visit(v: usize, deps: &Pattern, st: &mut State) {
-        st.index[v] = Some(st.next);
-        st.low[v] = st.next;
-        st.next += 1;
+    (walk.order, walk.ends, walk.components)
+}
+
+/// Tarjan's depth-first walk: the vertices' visit numbers and low links, the stack of the
+/// vertices whose component is still open, and the components found so far.
+struct Tarjan {
+    n: usize,
+    index: [Option<usize>; MAX_STATES],
+    low: [usize; MAX_STATES],
+    on_stack: [bool; MAX_STATES],
+    stack: [usize; MAX_STATES],
+    depth: usize,
+    next: usize,
+    order: [usize; MAX_STATES],
+    placed: usize,
+    ends: [usize; MAX_STATES],
+    components: usize,
+}
+
+impl Tarjan {
+    fn new(n: usize) -> Self {
+        Tarjan {
+            n,
+            index: [None; MAX_STATES],
+            low: [0; MAX_STATES],
+            on_stack: [false; MAX_STATES],
+            stack: [0; MAX_STATES],
+            depth: 0,
+            next: 0,
+            order: [0; MAX_STATES],
+            placed: 0,
+            ends: [n; MAX_STATES],
+            components: 0,
+        }
+    }
+
+    /// Numbers `v`, walks the vertices it needs, and closes its component if `v` is its root.
+    fn visit(&mut self, v: usize, deps: &Pattern) {
+        self.index[v] = Some(self.next);
+        self.low[v] = self.next;
+        self.next += 1;
         // Each vertex is pushed once, so the stack never holds more than n.
-        st.stack[st.depth] = v;
-        st.depth += 1;
-        st.on_stack[v] = true;
-        for w in 0..st.n {
+        self.stack[self.depth] = v;
+        self.depth += 1;
+        self.on_stack[v] = true;
+        for w in 0..self.n {
             if !deps[v][w] {
                 continue;
             }
-            match st.index[w] {
+            match self.index[w] {
                 None => {
-                    visit(w, deps, st);
-                    st.low[v] = st.low[v].min(st.low[w]);
+                    self.visit(w, deps);
+                    self.low[v] = self.low[v].min(self.low[w]);
                 }
-                Some(iw) if st.on_stack[w] => st.low[v] = st.low[v].min(iw),
+                Some(iw) if self.on_stack[w] => self.low[v] = self.low[v].min(iw),
                 Some(_) => {}
             }
         }
-        if Some(st.low[v]) == st.index[v] {
-            while st.depth > 0 {
-                st.depth -= 1;
-                let w = st.stack[st.depth];
-                st.on_stack[w] = false;
-                st.order[st.placed] = w;
-                st.placed += 1;
-                if w == v {
-                    break;
-                }
+        if Some(self.low[v]) == self.index[v] {
+            self.close_component(v);
+        }
+    }
+
+    /// Pops the stack down to the root `v` into the order: one component, after every
+    /// component it needs.
+    fn close_component(&mut self, v: usize) {
+        while self.depth > 0 {
+            self.depth -= 1;
+            let w = self.stack[self.depth];
+            self.on_stack[w] = false;
+            self.order[self.placed] = w;
+            self.placed += 1;
+            if w == v {
+                break;
             }
-            st.ends[st.components] = st.placed;
-            st.components += 1;
         }
+        self.ends[self.components] = self.placed;
+        self.components += 1;
     }
-    let mut st = State {
-        n,
-        index: [None; MAX_STATES],
-        low: [0; MAX_STATES],
-        on_stack: [false; MAX_STATES],
-        stack: [0; MAX_STATES],
-        depth: 0,
-        next: 0,
-        order: [0; MAX_STATES],
-        placed: 0,
-        ends: [n; MAX_STATES],
-        components: 0,
-    };
-    for v in 0..n {
-        if st.index[v].is_none() {
-            visit(v, deps, &mut st);
-        }
-    }
-    (st.order, st.ends, st.components)
 }
 
 #[cfg(test)]

@@ -12,9 +12,5 @@
 mod blocks;
 mod column;
 
-pub use blocks::{pivot_replaces, BlockStructure, StructureError};
+pub use blocks::{pivot_replaces, BlockStructure, StructureError, MAX_STATES};
 pub use column::{FrameColumn, MAX_DEGREE};
-
-/// The largest number of states `N` (and of frame columns) that liestab handles: its
-/// structures use fixed-size storage, so that the controller runs without an allocator.
-pub const MAX_STATES: usize = 32;
