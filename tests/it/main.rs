@@ -15,6 +15,7 @@ mod firmware;
 mod first_hour;
 mod fused_solve;
 mod input_limits;
+mod layout;
 mod limits_edges;
 mod oracle;
 mod oscillator_constants;
