@@ -8,7 +8,8 @@
 //! import from the file that defines the item. Inherent `impl Graph` blocks in other files
 //! than the type's are method calls, which this reading does not see.
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::btree_map::Entry;
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use super::source::is_word;
 use super::File;
@@ -196,7 +197,7 @@ fn reachable(edges: &[BTreeSet<usize>], from: usize) -> BTreeSet<usize> {
 fn circle_through(edges: &[BTreeSet<usize>], group: &[usize]) -> Vec<usize> {
     let start = group[0];
     let mut parent = BTreeMap::new();
-    let mut queue = std::collections::VecDeque::from([start]);
+    let mut queue = VecDeque::from([start]);
     while let Some(v) = queue.pop_front() {
         for &w in edges[v].iter().filter(|w| group.contains(w)) {
             if w == start {
@@ -207,8 +208,8 @@ fn circle_through(edges: &[BTreeSet<usize>], group: &[usize]) -> Vec<usize> {
                 circle.reverse(); // start, ..., v, start: the chain of parents ends at start
                 return circle;
             }
-            if !parent.contains_key(&w) {
-                parent.insert(w, v);
+            if let Entry::Vacant(first_visit) = parent.entry(w) {
+                first_visit.insert(v);
                 queue.push_back(w);
             }
         }
