@@ -5,9 +5,11 @@
 use liestab::nalgebra::SVector;
 use liestab::ControlAffine;
 
+use crate::derivatives;
 use crate::jet::{column, jets};
+use crate::oracle::Oracle;
 use crate::report::{Report, MAX_MESSAGES, TOLERANCE};
-use crate::{derivatives, Oracle, SplitMix64};
+use crate::rng::SplitMix64;
 
 /// The oracle's fields (`[i][r]`) and frame (`[j][r]`) at one state.
 type Wanted<const N: usize, const M: usize> = ([[f64; N]; M], [[f64; N]; N]);
@@ -179,19 +181,8 @@ fn check_paths<S, const N: usize, const M: usize>(
 ) where
     S: ControlAffine<N, M> + Clone,
 {
-    use liestab::{ControlError, Controller};
-    // The random frames are regular at generic states but often singular at the origin
-    // (their brackets come from `x_r e_s` terms): the target is a random state.
     let mut rng = SplitMix64::new(seed ^ 0xA5A5_5A5A);
-    let mut built = None;
-    for _ in 0..8 {
-        let target = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
-        if let Ok(c) = Controller::builder(sys.clone()).target(target).build() {
-            built = Some(c);
-            break;
-        }
-    }
-    let Some(c) = built else {
+    let Some(c) = controller_at_random_target(sys, &mut rng) else {
         report.fail(|| format!("{name}: no controller at 8 random targets"));
         return;
     };
@@ -199,40 +190,87 @@ fn check_paths<S, const N: usize, const M: usize>(
         let x = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let t = rng.uniform(0.0, 10.0);
         report.path_comparisons += 1;
-        let (cg, cf) = c.condition_estimates(&x);
-        match cf {
-            Some(cf) if cg.is_infinite() && cf.is_infinite() => {}
-            Some(cf) => {
-                let d = (cf - cg).abs() / cg;
-                if d <= 1e-9 {
-                    report.worst_condition_difference = report.worst_condition_difference.max(d);
-                } else {
-                    report.fail(|| {
-                        format!(
-                            "{name} at x = {x:?}: condition estimate {cf:e} fused, {cg:e} general"
-                        )
-                    });
-                }
-            }
-            None => report.fail(|| format!("{name}: FUSED but no emitted condition estimate")),
-        }
+        let cg = compare_conditions(&c, name, &x, report);
         // Control errors on the inputs, so that a dropped offset shows too.
         let n = SVector::<f64, M>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
-        match (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n)) {
-            (Ok(f), Ok(g)) => {
-                let d =
-                    (0..N).map(|k| (f[k] - g[k]).abs() / (1.0 + g[k].abs())).fold(0.0, f64::max);
-                let tolerance = PATH_TOLERANCE * (cg / WELL_CONDITIONED).max(1.0);
-                if cg <= WELL_CONDITIONED {
-                    report.path_well_conditioned += 1;
-                    report.worst_path_difference = report.worst_path_difference.max(d);
-                }
-                if d.is_nan() || d > tolerance {
-                    report.fail(|| format!("{name} at x = {x:?}, t = {t}: fused {f:?}, general {g:?} (condition {cg:e})"));
-                }
+        compare_right_hand_sides(&c, name, (t, &x, &n), cg, report);
+    }
+}
+
+/// A controller of `sys` at the first of 8 random targets where one builds: the random frames
+/// are regular at generic states but often singular at the origin (their brackets come from
+/// `x_r e_s` terms).
+fn controller_at_random_target<S, const N: usize, const M: usize>(
+    sys: &S,
+    rng: &mut SplitMix64,
+) -> Option<liestab::Controller<S, N, M>>
+where
+    S: ControlAffine<N, M> + Clone,
+{
+    (0..8).find_map(|_| {
+        let target = SVector::<f64, N>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        liestab::Controller::builder(sys.clone()).target(target).build().ok()
+    })
+}
+
+/// Compares the fused and the general condition estimates at `x`; returns the general one.
+fn compare_conditions<S, const N: usize, const M: usize>(
+    c: &liestab::Controller<S, N, M>,
+    name: &str,
+    x: &SVector<f64, N>,
+    report: &mut Report,
+) -> f64
+where
+    S: ControlAffine<N, M>,
+{
+    let (cg, cf) = c.condition_estimates(x);
+    match cf {
+        Some(cf) if cg.is_infinite() && cf.is_infinite() => {}
+        Some(cf) => {
+            let d = (cf - cg).abs() / cg;
+            if d <= 1e-9 {
+                report.worst_condition_difference = report.worst_condition_difference.max(d);
+            } else {
+                report.fail(|| {
+                    format!("{name} at x = {x:?}: condition estimate {cf:e} fused, {cg:e} general")
+                });
             }
-            (Err(ControlError::SingularFrame { .. }), Err(ControlError::SingularFrame { .. })) => {}
-            (f, g) => report.fail(|| format!("{name} at x = {x:?}: fused {f:?}, general {g:?}")),
         }
+        None => report.fail(|| format!("{name}: FUSED but no emitted condition estimate")),
+    }
+    cg
+}
+
+/// Compares the fused and the general closed-loop right-hand sides at `(t, x)` with input
+/// errors `n`, to a tolerance that grows with the condition estimate `cg` past
+/// [`WELL_CONDITIONED`].
+fn compare_right_hand_sides<S, const N: usize, const M: usize>(
+    c: &liestab::Controller<S, N, M>,
+    name: &str,
+    (t, x, n): (f64, &SVector<f64, N>, &SVector<f64, M>),
+    cg: f64,
+    report: &mut Report,
+) where
+    S: ControlAffine<N, M>,
+{
+    use liestab::ControlError;
+    match (c.control_rhs_with_input_errors(t, x, n), c.control_rhs_general(t, x, n)) {
+        (Ok(f), Ok(g)) => {
+            let d = (0..N).map(|k| (f[k] - g[k]).abs() / (1.0 + g[k].abs())).fold(0.0, f64::max);
+            let tolerance = PATH_TOLERANCE * (cg / WELL_CONDITIONED).max(1.0);
+            if cg <= WELL_CONDITIONED {
+                report.path_well_conditioned += 1;
+                report.worst_path_difference = report.worst_path_difference.max(d);
+            }
+            if d.is_nan() || d > tolerance {
+                report.fail(|| {
+                    format!(
+                        "{name} at x = {x:?}, t = {t}: fused {f:?}, general {g:?} (condition {cg:e})"
+                    )
+                });
+            }
+        }
+        (Err(ControlError::SingularFrame { .. }), Err(ControlError::SingularFrame { .. })) => {}
+        (f, g) => report.fail(|| format!("{name} at x = {x:?}: fused {f:?}, general {g:?}")),
     }
 }

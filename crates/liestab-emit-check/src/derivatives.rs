@@ -4,7 +4,7 @@
 use liestab::FrameColumn;
 use num_dual::Dual;
 
-use crate::Oracle;
+use crate::oracle::Oracle;
 
 /// Second-order nested dual numbers: `re.re` is the value, `re.eps` and `eps.re` are
 /// derivatives along two directions and `eps.eps` the mixed second derivative.

@@ -5,7 +5,7 @@
 use liestab::FrameColumn;
 use num_dual::HyperHyperDual64;
 
-use crate::Oracle;
+use crate::oracle::Oracle;
 
 /// A vector field at one point with its partial derivatives up to `order` (at most 3):
 /// `d1[r][k] = d_k v_r`, `d2[r][k][l] = d_k d_l v_r`, `d3[r][k][l][m] = d_k d_l d_m v_r`
@@ -133,7 +133,8 @@ pub fn column<const N: usize>(fields: &[Jet<N>], c: FrameColumn) -> [f64; N] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{derivatives, Scalar};
+    use crate::derivatives;
+    use crate::oracle::Scalar;
 
     /// Fields with products and trigonometry in every entry, so that every derivative matters.
     struct Mixed;

@@ -13,8 +13,8 @@
 //! 6. [`emit`]: common subexpressions and the emitted Rust.
 //!
 //! [`expand`](mod@expand) runs them in order; [`rng`] is the generator of the sample states
-//! that the checks of `lie`, `system` and `solve` evaluate at. No file imports one that imports it back
-//! (`tests/layout.rs` checks).
+//! that the checks of `lie`, `system` and `solve` evaluate at. No file imports one that imports
+//! it back (the workspace's layout test, `tests/it/layout/`, checks).
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

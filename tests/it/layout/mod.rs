@@ -25,16 +25,6 @@ const MAX_LINES: usize = 450;
 /// blank lines count: they are read too), without its tests.
 const MAX_FN_LINES: usize = 60;
 
-/// The breaches that the rules know of and let pass, each as `(rule, crate, what)`, until
-/// they are fixed (a rule fails once one is gone, so that the list only shrinks). Those of
-/// liestab-emit-check (the differential check's harness) were there when this checker first
-/// read that crate, whose sources the change that brought the checker did not touch: `Oracle`,
-/// `Scalar` and `SplitMix64` live in lib.rs, which re-exports the files that import them.
-const KNOWN: [(&str, &str, &str); 2] = [
-    ("circle", "liestab-emit-check", "among check.rs, derivatives.rs, jet.rs, lib.rs"),
-    ("function", "liestab-emit-check", "check.rs `check_paths`"),
-];
-
 /// The workspace's library crates: each one's name and folder (with a `src/lib.rs`) below the
 /// workspace's root. The peer benchmarks (bench/peers) and the C example (examples/c) are
 /// programs around the library, not part of it.
@@ -123,27 +113,9 @@ fn crates() -> Vec<Crate> {
     CRATES.iter().map(|&(name, dir)| read_crate(name, dir)).collect()
 }
 
-/// One breach of a rule: the crate, what is at fault as [`KNOWN`] names it (no line numbers
-/// or counts, which move with unrelated edits) and the message.
-struct Breach {
-    krate: &'static str,
-    what: String,
-    message: String,
-}
-
-/// Asserts that `rule` (`"circle"`, `"file"`, `"function"`) found nothing beyond [`KNOWN`],
-/// under `heading`, and that every known breach of it is still there (a fixed one is taken
-/// off the list).
-fn assert_none(rule: &str, heading: &str, found: Vec<Breach>) {
-    let known = |b: &Breach| KNOWN.contains(&(rule, b.krate, b.what.as_str()));
-    let new: Vec<&str> = found.iter().filter(|b| !known(b)).map(|b| b.message.as_str()).collect();
-    let fixed: Vec<String> = KNOWN
-        .iter()
-        .filter(|&&(r, k, w)| r == rule && !found.iter().any(|b| b.krate == k && b.what == w))
-        .map(|(_, k, w)| format!("{k}: {w}"))
-        .collect();
-    assert!(new.is_empty(), "{heading}:\n  {}", new.join("\n  "));
-    assert!(fixed.is_empty(), "fixed, take them off KNOWN: {}", fixed.join("; "));
+/// Asserts that a rule found no breach, listing each one's message under `heading`.
+fn assert_none(heading: &str, found: Vec<String>) {
+    assert!(found.is_empty(), "{heading}:\n  {}", found.join("\n  "));
 }
 
 #[test]
@@ -171,10 +143,10 @@ fn files_import_each_other_without_circles() {
                 krate.dir_prefix(),
                 circle.join(" -> ")
             );
-            found.push(Breach { krate: krate.name, what, message });
+            found.push(message);
         }
     }
-    assert_none("circle", "import circles", found);
+    assert_none("import circles", found);
 }
 
 #[test]
@@ -183,10 +155,10 @@ fn no_file_is_too_long() {
     for krate in crates() {
         for f in krate.files.iter().filter(|f| f.lines > MAX_LINES) {
             let message = format!("{}: {} lines", krate.show(f), f.lines);
-            found.push(Breach { krate: krate.name, what: f.rel.clone(), message });
+            found.push(message);
         }
     }
-    assert_none("file", &format!("files over {MAX_LINES} lines (tests left out)"), found);
+    assert_none(&format!("files over {MAX_LINES} lines (tests left out)"), found);
 }
 
 #[test]
@@ -195,13 +167,12 @@ fn no_function_is_too_long() {
     for krate in crates() {
         for f in &krate.files {
             for g in functions::functions(&f.code).into_iter().filter(|g| g.lines > MAX_FN_LINES) {
-                let what = format!("{} `{}`", f.rel, g.name);
                 let message =
                     format!("{}:{} `{}`: {} lines", krate.show(f), g.line, g.name, g.lines);
-                found.push(Breach { krate: krate.name, what, message });
+                found.push(message);
             }
         }
     }
     let heading = format!("functions over {MAX_FN_LINES} lines (tests left out)");
-    assert_none("function", &heading, found);
+    assert_none(&heading, found);
 }
