@@ -9,6 +9,6 @@ pub mod degree4;
 #[path = "../../examples/common/scenarios.rs"]
 pub mod scenarios;
 
-/// The examples' figures (`examples/common/pictures.rs`), drawn by the picture tests.
-#[path = "../../examples/common/pictures.rs"]
+/// The examples' figures (`examples/common/pictures/mod.rs`), drawn by the picture tests.
+#[path = "../../examples/common/pictures/mod.rs"]
 pub mod pictures;
