@@ -93,15 +93,10 @@ fn car_f64_with_f32_period() -> Controller<Car, 4, 2> {
     car_controller_with_eps(EPS as f32 as f64).unwrap()
 }
 
-/// A xorshift generator of uniform numbers in `[lo, hi)`.
+/// Uniform numbers in `[lo, hi)` from the generator's state `seed`.
 fn uniform(seed: u64) -> impl FnMut(f64, f64) -> f64 {
-    let mut s = seed;
-    move |lo, hi| {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        lo + (hi - lo) * (s >> 11) as f64 / (1u64 << 53) as f64
-    }
+    let mut s = liestab_symbolic::rng::Sampler::with_state(seed);
+    move |lo, hi| s.uniform(lo, hi)
 }
 
 /// `f32` end to end follows `f64`: the inputs at random states and times (the vehicle's by the

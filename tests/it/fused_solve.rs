@@ -10,13 +10,7 @@ use liestab::models::{
 };
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, ControlError, Controller, Feedback, Integrator};
-
-fn xorshift(s: &mut u64) -> f64 {
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    (*s >> 11) as f64 / (1u64 << 53) as f64
-}
+use liestab_symbolic::rng::Sampler;
 
 /// `control_rhs`, `coefficients` and the condition estimates of both paths at random states
 /// and times (coordinates in `[-scale, scale]`, clamped into `|x[k]| < limit` when given).
@@ -26,14 +20,14 @@ fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
     clamp: Option<(usize, f64)>,
 ) -> usize {
     assert!(S::FUSED, "{:?} is not specialised", S::COLUMN_NAMES);
-    let mut s = 0x9E37_79B9_7F4A_7C15u64;
+    let mut s = Sampler::default();
     let mut compared = 0;
     for _ in 0..500 {
-        let mut x = SVector::<f64, N>::from_fn(|_, _| scale * (2.0 * xorshift(&mut s) - 1.0));
+        let mut x = SVector::<f64, N>::from_fn(|_, _| scale * (2.0 * s.unit() - 1.0));
         if let Some((k, limit)) = clamp {
             x[k] = x[k].clamp(-limit, limit);
         }
-        let t = 20.0 * xorshift(&mut s);
+        let t = 20.0 * s.unit();
         let (general, fused) = c.condition_estimates(&x);
         let fused = fused.expect("specialised");
         assert!((fused - general).abs() <= 1e-12 * general, "x = {x}: {fused} vs {general}");
@@ -42,7 +36,7 @@ fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
             f.iter().zip(g).all(|(f, g)| (f - g).abs() <= tolerance * (1.0 + g.abs()))
         };
         // Control errors on the inputs enter the fused sum and the general f(x) (u + n) alike.
-        let n = SVector::<f64, M>::from_fn(|_, _| 2.0 * xorshift(&mut s) - 1.0);
+        let n = SVector::<f64, M>::from_fn(|_, _| 2.0 * s.unit() - 1.0);
         match (c.control_rhs_with_input_errors(t, &x, &n), c.control_rhs_general(t, &x, &n)) {
             (Ok(f), Ok(g)) => {
                 assert!(close(f.as_slice(), g.as_slice()), "x = {x}, n = {n}: {f} vs {g}")

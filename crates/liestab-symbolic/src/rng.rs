@@ -22,6 +22,16 @@ impl Sampler {
         Sampler((z ^ (z >> 31)) | 1)
     }
 
+    /// The generator whose xorshift state is `state` (nonzero), for a sequence fixed by a test.
+    pub fn with_state(state: u64) -> Self {
+        Sampler(state)
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+
     /// Uniform in `[0, 1)`.
     pub fn unit(&mut self) -> f64 {
         self.0 ^= self.0 << 13;
@@ -58,5 +68,20 @@ mod tests {
         let (b, c) = (Sampler::seeded(5).unit(), Sampler::seeded(6).unit());
         assert_ne!(b, c);
         assert!(b > 1e-3 && c > 1e-3, "small seeds start with ordinary draws: {b}, {c}");
+    }
+
+    #[test]
+    fn a_given_state_is_that_sequence_and_uniform_scales_unit() {
+        let (mut a, mut b) = (Sampler::default(), Sampler::with_state(0x9E37_79B9_7F4A_7C15));
+        assert_eq!(a.unit().to_bits(), b.unit().to_bits());
+        // The first draw from state 1: 1 ^ 1 << 13 = 8193, then ^ >> 7 and ^ << 17 by hand.
+        let mut s = 1u64;
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let first = (s >> 11) as f64 / (1u64 << 53) as f64;
+        assert_eq!(Sampler::with_state(1).uniform(-2.0, 6.0), -2.0 + 8.0 * first);
+        let mut c = Sampler::seeded(9);
+        assert!((0..1000).map(|_| c.uniform(-2.0, 6.0)).all(|v| (-2.0..6.0).contains(&v)));
     }
 }
