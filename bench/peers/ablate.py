@@ -34,8 +34,11 @@ ABLATIONS = {
          "{ let _ = (pivot_max, pivot_min); Some((*solved, T::one(), T::one())) }"),
     ],
     "without the law's checks (condition estimate and finiteness)": [
-        (CHECKS, "            if self.clearly_regular(&a, hi, lo) {\n                return Ok(self.limited(a));",
-         "            if { let _ = (hi, lo); true } {\n                return Ok(self.limited(a));"),
+        (CHECKS, "            if self.clearly_regular(&a, hi, lo) {\n                return self.limited(t, x, a);",
+         "            if { let _ = (hi, lo); true } {\n                return self.limited(t, x, a);"),
+    ],
+    "without the finiteness and overflow test (the sum)": [
+        (CHECKS, "        pivots & sum.is_finite()", "        { let _ = sum; pivots }"),
     ],
     "with the platform's sin, cos and cbrt (glibc's on Linux)": [
         (MATH, "    match in_type::<T, f64, B, S>(v, in_f64) {\n        Some(r) => r,\n        None => own(v),\n    }",

@@ -20,6 +20,7 @@ mod oracle;
 mod oscillator_constants;
 mod pictures;
 mod potential;
+mod refusals;
 mod resonance;
 mod sweep;
 mod trailer_kit;
