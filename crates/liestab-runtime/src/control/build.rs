@@ -10,6 +10,7 @@ use super::controller::Controller;
 use super::convert::to_f64;
 use super::limits::{checked_limits, margined_limits};
 use super::phase::split;
+use super::solve::PivotTest;
 use super::weights::term_weights;
 use crate::error::BuildError;
 use crate::frequency::choose::{complete, complete_unchecked};
@@ -90,6 +91,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
             shaping,
             descent_limit,
             max_condition: nalgebra::convert(max_condition),
+            pivot_test: PivotTest::new(nalgebra::convert(max_condition)),
             margined_limits: limits.map_or([T::zero(); M], |l| margined_limits(&l, &harmonics)),
             limits,
             plan,

@@ -4,11 +4,17 @@
 //! coefficients whose amplitudes or inputs overflow ([`ControlError::Overflow`]).
 //!
 //! The checks of a solve run in every evaluation of a closed loop, so they come in two
-//! stages: one branch-free test that is true only where every check passes (the common
-//! case), and the exact checks, in order, only where it is false. The errors are those of the
-//! exact checks alone. A non-finite state always fails the test (it makes the right-hand side
-//! `x* - x` of the solve, and so the coefficients, non-finite), so the emitted path checks the
-//! state among the exact checks, not before the solve.
+//! stages: a cheap test that is true only where every check passes (the common case), and the
+//! exact checks, in order, only where it is false. The errors are those of the exact checks
+//! alone. A non-finite state always fails the test (it makes the right-hand side `x* - x` of
+//! the solve, and so the coefficients, non-finite), so the emitted path checks the state among
+//! the exact checks, not before the solve.
+//!
+//! The fused right-hand side of continuous feedback splits the test in two
+//! ([`Controller::deferred_coefficients`]): the pivots before the oscillators, the finiteness
+//! of the coefficients and of their amplitudes on the result, one sum of its entries (NaN and
+//! infinities propagate through the roots, the oscillators and `f(x) u`); where that sum is
+//! not finite, the evaluation is redone with every check (`rhs.rs`).
 
 use core::cmp::Ordering::{Equal, Less};
 
@@ -37,6 +43,19 @@ pub(crate) enum Checked {
 #[inline]
 pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     v.iter().all(|e| e.is_finite())
+}
+
+/// True when the sum of the entries is finite, which every entry then is (an infinite or NaN
+/// one makes the sum infinite or NaN); false also where finite entries overflow the sum. One
+/// test for a whole vector where a false result only costs a second look.
+#[inline(always)]
+pub(crate) fn sum_is_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
+    // -0 is the sum's exact identity: no addition of the first entry to +0.
+    let mut sum = -T::zero();
+    for e in v.iter() {
+        sum += *e;
+    }
+    sum.is_finite()
 }
 
 impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller<S, N, M, T> {
@@ -102,6 +121,28 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         } else {
             Err(ControlError::Overflow { t: to_f64(t), x: state_f64(x) })
         }
+    }
+
+    /// [`Controller::scale_pivoted`] without the finiteness half of its cheap test, for a
+    /// caller that tests the finiteness of what it computes from the coefficients instead
+    /// (the fused right-hand side, `rhs.rs`): `Gamma a` where the pivots pass
+    /// [`PivotTest::passes`](super::solve::PivotTest::passes) and there are no input limits, else every check. A non-finite
+    /// coefficient, or one whose amplitude overflows, makes the inputs and `f(x) u`
+    /// non-finite (an infinite or NaN factor of each term, a NaN sign), and such a
+    /// caller then redoes the evaluation through [`Controller::scale_pivoted`].
+    #[inline(always)]
+    pub(crate) fn deferred_coefficients(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        solved: &SVector<T, N>,
+        hi: T,
+        lo: T,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        if self.limits.is_none() && self.pivot_test.passes(hi, lo) {
+            return Ok(self.scaled(x, *solved));
+        }
+        self.scale_pivoted(t, x, Some((*solved, hi, lo)))
     }
 
     /// [`Controller::scale_solution`] for a solve that reports its largest and smallest
@@ -209,25 +250,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
 
     /// A sufficient condition, without branches, for every check of
     /// [`Controller::checked_solution`] to pass on `Gamma a` (`scaled`) with the pivot range
-    /// `[lo, hi]`: both finite with `lo` well above underflow, `hi <= max_condition (1 - 4
-    /// epsilon) lo` (so that `hi / lo <= max_condition` after any rounding of either side),
-    /// and a finite sum of the products `a_j amplitude_j` (each is then finite; `a_j` too, as
-    /// every amplitude is finite and a zero one makes an infinite `a_j` NaN). False where any
-    /// check might fail; the exact checks decide then.
+    /// `[lo, hi]`: [`PivotTest::passes`](super::solve::PivotTest::passes) and a finite sum of the products `a_j amplitude_j`
+    /// (each is then finite; `a_j` too, as every amplitude is finite and a zero one makes an
+    /// infinite `a_j` NaN). False where any check might fail; the exact checks decide then.
     #[inline(always)]
     fn clearly_regular(&self, scaled: &SVector<T, N>, hi: T, lo: T) -> bool {
-        let c = |v: f64| -> T { nalgebra::convert(v) };
-        let margin = T::one() - c(4.0) * T::default_epsilon();
-        // 1e-30 is a normal number in f32 and f64: the product below has no underflow.
-        let pivots = (lo >= c(1e-30))
-            & lo.is_finite()
-            & hi.is_finite()
-            & (hi <= self.max_condition * margin * lo);
-        let mut sum = T::zero();
+        // -0 is the sum's exact identity: no addition of the first product to +0.
+        let mut sum = -T::zero();
         for (aj, amplitude) in scaled.iter().zip(&self.amplitude) {
             sum += *aj * *amplitude;
         }
-        pivots & sum.is_finite()
+        self.pivot_test.passes(hi, lo) & sum.is_finite()
     }
 
     /// The exact checks of a solve, in order: a non-finite state, a non-finite gradient of the

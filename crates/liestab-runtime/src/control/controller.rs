@@ -5,7 +5,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::shaping::Shaping;
-use super::solve::solved_with_condition;
+use super::solve::{solved_with_condition, PivotTest};
 use crate::error::ControlError;
 use crate::frequency::column::ColumnFrequency;
 use crate::frequency::list::named_frequencies;
@@ -45,6 +45,8 @@ pub struct Controller<S, const N: usize, const M: usize, T = f64> {
     /// The factor of each term of each column (see [`crate::ControllerBuilder::amplitude_weights`]).
     pub(super) term_weights: [[T; 3]; N],
     pub(super) max_condition: T,
+    /// The constants of the pivots' cheap test, from `max_condition`.
+    pub(super) pivot_test: PivotTest<T>,
     /// The factor `h(x)` of the gains.
     pub(super) shaping: Shaping<T>,
     /// The longest descent direction (see [`crate::ControllerBuilder::descent_limit`]).

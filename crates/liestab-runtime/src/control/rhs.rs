@@ -11,14 +11,17 @@
 
 use nalgebra::SVector;
 
-use super::checks::Checked;
+use super::checks::{sum_is_finite, Checked};
 use super::controller::Controller;
 use crate::error::ControlError;
 use crate::real::Real;
 use crate::system::{ColumnLaw, ControlAffine};
 
-/// The controller's law at one time and state, as the emitted code applies it.
-struct Law<'a, S, const N: usize, const M: usize, T> {
+/// The controller's law at one time and state, as the emitted code applies it. `DEFERRED`:
+/// the finiteness of the coefficients and their amplitudes is left to the caller, which tests
+/// the result ([`Controller::deferred_coefficients`]); otherwise the law checks everything
+/// ([`Controller::scale_pivoted`]).
+struct Law<'a, S, const N: usize, const M: usize, T, const DEFERRED: bool> {
     controller: &'a Controller<S, N, M, T>,
     t: T,
     x: &'a SVector<T, N>,
@@ -27,8 +30,8 @@ struct Law<'a, S, const N: usize, const M: usize, T> {
     offset: SVector<T, M>,
 }
 
-impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<T, N>
-    for Law<'_, S, N, M, T>
+impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real, const DEFERRED: bool>
+    ColumnLaw<T, N> for Law<'_, S, N, M, T, DEFERRED>
 {
     type Error = ControlError<N>;
 
@@ -39,7 +42,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> ColumnLaw<
         pivot_max: T,
         pivot_min: T,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        self.controller.scale_pivoted(self.t, self.x, Some((*solved, pivot_max, pivot_min)))
+        let c = self.controller;
+        if DEFERRED {
+            c.deferred_coefficients(self.t, self.x, solved, pivot_max, pivot_min)
+        } else {
+            c.scale_pivoted(self.t, self.x, Some((*solved, pivot_max, pivot_min)))
+        }
     }
 
     #[inline(always)]
@@ -113,15 +121,40 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             // The emitted solve's checks refuse a non-finite state (`scale_pivoted`), the general
             // path's in `coefficients_with_frame`.
             self.check_unchecked(t, checked)?;
-            let law = Law { controller: self, t, x, base, offset: *n };
+            let law = Law::<S, N, M, T, true> { controller: self, t, x, base, offset: *n };
             let b = self.descent(t, x);
-            // `FUSED` promises `Some`; an implementation that breaks it reads as singular.
+            // One test of the result stands for the finiteness of every coefficient and
+            // amplitude: where it fails, the evaluation is redone with every check, which
+            // refuses such a state with its exact error or, where the checks pass (a control
+            // error or a field that is not finite), returns the same result.
             return match self.system().fused_rhs(x, &b, &law) {
-                Some(r) => r,
-                None => self.scale_solution(t, x, None),
+                Some(Ok(r)) if sum_is_finite(&r) => Ok(r),
+                Some(Err(e)) => Err(e),
+                _ => self.fused_rhs_checked(t, base, x, n),
             };
         }
         self.general_rhs(t, x, n)
+    }
+
+    /// The fused right-hand side with every check in the law: where the deferred test of
+    /// [`Controller::control_rhs_at`] fails. Out of line, so that the common path keeps
+    /// none of its code.
+    #[cold]
+    #[inline(never)]
+    fn fused_rhs_checked(
+        &self,
+        t: T,
+        base: (T, T),
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Result<SVector<T, N>, ControlError<N>> {
+        let law = Law::<S, N, M, T, false> { controller: self, t, x, base, offset: *n };
+        let b = self.descent(t, x);
+        // `FUSED` promises `Some`; an implementation that breaks it reads as singular.
+        match self.system().fused_rhs(x, &b, &law) {
+            Some(r) => r,
+            None => self.scale_solution(t, x, None),
+        }
     }
 
     /// [`Controller::control_rhs_with_input_errors`] through the general path whatever the

@@ -1,5 +1,6 @@
 //! What the emitted straight-line solve's result means: the semantics of the general block LU
-//! (a zero or non-finite pivot or solution is singular), so both paths agree.
+//! (a zero or non-finite pivot or solution is singular), so both paths agree; and the cheap
+//! test of its pivots that the law's checks start with (`checks.rs`).
 
 use nalgebra::SVector;
 
@@ -15,4 +16,46 @@ pub(crate) fn solved_with_condition<T: Real, const N: usize>(
 ) -> Option<(SVector<T, N>, T)> {
     let regular = lo > T::zero() && lo.is_finite() && hi.is_finite();
     (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
+}
+
+/// The pivot half of the cheap test, with its constants computed once from `max_condition`
+/// (`Controller::pivot_test`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PivotTest<T> {
+    /// `max_condition (1 - 4 epsilon)`: `hi <= scale lo` gives `hi / lo <= max_condition`
+    /// after any rounding of either side.
+    scale: T,
+    /// `scale 1e-30`: `hi` is raised to it, so that the test also needs `lo >= 1e-30`, well
+    /// above underflow in `f32` and `f64` (where `scale lo` would be inexact). Zero for an
+    /// infinite `max_condition`, which bounds nothing.
+    floor: T,
+    /// The largest finite `T`: `scale lo` is lowered to it, so that the test also needs a
+    /// finite `hi`.
+    cap: T,
+}
+
+impl<T: Real> PivotTest<T> {
+    pub(crate) fn new(max_condition: T) -> Self {
+        let c = |v: f64| -> T { nalgebra::convert(v) };
+        let scale = max_condition * (T::one() - c(4.0) * T::default_epsilon());
+        let floor = scale * c(1e-30);
+        let floor = if floor.is_finite() { floor } else { T::zero() };
+        // Every `RealField` that is a float has a largest value; one that has none is
+        // unbounded, and `hi` finite means below infinity there.
+        let cap = T::max_value().unwrap_or_else(|| T::one() / T::zero());
+        Self { scale, floor, cap }
+    }
+
+    /// True only where the pivot range `[lo, hi]` passes the exact checks (finite, `lo` above
+    /// zero, `hi / lo <= max_condition`): `max(hi, floor) <= min(scale lo, cap)`, one
+    /// comparison. A NaN `lo` fails (the minimum keeps it); a NaN `hi`, which the emitted
+    /// maximum may drop, comes from a NaN entry and so a NaN solution, refused by the
+    /// finiteness test.
+    #[inline(always)]
+    pub(crate) fn passes(&self, hi: T, lo: T) -> bool {
+        let bound = self.scale * lo;
+        let bound = if self.cap < bound { self.cap } else { bound };
+        let hi = if hi > self.floor { hi } else { self.floor };
+        hi <= bound
+    }
 }
