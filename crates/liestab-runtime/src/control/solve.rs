@@ -59,3 +59,63 @@ impl<T: Real> PivotTest<T> {
         hi <= bound
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::PivotTest;
+
+    /// What the exact checks require of the pivot range (`solved_with_condition` and the
+    /// comparison of the estimate with `max_condition`).
+    fn exact(hi: f64, lo: f64, max_condition: f64) -> bool {
+        lo > 0.0 && lo.is_finite() && hi.is_finite() && hi / lo <= max_condition
+    }
+
+    #[test]
+    fn the_pivot_test_passes_only_where_the_exact_checks_do() {
+        let tiny = f64::MIN_POSITIVE;
+        let values = [0.0, tiny / 4.0, tiny, 1e-31, 1e-30, 1e-3, 0.5, 1.0, 3.0, 1e10, 1e300];
+        let specials = [f64::MAX, f64::INFINITY, f64::NAN];
+        for max_condition in [1.5, 3.0, 1e10, 1e300, f64::MAX, f64::INFINITY] {
+            let test = PivotTest::new(max_condition);
+            for &lo in values.iter().chain(&specials) {
+                for &hi in values.iter().chain(&specials) {
+                    // The emitted maximum and minimum see the same pivots: lo <= hi, or NaN.
+                    if lo > hi || (hi.is_nan() != lo.is_nan()) {
+                        continue;
+                    }
+                    if test.passes(hi, lo) {
+                        assert!(exact(hi, lo, max_condition), "{hi} / {lo} at {max_condition}");
+                    }
+                }
+            }
+            // The common case passes: a well-conditioned frame.
+            assert!(test.passes(1.2, 1.0) && test.passes(1.0, 1.0), "{max_condition}");
+        }
+    }
+
+    #[test]
+    fn the_pivot_test_keeps_a_margin_for_rounding() {
+        for max_condition in [3.0_f64, 1e10] {
+            let test = PivotTest::new(max_condition);
+            for lo in [1e-20, 0.3, 1.0, 7.0, 1e20] {
+                // The largest hi that passes still gives an estimate within the bound, and
+                // a range just inside the bound passes.
+                let hi = max_condition * lo * (1.0 - 8.0 * f64::EPSILON);
+                assert!(test.passes(hi, lo), "{hi} / {lo}");
+                let mut h = max_condition * lo;
+                while !test.passes(h, lo) {
+                    h = h.next_down();
+                }
+                assert!(h / lo <= max_condition, "{h} / {lo} = {}", h / lo);
+            }
+        }
+    }
+
+    #[test]
+    fn the_pivot_test_works_in_f32() {
+        let test = PivotTest::new(1e6_f32);
+        assert!(test.passes(2.0, 1.0));
+        assert!(!test.passes(f32::INFINITY, 1.0) && !test.passes(1.0, f32::NAN));
+        assert!(!test.passes(1e-38, 1e-38) && !test.passes(2e6, 1.0));
+    }
+}
