@@ -121,13 +121,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
             // The emitted solve's checks refuse a non-finite state (`scale_pivoted`), the general
             // path's in `coefficients_with_frame`.
             self.check_unchecked(t, checked)?;
-            let law = Law::<S, N, M, T, true> { controller: self, t, x, base, offset: *n };
-            let b = self.descent(t, x);
             // One test of the result stands for the finiteness of every coefficient and
             // amplitude: where it fails, the evaluation is redone with every check, which
             // refuses such a state with its exact error or, where the checks pass (a control
             // error or a field that is not finite), returns the same result.
-            return match self.system().fused_rhs(x, &b, &law) {
+            return match self.fused_deferred(t, base, x, n) {
                 Some(Ok(r)) if sum_is_finite(&r) => Ok(r),
                 Some(Err(e)) => Err(e),
                 _ => self.fused_rhs_checked(t, base, x, n),
@@ -136,12 +134,29 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         self.general_rhs(t, x, n)
     }
 
+    /// The fused right-hand side with the finiteness of the coefficients and amplitudes left
+    /// to the caller ([`Controller::deferred_coefficients`]): a result that is not finite
+    /// needs [`Controller::fused_rhs_checked`] (or the whole step it is part of: `lean.rs`).
+    /// For a system with `S::FUSED`.
+    #[inline(always)]
+    pub(crate) fn fused_deferred(
+        &self,
+        t: T,
+        base: (T, T),
+        x: &SVector<T, N>,
+        n: &SVector<T, M>,
+    ) -> Option<Result<SVector<T, N>, ControlError<N>>> {
+        let law = Law::<S, N, M, T, true> { controller: self, t, x, base, offset: *n };
+        let b = self.descent(t, x);
+        self.system().fused_rhs(x, &b, &law)
+    }
+
     /// The fused right-hand side with every check in the law: where the deferred test of
     /// [`Controller::control_rhs_at`] fails. Out of line, so that the common path keeps
     /// none of its code.
     #[cold]
     #[inline(never)]
-    fn fused_rhs_checked(
+    pub(crate) fn fused_rhs_checked(
         &self,
         t: T,
         base: (T, T),
