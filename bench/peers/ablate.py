@@ -27,18 +27,24 @@ RHS = "crates/liestab-runtime/src/control/rhs.rs"
 MATH = "crates/liestab-runtime/src/math/mod.rs"
 
 # name -> [(file, text, replacement)]; each text must occur exactly once.
+SOLVE = "crates/liestab-runtime/src/control/solve.rs"
+
+# name -> [(file, text, replacement)]; each text must occur exactly once. The texts are those of
+# the commit that added them (issue 32's deferred checks); an older --rev needs the texts of its
+# own time (git log -p of this file).
 ABLATIONS = {
     "liestab": [],
     "without the condition estimate (pivots)": [
-        (RHS, "Some((*solved, pivot_max, pivot_min))",
-         "{ let _ = (pivot_max, pivot_min); Some((*solved, T::one(), T::one())) }"),
+        (RHS, "    ) -> Result<SVector<T, N>, ControlError<N>> {\n        let c = self.controller;",
+         "    ) -> Result<SVector<T, N>, ControlError<N>> {\n        let c = self.controller;\n"
+         "        let (pivot_max, pivot_min) = { let _ = (pivot_max, pivot_min); (T::one(), T::one()) };"),
     ],
     "without the law's checks (condition estimate and finiteness)": [
-        (CHECKS, "            if self.clearly_regular(&a, hi, lo) {\n                return self.limited(t, x, a);",
-         "            if { let _ = (hi, lo); true } {\n                return self.limited(t, x, a);"),
+        (SOLVE, "        hi <= bound\n", "        { let _ = (hi, bound); true }\n"),
+        (CHECKS, "    sum.is_finite()\n}", "    { let _ = sum; true }\n}"),
     ],
-    "without the finiteness and overflow test (the sum)": [
-        (CHECKS, "        pivots & sum.is_finite()", "        { let _ = sum; pivots }"),
+    "without the finiteness and overflow test (one sum per step)": [
+        (CHECKS, "    sum.is_finite()\n}", "    { let _ = sum; true }\n}"),
     ],
     "with the platform's sin, cos and cbrt (glibc's on Linux)": [
         (MATH, "    match in_type::<T, f64, B, S>(v, in_f64) {\n        Some(r) => r,\n        None => own(v),\n    }",
