@@ -14,7 +14,10 @@
 //! ([`Controller::deferred_coefficients`]): the pivots before the oscillators, the finiteness
 //! of the coefficients and of their amplitudes on the result, one sum of its entries (NaN and
 //! infinities propagate through the roots, the oscillators and `f(x) u`); where that sum is
-//! not finite, the evaluation is redone with every check (`rhs.rs`).
+//! not finite, the evaluation is redone with every check (`rhs.rs`). The lean RK4 loop takes
+//! that sum once per step, on the step's result, which a non-finite stage makes non-finite,
+//! and redoes a step that fails it with every check in every stage (`lean.rs`). Either way the
+//! run is refused at the same stage with the same error as with every check everywhere.
 
 use core::cmp::Ordering::{Equal, Less};
 
@@ -126,10 +129,12 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     /// [`Controller::scale_pivoted`] without the finiteness half of its cheap test, for a
     /// caller that tests the finiteness of what it computes from the coefficients instead
     /// (the fused right-hand side, `rhs.rs`): `Gamma a` where the pivots pass
-    /// [`PivotTest::passes`](super::solve::PivotTest::passes) and there are no input limits, else every check. A non-finite
-    /// coefficient, or one whose amplitude overflows, makes the inputs and `f(x) u`
-    /// non-finite (an infinite or NaN factor of each term, a NaN sign), and such a
-    /// caller then redoes the evaluation through [`Controller::scale_pivoted`].
+    /// [`PivotTest::passes`](super::solve::PivotTest::passes) and there are no input limits,
+    /// else every check. A non-finite coefficient, or one whose amplitude overflows, makes
+    /// the inputs and `f(x) u` non-finite (an infinite or NaN factor of each of its terms, a
+    /// NaN sign; every field of a valid frame has an entry that is not symbolically zero),
+    /// and such a caller then redoes the evaluation through [`Controller::scale_pivoted`].
+    /// With limits the limiter would scale such coefficients down, so they take every check.
     #[inline(always)]
     pub(crate) fn deferred_coefficients(
         &self,
