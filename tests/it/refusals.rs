@@ -193,6 +193,17 @@ fn a_non_finite_state_is_refused_at_the_same_stage_in_every_loop() {
         check(&c, lp, &r, 0.0, 0.0);
     }
     lean_as_simulation(&c, V6::zeros(), 5.0, nan_after_half);
+    // A drift infinite only at t = 0.5, the last stage of step 159: every stage of that step
+    // passes the law, the step's result does not, and the lean loop refuses it in the first
+    // stage of step 160 (the simulations stop at the non-finite state before the law sees it).
+    let kick = |t: f64, _x: &V6| if t == 0.5 { V6::repeat(f64::INFINITY) } else { V6::zeros() };
+    let r = c.rk4_final_state(V6::zeros(), 5.0, 1600, kick, |_| SVector::zeros());
+    match r {
+        Err(ControlError::NonFiniteState { t, x }) => {
+            assert!(t == 0.5 && x.iter().all(|v| v.is_infinite()), "{t}, {x}")
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 /// A strong gain and a drift that grows the depth `x3` ten-fold per 0.23 s from `1e300`:
