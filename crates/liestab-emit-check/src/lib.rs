@@ -5,11 +5,11 @@
 //! expansion is compiled like any user's, and once as plain Rust over num-dual's
 //! [`DualNum`](num_dual::DualNum), the [`Oracle`]. [`check_system`] then evaluates the compiled
 //! `fields`, `frame` and `fields_and_frame` at random states and compares every entry with
-//! what num-dual derives from the oracle: the fields themselves, degree-2 brackets from forward-mode Jacobians and
-//! degree-3 brackets from the Hessians that nested duals (`Dual<Dual<f64>>`) give. Systems
-//! with a bracket of degree 4 are checked by [`check_system_degree4`] instead, whose oracle
-//! has the third derivatives of hyper-hyper-dual numbers and brackets every column as a
-//! [`Jet`]. Nothing here uses `liestab-symbolic`, so a mistake in the symbolic engine or in
+//! what num-dual derives from the oracle: the fields themselves, degree-2 brackets from
+//! forward-mode Jacobians and degree-3 brackets from the Hessians that nested duals
+//! (`Dual<Dual<f64>>`) give. Systems with a bracket of degree 4 are checked by
+//! [`check_system_degree4`] instead, whose oracle has the third derivatives of hyper-hyper-dual
+//! numbers and brackets every column as a [`Jet`]. Nothing here uses `liestab-symbolic`, so a mistake in the symbolic engine or in
 //! its code emission shows up as a disagreement.
 //!
 //! The tests live in `tests/emitted_code.rs`; this library holds the oracle machinery
