@@ -305,3 +305,22 @@ fn the_float_program_on_a_cortex_m4_ends_where_rust_f32_does() {
     let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&got), bits(want.as_slice()), "Cortex-M4: {got:?} != Rust's {want:?}");
 }
+
+/// The guide's C fragment (docs/guide/src/c-abi.md) compiles against the generated header and
+/// links with the library: its lines after the `#include` become the body of a function of
+/// the sampling instant `t_j` and the current time `t`.
+#[test]
+fn the_guides_c_fragment_compiles_and_links() {
+    let guide = manifest_dir().join("../../docs/guide/src/c-abi.md");
+    let text = std::fs::read_to_string(&guide).expect("the guide's C chapter");
+    let block = text.split("```c\n").nth(1).and_then(|r| r.split("```").next()).expect("a C block");
+    let (include, body) = block.split_once('\n').expect("an #include, then code");
+    assert_eq!(include, "#include \"car.h\"");
+    let program = format!(
+        "{include}\nvoid fragment(double t_j, double t);\nvoid fragment(double t_j, double t) {{\n{body}}}\nint main(void) {{ fragment(0.0, 0.1); return 0; }}\n"
+    );
+    let source = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("guide_fragment.c");
+    std::fs::write(&source, program).expect("write the fragment");
+    let exe = compile(("CC", "cc"), "-std=c11", source.to_str().expect("UTF-8"), "guide_fragment");
+    run(&mut Command::new(exe));
+}
