@@ -8,7 +8,7 @@ use super::error::FrequencyError;
 use super::kind::ColumnKind;
 use super::list::list_frequencies;
 use super::rule::ResonanceRule;
-use super::validate::validate;
+use super::validate::{validate, Extension};
 
 /// The smallest valid integers for a frame, chosen column by column in frame order: for a
 /// degree-2 bracket the least `kappa`, for a degree-3 bracket the pair with the least
@@ -25,7 +25,7 @@ pub(crate) fn choose<const N: usize>(
 }
 
 /// Candidate values for a bracket column, smallest first (as [`complete`] tries them).
-fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
+pub(super) fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
     let kind = ColumnKind::of(column);
     let degree2 =
         (kind == ColumnKind::Degree2).then(|| (1..=MAX_KAPPA).map(ColumnFrequency::Degree2));
@@ -52,6 +52,29 @@ fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFrequency> {
         .chain(twice.into_iter().flatten())
 }
 
+/// The first candidate for `column` (smallest first) that `also` and `extension` accept.
+/// Two-integer candidates come grouped by their largest frequency (`kappa3` or `kappa'`),
+/// which is checked alone once per group: most values are refused alone, and with them the
+/// whole group.
+fn first_admitted(
+    column: &FrameColumn,
+    extension: &Extension,
+    also: impl Fn(ColumnFrequency) -> bool,
+) -> Option<ColumnFrequency> {
+    let grouped = matches!(ColumnKind::of(column), ColumnKind::Degree3 | ColumnKind::Degree4Twice);
+    let mut group: Option<(u32, bool)> = None;
+    candidates(column).find(|&f| {
+        let top = f.largest();
+        let admitted = match group {
+            _ if !grouped => true,
+            Some((value, admitted)) if value == top => admitted,
+            _ => extension.admits_largest(f),
+        };
+        group = Some((top, admitted));
+        admitted && also(f) && extension.admits(f)
+    })
+}
+
 /// Completes the frequencies that the user gave (`Some`) with automatic ones chosen around
 /// them: each missing column, in frame order, gets the smallest candidate that is valid with
 /// everything given and chosen so far. Errors for invalid given values end with the nearest
@@ -72,12 +95,10 @@ pub(crate) fn complete<const N: usize>(
         return Err(e.with_context(nearest, mask, columns));
     }
     for j in (0..N).filter(|&j| is_automatic(j)) {
-        let found = candidates(&frame[j]).find(|&f| {
+        // Everything else was valid before this column.
+        let extension = Extension::new(&freqs, j, columns, order);
+        if let Some(f) = first_admitted(&frame[j], &extension, |_| true) {
             freqs[j] = f;
-            validate(&freqs, columns, order).is_ok()
-        });
-        if found.is_none() {
-            freqs[j] = ColumnFrequency::None;
         }
     }
     Ok(freqs)
@@ -98,15 +119,12 @@ pub(crate) fn complete_unchecked<const N: usize>(
         if given[j].is_some() {
             continue;
         }
-        let found = candidates(&frame[j]).find(|&f| {
-            auto[j] = f;
-            let clash = list_frequencies(&[f])
-                .iter()
-                .any(|e| fixed.iter().any(|g| g.value.abs() == e.value));
-            !clash && validate(&auto, columns, order).is_ok()
+        let extension = Extension::new(&auto, j, columns, order);
+        let found = first_admitted(&frame[j], &extension, |f| {
+            !list_frequencies(&[f]).iter().any(|e| fixed.iter().any(|g| g.value.abs() == e.value))
         });
-        if found.is_none() {
-            auto[j] = ColumnFrequency::None;
+        if let Some(f) = found {
+            auto[j] = f;
         }
     }
     core::array::from_fn(|j| given[j].unwrap_or(auto[j]))

@@ -7,7 +7,7 @@ use liestab_core::MAX_STATES;
 use super::column::{ColumnFrequency, NAMES};
 
 /// At most four frequencies per column.
-const MAX_FREQUENCIES: usize = 4 * MAX_STATES;
+pub(crate) const MAX_FREQUENCIES: usize = 4 * MAX_STATES;
 
 /// One frequency of the controller as a linear form in the free integers of its column.
 #[derive(Clone, Debug)]

@@ -6,7 +6,8 @@
 //! - `kind.rs`: what a column takes by its word (a field, a bracket with a law, or none);
 //! - `list.rs`: every frequency of a frame as a linear form in its column's free integers;
 //! - `rule.rs`: which resonances are rejected ([`ResonanceRule`]);
-//! - `validate.rs`: the checks ([`validate`]) and the search for resonances;
+//! - `validate.rs`: the checks ([`validate`]), and of one column added to valid ones;
+//! - `resonance.rs`: the search for a rejected resonance;
 //! - `error.rs`: the error that names the offending relation ([`FrequencyError`]);
 //! - `given.rs`: the frequencies as given to the builder, before they are checked;
 //! - `choose.rs`: the automatic choice of the smallest valid integers around the given ones,
@@ -18,6 +19,7 @@ pub(crate) mod error;
 pub(crate) mod given;
 pub(crate) mod kind;
 pub(crate) mod list;
+mod resonance;
 pub(crate) mod rule;
 pub(crate) mod validate;
 
@@ -34,3 +36,6 @@ mod degree4_tests;
 
 #[cfg(test)]
 mod column_tests;
+
+#[cfg(test)]
+mod resonance_tests;

@@ -30,7 +30,7 @@ pub enum ResonanceRule {
 
 /// Twelve times the exponent `1 / d` of one unit of a coefficient on a frequency of a
 /// degree-`d` column (`12 p` is an integer for degrees 2 to 4).
-fn twelve_over_degree(degree: u8) -> i64 {
+pub(super) fn twelve_over_degree(degree: u8) -> i64 {
     match degree {
         2 => 6,
         3 => 4,
@@ -38,7 +38,20 @@ fn twelve_over_degree(degree: u8) -> i64 {
     }
 }
 
+/// The least cost of one unit of a coefficient (on a frequency of a degree-4 column).
+pub(super) const MIN_WEIGHT: i64 = 3;
+
 impl ResonanceRule {
+    /// The largest cost `12 p` of a relation of this order that the rule can reject
+    /// (`i64::MAX` where the order alone decides).
+    pub(super) fn budget(self, order: i64) -> i64 {
+        match self {
+            ResonanceRule::SpoilsDisplacement => 12,
+            ResonanceRule::Order3 if order > 3 => 12,
+            ResonanceRule::Order3 | ResonanceRule::Order4 => i64::MAX,
+        }
+    }
+
     /// The largest order of a relation the rule can reject among `all`: relations with
     /// `p <= 1` have order at most `max d_i`.
     pub(super) fn max_order(self, all: &[Freq]) -> i64 {

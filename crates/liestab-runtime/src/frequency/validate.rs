@@ -5,7 +5,8 @@ use liestab_core::MAX_STATES;
 
 use super::column::{ColumnFrequency, KAPPA4, MAX_KAPPA, TWICE_PRIME};
 use super::error::{FrequencyError, Hint, Relation};
-use super::list::{list_frequencies, Freq};
+use super::list::{list_frequencies, Freq, Frequencies};
+use super::resonance::{by_value, ByValue, Search};
 use super::rule::ResonanceRule;
 
 /// Checks the frequencies of a frame (one entry per column, `None` for field columns;
@@ -36,13 +37,98 @@ pub fn validate(
             return Err(FrequencyError::NotDistinct { relation, hint });
         }
     }
+    let search = Search::new(&all, columns, order);
     for k in 3..=order.max_order(&all) {
-        if let Some(relation) = find_resonance(&all, k, columns, order) {
+        if let Some(relation) = search.first(k, all.len()) {
             let hint = relation.definitions();
             return Err(FrequencyError::Resonance { order: k, relation, hint });
         }
     }
     Ok(())
+}
+
+/// Frequencies known to be valid together, to which candidates for one more column are
+/// added one at a time: only what involves the candidate's frequencies is checked, about
+/// `F^2` steps for `F` frequencies instead of the `F^4` of [`validate`].
+pub(crate) struct Extension {
+    column: u8,
+    /// The frequencies of the other columns.
+    base: Frequencies,
+    /// Indices into `base`, by increasing value.
+    by_value: ByValue,
+    columns: &'static [&'static str],
+    rule: ResonanceRule,
+    /// False if the frame cannot be valid whatever the column takes (too many columns).
+    possible: bool,
+}
+
+impl Extension {
+    /// The frequencies `freqs` without column `column`, which must be valid together.
+    pub(crate) fn new(
+        freqs: &[ColumnFrequency],
+        column: usize,
+        columns: &'static [&'static str],
+        rule: ResonanceRule,
+    ) -> Self {
+        let possible = check_ranges(freqs, columns).is_ok() && column < freqs.len();
+        let mut base = list_frequencies(freqs);
+        base.retain(|f| f.column as usize != column);
+        let by_value = by_value(&base);
+        Extension { column: column as u8, base, by_value, columns, rule, possible }
+    }
+
+    /// `validate(freqs, ..).is_ok()` for `freqs` with `candidate` in the column.
+    pub(crate) fn admits(&self, candidate: ColumnFrequency) -> bool {
+        self.admits_part(candidate, |_| true)
+    }
+
+    /// False where `candidate`'s largest frequency alone breaks the rules with the other
+    /// columns; then so does every candidate that has it. (A relation found so has that
+    /// frequency as its one term from this column, so the definitions cannot impose it, and
+    /// it is a relation of the whole candidate too.)
+    pub(crate) fn admits_largest(&self, candidate: ColumnFrequency) -> bool {
+        let top = i64::from(candidate.largest());
+        self.admits_part(candidate, |value| value == top)
+    }
+
+    /// Like [`Extension::admits`] with only the candidate's frequencies whose value `keep`s.
+    fn admits_part(&self, candidate: ColumnFrequency, keep: impl Fn(i64) -> bool) -> bool {
+        let mut all = Frequencies::new();
+        for (name, value, form) in candidate.values().filter(|v| keep(v.1)) {
+            let degree = candidate.degree();
+            let _ = all.push(Freq { column: self.column, name, value, degree, form });
+        }
+        let new = all.len();
+        if !self.possible || all.iter().any(|f| f.value <= 0 || f.value > MAX_KAPPA as i64) {
+            return false;
+        }
+        if all.extend_from_slice(&self.base).is_err() {
+            return false;
+        }
+        let Some(by_value) = self.merged(&all, new) else { return false };
+        let search = Search::with_order(&all, by_value, self.columns, self.rule);
+        (3..=self.rule.max_order(&all)).all(|k| search.first(k, new).is_none())
+    }
+
+    /// Indices into `all` (the candidate's `new` frequencies, then the base) by increasing
+    /// value; `None` if two values are equal.
+    fn merged(&self, all: &[Freq], new: usize) -> Option<ByValue> {
+        let value = |i: u8| all[i as usize].value;
+        let mut fresh: heapless::Vec<u8, 4> = (0..new.min(4) as u8).collect();
+        fresh.sort_unstable_by_key(|&i| value(i));
+        let mut out = ByValue::new();
+        let mut old = self.by_value.iter().map(|&i| i + new as u8).peekable();
+        for i in fresh {
+            while let Some(j) = old.next_if(|&j| value(j) < value(i)) {
+                out.push(j).ok()?;
+            }
+            out.push(i).ok()?;
+        }
+        for j in old {
+            out.push(j).ok()?;
+        }
+        out.windows(2).all(|w| value(w[0]) != value(w[1])).then_some(out)
+    }
 }
 
 /// At most [`MAX_STATES`] columns, every frequency at most [`MAX_KAPPA`] (checked even for
@@ -69,95 +155,5 @@ pub(crate) fn check_ranges(
             hint: Hint::default(),
         }),
         None => Ok(()),
-    }
-}
-
-/// The coefficients of a relation being built: `(c_i, index into the frequencies)`.
-type Terms = heapless::Vec<(i64, usize), 4>;
-
-/// The first relation `sum c_i kappa_i = 0` with `sum |c_i| = order`, relatively prime
-/// coefficients, that is not identically true by the definitions of `kappa3` and `kappa4`.
-fn find_resonance(
-    all: &[Freq],
-    order: i64,
-    columns: &'static [&'static str],
-    rule: ResonanceRule,
-) -> Option<Relation> {
-    search(all, order, 0, &mut Terms::new(), &(columns, rule))
-}
-
-fn search(
-    all: &[Freq],
-    remaining: i64,
-    start: usize,
-    chosen: &mut Terms,
-    ctx: &(&'static [&'static str], ResonanceRule),
-) -> Option<Relation> {
-    if remaining == 0 {
-        return check(all, chosen, ctx.0, ctx.1);
-    }
-    for i in start..all.len() {
-        for mag in 1..=remaining {
-            for sign in [1, -1] {
-                // The first coefficient is positive: c and -c are the same relation.
-                if chosen.is_empty() && sign < 0 {
-                    continue;
-                }
-                // Every coefficient is at least 1 in size, so an order <= 4 has <= 4 terms.
-                if chosen.push((sign * mag, i)).is_err() {
-                    continue;
-                }
-                let found = search(all, remaining - mag, i + 1, chosen, ctx);
-                chosen.pop();
-                if found.is_some() {
-                    return found;
-                }
-            }
-        }
-    }
-    None
-}
-
-fn check(
-    all: &[Freq],
-    chosen: &[(i64, usize)],
-    columns: &'static [&'static str],
-    rule: ResonanceRule,
-) -> Option<Relation> {
-    let gcd = chosen.iter().fold(0, |g, &(c, _)| gcd(g, c.abs()));
-    if gcd != 1 || chosen.iter().map(|&(c, i)| c * all[i].value).sum::<i64>() != 0 {
-        return None;
-    }
-    // Imposed by the definitions: the relation vanishes for every choice of the free integers,
-    // i.e. it is zero as a linear form in each column's free variables.
-    let mut forms: heapless::Vec<(u8, [i64; 2]), 4> = heapless::Vec::new();
-    for &(c, i) in chosen {
-        let f = &all[i];
-        match forms.iter_mut().find(|(col, _)| *col == f.column) {
-            Some((_, v)) => {
-                v[0] += c * f.form[0] as i64;
-                v[1] += c * f.form[1] as i64;
-            }
-            // At most one entry per term.
-            None => {
-                let _ = forms.push((f.column, [c * f.form[0] as i64, c * f.form[1] as i64]));
-            }
-        }
-    }
-    if forms.iter().all(|(_, v)| *v == [0, 0]) {
-        return None;
-    }
-    let mut terms: heapless::Vec<(i64, &Freq), 4> = heapless::Vec::new();
-    for &(c, i) in chosen {
-        let _ = terms.push((c, &all[i]));
-    }
-    rule.rejects(&terms).then(|| Relation::new(&terms, columns))
-}
-
-fn gcd(a: i64, b: i64) -> i64 {
-    if b == 0 {
-        a
-    } else {
-        gcd(b, a % b)
     }
 }

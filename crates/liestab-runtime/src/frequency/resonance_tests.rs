@@ -1,0 +1,220 @@
+//! The pruned search and the column-by-column check against a search of every relation.
+
+use liestab_core::FrameColumn;
+use proptest::prelude::*;
+
+use super::choose::{candidates, complete};
+use super::column::ColumnFrequency;
+use super::error::{FrequencyError, Relation};
+use super::list::{list_frequencies, Freq};
+use super::rule::{twelve_over_degree, ResonanceRule, MIN_WEIGHT};
+use super::validate::{check_ranges, validate, Extension};
+
+const RULES: [ResonanceRule; 3] =
+    [ResonanceRule::SpoilsDisplacement, ResonanceRule::Order3, ResonanceRule::Order4];
+const NAMES: [&str; 6] = ["a", "b", "c", "d", "e", "f"];
+
+/// The checks written plainly: every relation of every order, in the order the search
+/// promises (by term index, then magnitude, then sign), tested term by term.
+fn reference_validate(
+    freqs: &[ColumnFrequency],
+    columns: &'static [&'static str],
+    rule: ResonanceRule,
+) -> Result<(), FrequencyError> {
+    // Ranges, positivity and distinctness are validate()'s own, unchanged by the search.
+    check_ranges(freqs, columns)?;
+    let all = list_frequencies(freqs);
+    let positive_and_distinct = all
+        .iter()
+        .enumerate()
+        .all(|(i, a)| a.value > 0 && all[..i].iter().all(|b| b.value != a.value));
+    if !positive_and_distinct {
+        return validate(freqs, columns, rule);
+    }
+    for order in 3..=rule.max_order(&all) {
+        if let Some(relation) = every_relation(&all, order, 0, &mut Vec::new(), columns, rule) {
+            let hint = relation.definitions();
+            return Err(FrequencyError::Resonance { order, relation, hint });
+        }
+    }
+    Ok(())
+}
+
+fn every_relation(
+    all: &[Freq],
+    remaining: i64,
+    start: usize,
+    chosen: &mut Vec<(i64, usize)>,
+    columns: &'static [&'static str],
+    rule: ResonanceRule,
+) -> Option<Relation> {
+    if remaining == 0 {
+        return counts(all, chosen, rule).then(|| {
+            let terms: Vec<(i64, &Freq)> = chosen.iter().map(|&(c, i)| (c, &all[i])).collect();
+            Relation::new(&terms, columns)
+        });
+    }
+    for i in start..all.len() {
+        for mag in 1..=remaining {
+            for sign in [1, -1] {
+                if chosen.is_empty() && sign < 0 {
+                    continue;
+                }
+                chosen.push((sign * mag, i));
+                let found = every_relation(all, remaining - mag, i + 1, chosen, columns, rule);
+                chosen.pop();
+                if found.is_some() {
+                    return found;
+                }
+            }
+        }
+    }
+    None
+}
+
+/// A zero sum, relatively prime coefficients, not zero in every column's free integers, and
+/// rejected by the rule.
+fn counts(all: &[Freq], chosen: &[(i64, usize)], rule: ResonanceRule) -> bool {
+    let gcd = |mut a: i64, mut b: i64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let sum: i64 = chosen.iter().map(|&(c, i)| c * all[i].value).sum();
+    let g = chosen.iter().fold(0, |g, &(c, _)| gcd(g, c.abs()));
+    let imposed = (0..=32u8).all(|column| {
+        let form = |k: usize| -> i64 {
+            let on = chosen.iter().filter(|&&(_, i)| all[i].column == column);
+            on.map(|&(c, i)| c * i64::from(all[i].form[k])).sum()
+        };
+        form(0) == 0 && form(1) == 0
+    });
+    let terms: Vec<(i64, &Freq)> = chosen.iter().map(|&(c, i)| (c, &all[i])).collect();
+    sum == 0 && g == 1 && !imposed && rule.rejects(&terms)
+}
+
+/// A column's frequencies from two small integers, of any kind.
+fn column(kind: u8, a: u32, b: u32) -> ColumnFrequency {
+    match kind % 5 {
+        0 => ColumnFrequency::None,
+        1 => ColumnFrequency::Degree2(a),
+        2 => ColumnFrequency::Degree3(a.min(b), a.max(b) + 1),
+        3 => ColumnFrequency::Degree4Thrice(a),
+        _ => ColumnFrequency::Degree4Twice(a.max(b) + 1, a.min(b)),
+    }
+}
+
+fn frame() -> impl Strategy<Value = Vec<ColumnFrequency>> {
+    prop::collection::vec((0..5u8, 1..30u32, 1..30u32), 1..=6)
+        .prop_map(|cols| cols.into_iter().map(|(k, a, b)| column(k, a, b)).collect())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn validate_names_the_relation_a_search_of_every_relation_finds_first(freqs in frame()) {
+        for rule in RULES {
+            let names = &NAMES[..freqs.len()];
+            prop_assert_eq!(validate(&freqs, names, rule), reference_validate(&freqs, names, rule));
+        }
+    }
+
+    #[test]
+    fn a_column_added_to_valid_ones_is_admitted_exactly_when_the_whole_is_valid(
+        freqs in frame(),
+        at in 0..6usize,
+        (kind, a, b) in (1..5u8, 1..30u32, 1..30u32),
+    ) {
+        let at = at % freqs.len();
+        let names = &NAMES[..freqs.len()];
+        let mut without = freqs.clone();
+        without[at] = ColumnFrequency::None;
+        let candidate = column(kind, a, b);
+        let mut with = without.clone();
+        with[at] = candidate;
+        for rule in RULES {
+            if validate(&without, names, rule).is_err() {
+                continue;
+            }
+            let extension = Extension::new(&without, at, names, rule);
+            let valid = reference_validate(&with, names, rule).is_ok();
+            prop_assert_eq!(extension.admits(candidate), valid, "{:?} with {:?}", without, candidate);
+            // A largest frequency refused alone refuses the candidate.
+            prop_assert!(extension.admits_largest(candidate) || !valid);
+        }
+    }
+}
+
+/// The cost of every relation a rule rejects is within the budget the search prunes with.
+#[test]
+fn every_rejected_relation_is_within_the_budget() {
+    let freq = |degree| Freq { column: 0, name: 0, value: 1, degree, form: [1, 0] };
+    let degrees = [freq(2), freq(3), freq(4)];
+    assert_eq!(degrees.iter().map(|f| twelve_over_degree(f.degree)).min(), Some(MIN_WEIGHT));
+    let mut checked = 0;
+    for rule in RULES {
+        for code in 0..(3 * 4usize).pow(4) {
+            // Up to four terms: a degree and a coefficient 1 to 4 each (0 ends the list).
+            let mut terms = Vec::new();
+            let mut c = code;
+            for _ in 0..4 {
+                let (d, m) = (c % 3, (c / 3) % 4);
+                c /= 12;
+                terms.push((m as i64 + 1, &degrees[d]));
+            }
+            for len in 1..=4 {
+                let terms = &terms[..len];
+                let order: i64 = terms.iter().map(|t| t.0).sum();
+                let cost: i64 = terms.iter().map(|t| t.0 * twelve_over_degree(t.1.degree)).sum();
+                if order <= 4 && rule.rejects(terms) {
+                    assert!(cost <= rule.budget(order), "{rule:?} {order} {cost}");
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 1000, "{checked}");
+}
+
+/// Frames of `k` two-trailer robots (fields, then brackets of degree 2, 3 and 4) and
+/// front-wheel cars, as the scaling benchmark's families.
+fn robots<const N: usize>(per: usize) -> [FrameColumn; N] {
+    core::array::from_fn(|j| {
+        let (a, b) = (2 * (j / per), 2 * (j / per) + 1);
+        match j % per {
+            0 => FrameColumn::field(a),
+            1 => FrameColumn::field(b),
+            2 => FrameColumn::bracket(a, b),
+            3 => FrameColumn::word([a, b, a]),
+            _ => FrameColumn::word([a, b, a, b]),
+        }
+    })
+}
+
+/// The smallest valid candidate of each column in turn, each checked with every relation.
+fn reference_choice<const N: usize>(frame: &[FrameColumn; N]) -> [ColumnFrequency; N] {
+    let names: &'static [&'static str; N] = &["c"; N];
+    let rule = ResonanceRule::SpoilsDisplacement;
+    let mut freqs = [ColumnFrequency::None; N];
+    for j in (0..N).filter(|&j| !frame[j].is_field()) {
+        let found = candidates(&frame[j]).find(|&f| {
+            freqs[j] = f;
+            reference_validate(&freqs, names, rule).is_ok()
+        });
+        freqs[j] = found.unwrap_or(ColumnFrequency::None);
+    }
+    freqs
+}
+
+#[test]
+fn the_choice_is_the_smallest_valid_candidate_of_each_column_in_turn() {
+    let rule = ResonanceRule::SpoilsDisplacement;
+    let trailers = robots::<10>(5);
+    let chosen = complete(&trailers, &[None; 10], &["c"; 10], rule).unwrap();
+    assert_eq!(chosen, reference_choice(&trailers));
+    let cars = robots::<12>(4);
+    let chosen = complete(&cars, &[None; 12], &["c"; 12], rule).unwrap();
+    assert_eq!(chosen, reference_choice(&cars));
+}
