@@ -1,7 +1,10 @@
 //! The pruned search and the column-by-column check against a search of every relation.
 
 use liestab_core::FrameColumn;
+use core::cell::Cell;
+
 use proptest::prelude::*;
+use proptest::test_runner::{RngSeed, TestRunner};
 
 use super::choose::{candidates, complete};
 use super::column::ColumnFrequency;
@@ -110,41 +113,65 @@ fn frame() -> impl Strategy<Value = Vec<ColumnFrequency>> {
         .prop_map(|cols| cols.into_iter().map(|(k, a, b)| column(k, a, b)).collect())
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+/// A runner of `cases` random cases with a fixed seed, as the project's other properties.
+fn runner(cases: u32) -> TestRunner {
+    TestRunner::new(ProptestConfig {
+        cases,
+        rng_seed: RngSeed::Fixed(0x0f4e_9c11),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })
+}
 
-    #[test]
-    fn validate_names_the_relation_a_search_of_every_relation_finds_first(freqs in frame()) {
+#[test]
+fn validate_names_the_relation_a_search_of_every_relation_finds_first() {
+    // Results by kind: valid, resonance of order 3, of order 4, another error.
+    let seen = Cell::new([0usize; 4]);
+    let result = runner(3000).run(&frame(), |freqs| {
         for rule in RULES {
             let names = &NAMES[..freqs.len()];
-            prop_assert_eq!(validate(&freqs, names, rule), reference_validate(&freqs, names, rule));
+            let expected = reference_validate(&freqs, names, rule);
+            let mut counts = seen.get();
+            counts[match &expected {
+                Ok(()) => 0,
+                Err(FrequencyError::Resonance { order, .. }) => *order as usize - 2,
+                Err(_) => 3,
+            }] += 1;
+            seen.set(counts);
+            prop_assert_eq!(validate(&freqs, names, rule), expected);
         }
-    }
+        Ok(())
+    });
+    result.unwrap();
+    assert!(seen.get().iter().all(|&n| n > 300), "too few of a kind: {:?}", seen.get());
+}
 
-    #[test]
-    fn a_column_added_to_valid_ones_is_admitted_exactly_when_the_whole_is_valid(
-        freqs in frame(),
-        at in 0..6usize,
-        (kind, a, b) in (1..5u8, 1..30u32, 1..30u32),
-    ) {
+#[test]
+fn a_column_added_to_valid_ones_is_admitted_exactly_when_the_whole_is_valid() {
+    let candidate = (1..5u8, 1..30u32, 1..30u32).prop_map(|(k, a, b)| column(k, a, b));
+    // Admitted, refused, and refused by the largest frequency alone.
+    let seen = Cell::new([0usize; 3]);
+    let result = runner(3000).run(&(frame(), 0..6usize, candidate), |(freqs, at, candidate)| {
         let at = at % freqs.len();
         let names = &NAMES[..freqs.len()];
         let mut without = freqs.clone();
         without[at] = ColumnFrequency::None;
-        let candidate = column(kind, a, b);
         let mut with = without.clone();
         with[at] = candidate;
-        for rule in RULES {
-            if validate(&without, names, rule).is_err() {
-                continue;
-            }
+        for rule in RULES.into_iter().filter(|&r| validate(&without, names, r).is_ok()) {
             let extension = Extension::new(&without, at, names, rule);
             let valid = reference_validate(&with, names, rule).is_ok();
-            prop_assert_eq!(extension.admits(candidate), valid, "{:?} with {:?}", without, candidate);
-            // A largest frequency refused alone refuses the candidate.
-            prop_assert!(extension.admits_largest(candidate) || !valid);
+            prop_assert_eq!(extension.admits(candidate), valid, "{:?} {:?}", without, candidate);
+            let largest_alone = extension.admits_largest(candidate);
+            prop_assert!(largest_alone || !valid, "{:?} {:?}", without, candidate);
+            let mut counts = seen.get();
+            counts[if valid { 0 } else if largest_alone { 1 } else { 2 }] += 1;
+            seen.set(counts);
         }
-    }
+        Ok(())
+    });
+    result.unwrap();
+    assert!(seen.get().iter().all(|&n| n > 300), "too few of a kind: {:?}", seen.get());
 }
 
 /// The cost of every relation a rule rejects is within the budget the search prunes with.
