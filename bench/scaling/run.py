@@ -434,7 +434,8 @@ def count_instructions(exe):
 
 
 def build_timer():
-    manifest = ["--manifest-path", os.path.join(HERE, "timer", "Cargo.toml"), "--offline", "-q"]
+    manifest = ["--manifest-path", os.path.join(HERE, "timer", "Cargo.toml"), "--offline", "-q",
+                "--target-dir", CARGO_TARGET]
     subprocess.check_call(NICE + ["cargo", "build", "--release"] + manifest)
     subprocess.check_call(NICE + ["cargo", "build"] + manifest)
     return {p: os.path.join(CARGO_TARGET, p, "liestab-scaling-timer") for p in ("release", "debug")}
