@@ -30,6 +30,7 @@ MEASURES = [
     ("CasADi F(x)", lambda r: r["eval"]["casadi_F_ns"]),
     ("CasADi C source", lambda r: r["casadi_c_bytes"]),
     ("CasADi gcc -O3", lambda r: r["casadi_gcc_s"]),
+    ("liestab controller build", lambda r: r["eval"].get("controller_build_ms", 0)),
 ]
 
 
