@@ -19,9 +19,9 @@ use super::validate::{validate, Extension};
 #[cfg(test)]
 pub(crate) fn choose<const N: usize>(
     frame: &[FrameColumn; N],
-    order: ResonanceRule,
+    rule: ResonanceRule,
 ) -> [ColumnFrequency; N] {
-    complete(frame, &[None; N], &[""; N], order).unwrap_or([ColumnFrequency::None; N])
+    complete(frame, &[None; N], &[""; N], rule).unwrap_or([ColumnFrequency::None; N])
 }
 
 /// Candidate values for a bracket column, smallest first (as [`complete`] tries them).
@@ -58,7 +58,7 @@ pub(super) fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFre
 /// whole group.
 fn first_admitted(
     column: &FrameColumn,
-    extension: &Extension,
+    extension: &mut Extension,
     also: impl Fn(ColumnFrequency) -> bool,
 ) -> Option<ColumnFrequency> {
     let grouped = matches!(ColumnKind::of(column), ColumnKind::Degree3 | ColumnKind::Degree4Twice);
@@ -83,12 +83,12 @@ pub(crate) fn complete<const N: usize>(
     frame: &[FrameColumn; N],
     given: &[Option<ColumnFrequency>; N],
     columns: &'static [&'static str; N],
-    order: ResonanceRule,
+    rule: ResonanceRule,
 ) -> Result<[ColumnFrequency; N], FrequencyError> {
     let mut freqs = given.map(|g| g.unwrap_or(ColumnFrequency::None));
     let is_automatic = |j: usize| given[j].is_none() && !frame[j].is_field();
-    if let Err(e) = validate(&freqs, columns, order) {
-        let nearest = nearest_valid(&freqs, given, columns, order);
+    if let Err(e) = validate(&freqs, columns, rule) {
+        let nearest = nearest_valid(&freqs, given, columns, rule);
         // Columns beyond MAX_STATES = 32 (refused by validate() itself) have no bit.
         let mask =
             (0..N.min(MAX_STATES)).filter(|&j| is_automatic(j)).fold(0u32, |m, j| m | 1 << j);
@@ -96,8 +96,8 @@ pub(crate) fn complete<const N: usize>(
     }
     for j in (0..N).filter(|&j| is_automatic(j)) {
         // Everything else was valid before this column.
-        let extension = Extension::new(&freqs, j, columns, order);
-        if let Some(f) = first_admitted(&frame[j], &extension, |_| true) {
+        let mut extension = Extension::new(&freqs, j, columns, rule);
+        if let Some(f) = first_admitted(&frame[j], &mut extension, |_| true) {
             freqs[j] = f;
         }
     }
@@ -111,7 +111,7 @@ pub(crate) fn complete_unchecked<const N: usize>(
     frame: &[FrameColumn; N],
     given: &[Option<ColumnFrequency>; N],
     columns: &'static [&'static str; N],
-    order: ResonanceRule,
+    rule: ResonanceRule,
 ) -> [ColumnFrequency; N] {
     let fixed = list_frequencies(&given.map(|g| g.unwrap_or(ColumnFrequency::None)));
     let mut auto = [ColumnFrequency::None; N];
@@ -119,8 +119,8 @@ pub(crate) fn complete_unchecked<const N: usize>(
         if given[j].is_some() {
             continue;
         }
-        let extension = Extension::new(&auto, j, columns, order);
-        let found = first_admitted(&frame[j], &extension, |f| {
+        let mut extension = Extension::new(&auto, j, columns, rule);
+        let found = first_admitted(&frame[j], &mut extension, |f| {
             !list_frequencies(&[f]).iter().any(|e| fixed.iter().any(|g| g.value.abs() == e.value))
         });
         if let Some(f) = found {
@@ -136,7 +136,7 @@ fn nearest_valid<const N: usize>(
     freqs: &[ColumnFrequency; N],
     given: &[Option<ColumnFrequency>; N],
     columns: &'static [&'static str; N],
-    order: ResonanceRule,
+    rule: ResonanceRule,
 ) -> Option<(usize, ColumnFrequency)> {
     let mut trial = *freqs;
     for d in 1..=NEAREST_DISTANCE {
@@ -145,7 +145,7 @@ fn nearest_valid<const N: usize>(
             let Some(g) = given[j] else { continue };
             for &f in neighbours(g, d).iter() {
                 trial[j] = f;
-                if validate(&trial, columns, order).is_ok() {
+                if validate(&trial, columns, rule).is_ok() {
                     return Some((j, f));
                 }
             }

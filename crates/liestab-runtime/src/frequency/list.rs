@@ -34,13 +34,25 @@ pub(crate) type Frequencies = heapless::Vec<Freq, MAX_FREQUENCIES>;
 /// The frequencies of at most [`MAX_STATES`] columns (callers check the count).
 pub(crate) fn list_frequencies(freqs: &[ColumnFrequency]) -> Frequencies {
     let mut out = Frequencies::new();
+    push_frequencies(&mut out, freqs, None);
+    out
+}
+
+/// Appends the frequencies of the first [`MAX_STATES`] columns but `except` to `out`, as far as
+/// its capacity goes (it holds every column's when `out` starts empty).
+pub(crate) fn push_frequencies(
+    out: &mut Frequencies,
+    freqs: &[ColumnFrequency],
+    except: Option<usize>,
+) {
     for (column, f) in freqs.iter().take(MAX_STATES).enumerate() {
+        if Some(column) == except {
+            continue;
+        }
         for (name, value, form) in f.values() {
-            // At most four per column: the capacity holds them.
             let _ = out.push(Freq { column: column as u8, name, value, degree: f.degree(), form });
         }
     }
-    out
 }
 
 /// Every frequency of `freqs` as `(column index, name, value)`: `kappa`; or `kappa1`,

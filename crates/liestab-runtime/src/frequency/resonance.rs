@@ -35,7 +35,7 @@ pub(super) struct Search<'a> {
 /// One relation's order and the largest cost (`12 p`) of a relation of that order that the
 /// rule can reject.
 #[derive(Clone, Copy)]
-struct Order {
+struct Bound {
     order: i64,
     budget: i64,
 }
@@ -48,11 +48,11 @@ impl<'a> Search<'a> {
         columns: &'static [&'static str],
         rule: ResonanceRule,
     ) -> Self {
-        Self::with_order(all, by_value(all), columns, rule)
+        Self::with_sorted(all, by_value(all), columns, rule)
     }
 
     /// The same, given the indices of `all` by increasing value.
-    pub(super) fn with_order(
+    pub(super) fn with_sorted(
         all: &'a [Freq],
         by_value: ByValue,
         columns: &'static [&'static str],
@@ -64,8 +64,8 @@ impl<'a> Search<'a> {
     /// The first rejected relation of this order (`sum |c_i| = order`, relatively prime
     /// coefficients, not identically true by the definitions of the derived frequencies)
     /// whose first term is one of `all[..first]`.
-    pub(super) fn first(&self, order: i64, first: usize) -> Option<Relation> {
-        let order = Order { order, budget: self.rule.budget(order) };
+    pub(super) fn first_among(&self, order: i64, first: usize) -> Option<Relation> {
+        let order = Bound { order, budget: self.rule.budget(order) };
         self.extend(order, order.order, (0, first.min(self.all.len())), 0, 0, &mut Terms::new())
     }
 
@@ -73,7 +73,7 @@ impl<'a> Search<'a> {
     /// the next at an index in `start..end`, later terms at any larger index.
     fn extend(
         &self,
-        order: Order,
+        order: Bound,
         remaining: i64,
         (start, end): (usize, usize),
         partial: i64,
@@ -145,7 +145,7 @@ impl<'a> Search<'a> {
         closing: Option<(usize, i64)>,
         (start, end): (usize, usize),
         cost: i64,
-        order: Order,
+        order: Bound,
         chosen: &mut Terms,
     ) -> Option<Relation> {
         let (i, sign) = closing.filter(|&(i, _)| (start..end).contains(&i))?;
@@ -170,6 +170,8 @@ fn rejected(
     columns: &'static [&'static str],
     rule: ResonanceRule,
 ) -> Option<Relation> {
+    // Among distinct positive values no relation of order 4 or less has a common factor
+    // (2 a = 2 b needs a = b); the test keeps the definition's word.
     let gcd = chosen.iter().fold(0, |g, &(c, _)| gcd(g, c.abs()));
     if gcd != 1 || is_imposed(all, chosen) {
         return None;

@@ -30,7 +30,7 @@ pub enum ResonanceRule {
 
 /// Twelve times the exponent `1 / d` of one unit of a coefficient on a frequency of a
 /// degree-`d` column (`12 p` is an integer for degrees 2 to 4).
-pub(super) fn twelve_over_degree(degree: u8) -> i64 {
+pub(super) const fn twelve_over_degree(degree: u8) -> i64 {
     match degree {
         2 => 6,
         3 => 4,
@@ -39,7 +39,7 @@ pub(super) fn twelve_over_degree(degree: u8) -> i64 {
 }
 
 /// The least cost of one unit of a coefficient (on a frequency of a degree-4 column).
-pub(super) const MIN_WEIGHT: i64 = 3;
+pub(super) const MIN_WEIGHT: i64 = twelve_over_degree(4);
 
 impl ResonanceRule {
     /// The largest cost `12 p` of a relation of this order that the rule can reject

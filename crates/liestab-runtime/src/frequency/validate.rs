@@ -3,9 +3,9 @@
 
 use liestab_core::MAX_STATES;
 
-use super::column::{ColumnFrequency, KAPPA4, MAX_KAPPA, TWICE_PRIME};
+use super::column::{ColumnFrequency, KAPPA4, MAX_KAPPA, NAMES, TWICE_PRIME};
 use super::error::{FrequencyError, Hint, Relation};
-use super::list::{list_frequencies, Freq, Frequencies};
+use super::list::{list_frequencies, push_frequencies, Freq, Frequencies};
 use super::resonance::{by_value, ByValue, Search};
 use super::rule::ResonanceRule;
 
@@ -14,7 +14,7 @@ use super::rule::ResonanceRule;
 pub fn validate(
     freqs: &[ColumnFrequency],
     columns: &'static [&'static str],
-    order: ResonanceRule,
+    rule: ResonanceRule,
 ) -> Result<(), FrequencyError> {
     check_ranges(freqs, columns)?;
     let all = list_frequencies(freqs);
@@ -37,9 +37,9 @@ pub fn validate(
             return Err(FrequencyError::NotDistinct { relation, hint });
         }
     }
-    let search = Search::new(&all, columns, order);
-    for k in 3..=order.max_order(&all) {
-        if let Some(relation) = search.first(k, all.len()) {
+    let search = Search::new(&all, columns, rule);
+    for k in 3..=rule.max_order(&all) {
+        if let Some(relation) = search.first_among(k, all.len()) {
             let hint = relation.definitions();
             return Err(FrequencyError::Resonance { order: k, relation, hint });
         }
@@ -47,38 +47,45 @@ pub fn validate(
     Ok(())
 }
 
+/// Places for a candidate's frequencies (at most four) before the other columns'.
+const SLOTS: usize = 4;
+
 /// Frequencies known to be valid together, to which candidates for one more column are
 /// added one at a time: only what involves the candidate's frequencies is checked, about
 /// `F^2` steps for `F` frequencies instead of the `F^4` of [`validate`].
 pub(crate) struct Extension {
     column: u8,
-    /// The frequencies of the other columns.
-    base: Frequencies,
-    /// Indices into `base`, by increasing value.
+    /// [`SLOTS`] places for the candidate's frequencies, then the other columns'.
+    all: Frequencies,
+    /// Indices into the other columns' frequencies (`all[SLOTS..]`), by increasing value.
     by_value: ByValue,
     columns: &'static [&'static str],
     rule: ResonanceRule,
-    /// False if the frame cannot be valid whatever the column takes (too many columns).
+    /// False if no candidate can make the frame valid: the number of columns or names, or a
+    /// frequency of another column, is out of range.
     possible: bool,
 }
 
 impl Extension {
-    /// The frequencies `freqs` without column `column`, which must be valid together.
+    /// The frequencies of `freqs` but column `column`'s, which must be valid together.
     pub(crate) fn new(
         freqs: &[ColumnFrequency],
         column: usize,
         columns: &'static [&'static str],
         rule: ResonanceRule,
     ) -> Self {
-        let possible = check_ranges(freqs, columns).is_ok() && column < freqs.len();
-        let mut base = list_frequencies(freqs);
-        base.retain(|f| f.column as usize != column);
-        let by_value = by_value(&base);
-        Extension { column: column as u8, base, by_value, columns, rule, possible }
+        let slot = Freq { column: column as u8, name: 0, value: 0, degree: 1, form: [0, 0] };
+        let mut all: Frequencies = core::iter::repeat_n(slot, SLOTS).collect();
+        push_frequencies(&mut all, freqs, Some(column));
+        let others_in_range = all[SLOTS..].iter().all(|f| f.value <= MAX_KAPPA as i64);
+        let possible =
+            check_counts(freqs, columns).is_ok() && column < freqs.len() && others_in_range;
+        let by_value = by_value(&all[SLOTS..]);
+        Extension { column: column as u8, all, by_value, columns, rule, possible }
     }
 
     /// `validate(freqs, ..).is_ok()` for `freqs` with `candidate` in the column.
-    pub(crate) fn admits(&self, candidate: ColumnFrequency) -> bool {
+    pub(crate) fn admits(&mut self, candidate: ColumnFrequency) -> bool {
         self.admits_part(candidate, |_| true)
     }
 
@@ -86,28 +93,34 @@ impl Extension {
     /// columns; then so does every candidate that has it. (A relation found so has that
     /// frequency as its one term from this column, so the definitions cannot impose it, and
     /// it is a relation of the whole candidate too.)
-    pub(crate) fn admits_largest(&self, candidate: ColumnFrequency) -> bool {
+    pub(crate) fn admits_largest(&mut self, candidate: ColumnFrequency) -> bool {
         let top = i64::from(candidate.largest());
-        self.admits_part(candidate, |value| value == top)
+        // One frequency only, even where the candidate repeats the value.
+        let mut taken = false;
+        self.admits_part(candidate, |value| {
+            let keep = !taken && value == top;
+            taken |= keep;
+            keep
+        })
     }
 
     /// Like [`Extension::admits`] with only the candidate's frequencies whose value `keep`s.
-    fn admits_part(&self, candidate: ColumnFrequency, keep: impl Fn(i64) -> bool) -> bool {
-        let mut all = Frequencies::new();
+    fn admits_part(&mut self, candidate: ColumnFrequency, keep: impl FnMut(i64) -> bool) -> bool {
+        let mut fresh: heapless::Vec<Freq, SLOTS> = heapless::Vec::new();
+        let mut keep = keep;
         for (name, value, form) in candidate.values().filter(|v| keep(v.1)) {
             let degree = candidate.degree();
-            let _ = all.push(Freq { column: self.column, name, value, degree, form });
+            let _ = fresh.push(Freq { column: self.column, name, value, degree, form });
         }
-        let new = all.len();
-        if !self.possible || all.iter().any(|f| f.value <= 0 || f.value > MAX_KAPPA as i64) {
+        if !self.possible || fresh.iter().any(|f| f.value <= 0 || f.value > MAX_KAPPA as i64) {
             return false;
         }
-        if all.extend_from_slice(&self.base).is_err() {
-            return false;
-        }
-        let Some(by_value) = self.merged(&all, new) else { return false };
-        let search = Search::with_order(&all, by_value, self.columns, self.rule);
-        (3..=self.rule.max_order(&all)).all(|k| search.first(k, new).is_none())
+        let new = fresh.len();
+        self.all[SLOTS - new..SLOTS].clone_from_slice(&fresh);
+        let all = &self.all[SLOTS - new..];
+        let Some(by_value) = self.merged(all, new) else { return false };
+        let search = Search::with_sorted(all, by_value, self.columns, self.rule);
+        (3..=self.rule.max_order(all)).all(|k| search.first_among(k, new).is_none())
     }
 
     /// Indices into `all` (the candidate's `new` frequencies, then the base) by increasing
@@ -137,6 +150,26 @@ pub(crate) fn check_ranges(
     freqs: &[ColumnFrequency],
     columns: &'static [&'static str],
 ) -> Result<(), FrequencyError> {
+    check_counts(freqs, columns)?;
+    for (column, f) in freqs.iter().enumerate() {
+        if let Some((name, value, _)) = f.values().find(|v| v.1 > MAX_KAPPA as i64) {
+            return Err(FrequencyError::TooLarge {
+                column: columns[column],
+                name: NAMES[name as usize],
+                value,
+                max: MAX_KAPPA,
+                hint: Hint::default(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// As many names as columns, and at most [`MAX_STATES`] of them.
+fn check_counts(
+    freqs: &[ColumnFrequency],
+    columns: &'static [&'static str],
+) -> Result<(), FrequencyError> {
     if freqs.len() != columns.len() {
         return Err(FrequencyError::MismatchedNames {
             frequencies: freqs.len(),
@@ -146,14 +179,5 @@ pub(crate) fn check_ranges(
     if freqs.len() > MAX_STATES {
         return Err(FrequencyError::TooManyColumns { columns: freqs.len(), max: MAX_STATES });
     }
-    match list_frequencies(freqs).into_iter().find(|f| f.value > MAX_KAPPA as i64) {
-        Some(f) => Err(FrequencyError::TooLarge {
-            column: columns[f.column as usize],
-            name: f.name(),
-            value: f.value,
-            max: MAX_KAPPA,
-            hint: Hint::default(),
-        }),
-        None => Ok(()),
-    }
+    Ok(())
 }
