@@ -1,10 +1,12 @@
-//! One of Fig. 1a's RK4 loops alone (the lean continuous loop `rk4_final_state`, 3200 steps, or
-//! the sampled simulation at `eps = 0.02`, 16000 steps, as in `closed_loop_rk4`), so that a
-//! profiler or `valgrind --tool=callgrind` sees nothing else: `bench/peers/ablate.py` builds it
-//! with pieces of the law removed. Prints the median and least wall time of repeated runs, the
-//! evaluations per run and the final state as one JSON line.
+//! One of Fig. 1a's loops alone, so that a profiler or `valgrind --tool=callgrind` sees nothing
+//! else: the lean continuous loop `rk4_final_state` (3200 steps), the sampled simulation at
+//! `eps = 0.02` (16000 steps), both as in `closed_loop_rk4`, the continuous RK4 simulation
+//! (`simulation`, 3200 steps) and Dormand-Prince at rtol 1e-8 (`dopri5`, as `closed_loop` for
+//! `run.py`'s per-evaluation ratio). `bench/peers/ablate.py` builds it with pieces of the law
+//! removed. Prints the median and least wall time of repeated runs, the evaluations per run and
+//! the final state as one JSON line.
 //!
-//! `cargo run --release -p liestab-peers --bin fig1a_loop -- continuous|sampled REPEATS`
+//! `cargo run --release -p liestab-peers --bin fig1a_loop -- continuous|sampled|simulation|dopri5 REPEATS`
 
 use std::f64::consts::PI;
 use std::hint::black_box;
@@ -30,38 +32,46 @@ fn controller(eps: f64) -> Controller<UnderwaterVehicle, 6, 4, f64> {
 
 fn main() {
     let mut args = std::env::args().skip(1);
-    let sampled = match args.next().as_deref() {
-        Some("continuous") | None => false,
-        Some("sampled") => true,
-        Some(other) => {
-            eprintln!("unknown loop {other:?}: continuous or sampled");
+    let mode = args.next().unwrap_or_else(|| "continuous".into());
+    let (sampled, integrator) = match mode.as_str() {
+        "continuous" => (false, None),
+        "sampled" => (true, Some(Integrator::rk4())),
+        "simulation" => (false, Some(Integrator::rk4())),
+        "dopri5" => (
+            false,
+            Some(Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10, max_step: Some(0.1 / 8.0) }),
+        ),
+        other => {
+            eprintln!("unknown loop {other:?}: continuous, sampled, simulation or dopri5");
             std::process::exit(2);
         }
     };
     let repeats: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(51);
     let x0 = SVector::<f64, 6>::from([5.0, 10.0, 10.0, 1.5 * PI, PI / 4.0, -PI]);
-    let (c, evals) =
-        if sampled { (controller(0.02), 4 * 16_000) } else { (controller(0.1), 4 * 3200) };
-    let run = || {
-        if sampled {
+    let c = if sampled { controller(0.02) } else { controller(0.1) };
+    let feedback = if sampled { Feedback::Sampled } else { Feedback::Continuous };
+    let run = || match integrator {
+        Some(integrator) => {
             let tr = c
                 .simulate(black_box(x0), 10.0)
                 .drift(drift)
-                .feedback(Feedback::Sampled)
-                .integrator(Integrator::rk4())
+                .feedback(feedback)
+                .integrator(integrator)
                 .record_every(10.0)
                 .run()
                 .expect("runs");
-            *tr.states.last().expect("recorded")
-        } else {
-            c.rk4_final_state(black_box(x0), 10.0, 3200, drift, |_| SVector::zeros()).expect("runs")
+            (*tr.states.last().expect("recorded"), tr.rhs_evals)
+        }
+        None => {
+            let x = c.rk4_final_state(black_box(x0), 10.0, 3200, drift, |_| SVector::zeros());
+            (x.expect("runs"), 4 * 3200)
         }
     };
     let mut times = Vec::with_capacity(repeats.max(1));
-    let mut last = x0;
+    let (mut last, mut evals) = (x0, 0);
     for _ in 0..repeats.max(1) {
         let start = Instant::now();
-        last = run();
+        (last, evals) = run();
         times.push(start.elapsed().as_secs_f64());
     }
     times.sort_by(f64::total_cmp);

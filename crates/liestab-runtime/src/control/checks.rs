@@ -48,6 +48,14 @@ pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     v.iter().all(|e| e.is_finite())
 }
 
+/// [`all_finite`] by one sum first ([`sum_is_finite`]): the exact test runs only where the sum
+/// is not finite (a non-finite entry, or finite ones that overflow it), so a finite state costs
+/// a few additions and one branch instead of a test and branch per entry.
+#[inline(always)]
+pub(crate) fn all_finite_by_sum<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
+    sum_is_finite(v) || all_finite(v)
+}
+
 /// True when the sum of the entries is finite, which every entry then is (an infinite or NaN
 /// one makes the sum infinite or NaN); false also where finite entries overflow the sum. One
 /// test for a whole vector where a false result only costs a second look.

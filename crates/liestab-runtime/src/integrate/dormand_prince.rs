@@ -228,7 +228,11 @@ impl<const N: usize> DormandPrince<N> {
     fn error_norm(&self, err: &SVector<f64, N>, x: &SVector<f64, N>, x1: &SVector<f64, N>) -> f64 {
         let mut sum = 0.0;
         for i in 0..N {
-            let sc = self.tol.atol + self.tol.rtol * x[i].abs().max(x1[i].abs());
+            // `f64::max` without its NaN case: `x` is an accepted (finite) state, so the two
+            // agree for every `x1` (a NaN there makes the error NaN either way), and this is one
+            // `maxpd` instead of six instructions for each pair of entries.
+            let (a, b) = (x[i].abs(), x1[i].abs());
+            let sc = self.tol.atol + self.tol.rtol * if b > a { b } else { a };
             sum += (err[i] / sc).powi(2);
         }
         (sum / N.max(1) as f64).sqrt()

@@ -11,7 +11,7 @@ use super::integrator::Integrator;
 use super::norm::norm;
 use super::simulation::Simulation;
 use super::trajectory::Trajectory;
-use crate::control::checks::{all_finite, Checked};
+use crate::control::checks::{all_finite_by_sum, Checked};
 use crate::control::feedback::Feedback;
 use crate::control::law::Amplitudes;
 use crate::error::ControlError;
@@ -33,6 +33,9 @@ pub(super) struct Integration<'s, 'c, S, G, D, const N: usize, const M: usize> {
     /// The last stage time with what depends on it only (the oscillators' angle, the input
     /// errors): RK4's middle stages share their time.
     pub(super) memo: (f64, (f64, f64), SVector<f64, M>),
+    /// Sampled mode's inputs plus control errors at the last stage time, which depend on the
+    /// time alone while the held amplitudes stay ([`Integration::hold`] forgets them).
+    held_memo: (f64, SVector<f64, M>),
     /// Whether the time is checked once for the whole run (the settings bound `t_end / eps`,
     /// so this is the case) rather than by the law in every evaluation.
     checked: Checked,
@@ -91,8 +94,25 @@ where
             next_record: 0,
             rhs_evals: 0,
             memo,
+            held_memo: (f64::NAN, SVector::zeros()),
             checked,
         }
+    }
+
+    /// The amplitudes that sampled mode holds from now on, `a(x(t_j))`'s: the inputs memoised
+    /// for the last stage time belong to the previous ones.
+    pub(super) fn hold(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+    ) -> Result<Amplitudes<f64, N>, SimError<N>> {
+        self.held_memo.0 = f64::NAN;
+        let c = self.sim.controller;
+        c.coefficients(t, x).map(|a| c.amplitudes(&a)).map_err(|error| SimError::Control {
+            error,
+            t,
+            x: *x,
+        })
     }
 
     pub(super) fn progress(&self, t: f64) {
@@ -110,35 +130,75 @@ where
         x: &SVector<f64, N>,
         held: Option<&Amplitudes<f64, N>>,
     ) -> Result<SVector<f64, N>, ControlError<N>> {
-        self.rhs_evals += 1;
-        let c = self.sim.controller;
-        // Before anything sees it: the drift below, and the held and saturated modes, which do
-        // not solve.
-        if !all_finite(x) {
-            return Err(ControlError::NonFiniteState { t, x: *x });
-        }
-        if self.memo.0 != t {
-            let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
-            self.memo = (t, c.base_angle(t), n);
-        }
-        let (_, base, n) = self.memo;
+        let (base, n) = self.stage_start(t, x)?;
         // The drift first: what it calls (such as a sine of t) does not wait for the state's
         // chain through the law, and the next stage waits only for that chain.
         let drift = self.sim.drift.drift(t, x);
+        let c = self.sim.controller;
         let control = match (held, &self.sim.saturation) {
-            (Some(a), None) => {
-                let u = c.inputs_from_amplitudes(base, a);
-                // The inputs of a sampled run depend on t alone: every stage is an instant
-                // of the real input signal.
-                self.track_peaks(&u);
-                c.system().fields_times(x, &(n + u))
-            }
+            (Some(a), None) => self.held_control(t, x, base, &n, a),
             // Fields, frame, solve, oscillators and f(x) u in one emitted function when the
             // macro specialised the frame.
             (None, None) => c.control_rhs_at(t, base, x, &n, self.checked)?,
             (held, Some(limits)) => self.saturated_control(t, x, held, base, &n, limits)?,
         };
         Ok(drift + control)
+    }
+
+    /// [`Integration::rhs`] of sampled mode without saturation, apart so that a loop's stage
+    /// in that mode carries no other mode's code (registers, stack frame, the dispatch).
+    #[inline]
+    pub(super) fn held_rhs(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        held: &Amplitudes<f64, N>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        let (base, n) = self.stage_start(t, x)?;
+        let drift = self.sim.drift.drift(t, x);
+        Ok(drift + self.held_control(t, x, base, &n, held))
+    }
+
+    /// What every stage starts with: its count, the state's check, and the base angle and the
+    /// control errors at `t` (memoised: RK4's middle stages share their time).
+    #[inline(always)]
+    fn stage_start(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+    ) -> Result<((f64, f64), SVector<f64, M>), ControlError<N>> {
+        self.rhs_evals += 1;
+        // Before anything sees it: the drift below, and the held and saturated modes, which do
+        // not solve.
+        if !all_finite_by_sum(x) {
+            return Err(ControlError::NonFiniteState { t, x: *x });
+        }
+        if self.memo.0 != t {
+            let n = self.sim.input_errors.map_or_else(SVector::zeros, |n| n(t));
+            self.memo = (t, self.sim.controller.base_angle(t), n);
+        }
+        Ok((self.memo.1, self.memo.2))
+    }
+
+    /// `f(x) (n + u)` with the inputs `u` of the held amplitudes `held` at `t`.
+    #[inline(always)]
+    fn held_control(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        base: (f64, f64),
+        n: &SVector<f64, M>,
+        held: &Amplitudes<f64, N>,
+    ) -> SVector<f64, N> {
+        let c = self.sim.controller;
+        if self.held_memo.0 != t {
+            let u = c.inputs_from_amplitudes(base, held);
+            // The inputs of a sampled run depend on t alone: every stage is an instant of the
+            // real input signal.
+            self.track_peaks(&u);
+            self.held_memo = (t, n + u);
+        }
+        c.system().fields_times(x, &self.held_memo.1)
     }
 
     /// `f(x)` times the inputs as the plant clips them to `limits` (`Simulation::saturation`).
@@ -212,7 +272,7 @@ where
         x_prev: &SVector<f64, N>,
         x: &SVector<f64, N>,
     ) -> Result<(), SimError<N>> {
-        if x.iter().any(|v| !v.is_finite()) {
+        if !all_finite_by_sum(x) {
             return Err(SimError::NonFinite { t: t_prev, x: *x_prev });
         }
         if !self.sim.domain.contains(x) {

@@ -87,7 +87,7 @@ where
                 to_period = per;
                 self.progress(tk);
                 if sampled {
-                    held = c.amplitudes(&c.coefficients(tk, &x).map_err(at(tk, x))?);
+                    held = self.hold(tk, &x)?;
                 }
             }
             to_period -= 1;
@@ -97,8 +97,13 @@ where
                 self.record(tk, &x, hold).map_err(at(tk, x))?;
             }
             to_record -= 1;
-            let mut f = |s: f64, y: &SVector<f64, N>| self.rhs(s, y, hold);
-            let x1 = rk4_step(&mut f, tk, &x, hk).map_err(at(tk, x))?;
+            let x1 = match hold {
+                Some(a) if self.sim.saturation.is_none() => {
+                    rk4_step(&mut |s, y| self.held_rhs(s, y, a), tk, &x, hk)
+                }
+                _ => rk4_step(&mut |s, y| self.rhs(s, y, hold), tk, &x, hk),
+            };
+            let x1 = x1.map_err(at(tk, x))?;
             self.accept(tk, &x, &x1)?;
             x = x1;
             t = tk + hk;
@@ -127,7 +132,7 @@ where
             let t_seg = ((j + 1) as f64 * eps).min(self.sim.t_end);
             self.progress(t);
             if self.sampled() {
-                held = Some(c.amplitudes(&c.coefficients(t, &x).map_err(at(t, x))?));
+                held = Some(self.hold(t, &x)?);
                 dp.reset_stage();
             }
             (t, x) = self.dormand_prince_period(&mut dp, t, x, t_seg, held.as_ref())?;
