@@ -5,6 +5,40 @@ use nalgebra::SVector;
 use super::grid::TimeGrid;
 use crate::real::Real;
 
+/// The arithmetic of one classical RK4 step of size `h` from `(t, x)`, with `$stage` written
+/// out at each of the four stages: an expression in the stage's time `$s` and state
+/// `$y: &SVector` of type `Result<SVector, _>`, whose error ends the step through `?` (`$T` is
+/// the float type). The one definition of the step, for [`rk4_step`] and for a loop whose
+/// stage must be inlined into all four (a closure called four times stays out of line, and
+/// passing its result through memory costs a small stage a tenth of its instructions). The
+/// two middle stages are evaluated at the same time `t + h / 2`.
+macro_rules! rk4_step_with {
+    ($T:ty; |$s:ident, $y:ident| $stage:expr; $t:expr, $x:expr, $h:expr) => {{
+        let (t, x, h): ($T, _, $T) = ($t, $x, $h);
+        let half: $T = nalgebra::convert(0.5);
+        let two: $T = nalgebra::convert(2.0);
+        let six: $T = nalgebra::convert(6.0);
+        let k1 = {
+            let ($s, $y) = (t, x);
+            $stage?
+        };
+        let k2 = {
+            let ($s, $y) = (t + half * h, &(x + k1 * (half * h)));
+            $stage?
+        };
+        let k3 = {
+            let ($s, $y) = (t + half * h, &(x + k2 * (half * h)));
+            $stage?
+        };
+        let k4 = {
+            let ($s, $y) = (t + h, &(x + k3 * h));
+            $stage?
+        };
+        x + (k1 + k2 * two + k3 * two + k4) * (h / six)
+    }};
+}
+pub(crate) use rk4_step_with;
+
 /// One classical Runge-Kutta step of size `h` from `(t, x)`; the two middle stages are
 /// evaluated at the same time `t + h / 2` (a right-hand side may reuse what depends on the
 /// time only).
@@ -15,14 +49,7 @@ pub fn rk4_step<T: Real, const N: usize, E>(
     x: &SVector<T, N>,
     h: T,
 ) -> Result<SVector<T, N>, E> {
-    let half: T = nalgebra::convert(0.5);
-    let two: T = nalgebra::convert(2.0);
-    let six: T = nalgebra::convert(6.0);
-    let k1 = f(t, x)?;
-    let k2 = f(t + half * h, &(x + k1 * (half * h)))?;
-    let k3 = f(t + half * h, &(x + k2 * (half * h)))?;
-    let k4 = f(t + h, &(x + k3 * h))?;
-    Ok(x + (k1 + k2 * two + k3 * two + k4) * (h / six))
+    Ok(rk4_step_with!(T; |s, y| f(s, y); t, x, h))
 }
 
 /// Integrates from `x0` over the steps of `grid`; the final state.

@@ -147,7 +147,7 @@ where
 
     /// [`Integration::rhs`] of sampled mode without saturation, apart so that a loop's stage
     /// in that mode carries no other mode's code (registers, stack frame, the dispatch).
-    #[inline]
+    #[inline(always)]
     pub(super) fn held_rhs(
         &mut self,
         t: f64,

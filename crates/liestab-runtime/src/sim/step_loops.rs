@@ -12,7 +12,7 @@ use crate::control::feedback::Feedback;
 use crate::control::law::Amplitudes;
 use crate::error::ControlError;
 use crate::integrate::{
-    rk4_step, DenseStep, DormandPrince, Stages, StepWith, TimeGrid, Tolerances,
+    rk4_step, rk4_step_with, DenseStep, DormandPrince, Stages, StepWith, TimeGrid, Tolerances,
 };
 use crate::system::ControlAffine;
 
@@ -42,7 +42,14 @@ where
             return Err(SimError::StartOutsideDomain { x: x0 });
         }
         match self.integrator {
-            Integrator::Rk4 { steps_per_period } => self.rk4_loop(x0, steps_per_period),
+            // Sampled mode's stage is small: a loop of its own, with the stage inlined into
+            // each of RK4's four (the loop of the other modes keeps one stage out of line).
+            Integrator::Rk4 { steps_per_period } if self.held_stage() => {
+                self.rk4_loop(x0, steps_per_period, Self::held_rk4_step)
+            }
+            Integrator::Rk4 { steps_per_period } => {
+                self.rk4_loop(x0, steps_per_period, Self::plain_rk4_step)
+            }
             Integrator::DormandPrince { rtol, atol, max_step } => {
                 let max_step =
                     max_step.unwrap_or(self.sim.controller.eps() / (4.0 * self.max_kappa()));
@@ -61,12 +68,50 @@ where
         self.sim.settings.feedback == Feedback::Sampled
     }
 
+    /// Whether the stage is [`Integration::held_rhs`]: sampled mode without saturation.
+    fn held_stage(&self) -> bool {
+        self.sampled() && self.sim.saturation.is_none()
+    }
+
+    /// One RK4 step over [`Integration::rhs`].
+    fn plain_rk4_step(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        h: f64,
+        held: Option<&Amplitudes<f64, N>>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        rk4_step(&mut |s, y| self.rhs(s, y, held), t, x, h)
+    }
+
+    /// One RK4 step over [`Integration::held_rhs`], inlined into each stage (where
+    /// [`Integration::held_stage`]; `held` is then always there).
+    fn held_rk4_step(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        h: f64,
+        held: Option<&Amplitudes<f64, N>>,
+    ) -> Result<SVector<f64, N>, ControlError<N>> {
+        match held {
+            Some(a) => Ok(rk4_step_with!(f64; |s, y| self.held_rhs(s, y, a); t, x, h)),
+            None => self.plain_rk4_step(t, x, h, held),
+        }
+    }
+
     /// Fixed-step RK4 with `steps_per_period` steps per period (by default from the largest
     /// `kappa`), recording on a whole multiple of the step.
     fn rk4_loop(
         &mut self,
         x0: SVector<f64, N>,
         steps_per_period: Option<usize>,
+        step: impl Fn(
+            &mut Self,
+            f64,
+            &SVector<f64, N>,
+            f64,
+            Option<&Amplitudes<f64, N>>,
+        ) -> Result<SVector<f64, N>, ControlError<N>>,
     ) -> Result<(), SimError<N>> {
         let c = self.sim.controller;
         let sampled = self.sampled();
@@ -97,13 +142,7 @@ where
                 self.record(tk, &x, hold).map_err(at(tk, x))?;
             }
             to_record -= 1;
-            let x1 = match hold {
-                Some(a) if self.sim.saturation.is_none() => {
-                    rk4_step(&mut |s, y| self.held_rhs(s, y, a), tk, &x, hk)
-                }
-                _ => rk4_step(&mut |s, y| self.rhs(s, y, hold), tk, &x, hk),
-            };
-            let x1 = x1.map_err(at(tk, x))?;
+            let x1 = step(self, tk, &x, hk, hold).map_err(at(tk, x))?;
             self.accept(tk, &x, &x1)?;
             x = x1;
             t = tk + hk;
