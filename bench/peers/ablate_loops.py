@@ -88,9 +88,9 @@ SETS = {
         "the inputs at every stage (none shared by the middle stages)": [
             (SIM, "        if self.held_memo.0 != t {", "        if true {"),
         ],
-        "one stage for every mode (no held-mode stage)": [
-            (LOOPS, "Some(a) if self.sim.saturation.is_none() =>",
-             "Some(a) if self.sim.saturation.is_none() && false =>"),
+        "the stage of every mode, out of line (no held-mode loop)": [
+            (LOOPS, "Integrator::Rk4 { steps_per_period } if self.held_stage() =>",
+             "Integrator::Rk4 { steps_per_period } if self.held_stage() && false =>"),
         ],
         "the state's finiteness entry by entry (no sum first)": [SUM_FIRST],
         "without the drift's sine (the user's 5 sin t, which CasADi's side computes too)": [
@@ -145,8 +145,8 @@ def main():
     work = tempfile.mkdtemp(prefix="liestab-ablate-loops-")
     try:
         target = os.path.join(work, "target")
-        runs = [(name, build(args.rev, name, edits, work, target), mode)
-                for name, edits in SETS[args.set].items() for mode in MODES[args.set]]
+        exes = {name: build(args.rev, name, edits, work, target) for name, edits in SETS[args.set].items()}
+        runs = [(name, exe, mode) for name, exe in exes.items() for mode in MODES[args.set]]
         if args.set == "sampled":
             runs.append(("CasADi's generated C (rk4_driver, -march=native)", None, "sampled"))
         evals, ir, best, finals = {}, {}, {}, {}
