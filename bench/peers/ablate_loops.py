@@ -17,7 +17,15 @@ takes the same steps, and what computes the value leaves its path. Removed piece
 controllers: their rows say what a piece costs, nothing else. The builds share one target
 directory (each copy has its own path, so its own artifacts) and keep their binaries.
 
-    python3 bench/peers/ablate_loops.py --set dopri5|sampled [--rev HEAD] [--runs 9]
+    python3 bench/peers/ablate_loops.py --set dopri5|sampled [--rev HEAD] [--runs 9] \
+        [--with NAME=PATH]...
+
+--with adds a fig1a_loop built elsewhere as a row, such as main's tree with this commit's
+bench/peers/src/bin/fig1a_loop.rs (whose modes `simulation` and `dopri5` main's lacks):
+    mkdir -p /tmp/main && git archive main | tar -x -C /tmp/main
+    cp bench/peers/src/bin/fig1a_loop.rs /tmp/main/bench/peers/src/bin/
+    (cd /tmp/main && CARGO_TARGET_DIR=/tmp/main-target cargo build --release -p liestab-peers --bin fig1a_loop)
+    ... --with main=/tmp/main-target/release/fig1a_loop
 """
 
 import argparse
@@ -141,11 +149,15 @@ def main():
     parser.add_argument("--set", required=True, choices=sorted(SETS))
     parser.add_argument("--rev", default="HEAD", help="the commit to ablate (default HEAD)")
     parser.add_argument("--runs", type=int, default=9, help="alternations (default 9)")
+    parser.add_argument("--with", dest="extra", action="append", default=[], metavar="NAME=PATH",
+                        help="a fig1a_loop built elsewhere, as a row")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="liestab-ablate-loops-")
     try:
         target = os.path.join(work, "target")
-        exes = {name: build(args.rev, name, edits, work, target) for name, edits in SETS[args.set].items()}
+        exes = dict(extra.split("=", 1) for extra in args.extra)
+        exes.update((name, build(args.rev, name, edits, work, target))
+                    for name, edits in SETS[args.set].items())
         runs = [(name, exe, mode) for name, exe in exes.items() for mode in MODES[args.set]]
         if args.set == "sampled":
             runs.append(("CasADi's generated C (rk4_driver, -march=native)", None, "sampled"))
@@ -174,7 +186,7 @@ def report(args, runs, evals, ir, best, finals):
     if args.set == "dopri5":
         print("| build | DP instructions | RK4 instructions | DP ns | RK4 ns | DP / RK4 (instructions, time) |")
         print("|---|---|---|---|---|---|")
-        for name in SETS["dopri5"]:
+        for name in dict.fromkeys(name for name, _, _ in runs):
             d, r = (name, "dopri5"), (name, "simulation")
             print(f"| {name} | {ir[d]:.0f} | {ir[r]:.0f} | {ns[d]:.1f} | {ns[r]:.1f} | "
                   f"{ir[d] / ir[r]:.3f}, **{ns[d] / ns[r]:.3f}** |")
