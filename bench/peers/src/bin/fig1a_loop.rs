@@ -75,7 +75,8 @@ fn main() {
         times.push(start.elapsed().as_secs_f64());
     }
     times.sort_by(f64::total_cmp);
-    let xs: Vec<String> = last.iter().map(|v| format!("{v:.15e}")).collect();
+    // The shortest form that reads back as the same float: final states compare to the bit.
+    let xs: Vec<String> = last.iter().map(|v| format!("{v:e}")).collect();
     println!(
         "{{\"median_s\": {:.6e}, \"min_s\": {:.6e}, \"rhs_evals\": {evals}, \"final\": [{}]}}",
         times[times.len() / 2],
