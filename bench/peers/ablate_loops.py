@@ -15,10 +15,12 @@ the least of --runs medians of 51 runs, the builds alternating. A replayed value
 a process's first run and read back in its later ones (the ones counted and timed): the run
 takes the same steps, and what computes the value leaves its path. Removed pieces make wrong
 controllers: their rows say what a piece costs, nothing else. The builds share one target
-directory (each copy has its own path, so its own artifacts) and keep their binaries.
+directory (each copy has its own path, so its own artifacts); with --keep DIR they stay there,
+and a later run with the same DIR times them again without building (on a shared machine, at
+a quieter moment).
 
     python3 bench/peers/ablate_loops.py --set dopri5|sampled [--rev HEAD] [--runs 9] \
-        [--with NAME=PATH]...
+        [--with NAME=PATH]... [--keep DIR]
 
 --with adds a fig1a_loop built elsewhere as a row, such as main's tree with this commit's
 bench/peers/src/bin/fig1a_loop.rs (whose modes `simulation` and `dopri5` main's lacks):
@@ -119,6 +121,10 @@ def build(rev, name, edits, work, target):
     """fig1a_loop from a copy of `rev` with `edits`; the binary's path (copied out of the shared
     target directory)."""
     src = os.path.join(work, re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-")[:60])
+    exe = src + "-fig1a_loop"
+    if os.path.exists(exe):
+        return exe
+    shutil.rmtree(src, ignore_errors=True)
     os.makedirs(src)
     archive = subprocess.run(["git", "-C", ROOT, "archive", rev], check=True, capture_output=True)
     subprocess.run(["tar", "-x", "-C", src], input=archive.stdout, check=True)
@@ -132,7 +138,6 @@ def build(rev, name, edits, work, target):
             fh.write(code.replace(text, replacement))
     subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "liestab-peers", "--bin",
                     "fig1a_loop"], cwd=src, check=True, env={**os.environ, "CARGO_TARGET_DIR": target})
-    exe = src + "-fig1a_loop"
     shutil.copy(os.path.join(target, "release", "fig1a_loop"), exe)
     return exe
 
@@ -149,10 +154,13 @@ def main():
     parser.add_argument("--set", required=True, choices=sorted(SETS))
     parser.add_argument("--rev", default="HEAD", help="the commit to ablate (default HEAD)")
     parser.add_argument("--runs", type=int, default=9, help="alternations (default 9)")
+    parser.add_argument("--keep", metavar="DIR",
+                        help="build in DIR and keep the builds; a build already there is reused")
     parser.add_argument("--with", dest="extra", action="append", default=[], metavar="NAME=PATH",
                         help="a fig1a_loop built elsewhere, as a row")
     args = parser.parse_args()
-    work = tempfile.mkdtemp(prefix="liestab-ablate-loops-")
+    work = args.keep or tempfile.mkdtemp(prefix="liestab-ablate-loops-")
+    os.makedirs(work, exist_ok=True)
     try:
         target = os.path.join(work, "target")
         exes = dict(extra.split("=", 1) for extra in args.extra)
@@ -175,7 +183,8 @@ def main():
         print(f"load average at the end: {os.getloadavg()}")
         report(args, runs, evals, ir, best, finals)
     finally:
-        shutil.rmtree(work, ignore_errors=True)
+        if not args.keep:
+            shutil.rmtree(work, ignore_errors=True)
 
 
 def report(args, runs, evals, ir, best, finals):
