@@ -62,15 +62,14 @@ fn replay(value: impl FnOnce() -> f64) -> f64 {
         if r.2 { let i = r.1; r.1 += 1; r.0[i] } else { let v = value(); r.0.push(v); v }
     })
 }
-
-#[cfg(test)]
-mod tests {"""
+"""
+REPLAY_TESTS = REPLAY + "\n#[cfg(test)]\nmod tests {"
 NEW_DP = "        DormandPrince { tol, h: h0.min(tol.max_step), k1: None, accepted: 0, rejected: 0 }"
 POW = "                    (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0)\n"
 ERR = ("            let err_vec = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;\n"
        "            let err = self.error_norm(&err_vec, x, &x1);\n")
 REPLAY_POW = [
-    (DP, "\n#[cfg(test)]\nmod tests {", REPLAY),
+    (DP, "\n#[cfg(test)]\nmod tests {", REPLAY_TESTS),
     (DP, NEW_DP, "        replay_restart();\n" + NEW_DP),
     (DP, POW, "                    replay(|| " + POW.strip() + ")\n"),
 ]
@@ -103,8 +102,11 @@ SETS = {
              "Integrator::Rk4 { steps_per_period } if self.held_stage() && false =>"),
         ],
         "the state's finiteness entry by entry (no sum first)": [SUM_FIRST],
-        "without the drift's sine (the user's 5 sin t, which CasADi's side computes too)": [
-            (FIG1A, "5.0 * t.sin()", "5.0 * t"),
+        # The first stage of a run is the only one at t = 0.
+        "the drift's sine replayed (the user's 5 sin t, which CasADi's side computes too)": [
+            (FIG1A, "5.0 * t.sin()",
+             "5.0 * { if t == 0.0 { replay_restart() } replay(|| t.sin()) }"),
+            (FIG1A, "\nfn main() {", REPLAY + "\nfn main() {"),
         ],
         "with the platform's sin and cos (glibc's)": [
             (MATH, "    match in_type::<T, f64, B, S>(v, in_f64) {\n        Some(r) => r,\n        None => own(v),\n    }",
