@@ -196,7 +196,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize> ControllerBuilder<S
                 params: S::PARAM_NAMES,
             });
         }
-        let solved = plan.solve(&frame, &SVector::repeat(T::one()));
+        let solved = plan.solve_general(&frame, &SVector::repeat(T::one()));
         let condition = solved.map_or(f64::INFINITY, |(_, condition)| to_f64(condition));
         // A zero pivot is singular whatever the bound (even an infinite one).
         if solved.is_none() || condition.is_nan() || condition > max_condition {

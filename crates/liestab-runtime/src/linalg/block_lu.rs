@@ -7,6 +7,7 @@
 use liestab_core::{pivot_replaces, BlockStructure};
 use nalgebra::{SMatrix, SVector};
 
+use super::fixed_lu::{lu_fixed, MAX_FIXED_BLOCK};
 use crate::real::Real;
 
 /// The block structure of a frame, computed once when the controller is built.
@@ -45,51 +46,126 @@ impl<const N: usize> BlockPlan<N> {
     }
 
     /// Solves `F a = b`; `None` if a block is singular or the solution is not finite. Also
-    /// returns the ratio of the largest
-    /// to the smallest pivot over all blocks, the condition estimate.
+    /// returns the ratio of the largest to the smallest pivot over all blocks, the condition
+    /// estimate. Blocks of up to [`MAX_FIXED_BLOCK`] rows go through the unrolled LU of their
+    /// size, whose results are those of [`BlockPlan::solve_general`] bit for bit.
     #[inline]
     pub(crate) fn solve<T: Real>(
         &self,
         f: &SMatrix<T, N, N>,
         b: &SVector<T, N>,
     ) -> Option<(SVector<T, N>, T)> {
+        self.solve_blocks::<T, true>(f, b)
+    }
+
+    /// [`BlockPlan::solve`] through the general LU alone (one loop for every block size): the
+    /// smaller code, for what runs once per controller.
+    #[inline]
+    pub(crate) fn solve_general<T: Real>(
+        &self,
+        f: &SMatrix<T, N, N>,
+        b: &SVector<T, N>,
+    ) -> Option<(SVector<T, N>, T)> {
+        self.solve_blocks::<T, false>(f, b)
+    }
+
+    #[inline(always)]
+    fn solve_blocks<T: Real, const FIXED: bool>(
+        &self,
+        f: &SMatrix<T, N, N>,
+        b: &SVector<T, N>,
+    ) -> Option<(SVector<T, N>, T)> {
         let mut a = SVector::<T, N>::zeros();
-        let (mut lo, mut hi) = (T::max_value()?, T::zero());
+        let max = T::max_value()?;
+        let (mut lo, mut hi) = (max, T::zero());
         let mut start = 0;
-        // Reused by every block: only the top-left `s x s` is read, after it is written.
+        // Reused by every block of the general LU: only the top-left `s x s` is read, after
+        // it is written.
         let mut m = [[T::zero(); N]; N];
         let mut y = [T::zero(); N];
         for &end in &self.ends[..self.blocks] {
             let s = end - start;
-            for i in 0..s {
-                let r = self.rows[start + i];
-                for j in 0..s {
-                    m[i][j] = f[(r, self.cols[start + j])];
+            let (lo_b, hi_b) = match s {
+                1..=MAX_FIXED_BLOCK if FIXED => self.fixed_block(f, b, &mut a, start, s, max),
+                _ => {
+                    let lu = |m: &mut [[T; N]; N], y: &mut [T; N]| lu_solve(m, y, s, max);
+                    self.block(f, b, &mut a, start, s, (&mut m, &mut y), lu)
                 }
-                let mut acc = b[r];
-                for q in 0..start {
-                    let c = self.cols[q];
-                    acc -= f[(r, c)] * a[c];
-                }
-                y[i] = acc;
-            }
-            let (lo_b, hi_b) = lu_solve(&mut m, &mut y, s)?;
+            }?;
             if lo_b < lo {
                 lo = lo_b;
             }
             if hi_b > hi {
                 hi = hi_b;
             }
-            for j in 0..s {
-                if !y[j].is_finite() {
-                    return None;
-                }
-                a[self.cols[start + j]] = y[j];
-            }
             start = end;
         }
         let condition = if N == 0 { T::one() } else { hi / lo };
         Some((a, condition))
+    }
+
+    /// The block of `s` rows at `start` through the unrolled LU of its size.
+    #[inline(always)]
+    fn fixed_block<T: Real>(
+        &self,
+        f: &SMatrix<T, N, N>,
+        b: &SVector<T, N>,
+        a: &mut SVector<T, N>,
+        start: usize,
+        s: usize,
+        max: T,
+    ) -> Option<(T, T)> {
+        macro_rules! sizes {
+            ($($s:literal)*) => {
+                match s {
+                    $($s if $s <= N => {
+                        let (mut m, mut y) = ([[T::zero(); $s]; $s], [T::zero(); $s]);
+                        let lu = |m: &mut _, y: &mut _| lu_fixed::<T, $s>(m, y, max);
+                        self.block(f, b, a, start, $s, (&mut m, &mut y), lu)
+                    })*
+                    // Not reached: `solve_blocks` sends only these sizes.
+                    _ => None,
+                }
+            };
+        }
+        sizes!(1 2 3 4 5 6 7 8)
+    }
+
+    /// Solves the block of `s` rows at `start` into `a`: its entries and right-hand side
+    /// (less the columns solved before) gathered into the top-left of `scratch`, factorised by
+    /// `lu`; `None` if `lu` refuses or the block's solution is not finite.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn block<T: Real, const W: usize>(
+        &self,
+        f: &SMatrix<T, N, N>,
+        b: &SVector<T, N>,
+        a: &mut SVector<T, N>,
+        start: usize,
+        s: usize,
+        (m, y): (&mut [[T; W]; W], &mut [T; W]),
+        lu: impl FnOnce(&mut [[T; W]; W], &mut [T; W]) -> Option<(T, T)>,
+    ) -> Option<(T, T)> {
+        for i in 0..s {
+            let r = self.rows[start + i];
+            for j in 0..s {
+                m[i][j] = f[(r, self.cols[start + j])];
+            }
+            let mut acc = b[r];
+            for q in 0..start {
+                let c = self.cols[q];
+                acc -= f[(r, c)] * a[c];
+            }
+            y[i] = acc;
+        }
+        let pivots = lu(m, y)?;
+        for j in 0..s {
+            if !y[j].is_finite() {
+                return None;
+            }
+            a[self.cols[start + j]] = y[j];
+        }
+        Some(pivots)
     }
 
     /// Sizes of the diagonal blocks, in solving order.
@@ -108,7 +184,7 @@ impl<const N: usize> BlockPlan<N> {
 }
 
 /// In-place LU with partial pivoting of the top-left `s x s` of `m`, solving `m y = rhs`;
-/// returns the smallest and largest pivot magnitude. Rows are exchanged through an index
+/// returns the smallest and largest pivot magnitude (`max` starts the smallest). Rows are exchanged through an index
 /// rather than moved: moving rows that were just written element by element stalls on store
 /// forwarding and cost more than the arithmetic.
 #[inline]
@@ -116,8 +192,9 @@ fn lu_solve<T: Real, const N: usize>(
     m: &mut [[T; N]; N],
     y: &mut [T; N],
     s: usize,
+    max: T,
 ) -> Option<(T, T)> {
-    let (mut lo, mut hi) = (T::max_value()?, T::zero());
+    let (mut lo, mut hi) = (max, T::zero());
     let mut order: [usize; N] = core::array::from_fn(|i| i);
     for k in 0..s {
         let mut p = k;

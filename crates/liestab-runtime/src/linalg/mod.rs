@@ -1,5 +1,8 @@
 //! Linear algebra of the control law: the solve of `F(x) a = b` block by block.
 
 mod block_lu;
+mod fixed_lu;
 
 pub(crate) use block_lu::BlockPlan;
+#[cfg(test)]
+mod fixed_lu_tests;
