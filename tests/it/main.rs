@@ -7,6 +7,7 @@ mod control_law;
 mod defaults;
 mod degree4_frames;
 mod degree4_loops;
+mod dense_block;
 mod derivative_props;
 mod docs;
 mod errors;

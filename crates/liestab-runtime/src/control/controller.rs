@@ -150,14 +150,17 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     }
 
     /// `a(x)` through the general block LU, whatever the frame (the reference that the
-    /// emitted solve is tested against; for tests, not part of the API).
+    /// emitted solve and the unrolled LU of small blocks are tested against; for tests, not
+    /// part of the API).
     #[doc(hidden)]
     pub fn coefficients_general(
         &self,
         t: T,
         x: &SVector<T, N>,
     ) -> Result<SVector<T, N>, ControlError<N>> {
-        self.coefficients_with_frame(t, x, &self.system.frame(x))
+        self.check_state(t, x)?;
+        let rhs = self.descent(t, x);
+        self.scale_solution(t, x, self.plan.solve_general(&self.system.frame(x), &rhs))
     }
 
     /// The condition estimate of `F(x)` that the singular-frame check compares with
@@ -168,7 +171,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     pub fn condition_estimates(&self, x: &SVector<T, N>) -> (T, Option<T>) {
         let inf = T::one() / T::zero();
         let b = SVector::repeat(T::one());
-        let general = self.plan.solve(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
+        let general = self.plan.solve_general(&self.system.frame(x), &b).map_or(inf, |(_, c)| c);
         let fused = self
             .system
             .solve_frame(x, &b)

@@ -1,0 +1,109 @@
+//! A frame that is one dense 6 x 6 block, beyond the macro's symbolic solve: the controller's
+//! runtime LU (the unrolled kernel of its size) against nalgebra's LU of the same frame and
+//! against the general LU (bit for bit), and its refusals against its condition estimate.
+
+use liestab::nalgebra::SVector;
+use liestab::{ControlAffine, ControlError, Controller};
+use liestab_symbolic::rng::Sampler;
+
+/// Two unicycles in mixed coordinates: `z = (I - 0.1 J) x` (`J` all ones) and every field
+/// `(I + 0.25 J) g(z)`, so that every entry of the frame is non-zero.
+#[liestab::system(
+    state = [x1, x2, x3, x4, x5, x6],
+    fields = {
+        roll1: [
+            cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + 0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + 0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x3 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+        ],
+        turn1: [
+            0.25,
+            0.25,
+            1.25,
+            0.25,
+            0.25,
+            0.25,
+        ],
+        roll2: [
+            0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + 0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + 0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+            0.25 * (cos(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6)) + sin(x6 - 0.1 * (x1 + x2 + x3 + x4 + x5 + x6))),
+        ],
+        turn2: [
+            0.25,
+            0.25,
+            0.25,
+            0.25,
+            0.25,
+            1.25,
+        ],
+    },
+    frame = [roll1, turn1, [roll1, turn1], roll2, turn2, [roll2, turn2]],
+)]
+#[derive(Clone, Copy, Debug, Default)]
+struct Mixed;
+
+/// `count` states in `[-3, 3]^6`.
+fn states(count: usize) -> Vec<SVector<f64, 6>> {
+    let mut s = Sampler::default();
+    (0..count).map(|_| SVector::from_fn(|_, _| 3.0 * (2.0 * s.unit() - 1.0))).collect()
+}
+
+#[test]
+fn a_dense_six_by_six_frame_is_solved_as_nalgebra_solves_it() {
+    const { assert!(!Mixed::FUSED) };
+    let c = Controller::builder(Mixed).gamma(1.0).eps(0.1).build().expect("regular at 0");
+    for x in states(500) {
+        // nalgebra's LU of the frame as it is (the controller's permutes rows and columns to
+        // the block structure, so its pivots differ; its solution agrees to rounding).
+        let want = Mixed.frame(&x).lu().solve(&-x).expect("regular");
+        let (condition, _) = c.condition_estimates(&x);
+        let a = c.coefficients(0.0, &x).expect("well conditioned");
+        // The unrolled LU performs the general LU's operations in its order.
+        assert_eq!(a, c.coefficients_general(0.0, &x).expect("the same"), "{x}");
+        let tolerance = 1e-13 * condition * (1.0 + want.norm());
+        assert!((a - want).norm() <= tolerance, "{x}: {a} vs {want}");
+    }
+}
+
+#[test]
+fn a_dense_frame_is_refused_where_its_condition_exceeds_the_bound() {
+    let xs = states(500);
+    let c = Controller::builder(Mixed).gamma(1.0).eps(0.1).build().expect("regular at 0");
+    let mut conditions: Vec<f64> = xs.iter().map(|x| c.condition_estimates(x).0).collect();
+    conditions.sort_by(f64::total_cmp);
+    // Half the states above the bound; the frame at 0 is below it.
+    let bound = conditions[250];
+    let c = Controller::builder(Mixed).gamma(1.0).eps(0.1).max_condition(bound).build();
+    let c = c.expect("regular at 0");
+    let (mut refused, mut accepted) = (0, 0);
+    for x in xs {
+        let (condition, _) = c.condition_estimates(&x);
+        let got = c.coefficients(0.0, &x);
+        assert_eq!(format!("{got:?}"), format!("{:?}", c.coefficients_general(0.0, &x)));
+        if (condition - bound).abs() < 1e-9 * bound {
+            continue;
+        }
+        match got {
+            Ok(_) => {
+                assert!(condition < bound, "{x}: accepted at {condition}");
+                accepted += 1;
+            }
+            Err(ControlError::SingularFrame { condition: reported, .. }) => {
+                assert!(condition > bound, "{x}: refused at {condition}");
+                assert_eq!(reported, condition);
+                refused += 1;
+            }
+            Err(e) => panic!("{x}: {e}"),
+        }
+    }
+    assert!(refused > 200 && accepted > 200, "{refused} refused, {accepted} accepted");
+    let nan = SVector::<f64, 6>::from_fn(|i, _| if i == 2 { f64::NAN } else { 0.1 });
+    assert!(c.coefficients(0.0, &nan).is_err());
+}
