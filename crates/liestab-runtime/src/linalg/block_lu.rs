@@ -104,8 +104,9 @@ impl<const N: usize> BlockPlan<N> {
         Some((a, condition))
     }
 
-    /// The block of `s` rows at `start` through the unrolled LU of its size.
-    #[inline(always)]
+    /// The block of `s` rows at `start` through the unrolled LU of its size. Not inlined, so
+    /// that the general LU's loop keeps its own code (inlined where it was).
+    #[inline(never)]
     fn fixed_block<T: Real>(
         &self,
         f: &SMatrix<T, N, N>,
@@ -184,10 +185,10 @@ impl<const N: usize> BlockPlan<N> {
 }
 
 /// In-place LU with partial pivoting of the top-left `s x s` of `m`, solving `m y = rhs`;
-/// returns the smallest and largest pivot magnitude (`max` starts the smallest). Rows are exchanged through an index
-/// rather than moved: moving rows that were just written element by element stalls on store
-/// forwarding and cost more than the arithmetic.
-#[inline]
+/// returns the smallest and largest pivot magnitude (`max` starts the smallest). Rows are
+/// exchanged through an index rather than moved: moving rows that were just written element by
+/// element stalls on store forwarding and cost more than the arithmetic.
+#[inline(always)]
 fn lu_solve<T: Real, const N: usize>(
     m: &mut [[T; N]; N],
     y: &mut [T; N],
