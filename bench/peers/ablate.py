@@ -56,8 +56,9 @@ HAND_ARGS = ["auv_hand", "3200", "10", "51", "16", "5.0", "10.0", "10.0",
              repr(1.5 * 3.141592653589793), repr(3.141592653589793 / 4), repr(-3.141592653589793)]
 
 
-def build(rev, name, edits, work):
-    src = os.path.join(work, re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-"))
+def edited_copy(rev, name, edits, src):
+    """A copy of `rev` in `src` with each `(path, text, replacement)` of `edits` applied (the
+    text must occur exactly once)."""
     os.makedirs(src)
     archive = subprocess.run(["git", "-C", ROOT, "archive", rev], check=True, capture_output=True)
     subprocess.run(["tar", "-x", "-C", src], input=archive.stdout, check=True)
@@ -69,10 +70,19 @@ def build(rev, name, edits, work):
             raise SystemExit(f"{name}: the text to replace occurs {code.count(text)} times in {path}")
         with open(full, "w") as fh:
             fh.write(code.replace(text, replacement))
-    target = src + "-target"
+
+
+def build_fig1a_loop(src, target):
+    """`cargo build --release` of fig1a_loop in `src` into `target`; the binary's path."""
     subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "liestab-peers", "--bin",
                     "fig1a_loop"], cwd=src, check=True, env={**os.environ, "CARGO_TARGET_DIR": target})
     return os.path.join(target, "release", "fig1a_loop")
+
+
+def build(rev, name, edits, work):
+    src = os.path.join(work, re.sub(r"[^a-z0-9]+", "-", name.lower()).strip("-"))
+    edited_copy(rev, name, edits, src)
+    return build_fig1a_loop(src, src + "-target")
 
 
 def instructions(cmd):

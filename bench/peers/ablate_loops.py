@@ -38,7 +38,7 @@ import shutil
 import subprocess
 import tempfile
 
-from ablate import MATH, ROOT, instructions
+from ablate import MATH, ROOT, build_fig1a_loop, edited_copy, instructions
 
 DP = "crates/liestab-runtime/src/integrate/dormand_prince.rs"
 SIM = "crates/liestab-runtime/src/sim/integration.rs"
@@ -127,20 +127,9 @@ def build(rev, name, edits, work, target):
     if os.path.exists(exe):
         return exe
     shutil.rmtree(src, ignore_errors=True)
-    os.makedirs(src)
-    archive = subprocess.run(["git", "-C", ROOT, "archive", rev], check=True, capture_output=True)
-    subprocess.run(["tar", "-x", "-C", src], input=archive.stdout, check=True)
-    for path, text, replacement in edits:
-        full = os.path.join(src, path)
-        with open(full) as fh:
-            code = fh.read()
-        if code.count(text) != 1:
-            raise SystemExit(f"{name}: the text to replace occurs {code.count(text)} times in {path}")
-        with open(full, "w") as fh:
-            fh.write(code.replace(text, replacement))
-    subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "liestab-peers", "--bin",
-                    "fig1a_loop"], cwd=src, check=True, env={**os.environ, "CARGO_TARGET_DIR": target})
-    shutil.copy(os.path.join(target, "release", "fig1a_loop"), exe)
+    edited_copy(rev, name, edits, src)
+    built = build_fig1a_loop(src, target)
+    shutil.copy(built, exe)
     return exe
 
 
