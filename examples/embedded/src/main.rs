@@ -63,19 +63,18 @@ fn main() -> ! {
     }
 }
 
+/// The firmware's two controllers.
+type CarController = liestab::Controller<liestab_embedded::Car, 4, 2, f32>;
+type VehicleController = liestab::Controller<liestab::models::UnderwaterVehicle, 6, 4, f32>;
+
 /// Builds both controllers and runs both loops, measuring the stack of each phase.
 fn run() -> Result<(), &'static str> {
-    use liestab_embedded::{car_controller, run_car, run_vehicle, vehicle_controller};
-
     let sp = paint_stack();
-    let car = car_controller::<f32>().map_err(|_| "the car's controller does not build")?;
-    let vehicle =
-        vehicle_controller::<f32>().map_err(|_| "the vehicle's controller does not build")?;
+    let (car, vehicle) = build_both()?;
     let build_stack = stack_used(sp);
 
     let sp = paint_stack();
-    let xc = run_car(&car).map_err(|_| "the car's control law failed")?;
-    let xv = run_vehicle(&vehicle).map_err(|_| "the vehicle's control law failed")?;
+    let (xc, xv) = run_both(&car, &vehicle)?;
     let loop_stack = stack_used(sp);
 
     hprintln!("car x(10) = {:e} {:e} {:e} {:e}", xc[0], xc[1], xc[2], xc[3]);
@@ -93,6 +92,30 @@ fn run() -> Result<(), &'static str> {
     let code = (&raw const __etext) as usize - (&raw const __stext) as usize;
     hprintln!(".text (whole firmware): {} bytes", code);
     Ok(())
+}
+
+/// Both controllers; out of line, so that the build's whole stack lies below the mark that
+/// [`paint_stack`] leaves in `run`.
+#[inline(never)]
+fn build_both() -> Result<(CarController, VehicleController), &'static str> {
+    use liestab_embedded::{car_controller, vehicle_controller};
+    let car = car_controller::<f32>().map_err(|_| "the car's controller does not build")?;
+    let vehicle =
+        vehicle_controller::<f32>().map_err(|_| "the vehicle's controller does not build")?;
+    Ok((car, vehicle))
+}
+
+/// Both closed loops' final states; out of line, as [`build_both`].
+#[inline(never)]
+fn run_both(
+    car: &CarController,
+    vehicle: &VehicleController,
+) -> Result<(liestab::nalgebra::SVector<f32, 4>, liestab::nalgebra::SVector<f32, 6>), &'static str>
+{
+    use liestab_embedded::{run_car, run_vehicle};
+    let xc = run_car(car).map_err(|_| "the car's control law failed")?;
+    let xv = run_vehicle(vehicle).map_err(|_| "the vehicle's control law failed")?;
+    Ok((xc, xv))
 }
 
 /// A fault ends the emulation with a failure instead of cortex-m-rt's endless loop, so that

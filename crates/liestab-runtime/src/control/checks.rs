@@ -51,6 +51,7 @@ pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
 /// [`all_finite`] by one sum first ([`sum_is_finite`]): the exact test runs only where the sum
 /// is not finite (a non-finite entry, or finite ones that overflow it), so a finite state costs
 /// a few additions and one branch instead of a test and branch per entry.
+#[cfg(feature = "std")]
 #[inline(always)]
 pub(crate) fn all_finite_by_sum<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     sum_is_finite(v) || all_finite(v)

@@ -59,7 +59,7 @@ pub(super) fn candidates(column: &FrameColumn) -> impl Iterator<Item = ColumnFre
 fn first_admitted(
     column: &FrameColumn,
     extension: &mut Extension,
-    also: impl Fn(ColumnFrequency) -> bool,
+    also: &dyn Fn(ColumnFrequency) -> bool,
 ) -> Option<ColumnFrequency> {
     let grouped = matches!(ColumnKind::of(column), ColumnKind::Degree3 | ColumnKind::Degree4Twice);
     let mut group: Option<(u32, bool)> = None;
@@ -97,7 +97,7 @@ pub(crate) fn complete<const N: usize>(
     for j in (0..N).filter(|&j| is_automatic(j)) {
         // Everything else was valid before this column.
         let mut extension = Extension::new(&freqs, j, columns, rule);
-        if let Some(f) = first_admitted(&frame[j], &mut extension, |_| true) {
+        if let Some(f) = first_admitted(&frame[j], &mut extension, &|_| true) {
             freqs[j] = f;
         }
     }
@@ -120,7 +120,7 @@ pub(crate) fn complete_unchecked<const N: usize>(
             continue;
         }
         let mut extension = Extension::new(&auto, j, columns, rule);
-        let found = first_admitted(&frame[j], &mut extension, |f| {
+        let found = first_admitted(&frame[j], &mut extension, &|f| {
             !list_frequencies(&[f]).iter().any(|e| fixed.iter().any(|g| g.value.abs() == e.value))
         });
         if let Some(f) = found {

@@ -12,6 +12,7 @@ mod grid;
 mod rk4;
 
 pub use grid::{TimeGrid, MAX_STEPS};
+#[cfg(feature = "std")]
 pub(crate) use rk4::rk4_step_with;
 pub use rk4::{rk4, rk4_over, rk4_step};
 

@@ -37,6 +37,7 @@ macro_rules! rk4_step_with {
         x + (k1 + k2 * two + k3 * two + k4) * (h / six)
     }};
 }
+#[cfg(feature = "std")]
 pub(crate) use rk4_step_with;
 
 /// One classical Runge-Kutta step of size `h` from `(t, x)`; the two middle stages are
