@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{RngSeed, TestRunner};
 
 use super::choose::{candidates, complete, complete_unchecked};
-use super::column::ColumnFrequency;
+use super::column::{ColumnFrequency, MAX_KAPPA};
 use super::error::{FrequencyError, Relation};
 use super::list::{list_frequencies, Freq};
 use super::rule::{twelve_over_degree, ResonanceRule, MIN_WEIGHT};
@@ -183,8 +183,12 @@ fn validate_names_the_relation_a_search_of_every_relation_finds_first() {
     assert!(seen.iter().flatten().all(|&n| n >= 50), "too few of a kind: {seen:?}");
 }
 
-/// The candidates of `candidate`'s kind that share its largest frequency.
+/// The candidates of `candidate`'s kind that share its largest frequency (none above 100:
+/// the groups grow as its square).
 fn group_of(candidate: ColumnFrequency) -> Vec<ColumnFrequency> {
+    if candidate.largest() > 100 {
+        return Vec::new();
+    }
     let word = match candidate {
         ColumnFrequency::Degree3(..) => FrameColumn::word([0, 1, 0]),
         ColumnFrequency::Degree4Twice(..) => FrameColumn::word([0, 1, 0, 1]),
@@ -196,7 +200,9 @@ fn group_of(candidate: ColumnFrequency) -> Vec<ColumnFrequency> {
 
 #[test]
 fn a_column_added_to_valid_ones_is_admitted_exactly_when_the_whole_is_valid() {
-    let candidate = (0..5u8, 0..30u32, 0..30u32).prop_map(|(k, a, b)| raw_column(k, a, b));
+    // Small values, and values about MAX_KAPPA (derived ones beyond it).
+    let value = || prop_oneof![4 => 0..30u32, 1 => MAX_KAPPA - 10..MAX_KAPPA + 10];
+    let candidate = (0..5u8, value(), value()).prop_map(|(k, a, b)| raw_column(k, a, b));
     // Admitted, refused, and refused by the largest frequency alone.
     let seen = Cell::new([0usize; 3]);
     let result = runner(2000).run(&(frame(), 0..10usize, candidate), |(freqs, at, candidate)| {
