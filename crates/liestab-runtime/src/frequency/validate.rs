@@ -61,6 +61,8 @@ pub(crate) struct Extension {
     by_value: ByValue,
     columns: &'static [&'static str],
     rule: ResonanceRule,
+    /// The largest order of a relation the rule can reject among the other columns.
+    base_order: i64,
     /// False if no candidate can make the frame valid: the number of columns or names, or a
     /// frequency of another column, is out of range.
     possible: bool,
@@ -81,7 +83,8 @@ impl Extension {
         let possible =
             check_counts(freqs, columns).is_ok() && column < freqs.len() && others_in_range;
         let by_value = by_value(&all[SLOTS..]);
-        Extension { column: column as u8, all, by_value, columns, rule, possible }
+        let base_order = rule.max_order(&all[SLOTS..]);
+        Extension { column: column as u8, all, by_value, columns, rule, base_order, possible }
     }
 
     /// `validate(freqs, ..).is_ok()` for `freqs` with `candidate` in the column.
@@ -119,8 +122,10 @@ impl Extension {
         self.all[SLOTS - new..SLOTS].clone_from_slice(&fresh);
         let all = &self.all[SLOTS - new..];
         let Some(by_value) = self.merged(all, new) else { return false };
+        // The largest order over all frequencies: over the base's and the candidate's.
+        let max_order = self.base_order.max(self.rule.max_order(&fresh));
         let search = Search::with_sorted(all, by_value, self.columns, self.rule);
-        (3..=self.rule.max_order(all)).all(|k| search.first_among(k, new).is_none())
+        (3..=max_order).all(|k| search.first_among(k, new).is_none())
     }
 
     /// Indices into `all` (the candidate's `new` frequencies, then the base) by increasing
