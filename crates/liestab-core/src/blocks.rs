@@ -13,6 +13,12 @@
 /// structures use fixed-size storage, so that the controller runs without an allocator.
 pub const MAX_STATES: usize = 32;
 
+/// The largest diagonal block that is factorised by an LU unrolled for its size (the
+/// runtime's, called from the macro's emitted solve or from the controller); larger blocks
+/// take the general LU loop. Beyond it the unrolled code grows as the cube of the size while
+/// the general loop's bookkeeping becomes a small part of its time.
+pub const MAX_UNROLLED_BLOCK: usize = 8;
+
 /// Why a frame has no block structure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StructureError {

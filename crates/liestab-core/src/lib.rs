@@ -12,5 +12,5 @@
 mod blocks;
 mod column;
 
-pub use blocks::{pivot_replaces, BlockStructure, StructureError, MAX_STATES};
+pub use blocks::{pivot_replaces, BlockStructure, StructureError, MAX_STATES, MAX_UNROLLED_BLOCK};
 pub use column::{FrameColumn, MAX_DEGREE};

@@ -65,6 +65,7 @@ pub mod prelude {
 /// Items the generated code refers to; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::linalg::solve_block;
     pub use crate::math::{cos, powi, sin, sin_cos, sqrt};
     pub use liestab_core::pivot_replaces;
     pub use nalgebra::{ComplexField, RealField};

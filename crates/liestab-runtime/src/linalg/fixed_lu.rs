@@ -7,12 +7,26 @@
 //! which keeps the matrix in registers where the general LU goes through an index of rows.
 
 use liestab_core::pivot_replaces;
+pub(super) use liestab_core::MAX_UNROLLED_BLOCK as MAX_FIXED_BLOCK;
 
 use crate::real::Real;
 
-/// The largest block that [`lu_fixed`] is instantiated for: beyond, the unrolled code grows as
-/// `S^3` while the general LU's bookkeeping becomes a small part of its time.
-pub(super) const MAX_FIXED_BLOCK: usize = 8;
+/// The solve of one diagonal block `m y = rhs` for the macro's emitted solve: the solution
+/// and the smallest and largest pivot magnitude, as the controller's block LU finds them (bit
+/// for bit). A block that the controller's LU refuses (a zero or non-finite pivot, a
+/// non-finite solution) gives NaN entries, a smallest pivot of zero and an infinite largest
+/// one, which the law refuses as a singular frame, as it refuses the controller's.
+#[inline(always)]
+pub fn solve_block<T: Real, const S: usize>(mut m: [[T; S]; S], mut y: [T; S]) -> ([T; S], T, T) {
+    let solved = T::max_value().and_then(|max| lu_fixed(&mut m, &mut y, max));
+    match solved {
+        Some((lo, hi)) if y.iter().all(|v| v.is_finite()) => (y, lo, hi),
+        _ => {
+            let nan = T::zero() / T::zero();
+            ([nan; S], T::zero(), T::one() / T::zero())
+        }
+    }
+}
 
 /// In-place LU with partial pivoting of `m`, solving `m y = rhs` (`y` holds `rhs` on entry and
 /// the solution on return); returns the smallest and largest pivot magnitude, or `None` on a

@@ -4,5 +4,6 @@ mod block_lu;
 mod fixed_lu;
 
 pub(crate) use block_lu::BlockPlan;
+pub use fixed_lu::solve_block;
 #[cfg(test)]
 mod fixed_lu_tests;

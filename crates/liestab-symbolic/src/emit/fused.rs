@@ -12,6 +12,9 @@ use crate::expr::{Graph, Id};
 use crate::solve::SolvePlan;
 use crate::system::System;
 
+/// `BLOCK_DETERMINANTS`' text for a block that is factorised at run time rather than inverted.
+const LU_BLOCK: &str = "(LU at run time)";
+
 /// `FUSED`, `BLOCK_DETERMINANTS`, `solve_frame` and `fused_rhs` for a specialised solve, and
 /// the operation count of the fused function's symbolic part.
 pub(crate) fn emit_fused(
@@ -22,7 +25,10 @@ pub(crate) fn emit_fused(
     field_out: &[(Id, usize, usize)],
 ) -> (TokenStream, OpCounts) {
     let names = Names { state: &sys.state, params: &sys.params };
-    let dets = p.blocks.iter().map(|b| formula(g, b.det, names));
+    let dets = p.blocks.iter().map(|b| match &b.inverse {
+        Some(inverse) => formula(g, inverse.det, names),
+        None => LU_BLOCK.to_string(),
+    });
     let blocks = describe(g, p, columns);
     let solve_out = solve_outputs(g, &blocks);
     let solve_sched = schedule(g, &solve_out);

@@ -3,8 +3,10 @@
 //!
 //! The symbolic part (frame entries that couple blocks, determinants, cofactors, `1 / det` and
 //! the fields) is one CSE schedule with the rest of the frame; the numeric part is straight
-//! line: per block in solving order, `y = b - (coupling) a`, then `a = inv_det * adj y`, and the
-//! pivots that the runtime's LU with partial pivoting would find on the block:
+//! line: per block in solving order, `y = b - (coupling) a`, then `a = inv_det * adj y` for a
+//! block inverted symbolically, or the runtime's unrolled LU (`__private::solve_block`) on the
+//! block's entries for a larger one, which returns the solution and its pivots. An inverted
+//! block's pivots, those that the runtime's LU with partial pivoting would find on it:
 //!
 //! * `1 x 1` block `[m]`: `|m|`;
 //! * `2 x 2`: `p1 = max(|m00|, |m10|)`, `p2 = |det| / p1`;
@@ -20,7 +22,7 @@ use quote::{format_ident, quote};
 
 use super::emitter::{constant, lit, sum, times, Emitter};
 use crate::expr::{Graph, Id};
-use crate::solve::{Block, SolvePlan};
+use crate::solve::{Block, Inverse, SolvePlan};
 
 /// One block of the numeric solve: everything its code reads. The code ([`solve_code`]) and
 /// the outputs that the schedule computes for it ([`solve_outputs`]) both come from here.
@@ -45,6 +47,8 @@ enum Pivots {
     /// `3 x 3`: column 0, the minors `M(1, 2)`, `M(0, 2)`, `M(0, 1)` (the cofactors `C_02`,
     /// `C_12`, `C_22` up to sign) and the determinant.
     Three { column0: [Id; 3], minors: [Id; 3], det: Id },
+    /// A block factorised by the runtime's LU, which returns its smallest and largest pivot.
+    Lu,
 }
 
 /// The numeric solve's blocks, in solving order.
@@ -73,13 +77,14 @@ pub(crate) fn describe<'p>(
 impl Pivots {
     fn of(b: &Block) -> Self {
         let column0 = |i: usize| b.entries[i][0];
+        let Some(Inverse { det, adj, .. }) = &b.inverse else { return Pivots::Lu };
         match b.rows.len() {
             1 => Pivots::One { m: column0(0) },
-            2 => Pivots::Two { column0: [column0(0), column0(1)], det: b.det },
+            2 => Pivots::Two { column0: [column0(0), column0(1)], det: *det },
             _ => Pivots::Three {
                 column0: [column0(0), column0(1), column0(2)],
-                minors: [b.adj[2][0], b.adj[2][1], b.adj[2][2]],
-                det: b.det,
+                minors: [adj[2][0], adj[2][1], adj[2][2]],
+                det: *det,
             },
         }
     }
@@ -92,6 +97,7 @@ impl Pivots {
             Pivots::Three { column0, minors, det } => {
                 column0.into_iter().chain([det]).chain(minors).collect()
             }
+            Pivots::Lu => Vec::new(),
         }
     }
 }
@@ -100,10 +106,14 @@ impl BlockSolve<'_> {
     /// The nodes the block's code reads, once per reference (a node read twice is bound to a
     /// temporary by the schedule).
     fn reads(&self, g: &Graph) -> Vec<Id> {
-        let coupling = self.coupling.iter().flatten().map(|&(_, e)| e);
-        let adj = self.block.adj.iter().flatten().copied().filter(|&e| !g.is_zero(e));
-        let mut out: Vec<Id> = coupling.chain(adj).collect();
-        out.push(self.block.inv_det);
+        let mut out: Vec<Id> = self.coupling.iter().flatten().map(|&(_, e)| e).collect();
+        match &self.block.inverse {
+            Some(inverse) => {
+                out.extend(inverse.adj.iter().flatten().copied().filter(|&e| !g.is_zero(e)));
+                out.push(inverse.inv_det);
+            }
+            None => out.extend(self.block.entries.iter().flatten().copied()),
+        }
         out.extend(self.pivots.reads());
         out
     }
@@ -126,21 +136,40 @@ impl BlockSolve<'_> {
         code
     }
 
-    /// `let __a{c}: T = inv_det * (adj y)_j;` for every column `c` of the block.
+    /// `let __a{c}: T = inv_det * (adj y)_j;` for every column `c` of the block, or for a
+    /// block without an inverse the runtime's LU, which also binds its two pivots.
     fn unknowns(&self, em: &Emitter<'_>) -> TokenStream {
+        let Some(inverse) = &self.block.inverse else { return self.unknowns_by_lu(em) };
         let mut code = TokenStream::new();
         for (j, &c) in self.block.cols.iter().enumerate() {
             let terms: Vec<TokenStream> = (0..self.block.rows.len())
                 .filter_map(|i| {
                     let y = self.y(i);
-                    times(em, self.block.adj[j][i], quote!(#y))
+                    times(em, inverse.adj[j][i], quote!(#y))
                 })
                 .collect();
             let a = format_ident!("__a{}", c);
-            let v = times(em, self.block.inv_det, sum(terms)).unwrap_or_else(|| constant(0.0));
+            let v = times(em, inverse.inv_det, sum(terms)).unwrap_or_else(|| constant(0.0));
             code.extend(quote!(let #a: T = #v;));
         }
         code
+    }
+
+    /// `let ([__a{c}, ...], __pv{k}_0, __pv{k}_1) = solve_block([[entries]], [y])`: the
+    /// unknowns and the smallest and largest pivot from the runtime's unrolled LU.
+    fn unknowns_by_lu(&self, em: &Emitter<'_>) -> TokenStream {
+        let s = lit(self.block.rows.len());
+        let rows = self.block.entries.iter().map(|row| {
+            let entries = row.iter().map(|&e| em.expr(e));
+            quote!([#(#entries),*])
+        });
+        let ys = (0..self.block.rows.len()).map(|i| self.y(i));
+        let unknowns = self.block.cols.iter().map(|c| format_ident!("__a{}", c));
+        let (lo, hi) = (self.pivot(0), self.pivot(1));
+        quote! {
+            let ([#(#unknowns),*], #lo, #hi): ([T; #s], T, T) =
+                ::liestab::__private::solve_block::<T, #s>([#(#rows),*], [#(#ys),*]);
+        }
     }
 
     /// The temporary of row `i`'s right-hand side.
@@ -174,6 +203,8 @@ impl BlockSolve<'_> {
                 let p = [self.pivot(0), self.pivot(1), self.pivot(2)];
                 (pivots_three(&p, column0.map(a), minors.map(a), a(det)), p.into())
             }
+            // Bound by `unknowns_by_lu`.
+            Pivots::Lu => (TokenStream::new(), vec![self.pivot(0), self.pivot(1)]),
         }
     }
 }

@@ -7,5 +7,5 @@ pub mod plan;
 mod inverse;
 mod poly;
 
-pub use plan::{block_structure, plan, Block, SolvePlan, Unsupported, MAX_SYMBOLIC_BLOCK};
+pub use plan::{block_structure, plan, Block, Inverse, SolvePlan, Unsupported, MAX_SYMBOLIC_BLOCK};
 pub use poly::MAX_TERMS;

@@ -9,11 +9,12 @@
 //! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows and its
 //! determinant and cofactors expand into at most [`MAX_TERMS`](crate::solve::MAX_TERMS) terms each; products of sums
 //! are multiplied out so that the Pythagorean folding of [`Graph::sum`] applies (the underwater
-//! vehicle's rotation block has determinant `-1`, its Euler-rate block `1 / cos x5`). A frame
-//! with a block that is larger or whose expansion blows up is not specialised: the runtime's
-//! general LU solves it.
+//! vehicle's rotation block has determinant `-1`, its Euler-rate block `1 / cos x5`). A block of
+//! 4 to [`MAX_UNROLLED_BLOCK`] rows is left to the runtime's unrolled LU, called on the emitted
+//! entries. A frame with a larger block, or with a small block whose expansion blows up, is not
+//! specialised: the controller's general LU solves it.
 
-use liestab_core::BlockStructure;
+use liestab_core::{BlockStructure, MAX_UNROLLED_BLOCK};
 
 use super::inverse::invert;
 use crate::expr::{Graph, Id};
@@ -21,7 +22,7 @@ use crate::expr::{Graph, Id};
 /// Largest diagonal block that is inverted symbolically.
 pub const MAX_SYMBOLIC_BLOCK: usize = 3;
 
-/// One diagonal block of `F`, inverted symbolically.
+/// One diagonal block of `F`.
 #[derive(Clone, Debug)]
 pub struct Block {
     /// Rows of `F`, in the runtime's order within the block.
@@ -30,9 +31,17 @@ pub struct Block {
     pub cols: Vec<usize>,
     /// `entries[i][j] = F[rows[i], cols[j]]`.
     pub entries: Vec<Vec<Id>>,
-    /// The block's determinant, simplified.
+    /// The inverse, for a block of at most [`MAX_SYMBOLIC_BLOCK`] rows; `None` for a larger
+    /// one, which the emitted code solves with the runtime's unrolled LU.
+    pub inverse: Option<Inverse>,
+}
+
+/// A block's inverse as adjugate over determinant, simplified.
+#[derive(Clone, Debug)]
+pub struct Inverse {
+    /// The block's determinant.
     pub det: Id,
-    /// `1 / det`, simplified.
+    /// `1 / det`.
     pub inv_det: Id,
     /// `adj[j][i]`: the cofactor of entry `(i, j)`, so that `a_j = inv_det * sum_i adj[j][i] y_i`.
     pub adj: Vec<Vec<Id>>,
@@ -43,7 +52,7 @@ pub struct Block {
 pub enum Unsupported {
     /// The pattern has no perfect matching (structurally singular).
     StructurallySingular,
-    /// A diagonal block with this many rows.
+    /// A diagonal block with this many rows, more than [`MAX_UNROLLED_BLOCK`].
     TooLarge(usize),
     /// The expansion of a block's determinant or cofactors exceeded
     /// [`MAX_TERMS`](crate::solve::MAX_TERMS).
@@ -72,21 +81,28 @@ pub fn plan(g: &mut Graph, columns: &[Vec<Id>]) -> Result<SolvePlan, Unsupported
     let mut blocks = Vec::with_capacity(structure.len());
     for (rows, cols) in structure {
         let s = rows.len();
-        if s > MAX_SYMBOLIC_BLOCK {
+        if s > MAX_UNROLLED_BLOCK {
             return Err(Unsupported::TooLarge(s));
         }
         let entries: Vec<Vec<Id>> =
             rows.iter().map(|&r| cols.iter().map(|&c| columns[c][r]).collect()).collect();
-        let (det, adj) = invert(g, &entries).ok_or(Unsupported::BlowUp(s))?;
-        let inv_det = g.powi(det, -1);
-        let formed: Vec<Id> =
-            [det, inv_det].into_iter().chain(adj.iter().flatten().copied()).collect();
-        if g.has_non_finite(&formed) {
-            return Err(Unsupported::NotFinite(s));
-        }
-        blocks.push(Block { rows, cols, entries, det, inv_det, adj });
+        let inverse = if s <= MAX_SYMBOLIC_BLOCK { Some(inverse_of(g, &entries)?) } else { None };
+        blocks.push(Block { rows, cols, entries, inverse });
     }
     Ok(SolvePlan { blocks })
+}
+
+/// The inverse of a small block; an error when its expansion blows up or a number in it is not
+/// a finite `f64`.
+fn inverse_of(g: &mut Graph, entries: &[Vec<Id>]) -> Result<Inverse, Unsupported> {
+    let s = entries.len();
+    let (det, adj) = invert(g, entries).ok_or(Unsupported::BlowUp(s))?;
+    let inv_det = g.powi(det, -1);
+    let formed: Vec<Id> = [det, inv_det].into_iter().chain(adj.iter().flatten().copied()).collect();
+    if g.has_non_finite(&formed) {
+        return Err(Unsupported::NotFinite(s));
+    }
+    Ok(Inverse { det, inv_det, adj })
 }
 
 /// The diagonal blocks `(rows, cols)` of a pattern in block-triangular solving order, as the
@@ -108,6 +124,10 @@ mod tests {
 
     fn system(attr: &str) -> System {
         expand_str(attr, "struct S;").map(|e| e.system).expect("expands")
+    }
+
+    fn inverse(b: &Block) -> &Inverse {
+        b.inverse.as_ref().expect("a block of at most 3 rows is inverted")
     }
 
     fn planned(sys: &System) -> (Graph, Result<SolvePlan, Unsupported>) {
@@ -138,13 +158,13 @@ mod tests {
                             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
                     }
                 };
-                assert!((val(b.det) - det).abs() < 1e-12 * (1.0 + det.abs()));
-                assert!((val(b.inv_det) * det - 1.0).abs() < 1e-12);
-                for (j, adj) in b.adj.iter().enumerate() {
+                assert!((val(inverse(b).det) - det).abs() < 1e-12 * (1.0 + det.abs()));
+                assert!((val(inverse(b).inv_det) * det - 1.0).abs() < 1e-12);
+                for (j, adj) in inverse(b).adj.iter().enumerate() {
                     for k in 0..s {
                         let v: f64 =
                             adj.iter().zip(&m).map(|(&c, row)| val(c) * row[k]).sum::<f64>()
-                                * val(b.inv_det);
+                                * val(inverse(b).inv_det);
                         let want = if j == k { 1.0 } else { 0.0 };
                         assert!((v - want).abs() < 1e-12, "block {:?}: ({j}, {k}) = {v}", b.rows);
                     }
@@ -166,11 +186,11 @@ mod tests {
         let rot = &p.blocks[0];
         assert_eq!(rot.rows, [0, 1, 2]);
         assert_eq!(rot.cols, [5, 4, 0]);
-        assert_eq!(g.as_const(rot.det), Some(-1.0));
+        assert_eq!(g.as_const(inverse(rot).det), Some(-1.0));
         for j in 0..3 {
             for i in 0..3 {
                 let minus_entry = g.clone().neg(rot.entries[i][j]);
-                assert_eq!(rot.adj[j][i], minus_entry, "cofactor ({i}, {j})");
+                assert_eq!(inverse(rot).adj[j][i], minus_entry, "cofactor ({i}, {j})");
             }
         }
         // The Euler-rate block (rows x5, x6; columns f4, f3): det = -1 / cos x5, so that
@@ -180,11 +200,11 @@ mod tests {
         let mut g2 = g.clone();
         let x5 = g2.var(4);
         let c5 = g2.func(crate::Func::Cos, x5);
-        assert_eq!(euler.inv_det, g2.neg(c5));
+        assert_eq!(inverse(euler).inv_det, g2.neg(c5));
         // Row x4 with f2 = e4 last, det 1.
         assert_eq!(p.blocks[2].rows, [3]);
         assert_eq!(p.blocks[2].cols, [1]);
-        assert_eq!(g.as_const(p.blocks[2].det), Some(1.0));
+        assert_eq!(g.as_const(inverse(&p.blocks[2]).det), Some(1.0));
         check_inverses(&sys, &g, &p);
     }
 
@@ -195,15 +215,39 @@ mod tests {
         let p = p.expect("specialised");
         // det F = -1 (the notes); the blocks' determinants multiply to it up to the sign of
         // the permutation, and every one is a constant.
-        let product: f64 = p.blocks.iter().map(|b| g.as_const(b.det).expect("constant")).product();
+        let product: f64 =
+            p.blocks.iter().map(|b| g.as_const(inverse(b).det).expect("constant")).product();
         assert_eq!(product.abs(), 1.0);
         check_inverses(&sys, &g, &p);
     }
 
     #[test]
-    fn dense_blocks_and_blow_ups_are_left_to_the_runtime() {
+    fn dense_blocks_go_to_the_unrolled_lu_up_to_its_size_and_blow_ups_to_the_runtime() {
+        // The stress system's dense frame: one 8 x 8 block, the largest the emitted solve
+        // hands to the runtime's unrolled LU (no inverse formed).
         let stress = system(include_str!("../../tests/data/stress.txt"));
-        assert!(matches!(planned(&stress).1, Err(Unsupported::TooLarge(s)) if s > 3));
+        let p = planned(&stress).1.expect("specialised");
+        let sizes: Vec<(usize, bool)> =
+            p.blocks.iter().map(|b| (b.rows.len(), b.inverse.is_some())).collect();
+        assert_eq!(sizes, [(8, false)]);
+        // Nine states, every entry of every field nonzero: one 9 x 9 block, too large.
+        let fields: Vec<String> = (1..=9)
+            .map(|i| {
+                let entries: Vec<String> = (1..=9)
+                    .map(|j| format!("{} + 0.1 * cos(x{j})", if i == j { 2 } else { 0 }))
+                    .collect();
+                format!("f{i}: [{}]", entries.join(", "))
+            })
+            .collect();
+        let names: Vec<String> = (1..=9).map(|i| format!("f{i}")).collect();
+        let states: Vec<String> = (1..=9).map(|j| format!("x{j}")).collect();
+        let nine = system(&format!(
+            "state = [{}], fields = {{ {} }}, frame = [{}]",
+            states.join(", "),
+            fields.join(", "),
+            names.join(", ")
+        ));
+        assert_eq!(planned(&nine).1.err(), Some(Unsupported::TooLarge(9)));
         // A 3 x 3 block of sums of many products: the cofactors multiply out past the limit.
         let terms = |v: &str| {
             (1..12)
@@ -235,7 +279,7 @@ mod tests {
         let p = p.expect("specialised");
         let (mut chosen, mut multiplied_out) = (0, 0);
         for b in p.blocks.iter().filter(|b| b.rows.len() > 1) {
-            chosen += inverse::cost(&g, &b.entries, &(b.det, b.adj.clone()));
+            chosen += inverse::cost(&g, &b.entries, &(inverse(b).det, inverse(b).adj.clone()));
             let mut g2 = sys.graph.clone();
             let expanded = inverse::invert_expanded(&mut g2, &b.entries).expect("expands");
             multiplied_out += inverse::cost(&g2, &b.entries, &expanded);
