@@ -14,7 +14,7 @@ use liestab_symbolic::rng::Sampler;
 
 /// `control_rhs`, `coefficients` and the condition estimates of both paths at random states
 /// and times (coordinates in `[-scale, scale]`, clamped into `|x[k]| < limit` when given).
-fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
+pub(crate) fn paths_agree<S: ControlAffine<N, M>, const N: usize, const M: usize>(
     c: &Controller<S, N, M>,
     scale: f64,
     clamp: Option<(usize, f64)>,

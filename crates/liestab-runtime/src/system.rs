@@ -67,12 +67,15 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     /// True when the macro emitted the specialised solve ([`ControlAffine::solve_frame`]) and
     /// the fused right-hand side ([`ControlAffine::fused_rhs`]): every diagonal block of
     /// `F(x)` in block-triangular order has at most 3 rows and its inverse (adjugate over
-    /// determinant) expands to a bounded size. Otherwise the controller's general LU solves.
+    /// determinant) expands to a bounded size, or has 4 to 8 rows and is factorised by the
+    /// runtime's unrolled LU on the emitted entries. Otherwise the controller's general LU
+    /// solves.
     /// `true` promises that both methods return `Some` (the controller then compiles only
     /// the emitted path, and would read a `None` as a singular frame).
     const FUSED: bool = false;
     /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
-    /// compile time (empty when `FUSED` is false).
+    /// compile time; `"(LU at run time)"` for a block of 4 to 8 rows (empty when `FUSED` is
+    /// false).
     const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
     /// The state names of the potential the controller descends (`None`: the distance to the
     /// target, the paper's law); see [`crate::ControllerBuilder::potential`]. Set by
@@ -100,7 +103,7 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     }
 
     /// `F(x)^{-1} b` as straight-line code (blocks in triangular order, each inverted
-    /// symbolically), with the largest and smallest pivot magnitude that the runtime's LU with
+    /// symbolically or factorised by the unrolled LU), with the largest and smallest pivot magnitude that the runtime's LU with
     /// partial pivoting would find on the blocks (their ratio is the condition estimate);
     /// `None` when `FUSED` is false. The result is not checked: a singular block gives
     /// non-finite entries or a zero smallest pivot.
