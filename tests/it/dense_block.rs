@@ -144,7 +144,9 @@ fn a_dense_four_by_four_frame_is_refused_where_it_is_singular_as_the_general_lu_
         let Err(ControlError::SingularFrame { condition, .. }) = got else { panic!("{got:?}") };
         assert_eq!(condition, general);
         let rhs = c.control_rhs(0.0, &x);
-        assert!(matches!(rhs, Err(ControlError::SingularFrame { condition: r, .. }) if r == general));
+        assert!(
+            matches!(rhs, Err(ControlError::SingularFrame { condition: r, .. }) if r == general)
+        );
     }
     let (at_plane, _) = c.condition_estimates(&SVector::from([1.0, 0.3, -0.2, 0.5]));
     assert_eq!(at_plane, f64::INFINITY);

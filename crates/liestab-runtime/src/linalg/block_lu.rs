@@ -169,6 +169,12 @@ impl<const N: usize> BlockPlan<N> {
         Some(pivots)
     }
 
+    /// Rows and columns in solving order.
+    #[cfg(test)]
+    pub(crate) fn order(&self) -> (&[usize; N], &[usize; N]) {
+        (&self.rows, &self.cols)
+    }
+
     /// Sizes of the diagonal blocks, in solving order.
     #[cfg(test)]
     pub(crate) fn block_sizes(&self) -> Vec<usize> {

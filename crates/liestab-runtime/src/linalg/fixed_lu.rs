@@ -37,6 +37,7 @@ pub(super) fn lu_fixed<T: Real, const S: usize>(
     y: &mut [T; S],
     max: T,
 ) -> Option<(T, T)> {
+    const { assert!(S <= MAX_FIXED_BLOCK, "the steps below cover 8 columns") };
     let (mut lo, mut hi) = (max, T::zero());
     // One call per column: with `k` a literal, each step's loops have constant bounds.
     macro_rules! steps {

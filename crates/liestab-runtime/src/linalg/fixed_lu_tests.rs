@@ -6,6 +6,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::block_lu::BlockPlan;
+use super::fixed_lu::solve_block;
 use crate::real::Real;
 
 /// A small deterministic generator (xorshift).
@@ -109,6 +110,58 @@ fn unrolled_blocks_match_the_general_lu_bit_for_bit_on_dense_matrices() {
         sweep::<8>(8, 2000, false),
     ] {
         // Both kinds of outcome occur, so that both are compared.
+        assert!(refused > 50 && refused < 1500, "{refused} refused");
+    }
+}
+
+/// `solve_block` (the emitted solve's entry point) on `count` dense matrices of every kind,
+/// gathered in the plan's order as the emitted code gathers them, against the general LU:
+/// the same solution and condition estimate bit for bit, and where the general LU refuses,
+/// NaN with a zero smallest and an infinite largest pivot. Returns how many were refused.
+fn emitted_sweep<const N: usize>(seed: u64, count: usize) -> usize {
+    let mut g = Gen(seed);
+    let plan = BlockPlan::new(&[[true; N]; N]);
+    let (rows, cols) = plan.order();
+    let bits = |v: f64| format!("{v:?}");
+    let mut refused = 0;
+    for case in 0..count {
+        let kind = case % 4;
+        let mut f = SMatrix::<f64, N, N>::from_fn(|_, _| g.entry(kind));
+        match case % 7 {
+            0 => degrade(&mut f, &mut g, 0.0),
+            1 => degrade(&mut f, &mut g, 1e-14),
+            _ => {}
+        }
+        let b = SVector::<f64, N>::from_fn(|_, _| g.entry(kind.min(2)));
+        let m = core::array::from_fn(|i| core::array::from_fn(|j| f[(rows[i], cols[j])]));
+        let (y, lo, hi) = solve_block::<f64, N>(m, core::array::from_fn(|i| b[rows[i]]));
+        match plan.solve_general(&f, &b) {
+            Some((a, condition)) => {
+                for (j, &c) in cols.iter().enumerate() {
+                    assert_eq!(bits(y[j]), bits(a[c]), "{f} {b}");
+                }
+                assert_eq!(bits(hi / lo), bits(condition), "{f}");
+            }
+            None => {
+                assert!(y.iter().all(|v| v.is_nan()) && lo == 0.0 && hi == f64::INFINITY, "{f}");
+                refused += 1;
+            }
+        }
+    }
+    refused
+}
+
+#[test]
+fn the_emitted_solves_entry_point_is_the_general_lu_bit_for_bit() {
+    for refused in [
+        emitted_sweep::<1>(31, 400),
+        emitted_sweep::<3>(33, 1000),
+        emitted_sweep::<4>(34, 2000),
+        emitted_sweep::<5>(35, 2000),
+        emitted_sweep::<6>(36, 2000),
+        emitted_sweep::<7>(37, 2000),
+        emitted_sweep::<8>(38, 2000),
+    ] {
         assert!(refused > 50 && refused < 1500, "{refused} refused");
     }
 }
