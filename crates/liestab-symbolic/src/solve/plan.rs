@@ -6,13 +6,14 @@
 //! block's rows and columns are in the runtime's order and the pivots that the emitted code
 //! reports are those the runtime's LU with partial pivoting finds.
 //!
-//! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows and its
-//! determinant and cofactors expand into at most [`MAX_TERMS`](crate::solve::MAX_TERMS) terms each; products of sums
-//! are multiplied out so that the Pythagorean folding of [`Graph::sum`] applies (the underwater
-//! vehicle's rotation block has determinant `-1`, its Euler-rate block `1 / cos x5`). A block of
-//! 4 to [`MAX_UNROLLED_BLOCK`] rows is left to the runtime's unrolled LU, called on the emitted
-//! entries. A frame with a larger block, or with a small block whose expansion blows up, is not
-//! specialised: the controller's general LU solves it.
+//! A block is inverted symbolically when it has at most [`MAX_SYMBOLIC_BLOCK`] rows, its
+//! determinant and cofactors expand into at most [`MAX_TERMS`](crate::solve::MAX_TERMS) terms
+//! each and every number in them is a finite `f64`; products of sums are multiplied out so that
+//! the Pythagorean folding of [`Graph::sum`] applies (the underwater vehicle's rotation block has
+//! determinant `-1`, its Euler-rate block `1 / cos x5`). Every other block of up to
+//! [`MAX_UNROLLED_BLOCK`] rows is left to the runtime's unrolled LU, called on the emitted
+//! entries, which forms no determinant. A frame with a larger block is not specialised: the
+//! controller's general LU solves it.
 
 use liestab_core::{BlockStructure, MAX_UNROLLED_BLOCK};
 
@@ -31,8 +32,9 @@ pub struct Block {
     pub cols: Vec<usize>,
     /// `entries[i][j] = F[rows[i], cols[j]]`.
     pub entries: Vec<Vec<Id>>,
-    /// The inverse, for a block of at most [`MAX_SYMBOLIC_BLOCK`] rows; `None` for a larger
-    /// one, which the emitted code solves with the runtime's unrolled LU.
+    /// The inverse, for a block of at most [`MAX_SYMBOLIC_BLOCK`] rows whose inverse stays
+    /// small and finite; `None` for any other, which the emitted code solves with the
+    /// runtime's unrolled LU.
     pub inverse: Option<Inverse>,
 }
 
@@ -54,13 +56,6 @@ pub enum Unsupported {
     StructurallySingular,
     /// A diagonal block with this many rows, more than [`MAX_UNROLLED_BLOCK`].
     TooLarge(usize),
-    /// The expansion of a block's determinant or cofactors exceeded
-    /// [`MAX_TERMS`](crate::solve::MAX_TERMS).
-    BlowUp(usize),
-    /// A block of this many rows whose determinant or cofactors have a coefficient that is not
-    /// a finite `f64` (a product of large entries overflowed); the runtime's LU, which forms no
-    /// determinant, solves it.
-    NotFinite(usize),
 }
 
 /// The solve of `F a = b`: diagonal blocks in solving order (each block only needs unknowns
@@ -86,23 +81,20 @@ pub fn plan(g: &mut Graph, columns: &[Vec<Id>]) -> Result<SolvePlan, Unsupported
         }
         let entries: Vec<Vec<Id>> =
             rows.iter().map(|&r| cols.iter().map(|&c| columns[c][r]).collect()).collect();
-        let inverse = if s <= MAX_SYMBOLIC_BLOCK { Some(inverse_of(g, &entries)?) } else { None };
+        let inverse = if s <= MAX_SYMBOLIC_BLOCK { inverse_of(g, &entries) } else { None };
         blocks.push(Block { rows, cols, entries, inverse });
     }
     Ok(SolvePlan { blocks })
 }
 
-/// The inverse of a small block; an error when its expansion blows up or a number in it is not
-/// a finite `f64`.
-fn inverse_of(g: &mut Graph, entries: &[Vec<Id>]) -> Result<Inverse, Unsupported> {
-    let s = entries.len();
-    let (det, adj) = invert(g, entries).ok_or(Unsupported::BlowUp(s))?;
+/// The inverse of a small block; `None` when its expansion blows up past
+/// [`MAX_TERMS`](crate::solve::MAX_TERMS) or a number in it is not a finite `f64` (a product of
+/// large entries overflowed, where the LU's divisions do not).
+fn inverse_of(g: &mut Graph, entries: &[Vec<Id>]) -> Option<Inverse> {
+    let (det, adj) = invert(g, entries)?;
     let inv_det = g.powi(det, -1);
     let formed: Vec<Id> = [det, inv_det].into_iter().chain(adj.iter().flatten().copied()).collect();
-    if g.has_non_finite(&formed) {
-        return Err(Unsupported::NotFinite(s));
-    }
-    Ok(Inverse { det, inv_det, adj })
+    (!g.has_non_finite(&formed)).then_some(Inverse { det, inv_det, adj })
 }
 
 /// The diagonal blocks `(rows, cols)` of a pattern in block-triangular solving order, as the
@@ -222,7 +214,7 @@ mod tests {
     }
 
     #[test]
-    fn dense_blocks_go_to_the_unrolled_lu_up_to_its_size_and_blow_ups_to_the_runtime() {
+    fn dense_blocks_and_blow_ups_go_to_the_unrolled_lu_up_to_its_size() {
         // The stress system's dense frame: one 8 x 8 block, the largest the emitted solve
         // hands to the runtime's unrolled LU (no inverse formed).
         let stress = system(include_str!("../../tests/data/stress.txt"));
@@ -261,7 +253,10 @@ mod tests {
             terms("x2"), terms("x3"), terms("x1")
         );
         let sys = system(&attr);
-        assert_eq!(planned(&sys).1.err(), Some(Unsupported::BlowUp(3)));
+        // The LU takes it instead.
+        let p = planned(&sys).1.expect("specialised");
+        assert_eq!(p.blocks.len(), 1);
+        assert!(p.blocks[0].inverse.is_none());
     }
 
     #[test]
@@ -289,12 +284,15 @@ mod tests {
     }
 
     #[test]
-    fn blocks_whose_inverse_overflows_are_left_to_the_runtime() {
-        // det = 1e400 (cos^2 + sin^2) overflows: a specialised solve would divide by infinity.
+    fn blocks_whose_inverse_overflows_go_to_the_unrolled_lu() {
+        // det = 1e400 (cos^2 + sin^2) overflows: an inverse would divide by infinity, the LU
+        // divides by entries of 1e200.
         let sys = system(
             "state = [x1, x2], fields = { a: [1e200 * cos(x2), 1e200 * sin(x2)], b: [-1e200 * sin(x2), 1e200 * cos(x2)] }, frame = [a, b]",
         );
-        assert_eq!(planned(&sys).1.err(), Some(Unsupported::NotFinite(2)));
+        let p = planned(&sys).1.expect("specialised");
+        let inverted: Vec<bool> = p.blocks.iter().map(|b| b.inverse.is_some()).collect();
+        assert_eq!(inverted, [false]);
     }
 
     #[test]
