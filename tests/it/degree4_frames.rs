@@ -125,11 +125,11 @@ fn the_frames_are_solved_symbolically() {
     check_solve(&CarWithTrailer);
     // The chained form's frame is triangular with constant diagonal: every block is 1 x 1.
     assert_eq!(Chained5::BLOCK_DETERMINANTS, ["1", "1", "-1", "-1", "-1"]);
-    // The trailers' frame has a 2 x 2 block (rows x4, x5) whose determinant multiplies out
-    // past the symbolic solve's limit: the runtime's LU solves it.
-    const { assert!(!TwoTrailers::FUSED) };
-    let zero = SVector::<f64, 5>::zeros();
-    assert!(TwoTrailers::PAPER.solve_frame(&zero, &zero).is_none());
+    // With the trailers' parameters symbolic, the 3 x 3 block's determinant multiplies out
+    // past the symbolic solve's limit: the emitted code hands that block to the runtime's
+    // unrolled LU.
+    check_solve(&TwoTrailers::PAPER);
+    assert_eq!(TwoTrailers::BLOCK_DETERMINANTS, ["1", "1", "(LU at run time)"]);
 }
 
 /// A law whose terms name their column and position, so that the fused path's routing shows.

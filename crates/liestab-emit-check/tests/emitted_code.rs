@@ -39,12 +39,12 @@ fn emitted_code_agrees_with_num_dual_on_the_data_files() {
     assert_eq!(report.systems, 6);
     assert_eq!(report.comparisons, generated::DATA_FILES_COMPARISONS);
     assert!(report.comparisons >= 2_000, "{report}");
-    // The car, the underwater vehicle, the syntax variants, the chained form of order 5 and
-    // the stress system, whose frame is one dense 8 x 8 block (the runtime's unrolled LU on
-    // the emitted entries); not the two-trailer robot, whose 2 x 2 block's determinant
-    // multiplies out past the limit.
-    assert_eq!(report.solve_systems, 5, "{report}");
-    assert!(report.solve_comparisons >= 5 * 16 * 3, "{report}");
+    // Every data file: the car, the underwater vehicle, the syntax variants, the chained form
+    // of order 5, and with the runtime's unrolled LU on the emitted entries the stress system
+    // (one dense 8 x 8 block) and the two-trailer robot (a block whose determinant multiplies
+    // out past the limit).
+    assert_eq!(report.solve_systems, 6, "{report}");
+    assert!(report.solve_comparisons >= 6 * 16 * 3, "{report}");
 }
 
 #[test]

@@ -66,16 +66,16 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     const ORIGIN_SUGGESTION: Option<&'static str> = None;
     /// True when the macro emitted the specialised solve ([`ControlAffine::solve_frame`]) and
     /// the fused right-hand side ([`ControlAffine::fused_rhs`]): every diagonal block of
-    /// `F(x)` in block-triangular order has at most 3 rows and its inverse (adjugate over
-    /// determinant) expands to a bounded size, or has 4 to 8 rows and is factorised by the
-    /// runtime's unrolled LU on the emitted entries. Otherwise the controller's general LU
-    /// solves.
+    /// `F(x)` in block-triangular order has at most 8 rows. A block of up to 3 rows whose
+    /// inverse (adjugate over determinant) stays small and finite is inverted symbolically,
+    /// any other is factorised by the runtime's unrolled LU on the emitted entries. Otherwise
+    /// the controller's general LU solves.
     /// `true` promises that both methods return `Some` (the controller then compiles only
     /// the emitted path, and would read a `None` as a singular frame).
     const FUSED: bool = false;
     /// The determinant of each diagonal block of `F(x)`, in solving order, as simplified at
-    /// compile time; `"(LU at run time)"` for a block of 4 to 8 rows (empty when `FUSED` is
-    /// false).
+    /// compile time; `"(LU at run time)"` for a block that the unrolled LU factorises (empty
+    /// when `FUSED` is false).
     const BLOCK_DETERMINANTS: &'static [&'static str] = &[];
     /// The state names of the potential the controller descends (`None`: the distance to the
     /// target, the paper's law); see [`crate::ControllerBuilder::potential`]. Set by
