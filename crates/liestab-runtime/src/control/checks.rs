@@ -45,7 +45,7 @@ pub(crate) enum Checked {
 /// less than a branch-free fold, which LLVM does not turn into vector compares here.
 #[inline]
 pub(crate) fn all_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
-    v.iter().all(|e| e.is_finite())
+    v.as_slice().iter().all(|e| e.is_finite())
 }
 
 /// [`all_finite`] by one sum first ([`sum_is_finite`]): the exact test runs only where the sum
@@ -64,7 +64,7 @@ pub(crate) fn all_finite_by_sum<T: Real, const K: usize>(v: &SVector<T, K>) -> b
 pub(crate) fn sum_is_finite<T: Real, const K: usize>(v: &SVector<T, K>) -> bool {
     // -0 is the sum's exact identity: no addition of the first entry to +0.
     let mut sum = -T::zero();
-    for e in v.iter() {
+    for e in v.as_slice() {
         sum += *e;
     }
     sum.is_finite()
@@ -235,7 +235,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     #[inline(always)]
     fn scaled(&self, x: &SVector<T, N>, mut a: SVector<T, N>) -> SVector<T, N> {
         if let Shaping::Constant = self.shaping {
-            for (aj, g) in a.iter_mut().zip(&self.gains) {
+            for (aj, g) in a.as_mut_slice().iter_mut().zip(&self.gains) {
                 *aj *= *g;
             }
             a
@@ -251,11 +251,11 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
         // h = h1 h2; h2 is 1 except for a rational shaping far from the target, where h alone
         // would underflow (see `Shaping::factor`).
         let (h1, h2) = self.shaping.factor(&(x - self.target));
-        for (aj, g) in a.iter_mut().zip(&self.gains) {
+        for (aj, g) in a.as_mut_slice().iter_mut().zip(&self.gains) {
             *aj *= *g * h1;
         }
         if h2 != T::one() {
-            for aj in a.iter_mut() {
+            for aj in a.as_mut_slice() {
                 *aj *= h2;
             }
         }
@@ -271,7 +271,7 @@ impl<S: ControlAffine<N, M>, const N: usize, const M: usize, T: Real> Controller
     fn clearly_regular(&self, scaled: &SVector<T, N>, hi: T, lo: T) -> bool {
         // -0 is the sum's exact identity: no addition of the first product to +0.
         let mut sum = -T::zero();
-        for (aj, amplitude) in scaled.iter().zip(&self.amplitude) {
+        for (aj, amplitude) in scaled.as_slice().iter().zip(&self.amplitude) {
             sum += *aj * *amplitude;
         }
         self.pivot_test.passes(hi, lo) & sum.is_finite()

@@ -15,7 +15,7 @@ pub(crate) fn solved_with_condition<T: Real, const N: usize>(
     lo: T,
 ) -> Option<(SVector<T, N>, T)> {
     let regular = lo > T::zero() && lo.is_finite() && hi.is_finite();
-    (regular && a.iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
+    (regular && a.as_slice().iter().all(|v| v.is_finite())).then(|| (a, hi / lo))
 }
 
 /// The pivot half of the cheap test, with its constants computed once from `max_condition`
