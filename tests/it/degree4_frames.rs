@@ -125,9 +125,9 @@ fn the_frames_are_solved_symbolically() {
     check_solve(&CarWithTrailer);
     // The chained form's frame is triangular with constant diagonal: every block is 1 x 1.
     assert_eq!(Chained5::BLOCK_DETERMINANTS, ["1", "1", "-1", "-1", "-1"]);
-    // With the trailers' parameters symbolic, the 3 x 3 block's determinant multiplies out
-    // past the symbolic solve's limit: the emitted code hands that block to the runtime's
-    // unrolled LU.
+    // With the trailers' parameters symbolic, the determinant of the 2 x 2 block of rows x4, x5
+    // multiplies out past the symbolic solve's limit: the emitted code hands that block to the
+    // runtime's unrolled LU (the other two blocks, 2 x 2 and 1 x 1, have determinant 1).
     check_solve(&TwoTrailers::PAPER);
     assert_eq!(TwoTrailers::BLOCK_DETERMINANTS, ["1", "1", "(LU at run time)"]);
 }

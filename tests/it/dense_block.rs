@@ -151,3 +151,26 @@ fn a_dense_four_by_four_frame_is_refused_where_it_is_singular_as_the_general_lu_
     let (at_plane, _) = c.condition_estimates(&SVector::from([1.0, 0.3, -0.2, 0.5]));
     assert_eq!(at_plane, f64::INFINITY);
 }
+
+#[test]
+fn the_emitted_lu_block_runs_in_f32_and_refuses_the_same_plane() {
+    let c64 = Controller::builder(Dense4).build().expect("regular at 0");
+    let c32 = Controller::builder(Dense4).build_in::<f32>().expect("regular at 0");
+    for x in states(200).iter().map(|x| x.fixed_rows::<4>(0).into_owned() * (2.0 / 3.0)) {
+        let (a, b) = (c64.coefficients(0.0, &x), c32.coefficients(0.0, &x.map(|v| v as f32)));
+        match (a, b) {
+            (Ok(a), Ok(b)) => {
+                let (_, fused) = c64.condition_estimates(&x);
+                let tolerance = 1e-5 * fused.expect("specialised") * (1.0 + a.norm());
+                assert!((a - b.map(f64::from)).norm() <= tolerance, "{x}: {a} vs {b}");
+            }
+            (a, b) => panic!("{x}: f64 {a:?}, f32 {b:?}"),
+        }
+    }
+    let plane = SVector::from([1.0f32, 0.3, -0.2, 0.5]);
+    let got = c32.coefficients(0.0, &plane);
+    assert!(
+        matches!(got, Err(ControlError::SingularFrame { condition, .. }) if condition == f64::INFINITY),
+        "{got:?}"
+    );
+}

@@ -5,8 +5,8 @@
 use std::f64::consts::PI;
 
 use liestab::models::{
-    ChainedForm, FrontWheelCar, Hovercraft, RollingPenny, ThreeInputNilpotent, UnderwaterVehicle,
-    Unicycle,
+    ChainedForm, FrontWheelCar, Hovercraft, RollingPenny, ThreeInputNilpotent, TwoTrailers,
+    UnderwaterVehicle, Unicycle,
 };
 use liestab::nalgebra::SVector;
 use liestab::{ControlAffine, ControlError, Controller, Feedback, Integrator};
@@ -93,6 +93,9 @@ fn every_model_is_specialised_and_both_paths_agree() {
     assert_eq!(defaults!(ThreeInputNilpotent), 500);
     assert_eq!(defaults!(RollingPenny { r: 0.5 }), 500);
     assert_eq!(defaults!(Hovercraft), 500);
+    // With its parameters: symbolic blocks beside an LU block (rows x4, x5).
+    let trailers = Controller::builder(TwoTrailers::PAPER).build().expect("valid");
+    assert_eq!(paths_agree(&trailers, 1.0, None), 500);
 }
 
 #[test]

@@ -22,9 +22,9 @@ fn emitted_code_agrees_with_num_dual_on_generated_systems() {
     assert_eq!(report.comparisons, generated::GENERATED_COMPARISONS);
     assert!(report.comparisons >= MIN_GENERATED_COMPARISONS, "{report}");
     assert_eq!(report.joint_comparisons * 2, report.comparisons);
-    // The specialised solve covers a good part of the random frames (the others have a
-    // diagonal block larger than 3 x 3, and keep the runtime's general LU).
-    assert!(report.solve_systems >= 40, "{report}");
+    // The specialised solve covers every random frame: they have 2 to 5 states, so no block
+    // exceeds the unrolled LU's 8 rows.
+    assert_eq!(report.solve_systems, report.systems, "{report}");
     assert!(report.solve_comparisons >= 2_000, "{report}");
     assert!(report.path_comparisons >= 16 * 40, "{report}");
     assert!(report.path_well_conditioned * 2 >= report.path_comparisons, "{report}");

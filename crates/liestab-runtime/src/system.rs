@@ -103,10 +103,11 @@ pub trait ControlAffine<const N: usize, const M: usize> {
     }
 
     /// `F(x)^{-1} b` as straight-line code (blocks in triangular order, each inverted
-    /// symbolically or factorised by the unrolled LU), with the largest and smallest pivot magnitude that the runtime's LU with
-    /// partial pivoting would find on the blocks (their ratio is the condition estimate);
-    /// `None` when `FUSED` is false. The result is not checked: a singular block gives
-    /// non-finite entries or a zero smallest pivot.
+    /// symbolically or factorised by the unrolled LU), with the largest and smallest pivot
+    /// magnitude that the runtime's LU with partial pivoting finds on the blocks (their ratio
+    /// is the condition estimate); `None` when `FUSED` is false. The result is not checked: a
+    /// singular block gives non-finite entries or a zero smallest pivot (an LU block that the
+    /// runtime's LU refuses gives NaN entries and the pivots 0 and infinity).
     #[inline]
     fn solve_frame<T: Real>(
         &self,

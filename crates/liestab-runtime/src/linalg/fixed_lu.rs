@@ -15,7 +15,9 @@ use crate::real::Real;
 /// and the smallest and largest pivot magnitude, as the controller's block LU finds them (bit
 /// for bit). A block that the controller's LU refuses (a zero or non-finite pivot, a
 /// non-finite solution) gives NaN entries, a smallest pivot of zero and an infinite largest
-/// one, which the law refuses as a singular frame, as it refuses the controller's.
+/// one, which the law refuses as a singular frame, as it refuses the controller's: the NaN
+/// entries alone decide it (every check of the law sees them), the pivots make the condition
+/// estimate infinite as well.
 #[inline(always)]
 pub fn solve_block<T: Real, const S: usize>(mut m: [[T; S]; S], mut y: [T; S]) -> ([T; S], T, T) {
     let solved = T::max_value().and_then(|max| lu_fixed(&mut m, &mut y, max));

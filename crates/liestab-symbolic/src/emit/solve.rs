@@ -5,7 +5,8 @@
 //! the fields) is one CSE schedule with the rest of the frame; the numeric part is straight
 //! line: per block in solving order, `y = b - (coupling) a`, then `a = inv_det * adj y` for a
 //! block inverted symbolically, or the runtime's unrolled LU (`__private::solve_block`) on the
-//! block's entries for a larger one, which returns the solution and its pivots. An inverted
+//! block's entries for an LU block (larger, or one whose inverse would swell or overflow),
+//! which returns the solution and its pivots. An inverted
 //! block's pivots, those that the runtime's LU with partial pivoting would find on it:
 //!
 //! * `1 x 1` block `[m]`: `|m|`;
@@ -29,7 +30,7 @@ use crate::solve::{Block, Inverse, SolvePlan};
 pub(crate) struct BlockSolve<'p> {
     /// Its place in solving order, which names its temporaries.
     k: usize,
-    /// The block, inverted.
+    /// The block, with its inverse unless it is an LU block.
     block: &'p Block,
     /// For each of the block's rows, the nonzero entries `(column, entry)` of that row in the
     /// columns solved before.

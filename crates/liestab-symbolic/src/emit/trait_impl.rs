@@ -23,7 +23,7 @@ pub struct EmitStats {
     /// `fields_and_frame(x)`, one CSE pass over both.
     pub joint: OpCounts,
     /// The symbolic part of `fused_rhs(x, b, law)` (fields, coupling entries, determinants,
-    /// cofactors), if the solve was specialised.
+    /// cofactors, the LU blocks' entries), if the solve was specialised.
     pub fused: Option<OpCounts>,
     /// Why the solve was not specialised, if it was not.
     pub solve: Option<Unsupported>,

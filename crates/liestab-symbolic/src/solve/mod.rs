@@ -1,6 +1,6 @@
 //! The solve of `F(x) a = b`, planned at compile time: [`plan()`] finds the frame's
-//! block-triangular structure and inverts every small diagonal block symbolically (`inverse`,
-//! over the polynomials of `poly`).
+//! block-triangular structure and inverts small diagonal blocks symbolically (`inverse`, over
+//! the polynomials of `poly`) where the inverse stays small; the others are LU blocks.
 
 pub mod plan;
 

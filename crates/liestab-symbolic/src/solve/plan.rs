@@ -1,6 +1,6 @@
 //! The solve of `F(x) a = b` planned at compile time: the frame's block-triangular structure
-//! and, for every small diagonal block, its inverse as adjugate over determinant, expanded and
-//! simplified symbolically.
+//! and, for a small diagonal block, its inverse as adjugate over determinant, expanded and
+//! simplified symbolically; every other block is left to the runtime's unrolled LU.
 //!
 //! The block structure is the runtime's ([`BlockStructure`], from `liestab-core`), so each
 //! block's rows and columns are in the runtime's order and the pivots that the emitted code
