@@ -2,8 +2,8 @@
 //!
 //! When the macro specialised the frame (`S::FUSED`), [`Controller::control_rhs`] calls the
 //! emitted [`ControlAffine::fused_rhs`]: fields, frame, the solve of `F(x) a = x* - x` block by
-//! block (symbolic inverses, or the unrolled LU on the emitted entries), this controller's law through [`ColumnLaw`] and `f(x) u`, as
-//! straight-line code without intermediate matrices. Otherwise it takes the general path
+//! block (symbolic inverses, or the unrolled LU on the emitted entries), this controller's law
+//! through [`ColumnLaw`] and `f(x) u`, as straight-line code without intermediate matrices. Otherwise it takes the general path
 //! (`fields_and_frame`, the block LU, [`Controller::inputs_from_coefficients`]). Both use the
 //! same law: the gains and the singular-frame check of `Controller::scale_solution`, the
 //! oscillator terms of `Controller::degree2_terms`, `Controller::degree3_terms` and

@@ -6,8 +6,8 @@
 //! line: per block in solving order, `y = b - (coupling) a`, then `a = inv_det * adj y` for a
 //! block inverted symbolically, or the runtime's unrolled LU (`__private::solve_block`) on the
 //! block's entries for an LU block (larger, or one whose inverse would swell or overflow),
-//! which returns the solution and its pivots. An inverted
-//! block's pivots, those that the runtime's LU with partial pivoting would find on it:
+//! which returns the solution and its pivots. An inverted block's pivots, those that the
+//! runtime's LU with partial pivoting would find on it:
 //!
 //! * `1 x 1` block `[m]`: `|m|`;
 //! * `2 x 2`: `p1 = max(|m00|, |m10|)`, `p2 = |det| / p1`;
